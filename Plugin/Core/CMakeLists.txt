@@ -1,0 +1,20 @@
+# The algorithm core: plain C++17, no VTK, no Qt.
+add_library(GraphVolumeExplorerCore STATIC
+  Analysis.cxx
+  Binning.cxx
+  CellGraph.cxx
+  Exploration.cxx
+  Heights.cxx
+  Hierarchy.cxx
+  Labeling.cxx
+  Operation.cxx
+  Palette.cxx
+  Segmentation.cxx
+  Weights.cxx)
+add_library(GraphVolumeExplorer::Core ALIAS GraphVolumeExplorerCore)
+target_compile_features(GraphVolumeExplorerCore PUBLIC cxx_std_17)
+target_include_directories(GraphVolumeExplorerCore PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
+set_target_properties(GraphVolumeExplorerCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+find_package(Threads REQUIRED)
+target_link_libraries(GraphVolumeExplorerCore PUBLIC Threads::Threads)

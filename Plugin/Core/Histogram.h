@@ -1,0 +1,466 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include "Binning.h"
+#include "Parallel.h"
+#include "Volume.h"
+
+#include <cmath>
+#include <cstdint>
+#include <type_traits>
+#include <vector>
+
+namespace gve
+{
+
+/// 2D histogram: x = scalar value, y = second attribute; bins x-fastest.
+struct Histogram2D
+{
+  AxisBinning x;
+  AxisBinning y;
+  std::vector<std::uint64_t> counts;
+
+  int nx() const { return x.bins; }
+  int ny() const { return y.bins; }
+  std::size_t binCount() const { return counts.size(); }
+};
+
+namespace detail
+{
+
+template<typename T>
+inline bool isFinite(T v)
+{
+  if constexpr (std::is_floating_point_v<T>)
+  {
+    return std::isfinite(v);
+  }
+  else
+  {
+    (void)v;
+    return true;
+  }
+}
+
+template<typename T>
+constexpr bool isIntegerValued()
+{
+  return std::is_integral_v<T>;
+}
+
+/// Rows (j, k) are the unit of parallel work: they stay cache friendly and
+/// still split 2D images.
+inline std::size_t rowCount(const Grid& g)
+{
+  return static_cast<std::size_t>(g.dims[1]) * static_cast<std::size_t>(g.dims[2]);
+}
+
+/// Central differences in physical units; one-sided where the grid ends or
+/// a neighbour is not finite, zero along a flat axis, so 2D images and
+/// masked floats get the gradient a user expects.
+template<typename T>
+class GradientStencil
+{
+public:
+  GradientStencil(const Grid& g, const T* v)
+    : Values(v)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      Dims[a] = g.dims[a];
+      InverseSpacing[a] = g.spacing[a] != 0.0 ? 1.0 / g.spacing[a] : 0.0;
+    }
+    Strides[0] = 1;
+    Strides[1] = g.dims[0];
+    Strides[2] = static_cast<std::ptrdiff_t>(g.dims[0]) * g.dims[1];
+  }
+
+  double magnitudeSquared(std::size_t index, const int ijk[3]) const
+  {
+    double sum = 0.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double d = derivative(index, ijk[a], a);
+      sum += d * d;
+    }
+    return sum;
+  }
+
+  /// Squared gradient magnitude of every voxel of row (j, k), starting at
+  /// voxel index first. Interior rows of integer data take a branch-free
+  /// path: this loop is most of the histogram's cost.
+  void rowMagnitudesSquared(int j, int k, std::size_t first, double* out) const
+  {
+    const int nx = Dims[0];
+    const bool interiorRow = !std::is_floating_point_v<T> && nx >= 3 && j > 0 && j < Dims[1] - 1 &&
+                             k > 0 && k < Dims[2] - 1;
+    int ijk[3] = { 0, j, k };
+    if (!interiorRow)
+    {
+      for (int i = 0; i < nx; ++i)
+      {
+        ijk[0] = i;
+        out[i] = magnitudeSquared(first + i, ijk);
+      }
+      return;
+    }
+    const T* row = Values + first;
+    const std::ptrdiff_t sy = Strides[1], sz = Strides[2];
+    const double hx = 0.5 * InverseSpacing[0], hy = 0.5 * InverseSpacing[1],
+                 hz = 0.5 * InverseSpacing[2];
+    for (int i = 1; i < nx - 1; ++i)
+    {
+      const double gx = (static_cast<double>(row[i + 1]) - static_cast<double>(row[i - 1])) * hx;
+      const double gy = (static_cast<double>(row[i + sy]) - static_cast<double>(row[i - sy])) * hy;
+      const double gz = (static_cast<double>(row[i + sz]) - static_cast<double>(row[i - sz])) * hz;
+      out[i] = gx * gx + gy * gy + gz * gz;
+    }
+    ijk[0] = 0;
+    out[0] = magnitudeSquared(first, ijk);
+    ijk[0] = nx - 1;
+    out[nx - 1] = magnitudeSquared(first + nx - 1, ijk);
+  }
+
+private:
+  double derivative(std::size_t index, int coordinate, int axis) const
+  {
+    const int n = Dims[axis];
+    if (n < 2)
+    {
+      return 0.0;
+    }
+    const std::ptrdiff_t s = Strides[axis];
+    const double centre = static_cast<double>(Values[index]);
+    const bool hasLow = coordinate > 0 && isFinite(Values[index - s]);
+    const bool hasHigh = coordinate < n - 1 && isFinite(Values[index + s]);
+    if (hasLow && hasHigh)
+    {
+      return (static_cast<double>(Values[index + s]) - static_cast<double>(Values[index - s])) *
+             0.5 * InverseSpacing[axis];
+    }
+    if (hasHigh)
+    {
+      return (static_cast<double>(Values[index + s]) - centre) * InverseSpacing[axis];
+    }
+    if (hasLow)
+    {
+      return (centre - static_cast<double>(Values[index - s])) * InverseSpacing[axis];
+    }
+    return 0.0;
+  }
+
+  const T* Values;
+  int Dims[3];
+  std::ptrdiff_t Strides[3];
+  double InverseSpacing[3];
+};
+
+template<typename RowFn>
+void forEachRow(const Grid& g, RowFn&& rowFn)
+{
+  parallelFor(0, rowCount(g),
+    [&](std::size_t rb, std::size_t re, unsigned worker)
+    {
+      for (std::size_t r = rb; r < re; ++r)
+      {
+        const int j = static_cast<int>(r % static_cast<std::size_t>(g.dims[1]));
+        const int k = static_cast<int>(r / static_cast<std::size_t>(g.dims[1]));
+        rowFn(j, k, r * static_cast<std::size_t>(g.dims[0]), worker);
+      }
+    });
+}
+
+} // namespace detail
+
+/// Range of the finite, non-excluded values.
+template<typename T>
+ValueRange fieldRange(const Grid& g, const T* values)
+{
+  std::vector<ValueRange> partial(workerCount());
+  detail::forEachRow(g,
+    [&](int, int, std::size_t first, unsigned w)
+    {
+      ValueRange& r = partial[w];
+      for (int i = 0; i < g.dims[0]; ++i)
+      {
+        const std::size_t v = first + i;
+        if ((g.excluded && g.excluded[v]) || !detail::isFinite(values[v]))
+        {
+          continue;
+        }
+        r.include(static_cast<double>(values[v]));
+      }
+    });
+  ValueRange all;
+  for (const auto& r : partial)
+  {
+    all.include(r);
+  }
+  return all;
+}
+
+/// Range of the gradient magnitude over finite, non-excluded voxels.
+template<typename T>
+ValueRange gradientMagnitudeRange(const Grid& g, const T* values)
+{
+  const detail::GradientStencil<T> stencil(g, values);
+  std::vector<ValueRange> partial(workerCount());
+  std::vector<std::vector<double>> rows(workerCount());
+  detail::forEachRow(g,
+    [&](int j, int k, std::size_t first, unsigned w)
+    {
+      auto& m2 = rows[w];
+      m2.resize(static_cast<std::size_t>(g.dims[0]));
+      stencil.rowMagnitudesSquared(j, k, first, m2.data());
+      double lo = INFINITY, hi = -INFINITY;
+      for (int i = 0; i < g.dims[0]; ++i)
+      {
+        const std::size_t v = first + i;
+        if ((g.excluded && g.excluded[v]) || !detail::isFinite(values[v]))
+        {
+          continue;
+        }
+        lo = m2[i] < lo ? m2[i] : lo;
+        hi = m2[i] > hi ? m2[i] : hi;
+      }
+      if (hi >= lo)
+      {
+        partial[w].include(std::sqrt(lo));
+        partial[w].include(std::sqrt(hi));
+      }
+    });
+  ValueRange all;
+  for (const auto& r : partial)
+  {
+    all.include(r);
+  }
+  return all;
+}
+
+/// First pass: bins[v] = x bin of voxel v, or -1 when it takes no part.
+template<typename T>
+VoxelTally assignScalarBins(
+  const Grid& g, const T* values, const AxisBinning& binning, std::int32_t* bins)
+{
+  std::vector<VoxelTally> partial(workerCount());
+  const BinLookup xBin(binning);
+  detail::forEachRow(g,
+    [&](int, int, std::size_t first, unsigned w)
+    {
+      VoxelTally& t = partial[w];
+      for (int i = 0; i < g.dims[0]; ++i)
+      {
+        const std::size_t v = first + i;
+        std::int32_t b = -1;
+        if (g.excluded && g.excluded[v])
+        {
+          ++t.excluded;
+        }
+        else if (!detail::isFinite(values[v]))
+        {
+          ++t.nonFinite;
+        }
+        else if ((b = xBin(static_cast<double>(values[v]))) < 0)
+        {
+          ++t.outOfRange;
+        }
+        bins[v] = b;
+      }
+    });
+  VoxelTally all;
+  for (const auto& t : partial)
+  {
+    all += t;
+  }
+  return all;
+}
+
+namespace detail
+{
+
+/// Second pass shared by both kinds of second attribute: combines the x bin
+/// already in bins[v] with the y bin of the row's second values, and counts.
+/// rowValues(j, k, first, out) fills out[i] for the row's voxels.
+template<typename RowValues>
+VoxelTally addSecondAxis(const Grid& g, const AxisBinning& yBinning, int nx, std::int32_t* bins,
+  std::vector<std::uint64_t>& counts, RowValues&& rowValues)
+{
+  const std::size_t binTotal = static_cast<std::size_t>(nx) * yBinning.bins;
+  const unsigned workers = workerCount();
+  // 32-bit partial counts halve the cache footprint of the scattered
+  // increments; they are flushed before they could overflow.
+  std::vector<std::vector<std::uint32_t>> partialCounts(workers);
+  std::vector<std::vector<std::uint64_t>> flushed(workers);
+  std::vector<std::vector<double>> rowBuffers(workers);
+  std::vector<std::uint64_t> sinceFlush(workers, 0);
+  std::vector<VoxelTally> partial(workers);
+  const BinLookup yBin(yBinning);
+  forEachRow(g,
+    [&](int j, int k, std::size_t first, unsigned w)
+    {
+      auto& c = partialCounts[w];
+      if (c.empty())
+      {
+        c.assign(binTotal, 0);
+        flushed[w].assign(binTotal, 0);
+      }
+      if (sinceFlush[w] > 0xF0000000u)
+      {
+        for (std::size_t b = 0; b < binTotal; ++b)
+        {
+          flushed[w][b] += c[b];
+          c[b] = 0;
+        }
+        sinceFlush[w] = 0;
+      }
+      auto& y = rowBuffers[w];
+      y.resize(static_cast<std::size_t>(g.dims[0]));
+      rowValues(j, k, first, y.data());
+      VoxelTally& t = partial[w];
+      for (int i = 0; i < g.dims[0]; ++i)
+      {
+        const std::size_t v = first + i;
+        const std::int32_t xb = bins[v];
+        if (xb < 0)
+        {
+          continue;
+        }
+        std::int32_t b = -1;
+        if (!std::isfinite(y[i]))
+        {
+          ++t.nonFinite;
+        }
+        else
+        {
+          const int yb = yBin(y[i]);
+          if (yb < 0)
+          {
+            ++t.outOfRange;
+          }
+          else
+          {
+            b = xb + nx * yb;
+            ++c[static_cast<std::size_t>(b)];
+            ++t.binned;
+          }
+        }
+        bins[v] = b;
+      }
+      sinceFlush[w] += static_cast<std::uint64_t>(g.dims[0]);
+    });
+  counts.assign(binTotal, 0);
+  VoxelTally all;
+  for (unsigned w = 0; w < workers; ++w)
+  {
+    all += partial[w];
+    if (!partialCounts[w].empty())
+    {
+      for (std::size_t b = 0; b < binTotal; ++b)
+      {
+        counts[b] += flushed[w][b] + partialCounts[w][b];
+      }
+    }
+  }
+  return all;
+}
+
+} // namespace detail
+
+/// Second pass, gradient magnitude as the y axis.
+template<typename T>
+VoxelTally addGradientAxis(const Grid& g, const T* values, const AxisBinning& yBinning, int nx,
+  std::int32_t* bins, std::vector<std::uint64_t>& counts)
+{
+  const detail::GradientStencil<T> stencil(g, values);
+  return detail::addSecondAxis(g, yBinning, nx, bins, counts,
+    [&](int j, int k, std::size_t first, double* out)
+    {
+      stencil.rowMagnitudesSquared(j, k, first, out);
+      for (int i = 0; i < g.dims[0]; ++i)
+      {
+        out[i] = std::sqrt(out[i]);
+      }
+    });
+}
+
+/// Second pass, any per-voxel attribute as the y axis.
+template<typename T>
+VoxelTally addAttributeAxis(const Grid& g, const T* values, const AxisBinning& yBinning, int nx,
+  std::int32_t* bins, std::vector<std::uint64_t>& counts)
+{
+  return detail::addSecondAxis(g, yBinning, nx, bins, counts,
+    [&](int, int, std::size_t first, double* out)
+    {
+      for (int i = 0; i < g.dims[0]; ++i)
+      {
+        const T v = values[first + i];
+        out[i] = detail::isFinite(v) ? static_cast<double>(v) : NAN;
+      }
+    });
+}
+
+/// Everything a serial caller needs: ranges from the data unless given,
+/// then both passes. Distributed callers run the passes themselves and
+/// reduce ranges and counts in between.
+struct HistogramOptions
+{
+  int binsX = 256;
+  int binsY = 256;
+  bool useXRange = false; ///< else from the data
+  double xRange[2] = { 0.0, 1.0 };
+  bool useYRange = false;
+  double yRange[2] = { 0.0, 1.0 };
+};
+
+constexpr int MaximumBinsPerAxis = 1024;
+
+inline int clampBins(int requested)
+{
+  return requested < 1 ? 1 : (requested > MaximumBinsPerAxis ? MaximumBinsPerAxis : requested);
+}
+
+/// xValues of type TX; yValues == nullptr selects the gradient magnitude of xValues.
+template<typename TX, typename TY = TX>
+Histogram2D buildHistogram(const Grid& g, const TX* xValues, const TY* yValues,
+  const HistogramOptions& options, std::int32_t* bins, VoxelTally& tally)
+{
+  Histogram2D h;
+  ValueRange xr;
+  if (options.useXRange)
+  {
+    xr.include(options.xRange[0]);
+    xr.include(options.xRange[1]);
+  }
+  else
+  {
+    xr = fieldRange(g, xValues);
+  }
+  ValueRange yr;
+  if (options.useYRange)
+  {
+    yr.include(options.yRange[0]);
+    yr.include(options.yRange[1]);
+  }
+  else
+  {
+    yr = yValues ? fieldRange(g, yValues) : gradientMagnitudeRange(g, xValues);
+  }
+  h.x =
+    AxisBinning::fromRange(xr.min, xr.max, clampBins(options.binsX), detail::isIntegerValued<TX>());
+  h.y = AxisBinning::fromRange(
+    yr.min, yr.max, clampBins(options.binsY), yValues != nullptr && detail::isIntegerValued<TY>());
+  tally = assignScalarBins(g, xValues, h.x, bins);
+  tally += yValues ? addAttributeAxis(g, yValues, h.y, h.nx(), bins, h.counts)
+                   : addGradientAxis(g, xValues, h.y, h.nx(), bins, h.counts);
+  return h;
+}
+
+/// Scalar value against its gradient magnitude, the paper's histogram.
+template<typename TX>
+Histogram2D buildHistogram(const Grid& g, const TX* xValues, std::nullptr_t,
+  const HistogramOptions& options, std::int32_t* bins, VoxelTally& tally)
+{
+  return buildHistogram<TX, TX>(g, xValues, static_cast<const TX*>(nullptr), options, bins, tally);
+}
+
+} // namespace gve

@@ -1,0 +1,148 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Operation.h"
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+#include <vector>
+
+namespace gve
+{
+namespace
+{
+
+bool parseRegion(const std::string& word, std::int32_t& region)
+{
+  if (word.empty() || word.find_first_not_of("0123456789") != std::string::npos || word.size() > 9)
+  {
+    return false;
+  }
+  region = static_cast<std::int32_t>(std::stol(word));
+  return true;
+}
+
+bool parseUnit(const std::string& word, double& value)
+{
+  errno = 0;
+  char* end = nullptr;
+  value = std::strtod(word.c_str(), &end);
+  return errno == 0 && end && *end == '\0' && !word.empty() && std::isfinite(value) &&
+         value >= 0.0 && value <= 1.0;
+}
+
+// Shortest text that reads back to the same double, so replaying the
+// canonical text reproduces the live state exactly.
+std::string formatNumber(double v)
+{
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof(buffer), v);
+  return std::string(buffer, result.ptr);
+}
+
+} // namespace
+
+std::string Operation::toString() const
+{
+  const std::string r = std::to_string(region);
+  switch (kind)
+  {
+    case Kind::Split:
+      return "split " + r;
+    case Kind::Join:
+      return "join " + r;
+    case Kind::Delete:
+      return "delete " + r;
+    case Kind::Restore:
+      return "restore " + r;
+    case Kind::SetColor:
+      return "color " + r + " " + formatNumber(color[0]) + " " + formatNumber(color[1]) + " " +
+             formatNumber(color[2]);
+    case Kind::SetOpacity:
+      return "opacity " + r + " " + formatNumber(opacity);
+    case Kind::None:
+      break;
+  }
+  return "";
+}
+
+std::optional<Operation> parseOperation(const std::string& line, std::string& error)
+{
+  const std::string text = line.substr(0, line.find('#'));
+  std::istringstream in(text);
+  std::vector<std::string> words;
+  for (std::string w; in >> w;)
+  {
+    words.push_back(w);
+  }
+  Operation op;
+  if (words.empty())
+  {
+    return op;
+  }
+  const std::string& verb = words[0];
+  std::size_t expected = 2;
+  if (verb == "split")
+  {
+    op.kind = Operation::Kind::Split;
+  }
+  else if (verb == "join")
+  {
+    op.kind = Operation::Kind::Join;
+  }
+  else if (verb == "delete")
+  {
+    op.kind = Operation::Kind::Delete;
+  }
+  else if (verb == "restore")
+  {
+    op.kind = Operation::Kind::Restore;
+  }
+  else if (verb == "color")
+  {
+    op.kind = Operation::Kind::SetColor;
+    expected = 5;
+  }
+  else if (verb == "opacity")
+  {
+    op.kind = Operation::Kind::SetOpacity;
+    expected = 3;
+  }
+  else
+  {
+    error =
+      "unknown operation '" + verb + "' (expected split, join, delete, restore, color or opacity)";
+    return std::nullopt;
+  }
+  if (words.size() != expected)
+  {
+    error = "'" + verb + "' takes " + std::to_string(expected - 1) + " argument" +
+            (expected == 2 ? "" : "s") + ", got " + std::to_string(words.size() - 1);
+    return std::nullopt;
+  }
+  if (!parseRegion(words[1], op.region))
+  {
+    error = "'" + words[1] + "' is not a region id";
+    return std::nullopt;
+  }
+  if (op.kind == Operation::Kind::SetColor)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      if (!parseUnit(words[2 + c], op.color[c]))
+      {
+        error = "colour component '" + words[2 + c] + "' is not a number in [0, 1]";
+        return std::nullopt;
+      }
+    }
+  }
+  if (op.kind == Operation::Kind::SetOpacity && !parseUnit(words[2], op.opacity))
+  {
+    error = "opacity '" + words[2] + "' is not a number in [0, 1]";
+    return std::nullopt;
+  }
+  return op;
+}
+
+} // namespace gve

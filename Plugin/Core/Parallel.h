@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <thread>
+#include <vector>
+
+namespace gve
+{
+
+/// Number of worker threads the core uses; Debian's VTK defaults to the
+/// sequential SMP backend, so the core schedules its own threads.
+inline unsigned workerCount()
+{
+  const unsigned hw = std::thread::hardware_concurrency();
+  return std::max(1u, std::min(hw == 0 ? 1u : hw, 16u));
+}
+
+/// Splits [begin, end) into one contiguous chunk per worker and runs
+/// fn(chunkBegin, chunkEnd, workerIndex) on each; the calling thread takes
+/// the first chunk. Chunks are contiguous so per-worker partial results can
+/// be merged in a fixed order, which keeps results deterministic.
+template<typename Fn>
+void parallelFor(std::size_t begin, std::size_t end, Fn&& fn, unsigned workers = workerCount())
+{
+  const std::size_t n = end > begin ? end - begin : 0;
+  workers = static_cast<unsigned>(std::max<std::size_t>(1, std::min<std::size_t>(workers, n)));
+  if (workers <= 1)
+  {
+    fn(begin, end, 0u);
+    return;
+  }
+  std::vector<std::thread> threads;
+  threads.reserve(workers - 1);
+  const std::size_t chunk = (n + workers - 1) / workers;
+  for (unsigned w = 1; w < workers; ++w)
+  {
+    const std::size_t b = begin + w * chunk;
+    const std::size_t e = std::min(end, b + chunk);
+    if (b >= e)
+    {
+      break;
+    }
+    threads.emplace_back([&fn, b, e, w]() { fn(b, e, w); });
+  }
+  fn(begin, std::min(end, begin + chunk), 0u);
+  for (auto& t : threads)
+  {
+    t.join();
+  }
+}
+
+} // namespace gve

@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Per-stage timing of the core pipeline (median of several runs).
+//   gve-benchmark [--runs N] [--sizes 64,128,...] [volume.mha|volume.nhdr ...]
+#include "Analysis.h"
+#include "Exploration.h"
+#include "Labeling.h"
+#include "TestSupport.h"
+#include "VolumeFile.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace gve;
+using Clock = std::chrono::steady_clock;
+
+namespace
+{
+
+double millisecondsSince(Clock::time_point t)
+{
+  return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+double median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+const char* const Stages[] = { "ranges", "histogram", "segmentation", "graph+hierarchy",
+  "voxel cells", "voxel regions", "TOTAL", "relabel after split" };
+
+template<typename T>
+void benchmark(const std::string& name, const Grid& g, const T* values, int runs)
+{
+  std::map<std::string, std::vector<double>> times;
+  std::vector<std::int32_t> cells(g.voxelCount()), regions(g.voxelCount());
+  std::size_t cellCount = 0;
+  for (int run = 0; run < runs; ++run)
+  {
+    auto t = Clock::now();
+    const auto total = Clock::now();
+    Histogram2D h;
+    const auto xr = fieldRange(g, values);
+    const auto yr = gradientMagnitudeRange(g, values);
+    times["ranges"].push_back(millisecondsSince(t));
+
+    t = Clock::now();
+    h.x = AxisBinning::fromRange(xr.min, xr.max, 256, std::is_integral_v<T>);
+    h.y = AxisBinning::fromRange(yr.min, yr.max, 256, false);
+    assignScalarBins(g, values, h.x, cells.data());
+    addGradientAxis(g, values, h.y, h.nx(), cells.data(), h.counts);
+    times["histogram"].push_back(millisecondsSince(t));
+
+    t = Clock::now();
+    Analysis a;
+    const auto heights = computeHeights(h.counts, h.nx(), h.ny(), HeightOptions{});
+    a.segmentation = segmentHistogram(h.counts, heights, h.nx(), h.ny());
+    times["segmentation"].push_back(millisecondsSince(t));
+    t = Clock::now();
+    a.edges = buildCellGraph(a.segmentation);
+    a.hierarchy = buildHierarchy(a.segmentation, a.edges, WeightOptions{});
+    times["graph+hierarchy"].push_back(millisecondsSince(t));
+
+    t = Clock::now();
+    relabelInPlace(cells.data(), cells.size(), a.segmentation.cellOfBin);
+    times["voxel cells"].push_back(millisecondsSince(t));
+
+    t = Clock::now();
+    Exploration e(a.hierarchy, 6);
+    relabel(cells.data(), cells.size(), e.regionOfCell(), regions.data());
+    times["voxel regions"].push_back(millisecondsSince(t));
+    times["TOTAL"].push_back(millisecondsSince(total));
+
+    const auto r = e.regions();
+    Operation split;
+    split.kind = Operation::Kind::Split;
+    split.region = r.front();
+    t = Clock::now();
+    e.apply(split);
+    relabel(cells.data(), cells.size(), e.regionOfCell(), regions.data());
+    times["relabel after split"].push_back(millisecondsSince(t));
+    cellCount = a.segmentation.cells.size();
+  }
+  std::printf(
+    "%-28s %4dx%4dx%4d  %zu cells\n", name.c_str(), g.dims[0], g.dims[1], g.dims[2], cellCount);
+  for (const char* stage : Stages)
+  {
+    std::printf("    %-22s %9.2f ms\n", stage, median(times[stage]));
+  }
+  std::fflush(stdout);
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  int runs = 5;
+  std::vector<int> sizes = { 64, 128, 256, 512 };
+  std::vector<std::string> files;
+  for (int i = 1; i < argc; ++i)
+  {
+    if (!std::strcmp(argv[i], "--runs") && i + 1 < argc)
+    {
+      runs = std::max(1, std::atoi(argv[++i]));
+    }
+    else if (!std::strcmp(argv[i], "--sizes") && i + 1 < argc)
+    {
+      sizes.clear();
+      std::stringstream list(argv[++i]);
+      for (std::string item; std::getline(list, item, ',');)
+      {
+        sizes.push_back(std::atoi(item.c_str()));
+      }
+    }
+    else
+    {
+      files.push_back(argv[i]);
+    }
+  }
+  std::printf("median of %d runs, %u worker threads\n", runs, workerCount());
+  for (const int n : sizes)
+  {
+    const auto v = testing::phantomVolume(n, 1);
+    Grid g;
+    g.dims = { n, n, n };
+    benchmark("synthetic uint8", g, v.data(), runs);
+  }
+  for (const auto& path : files)
+  {
+    const auto f = testing::readVolumeFile(path);
+    Grid g;
+    g.dims = f.dims;
+    g.spacing = f.spacing;
+    const std::string name = path.substr(path.find_last_of('/') + 1) + " " + f.type;
+    if (f.type == "uint8")
+      benchmark(name, g, reinterpret_cast<const std::uint8_t*>(f.bytes.data()), runs);
+    else if (f.type == "int16")
+      benchmark(name, g, reinterpret_cast<const std::int16_t*>(f.bytes.data()), runs);
+    else if (f.type == "uint16")
+      benchmark(name, g, reinterpret_cast<const std::uint16_t*>(f.bytes.data()), runs);
+    else
+      benchmark(name, g, reinterpret_cast<const float*>(f.bytes.data()), runs);
+  }
+  return 0;
+}

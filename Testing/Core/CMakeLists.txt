@@ -1,0 +1,18 @@
+if (NOT BUILD_TESTING)
+  return ()
+endif ()
+find_package(GTest REQUIRED)
+add_executable(GraphVolumeExplorerCoreTests
+  TestBinning.cxx
+  TestHistogram.cxx
+  TestSegmentation.cxx
+  TestHierarchy.cxx
+  TestExploration.cxx
+  TestSupport.cxx)
+target_link_libraries(GraphVolumeExplorerCoreTests PRIVATE GraphVolumeExplorer::Core GTest::gtest GTest::gtest_main)
+include(GoogleTest)
+gtest_discover_tests(GraphVolumeExplorerCoreTests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
+
+find_package(ZLIB REQUIRED)
+add_executable(gve-benchmark BenchmarkCore.cxx TestSupport.cxx VolumeFile.cxx)
+target_link_libraries(gve-benchmark PRIVATE GraphVolumeExplorer::Core ZLIB::ZLIB)

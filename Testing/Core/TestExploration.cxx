@@ -1,0 +1,261 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Analysis.h"
+#include "Exploration.h"
+#include "Labeling.h"
+#include "Operation.h"
+#include "TestSupport.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+using namespace gve;
+using namespace gve::testing;
+
+namespace
+{
+
+Analysis sampleAnalysis(int seed = 5)
+{
+  std::mt19937 rng(seed);
+  Histogram2D h;
+  h.x.bins = 24;
+  h.y.bins = 16;
+  std::vector<double> heights;
+  randomHistogram(24, 16, 0.1, rng, h.counts, heights);
+  return analyzeHistogram(h, HeightOptions{ HeightScale::Linear, 0.0 }, WeightOptions{});
+}
+
+struct Snapshot
+{
+  std::vector<std::int32_t> regionOfCell;
+  std::vector<std::int32_t> regions;
+  std::vector<bool> visible;
+  std::vector<Color> colors;
+  std::vector<double> opacity;
+  bool operator==(const Snapshot& o) const
+  {
+    return regionOfCell == o.regionOfCell && regions == o.regions && visible == o.visible &&
+           colors == o.colors && opacity == o.opacity;
+  }
+};
+
+Snapshot snapshot(const Exploration& e)
+{
+  Snapshot s;
+  s.regionOfCell = e.regionOfCell();
+  s.regions = e.regions();
+  for (const auto r : s.regions)
+  {
+    s.visible.push_back(e.isVisible(r));
+    s.colors.push_back(e.color(r));
+    s.opacity.push_back(e.opacity(r));
+  }
+  return s;
+}
+
+Operation op(Operation::Kind kind, std::int32_t region)
+{
+  Operation o;
+  o.kind = kind;
+  o.region = region;
+  return o;
+}
+
+/// A random operation that may or may not be valid in the current state.
+Operation randomOperation(const Exploration& e, std::mt19937& rng)
+{
+  const auto regions = e.regions();
+  std::uniform_int_distribution<int> kindDist(0, 5);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  Operation o;
+  o.region = regions[std::uniform_int_distribution<std::size_t>(0, regions.size() - 1)(rng)];
+  switch (kindDist(rng))
+  {
+    case 0:
+    case 1:
+      o.kind = Operation::Kind::Split;
+      break;
+    case 2:
+      o.kind = Operation::Kind::Join;
+      break;
+    case 3:
+      o.kind = e.isVisible(o.region) ? Operation::Kind::Delete : Operation::Kind::Restore;
+      break;
+    case 4:
+      o.kind = Operation::Kind::SetColor;
+      o.color = { unit(rng), unit(rng), unit(rng) };
+      break;
+    default:
+      o.kind = Operation::Kind::SetOpacity;
+      o.opacity = unit(rng);
+  }
+  return o;
+}
+
+} // namespace
+
+TEST(Operation, ParsesTheGrammarAndRoundTrips)
+{
+  std::string error;
+  for (const std::string line :
+    { "split 3", "join 3", "delete 5", "restore 5", "color 5 1 0.2 0", "opacity 5 0.3" })
+  {
+    const auto o = parseOperation(line, error);
+    ASSERT_TRUE(o) << line << ": " << error;
+    EXPECT_EQ(o->toString(), line);
+  }
+  const auto blank = parseOperation("   # just a comment", error);
+  ASSERT_TRUE(blank);
+  EXPECT_EQ(blank->kind, Operation::Kind::None);
+}
+
+TEST(Operation, RejectsMalformedLinesWithAReason)
+{
+  for (const std::string line : { "explode 3", "split", "split x", "split -1", "split 3 4",
+         "color 5 1 0.2", "color 5 1 2 0", "opacity 5 nan", "opacity 5 -0.1", "opacity 5 0.5x" })
+  {
+    std::string error;
+    EXPECT_FALSE(parseOperation(line, error)) << line;
+    EXPECT_FALSE(error.empty()) << line;
+  }
+}
+
+TEST(Exploration, StartsWithKRegionsThatPartitionTheCells)
+{
+  const auto a = sampleAnalysis();
+  ASSERT_GT(a.hierarchy.cellCount, 10);
+  Exploration e(a.hierarchy, 6);
+  EXPECT_EQ(e.regionCount(), std::max(6, a.hierarchy.componentCount()));
+  for (std::size_t c = 0; c < e.regionOfCell().size(); ++c)
+  {
+    EXPECT_TRUE(e.isRegion(e.regionOfCell()[c]));
+    EXPECT_LE(e.regionOfCell()[c], static_cast<int>(c)); // id = highest maximum
+  }
+  // The first six palette colours, one per initial region.
+  std::set<Color> colors;
+  for (const auto r : e.regions())
+  {
+    colors.insert(e.color(r));
+  }
+  EXPECT_EQ(colors.size(), static_cast<std::size_t>(e.regionCount()));
+}
+
+TEST(Exploration, KLargerThanCellsGivesAllCells)
+{
+  const auto a = sampleAnalysis();
+  Exploration e(a.hierarchy, a.hierarchy.cellCount + 5);
+  EXPECT_EQ(e.regionCount(), a.hierarchy.cellCount);
+}
+
+TEST(Exploration, SplitUndoesTheLatestJoinIntoTheRegion)
+{
+  const auto a = sampleAnalysis();
+  Exploration e(a.hierarchy, 6);
+  const auto cut = a.hierarchy.joinsForRegions(6);
+  // The last join of the cut kept some region r and absorbed some cell c.
+  const Join& last = a.hierarchy.joins[cut - 1];
+  ASSERT_FALSE(e.apply(op(Operation::Kind::Split, last.kept)));
+  EXPECT_EQ(e.regionCount(), 7);
+  EXPECT_TRUE(e.isRegion(last.absorbed));
+  ASSERT_FALSE(e.apply(op(Operation::Kind::Join, last.kept)));
+  EXPECT_EQ(e.regionCount(), 6);
+  EXPECT_FALSE(e.isRegion(last.absorbed));
+}
+
+TEST(Exploration, InvalidLinesAreReportedByLineAndChangeNothing)
+{
+  const auto a = sampleAnalysis();
+  Exploration e(a.hierarchy, 6);
+  const auto before = snapshot(e);
+  const auto regions = e.regions();
+  // A region that is not current: a cell absorbed in the cut.
+  const std::int32_t absorbed = a.hierarchy.joins[0].absorbed;
+  const auto errors =
+    e.applyLines({ "split 99999", "frobnicate", "delete " + std::to_string(absorbed),
+      "join " + std::to_string(regions[0]), "restore " + std::to_string(regions[0]),
+      "delete " + std::to_string(regions[1]), "delete " + std::to_string(regions[1]) });
+  ASSERT_EQ(errors.size(), 6u);
+  EXPECT_EQ(errors[0].line, 1u);
+  EXPECT_NE(errors[0].describe().find("line 1 ('split 99999')"), std::string::npos);
+  EXPECT_NE(errors[0].reason.find("not a current region"), std::string::npos);
+  EXPECT_EQ(errors[1].line, 2u);
+  EXPECT_EQ(errors[2].line, 3u);
+  EXPECT_EQ(errors[3].line, 4u);
+  EXPECT_NE(errors[3].reason.find("no split"), std::string::npos);
+  EXPECT_EQ(errors[4].line, 5u);
+  EXPECT_EQ(errors[5].line, 7u);
+  // Only line 6 applied.
+  EXPECT_FALSE(e.isVisible(regions[1]));
+  ASSERT_TRUE(e.undo());
+  EXPECT_EQ(snapshot(e), before);
+}
+
+TEST(Exploration, SplittingASingleCellIsAnError)
+{
+  const auto a = sampleAnalysis();
+  Exploration e(a.hierarchy, a.hierarchy.cellCount);
+  const auto error = e.apply(op(Operation::Kind::Split, 0));
+  ASSERT_TRUE(error);
+  EXPECT_NE(error->find("nothing to split"), std::string::npos);
+}
+
+TEST(Exploration, RandomSequencesKeepTheInvariants)
+{
+  const auto a = sampleAnalysis(9);
+  std::mt19937 rng(1234);
+  for (int run = 0; run < 25; ++run)
+  {
+    Exploration live(a.hierarchy, 6);
+    std::vector<std::string> lines;
+    for (int step = 0; step < 40; ++step)
+    {
+      const Operation o = randomOperation(live, rng);
+      const auto before = snapshot(live);
+      const auto error = live.apply(o);
+      if (error)
+      {
+        EXPECT_EQ(snapshot(live), before) << "a rejected operation changed the state";
+        continue;
+      }
+      lines.push_back(o.toString());
+      // Partition: every cell in exactly one current region.
+      for (const auto r : live.regionOfCell())
+      {
+        ASSERT_TRUE(live.isRegion(r));
+      }
+      if (o.kind == Operation::Kind::Split)
+      {
+        // split then join is the identity
+        Exploration probe = live;
+        const auto afterSplit = snapshot(probe);
+        ASSERT_FALSE(probe.apply(op(Operation::Kind::Join, o.region)));
+        EXPECT_EQ(snapshot(probe).regionOfCell, before.regionOfCell);
+        ASSERT_FALSE(probe.apply(op(Operation::Kind::Split, o.region)));
+        EXPECT_EQ(snapshot(probe), afterSplit);
+      }
+      // undo then redo is the identity
+      const auto now = snapshot(live);
+      ASSERT_TRUE(live.undo());
+      EXPECT_EQ(snapshot(live), before);
+      ASSERT_TRUE(live.redo());
+      EXPECT_EQ(snapshot(live), now);
+    }
+    // Replaying the text gives the live state.
+    Exploration replay(a.hierarchy, 6);
+    EXPECT_TRUE(replay.applyLines(lines).empty());
+    EXPECT_EQ(snapshot(replay), snapshot(live));
+  }
+}
+
+TEST(Labeling, VoxelsFollowCellsToRegionsAndCountsAreConserved)
+{
+  const std::vector<std::int32_t> cellOfVoxel = { 0, 1, 2, -1, 2, 1, 0, 0 };
+  const std::vector<std::int32_t> regionOfCell = { 0, 0, 2 };
+  std::vector<std::int32_t> region(cellOfVoxel.size());
+  relabel(cellOfVoxel.data(), cellOfVoxel.size(), regionOfCell, region.data());
+  EXPECT_EQ(region, (std::vector<std::int32_t>{ 0, 0, 2, -1, 2, 0, 0, 0 }));
+  const auto counts = countLabels(region.data(), region.size(), 3);
+  EXPECT_EQ(counts, (std::vector<std::uint64_t>{ 5, 0, 2 }));
+}

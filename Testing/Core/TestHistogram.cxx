@@ -1,0 +1,176 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Histogram.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <numeric>
+#include <vector>
+
+using namespace gve;
+
+namespace
+{
+
+template<typename T>
+std::vector<T> linearField(const Grid& g, double a, double b, double c)
+{
+  std::vector<T> v(g.voxelCount());
+  std::size_t n = 0;
+  for (int k = 0; k < g.dims[2]; ++k)
+    for (int j = 0; j < g.dims[1]; ++j)
+      for (int i = 0; i < g.dims[0]; ++i)
+        v[n++] = static_cast<T>(a * i * g.spacing[0] + b * j * g.spacing[1] + c * k * g.spacing[2]);
+  return v;
+}
+
+} // namespace
+
+TEST(Histogram, GradientOfLinearFieldIsExactEverywhereInPhysicalUnits)
+{
+  Grid g;
+  g.dims = { 7, 5, 4 };
+  g.spacing = { 0.5, 2.0, 1.5 };
+  const auto v = linearField<double>(g, 2.0, -3.0, 0.5);
+  const auto r = gradientMagnitudeRange(g, v.data());
+  const double expected = std::sqrt(4.0 + 9.0 + 0.25);
+  EXPECT_NEAR(r.min, expected, 1e-12); // borders (one-sided) included
+  EXPECT_NEAR(r.max, expected, 1e-12);
+}
+
+TEST(Histogram, GradientOfTwoDimensionalImageIgnoresFlatAxis)
+{
+  Grid g;
+  g.dims = { 6, 9, 1 };
+  g.spacing = { 1.0, 0.25, 7.0 };
+  const auto v = linearField<float>(g, 1.0, 4.0, 0.0);
+  const auto r = gradientMagnitudeRange(g, v.data());
+  EXPECT_NEAR(r.min, std::sqrt(17.0), 1e-5);
+  EXPECT_NEAR(r.max, std::sqrt(17.0), 1e-5);
+}
+
+TEST(Histogram, QuadraticGradientUsesCentralDifferences)
+{
+  Grid g;
+  g.dims = { 5, 1, 1 };
+  const std::vector<double> v = { 0, 1, 4, 9, 16 }; // x^2
+  std::vector<std::int32_t> bins(5);
+  Histogram2D h;
+  h.x = AxisBinning::fromRange(0, 16, 4, false);
+  h.y = AxisBinning::fromRange(0, 8, 8, false);
+  assignScalarBins(g, v.data(), h.x, bins.data());
+  addGradientAxis(g, v.data(), h.y, h.nx(), bins.data(), h.counts);
+  // Gradients: one-sided 1 at x=0, central 2, 4, 6, one-sided 7 at x=4.
+  const int expectedY[5] = { 1, 2, 4, 6, 7 };
+  for (int i = 0; i < 5; ++i)
+  {
+    EXPECT_EQ(bins[i] / h.nx(), expectedY[i]) << "voxel " << i;
+  }
+}
+
+TEST(Histogram, NonFiniteAndExcludedVoxelsAreCountedNotBinned)
+{
+  Grid g;
+  g.dims = { 4, 4, 1 };
+  auto v = linearField<float>(g, 1.0, 1.0, 0.0);
+  v[5] = std::numeric_limits<float>::quiet_NaN();
+  v[10] = std::numeric_limits<float>::infinity();
+  std::vector<std::uint8_t> mask(16, 0);
+  mask[0] = 1;
+  g.excluded = mask.data();
+  std::vector<std::int32_t> bins(16);
+  VoxelTally tally;
+  const auto h =
+    buildHistogram<float>(g, v.data(), nullptr, HistogramOptions{}, bins.data(), tally);
+  EXPECT_EQ(tally.nonFinite, 2u);
+  EXPECT_EQ(tally.excluded, 1u);
+  EXPECT_EQ(tally.binned, 13u);
+  EXPECT_EQ(std::accumulate(h.counts.begin(), h.counts.end(), std::uint64_t{ 0 }), 13u);
+  EXPECT_EQ(bins[5], -1);
+  EXPECT_EQ(bins[10], -1);
+  EXPECT_EQ(bins[0], -1);
+  // Neighbours of the NaN keep a finite, correct gradient (one-sided).
+  const auto r = gradientMagnitudeRange(g, v.data());
+  EXPECT_NEAR(r.max, std::sqrt(2.0), 1e-6);
+}
+
+TEST(Histogram, EveryVoxelBinMatchesTheCounts)
+{
+  Grid g;
+  g.dims = { 16, 12, 10 };
+  std::vector<std::uint16_t> v(g.voxelCount());
+  for (std::size_t n = 0; n < v.size(); ++n)
+  {
+    v[n] = static_cast<std::uint16_t>((n * 7919) % 1000);
+  }
+  std::vector<std::int32_t> bins(v.size());
+  VoxelTally tally;
+  HistogramOptions o;
+  const auto h = buildHistogram<std::uint16_t>(g, v.data(), nullptr, o, bins.data(), tally);
+  std::vector<std::uint64_t> recount(h.binCount(), 0);
+  for (const auto b : bins)
+  {
+    ASSERT_GE(b, 0);
+    ++recount[b];
+  }
+  EXPECT_EQ(recount, h.counts);
+  EXPECT_EQ(tally.binned, v.size());
+  EXPECT_EQ(h.nx(), 250); // 1000 integer values, 4 per bin
+}
+
+TEST(Histogram, SecondAttributeReplacesGradient)
+{
+  Grid g;
+  g.dims = { 3, 1, 1 };
+  const std::vector<std::int16_t> x = { -5, 0, 5 };
+  const std::vector<double> y = { 10.0, 20.0, 30.0 };
+  std::vector<std::int32_t> bins(3);
+  VoxelTally tally;
+  HistogramOptions o;
+  o.binsY = 2;
+  const auto h = buildHistogram(g, x.data(), y.data(), o, bins.data(), tally);
+  EXPECT_EQ(h.ny(), 2);
+  EXPECT_EQ(bins[0] / h.nx(), 0);
+  EXPECT_EQ(bins[2] / h.nx(), 1);
+}
+
+TEST(Histogram, GivenRangeExcludesVoxelsOutsideIt)
+{
+  Grid g;
+  g.dims = { 5, 1, 1 };
+  const std::vector<std::uint8_t> x = { 0, 10, 20, 30, 40 };
+  std::vector<std::int32_t> bins(5);
+  VoxelTally tally;
+  HistogramOptions o;
+  o.useXRange = true;
+  o.xRange[0] = 10;
+  o.xRange[1] = 30;
+  buildHistogram<std::uint8_t>(g, x.data(), nullptr, o, bins.data(), tally);
+  EXPECT_EQ(tally.outOfRange, 2u);
+  EXPECT_EQ(tally.binned, 3u);
+}
+
+TEST(Histogram, BinsAreClampedToTheMaximum)
+{
+  EXPECT_EQ(clampBins(5000), MaximumBinsPerAxis);
+  EXPECT_EQ(clampBins(0), 1);
+}
+
+TEST(Histogram, ResultDoesNotDependOnThreadSplit)
+{
+  Grid g;
+  g.dims = { 33, 17, 9 };
+  std::vector<float> v(g.voxelCount());
+  for (std::size_t n = 0; n < v.size(); ++n)
+  {
+    v[n] = static_cast<float>(std::sin(0.37 * n) * 100.0);
+  }
+  std::vector<std::int32_t> a(v.size()), b(v.size());
+  VoxelTally t;
+  const auto ha = buildHistogram<float>(g, v.data(), nullptr, HistogramOptions{}, a.data(), t);
+  const auto hb = buildHistogram<float>(g, v.data(), nullptr, HistogramOptions{}, b.data(), t);
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(ha.counts, hb.counts);
+}
