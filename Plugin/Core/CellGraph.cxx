@@ -100,8 +100,65 @@ std::vector<CellEdge> buildCellGraph(const Segmentation& s)
     }
   }
 
+  // Territories: every empty bin goes to the nearest cell, breadth first.
+  std::vector<std::int32_t> territory(cellOf.begin(), cellOf.end());
+  std::vector<std::int32_t> frontier;
+  for (std::int32_t b = 0; b < binTotal; ++b)
+  {
+    if (territory[b] >= 0)
+    {
+      frontier.push_back(b);
+    }
+  }
+  for (std::size_t head = 0; head < frontier.size(); ++head)
+  {
+    const std::int32_t b = frontier[head];
+    for (int n = 0; n < 6; ++n)
+    {
+      const std::int32_t q = s.mesh.neighbour(b, n);
+      if (q >= 0 && territory[q] < 0)
+      {
+        territory[q] = territory[b];
+        frontier.push_back(q);
+      }
+    }
+  }
+  std::unordered_map<std::uint64_t, std::int32_t> acrossEmpty;
+  for (std::int32_t b = 0; b < binTotal; ++b)
+  {
+    for (int n = 0; n < 3; ++n)
+    {
+      const std::int32_t q = s.mesh.neighbour(b, n);
+      if (q < 0 || territory[q] == territory[b] || territory[q] < 0 ||
+          (cellOf[b] >= 0 && cellOf[q] >= 0))
+      {
+        continue;
+      }
+      const std::uint64_t key = pairKey(territory[b], territory[q]);
+      if (pairs.count(key))
+      {
+        continue;
+      }
+      const std::int32_t emptyEnd = cellOf[b] < 0 ? b : q;
+      auto it = acrossEmpty.find(key);
+      if (it == acrossEmpty.end() || emptyEnd < it->second)
+      {
+        acrossEmpty[key] = emptyEnd;
+      }
+    }
+  }
+
   std::vector<CellEdge> edges;
-  edges.reserve(pairs.size());
+  edges.reserve(pairs.size() + acrossEmpty.size());
+  for (const auto& [key, emptyBin] : acrossEmpty)
+  {
+    CellEdge e;
+    e.a = static_cast<std::int32_t>(key >> 32);
+    e.b = static_cast<std::int32_t>(key & 0xffffffffu);
+    e.saddleBin = emptyBin;
+    e.origin = EdgeOrigin::Background;
+    edges.push_back(e);
+  }
   for (const auto& [key, c] : pairs)
   {
     CellEdge e;

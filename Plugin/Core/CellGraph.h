@@ -12,9 +12,25 @@ namespace gve
 /// How the representative point of an edge was found.
 enum class EdgeOrigin : std::uint8_t
 {
-  Saddle,  ///< the lowest 2-fold saddle between the two cells (paper, Sec. 4)
-  Boundary ///< fallback: the cells touch but no saddle joins them
+  Saddle,    ///< the lowest 2-fold saddle between the two cells (paper, Sec. 4)
+  Boundary,  ///< fallback: the cells touch but no saddle joins them
+  Background ///< the cells are only neighbours across empty bins
 };
+
+/// Which of two candidate representatives of one edge to keep: a real
+/// (saddle or boundary) point before an empty-bin crossing, then the lower
+/// one (paper Sec. 4: the representative saddle is the lowest).
+inline bool isBetterRepresentative(const std::vector<double>& heights, std::int32_t bin,
+  EdgeOrigin origin, std::int32_t otherBin, EdgeOrigin otherOrigin)
+{
+  const bool background = origin == EdgeOrigin::Background;
+  const bool otherBackground = otherOrigin == EdgeOrigin::Background;
+  if (background != otherBackground)
+  {
+    return otherBackground;
+  }
+  return isAbove(heights, otherBin, bin);
+}
 
 /// Graph edge between two adjacent cells (a < b).
 struct CellEdge
@@ -38,6 +54,16 @@ struct CellEdge
 /// mesh edge between them: where the two would meet first when flooding
 /// from the top. Without a valley between them the persistence it gives is
 /// small, so such cells merge early, which is what the missing saddle means.
+///
+/// Real histograms have islands: bins cut off from the rest by empty bins
+/// (stray voxels, sparse materials). The paper assumes one connected
+/// histogram; islands would otherwise stay regions of their own however
+/// small k is. Every empty bin is therefore given to the nearest cell
+/// (breadth first over the mesh), and two cells whose territories touch
+/// only across empty bins get a Background edge whose representative is an
+/// empty bin, height 0: their persistence is the lower maximum, so a
+/// one-voxel island is absorbed at once while a real material separated by
+/// a gap joins late. The graph of a non-empty histogram is then connected.
 std::vector<CellEdge> buildCellGraph(const Segmentation& s);
 
 } // namespace gve

@@ -35,6 +35,7 @@ struct QueueEntry
 struct Neighbour
 {
   std::int32_t saddleBin;
+  EdgeOrigin origin;
   std::uint32_t version;
 };
 
@@ -59,8 +60,8 @@ public:
   {
     for (const CellEdge& e : edges)
     {
-      Adjacency[e.a][e.b] = Neighbour{ e.saddleBin, 0 };
-      Adjacency[e.b][e.a] = Neighbour{ e.saddleBin, 0 };
+      Adjacency[e.a][e.b] = Neighbour{ e.saddleBin, e.origin, 0 };
+      Adjacency[e.b][e.a] = Neighbour{ e.saddleBin, e.origin, 0 };
       push(e.a, e.b, 0);
     }
     Hierarchy result;
@@ -108,10 +109,10 @@ private:
     Queue.push(QueueEntry{ w, a, b, version });
   }
 
-  void setNeighbour(std::int32_t a, std::int32_t b, std::int32_t saddleBin, std::uint32_t version)
+  void setNeighbour(std::int32_t a, std::int32_t b, const Neighbour& n)
   {
-    Adjacency[a][b] = Neighbour{ saddleBin, version };
-    Adjacency[b][a] = Neighbour{ saddleBin, version };
+    Adjacency[a][b] = n;
+    Adjacency[b][a] = n;
   }
 
   Join join(std::int32_t a, std::int32_t b)
@@ -134,23 +135,25 @@ private:
       }
       Adjacency[other].erase(absorbed);
       const auto existing = Adjacency[kept].find(other);
-      std::int32_t saddle = n.saddleBin;
-      // Two routes to the same neighbour: keep the lower representative saddle.
+      Neighbour merged = n;
+      // Two routes to the same neighbour: keep the better representative.
       if (existing != Adjacency[kept].end() &&
-          isAbove(Seg.heights, saddle, existing->second.saddleBin))
+          !isBetterRepresentative(Seg.heights, n.saddleBin, n.origin, existing->second.saddleBin,
+            existing->second.origin))
       {
-        saddle = existing->second.saddleBin;
+        merged = existing->second;
       }
-      setNeighbour(kept, other, saddle, 0);
+      setNeighbour(kept, other, merged);
     }
     Adjacency[absorbed].clear();
     Area[kept] += Area[absorbed];
     // The kept cell's area changed, so every one of its edges is re-keyed.
     for (auto& [other, n] : Adjacency[kept])
     {
-      const std::uint32_t version = ++VersionCounter;
-      setNeighbour(kept, other, n.saddleBin, version);
-      push(kept, other, version);
+      Neighbour updated = n;
+      updated.version = ++VersionCounter;
+      setNeighbour(kept, other, updated);
+      push(kept, other, updated.version);
     }
     return j;
   }

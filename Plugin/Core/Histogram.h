@@ -184,7 +184,7 @@ ValueRange fieldRange(const Grid& g, const T* values)
       for (int i = 0; i < g.dims[0]; ++i)
       {
         const std::size_t v = first + i;
-        if ((g.excluded && g.excluded[v]) || !detail::isFinite(values[v]))
+        if ((g.excluded && g.excluded[v]) || !g.counts(v) || !detail::isFinite(values[v]))
         {
           continue;
         }
@@ -216,7 +216,7 @@ ValueRange gradientMagnitudeRange(const Grid& g, const T* values)
       for (int i = 0; i < g.dims[0]; ++i)
       {
         const std::size_t v = first + i;
-        if ((g.excluded && g.excluded[v]) || !detail::isFinite(values[v]))
+        if ((g.excluded && g.excluded[v]) || !g.counts(v) || !detail::isFinite(values[v]))
         {
           continue;
         }
@@ -252,17 +252,20 @@ VoxelTally assignScalarBins(
       {
         const std::size_t v = first + i;
         std::int32_t b = -1;
+        // Uncounted voxels are binned but left out of every tally.
+        VoxelTally ignored;
+        VoxelTally& tv = g.counts(v) ? t : ignored;
         if (g.excluded && g.excluded[v])
         {
-          ++t.excluded;
+          ++tv.excluded;
         }
         else if (!detail::isFinite(values[v]))
         {
-          ++t.nonFinite;
+          ++tv.nonFinite;
         }
         else if ((b = xBin(static_cast<double>(values[v]))) < 0)
         {
-          ++t.outOfRange;
+          ++tv.outOfRange;
         }
         bins[v] = b;
       }
@@ -326,22 +329,23 @@ VoxelTally addSecondAxis(const Grid& g, const AxisBinning& yBinning, int nx, std
           continue;
         }
         std::int32_t b = -1;
+        const bool counted = g.counts(v);
         if (!std::isfinite(y[i]))
         {
-          ++t.nonFinite;
+          t.nonFinite += counted;
         }
         else
         {
           const int yb = yBin(y[i]);
           if (yb < 0)
           {
-            ++t.outOfRange;
+            t.outOfRange += counted;
           }
           else
           {
             b = xb + nx * yb;
-            ++c[static_cast<std::size_t>(b)];
-            ++t.binned;
+            c[static_cast<std::size_t>(b)] += counted;
+            t.binned += counted;
           }
         }
         bins[v] = b;

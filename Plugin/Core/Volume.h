@@ -15,8 +15,15 @@ struct Grid
 {
   std::array<int, 3> dims{ { 1, 1, 1 } };
   std::array<double, 3> spacing{ { 1.0, 1.0, 1.0 } };
-  /// Optional, one byte per voxel; non-zero excludes the voxel.
+  /// Optional, one byte per voxel; non-zero excludes the voxel: it gets no
+  /// bin (and so no cell or region) and is not counted.
   const std::uint8_t* excluded = nullptr;
+  /// Optional, one byte per voxel; non-zero voxels are binned (so they get a
+  /// cell and a region) but neither counted nor used for ranges: ghost copies
+  /// of voxels that another MPI piece owns and counts.
+  const std::uint8_t* uncounted = nullptr;
+
+  bool counts(std::size_t v) const { return !uncounted || !uncounted[v]; }
 
   std::size_t voxelCount() const
   {

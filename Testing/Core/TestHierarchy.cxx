@@ -78,6 +78,7 @@ std::vector<Join> referenceKruskal(
   for (;;)
   {
     std::map<std::pair<int, int>, std::int32_t> saddle;
+    std::map<std::pair<int, int>, EdgeOrigin> origin;
     for (const auto& e : edges)
     {
       int a = group[e.a], b = group[e.b];
@@ -90,9 +91,11 @@ std::vector<Join> referenceKruskal(
         std::swap(a, b);
       }
       auto it = saddle.find({ a, b });
-      if (it == saddle.end() || isAbove(s.heights, it->second, e.saddleBin))
+      if (it == saddle.end() ||
+          isBetterRepresentative(s.heights, e.saddleBin, e.origin, it->second, origin[{ a, b }]))
       {
         saddle[{ a, b }] = e.saddleBin;
+        origin[{ a, b }] = e.origin;
       }
     }
     if (saddle.empty())
@@ -208,6 +211,7 @@ TEST(Hierarchy, JoinsEveryComponentDownToOneRootAndAbsorbsTheLowerMaximum)
       roots.insert(find(c));
     }
     EXPECT_EQ(a.hierarchy.componentCount(), static_cast<int>(roots.size()));
+    EXPECT_EQ(a.hierarchy.componentCount(), 1); // islands are bridged
     std::vector<int> absorbedTimes(n, 0);
     std::vector<std::int64_t> area(n);
     for (int c = 0; c < n; ++c)

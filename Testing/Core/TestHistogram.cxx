@@ -174,3 +174,20 @@ TEST(Histogram, ResultDoesNotDependOnThreadSplit)
   EXPECT_EQ(a, b);
   EXPECT_EQ(ha.counts, hb.counts);
 }
+
+TEST(Histogram, UncountedVoxelsAreBinnedButNotCounted)
+{
+  Grid g;
+  g.dims = { 6, 1, 1 };
+  const std::vector<std::uint8_t> x = { 0, 1, 2, 3, 4, 250 };
+  std::vector<std::uint8_t> ghost = { 0, 0, 0, 0, 0, 1 };
+  g.uncounted = ghost.data();
+  std::vector<std::int32_t> bins(6);
+  VoxelTally tally;
+  const auto h =
+    buildHistogram<std::uint8_t>(g, x.data(), nullptr, HistogramOptions{}, bins.data(), tally);
+  EXPECT_EQ(tally.binned, 5u);
+  EXPECT_EQ(h.nx(), 5);   // the ghost's 250 does not widen the range
+  EXPECT_EQ(bins[5], -1); // outside the counted range: no bin
+  EXPECT_GE(bins[4], 0);
+}

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -200,7 +201,12 @@ TEST(Segmentation, EmptyBinsAreBackgroundAndSeparateComponents)
   const auto s = segmentHistogram(counts, h, nx, ny);
   EXPECT_EQ(s.cells.size(), 2u);
   expectPartition(s, counts);
-  EXPECT_TRUE(buildCellGraph(s).empty());
+  // The two islands are joined across the gap, through an empty bin at height 0.
+  const auto edges = buildCellGraph(s);
+  ASSERT_EQ(edges.size(), 1u);
+  EXPECT_EQ(edges[0].origin, EdgeOrigin::Background);
+  EXPECT_EQ(counts[edges[0].saddleBin], 0u);
+  EXPECT_EQ(edges[0].saddleBin % nx, 4);
 }
 
 TEST(Segmentation, PlateausHaveOneMaximumByIndexOrder)
@@ -246,9 +252,25 @@ TEST(CellGraph, RandomHistogramsGiveOneEdgePerAdjacentPair)
         }
       }
     }
-    ASSERT_EQ(edges.size(), highestBoundary.size());
+    std::size_t realEdges = 0;
+    std::vector<int> component(s.cells.size());
+    for (std::size_t c = 0; c < component.size(); ++c)
+    {
+      component[c] = static_cast<int>(c);
+    }
+    std::function<int(int)> find = [&](int c)
+    { return component[c] == c ? c : component[c] = find(component[c]); };
     for (const auto& e : edges)
     {
+      component[find(e.a)] = find(e.b);
+      if (e.origin == EdgeOrigin::Background)
+      {
+        // Only for cells that share no mesh edge, through an empty bin.
+        EXPECT_EQ(highestBoundary.count({ e.a, e.b }), 0u);
+        EXPECT_EQ(counts[e.saddleBin], 0u);
+        continue;
+      }
+      ++realEdges;
       const auto it = highestBoundary.find({ e.a, e.b });
       ASSERT_NE(it, highestBoundary.end());
       if (e.origin == EdgeOrigin::Boundary)
@@ -263,6 +285,12 @@ TEST(CellGraph, RandomHistogramsGiveOneEdgePerAdjacentPair)
       // The representative point lies below both maxima.
       EXPECT_TRUE(isAbove(h, s.cells[e.a].maximumBin, e.saddleBin));
       EXPECT_TRUE(isAbove(h, s.cells[e.b].maximumBin, e.saddleBin));
+    }
+    EXPECT_EQ(realEdges, highestBoundary.size());
+    // Islands are bridged: the cell graph is connected.
+    for (std::size_t c = 0; c < component.size(); ++c)
+    {
+      EXPECT_EQ(find(static_cast<int>(c)), find(0));
     }
   }
   // The fallback is exercised by these inputs, not just present in the code.

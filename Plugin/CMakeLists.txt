@@ -1,0 +1,15 @@
+set(interfaces)
+set(sources)
+if (GVE_WITH_WIDGETS)
+  add_subdirectory("${PROJECT_SOURCE_DIR}/Widgets" "${CMAKE_CURRENT_BINARY_DIR}/Widgets")
+endif ()
+
+paraview_add_plugin(GraphVolumeExplorer
+  REQUIRED_ON_SERVER
+  VERSION "${PROJECT_VERSION}"
+  MODULES GraphVolumeExplorer::HistogramHierarchy
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/HistogramHierarchy/vtk.module"
+  SERVER_MANAGER_XML "${PROJECT_SOURCE_DIR}/ServerManager/HistogramHierarchy.xml"
+  PYTHON_MODULES graph_volume_explorer.py
+  UI_INTERFACES ${interfaces}
+  SOURCES ${sources})

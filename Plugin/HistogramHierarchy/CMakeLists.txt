@@ -1,0 +1,8 @@
+set(classes
+  vtkHistogramHierarchy)
+
+vtk_module_add_module(GraphVolumeExplorer::HistogramHierarchy
+  FORCE_STATIC # built into the plugin library, as ParaView's examples do
+  CLASSES ${classes})
+vtk_module_link(GraphVolumeExplorer::HistogramHierarchy
+  PRIVATE GraphVolumeExplorer::Core)

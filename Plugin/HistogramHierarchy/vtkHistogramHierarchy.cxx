@@ -1,0 +1,889 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkHistogramHierarchy.h"
+
+#include "Analysis.h"
+#include "Exploration.h"
+#include "Histogram.h"
+#include "Labeling.h"
+
+#include "vtkCommunicator.h"
+#include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkDoubleArray.h"
+#include "vtkExtentTranslator.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkMultiProcessController.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <initializer_list>
+#include <limits>
+#include <numeric>
+
+vtkStandardNewMacro(vtkHistogramHierarchy);
+
+namespace
+{
+
+/// Identifies the input data the analysis read.
+struct InputKey
+{
+  const void* Scalars = nullptr;
+  vtkMTimeType ScalarsTime = 0;
+  const void* Second = nullptr;
+  vtkMTimeType SecondTime = 0;
+  vtkMTimeType GhostTime = 0;
+  std::array<int, 6> Extent{ { 0, -1, 0, -1, 0, -1 } };
+  std::array<double, 3> Spacing{ { 0, 0, 0 } };
+
+  static InputKey Of(vtkImageData* input, vtkDataArray* scalars, vtkDataArray* second)
+  {
+    InputKey k;
+    k.Scalars = scalars;
+    k.ScalarsTime = scalars ? scalars->GetMTime() : 0;
+    k.Second = second;
+    k.SecondTime = second ? second->GetMTime() : 0;
+    k.GhostTime = input->GetPointGhostArray() ? input->GetPointGhostArray()->GetMTime() : 0;
+    input->GetExtent(k.Extent.data());
+    input->GetSpacing(k.Spacing.data());
+    return k;
+  }
+
+  bool operator==(const InputKey& o) const
+  {
+    return Scalars == o.Scalars && ScalarsTime == o.ScalarsTime && Second == o.Second &&
+           SecondTime == o.SecondTime && GhostTime == o.GhostTime && Extent == o.Extent &&
+           Spacing == o.Spacing;
+  }
+};
+
+} // namespace
+
+struct vtkHistogramHierarchy::Internals
+{
+  std::vector<std::string> Operations;
+  vtkNew<vtkStringArray> Errors;
+
+  // What the cached analysis was computed from.
+  vtkTimeStamp AnalysisChanged;
+  vtkTimeStamp AnalysisComputed;
+  InputKey Key;
+
+  bool HasAnalysis = false;
+  gve::Histogram2D Histogram;
+  gve::Analysis Analysis;
+  gve::VoxelTally Tally;
+  vtkSmartPointer<vtkIntArray> CellIds; ///< cell of every input voxel
+};
+
+namespace
+{
+
+/// The scalars as a contiguous single-component array the core can read:
+/// the array itself when it already is one, else a double copy of the
+/// chosen component or the magnitude.
+vtkSmartPointer<vtkDataArray> singleComponent(vtkDataArray* array, int component)
+{
+  if (array->GetNumberOfComponents() == 1 && array->HasStandardMemoryLayout())
+  {
+    return array;
+  }
+  vtkNew<vtkDoubleArray> copy;
+  copy->SetName(array->GetName());
+  const vtkIdType n = array->GetNumberOfTuples();
+  copy->SetNumberOfTuples(n);
+  const int nc = array->GetNumberOfComponents();
+  for (vtkIdType t = 0; t < n; ++t)
+  {
+    double v = 0.0;
+    if (component >= 0 && component < nc)
+    {
+      v = array->GetComponent(t, component);
+    }
+    else
+    {
+      for (int c = 0; c < nc; ++c)
+      {
+        const double x = array->GetComponent(t, c);
+        v += x * x;
+      }
+      v = std::sqrt(v);
+    }
+    copy->SetValue(t, v);
+  }
+  return copy;
+}
+
+bool isIntegerType(int vtkType)
+{
+  return vtkType != VTK_FLOAT && vtkType != VTK_DOUBLE;
+}
+
+gve::ValueRange reduceRange(vtkMultiProcessController* controller, const gve::ValueRange& local)
+{
+  if (!controller || controller->GetNumberOfProcesses() < 2)
+  {
+    return local;
+  }
+  double mins[1] = { local.valid ? local.min : std::numeric_limits<double>::infinity() };
+  double maxs[1] = { local.valid ? local.max : -std::numeric_limits<double>::infinity() };
+  double gmin[1], gmax[1];
+  controller->AllReduce(mins, gmin, 1, vtkCommunicator::MIN_OP);
+  controller->AllReduce(maxs, gmax, 1, vtkCommunicator::MAX_OP);
+  gve::ValueRange r;
+  if (gmin[0] <= gmax[0])
+  {
+    r.include(gmin[0]);
+    r.include(gmax[0]);
+  }
+  return r;
+}
+
+/// Voxels this piece counts: under MPI, pieces overlap by their ghost
+/// layers and share their boundary planes, so each voxel is counted by the
+/// one piece whose ghost-free extent holds it, the upper plane going to the
+/// next piece unless it is the whole extent's.
+std::vector<std::uint8_t> uncountedVoxels(
+  const int dataExtent[6], const int wholeExtent[6], int piece, int pieces, vtkDataArray* ghosts)
+{
+  const int dims[3] = { dataExtent[1] - dataExtent[0] + 1, dataExtent[3] - dataExtent[2] + 1,
+    dataExtent[5] - dataExtent[4] + 1 };
+  const std::size_t n = static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
+  std::vector<std::uint8_t> uncounted;
+  const bool isWhole = std::equal(dataExtent, dataExtent + 6, wholeExtent);
+  if (pieces > 1 && !isWhole)
+  {
+    vtkNew<vtkExtentTranslator> translator;
+    translator->SetWholeExtent(const_cast<int*>(wholeExtent));
+    translator->SetPiece(piece);
+    translator->SetNumberOfPieces(pieces);
+    translator->SetGhostLevel(0);
+    translator->PieceToExtent();
+    int own[6];
+    translator->GetExtent(own);
+    uncounted.assign(n, 0);
+    std::size_t v = 0;
+    for (int k = dataExtent[4]; k <= dataExtent[5]; ++k)
+    {
+      for (int j = dataExtent[2]; j <= dataExtent[3]; ++j)
+      {
+        for (int i = dataExtent[0]; i <= dataExtent[1]; ++i, ++v)
+        {
+          const int ijk[3] = { i, j, k };
+          bool owned = true;
+          for (int a = 0; a < 3 && owned; ++a)
+          {
+            const int lo = own[2 * a], hi = own[2 * a + 1];
+            const bool upperIsWhole = hi == wholeExtent[2 * a + 1];
+            owned = ijk[a] >= lo && (ijk[a] < hi || (upperIsWhole && ijk[a] == hi));
+          }
+          uncounted[v] = !owned;
+        }
+      }
+    }
+  }
+  else if (ghosts)
+  {
+    // A single piece that arrives with ghost points (e.g. from a
+    // redistribution filter) leaves its duplicates to their owners.
+    uncounted.assign(n, 0);
+    for (std::size_t v = 0; v < n; ++v)
+    {
+      uncounted[v] =
+        (static_cast<int>(ghosts->GetComponent(v, 0)) & vtkDataSetAttributes::DUPLICATEPOINT) != 0;
+    }
+  }
+  return uncounted;
+}
+
+std::vector<std::uint8_t> hiddenVoxels(vtkDataArray* ghosts)
+{
+  std::vector<std::uint8_t> hidden;
+  if (ghosts)
+  {
+    const vtkIdType n = ghosts->GetNumberOfTuples();
+    hidden.assign(static_cast<std::size_t>(n), 0);
+    for (vtkIdType v = 0; v < n; ++v)
+    {
+      hidden[v] =
+        (static_cast<int>(ghosts->GetComponent(v, 0)) & vtkDataSetAttributes::HIDDENPOINT) != 0;
+    }
+  }
+  return hidden;
+}
+
+template<typename T>
+gve::ValueRange secondRangeOf(const gve::Grid& g, const T* values, bool gradient)
+{
+  return gradient ? gve::gradientMagnitudeRange(g, values) : gve::fieldRange(g, values);
+}
+
+template<typename ArrayT>
+vtkSmartPointer<ArrayT> column(const char* name, vtkIdType rows, int components = 1)
+{
+  auto a = vtkSmartPointer<ArrayT>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  a->SetNumberOfTuples(rows);
+  return a;
+}
+
+void fillHistogram(
+  vtkImageData* image, const gve::Histogram2D& h, const gve::Analysis& a, const gve::Exploration& e)
+{
+  const int nx = h.nx(), ny = h.ny();
+  image->SetExtent(0, nx - 1, 0, ny - 1, 0, 0);
+  image->SetOrigin(h.x.center(0), h.y.center(0), 0.0);
+  image->SetSpacing(h.x.width, h.y.width, 1.0);
+  const vtkIdType n = static_cast<vtkIdType>(h.binCount());
+  auto count = column<vtkIdTypeArray>("Count", n);
+  auto height = column<vtkDoubleArray>("Height", n);
+  auto cellId = column<vtkIntArray>("CellId", n);
+  auto regionId = column<vtkIntArray>("RegionId", n);
+  auto visible = column<vtkUnsignedCharArray>("Visible", n);
+  auto color = column<vtkUnsignedCharArray>("RegionColor", n, 4);
+  const auto& seg = a.segmentation;
+  for (vtkIdType b = 0; b < n; ++b)
+  {
+    const std::int32_t c = seg.cellOfBin.empty() ? -1 : seg.cellOfBin[b];
+    const std::int32_t r = c >= 0 ? e.regionOfCell()[c] : -1;
+    count->SetValue(b, static_cast<vtkIdType>(h.counts[b]));
+    height->SetValue(b, seg.heights.empty() ? 0.0 : seg.heights[b]);
+    cellId->SetValue(b, c);
+    regionId->SetValue(b, r);
+    visible->SetValue(b, r >= 0 && e.isVisible(r));
+    unsigned char rgba[4] = { 0, 0, 0, 0 };
+    if (r >= 0)
+    {
+      const auto& col = e.color(r);
+      // Deleted regions stay in the histogram, greyed.
+      const double grey = 0.299 * col[0] + 0.587 * col[1] + 0.114 * col[2];
+      for (int i = 0; i < 3; ++i)
+      {
+        const double v = e.isVisible(r) ? col[i] : 0.35 + 0.3 * grey;
+        rgba[i] = static_cast<unsigned char>(std::lround(255.0 * v));
+      }
+      rgba[3] = 255;
+    }
+    color->SetTypedTuple(b, rgba);
+  }
+  auto* pd = image->GetPointData();
+  pd->AddArray(count);
+  pd->AddArray(height);
+  pd->AddArray(cellId);
+  pd->AddArray(regionId);
+  pd->AddArray(visible);
+  pd->AddArray(color);
+  pd->SetActiveScalars("Height");
+}
+
+void fillRegions(vtkTable* table, const gve::Histogram2D& h, const gve::Analysis& a,
+  const gve::Exploration& e, const gve::VoxelTally& tally)
+{
+  const auto& cells = a.segmentation.cells;
+  const vtkIdType n = static_cast<vtkIdType>(cells.size());
+  std::vector<std::uint64_t> regionVoxels(cells.size(), 0);
+  for (std::size_t c = 0; c < cells.size(); ++c)
+  {
+    regionVoxels[e.regionOfCell()[c]] += cells[c].voxelCount;
+  }
+  auto cellId = column<vtkIntArray>("CellId", n);
+  auto regionId = column<vtkIntArray>("RegionId", n);
+  auto active = column<vtkUnsignedCharArray>("Active", n);
+  auto visible = column<vtkUnsignedCharArray>("Visible", n);
+  auto color = column<vtkDoubleArray>("Color", n, 3);
+  auto opacity = column<vtkDoubleArray>("Opacity", n);
+  auto voxelCount = column<vtkIdTypeArray>("VoxelCount", n);
+  auto cellVoxels = column<vtkIdTypeArray>("CellVoxelCount", n);
+  auto maxBin = column<vtkIntArray>("MaxBin", n, 2);
+  auto maxValue = column<vtkDoubleArray>("MaxValue", n, 2);
+  auto maxHeight = column<vtkDoubleArray>("MaxHeight", n);
+  auto area = column<vtkIdTypeArray>("Area", n);
+  const int nx = std::max(1, h.nx());
+  for (vtkIdType c = 0; c < n; ++c)
+  {
+    const std::int32_t r = e.regionOfCell()[c];
+    const bool isActive = r == c;
+    cellId->SetValue(c, static_cast<int>(c));
+    regionId->SetValue(c, r);
+    active->SetValue(c, isActive);
+    visible->SetValue(c, e.isVisible(r));
+    const auto& col = e.color(isActive ? r : static_cast<std::int32_t>(c));
+    color->SetTuple3(c, col[0], col[1], col[2]);
+    opacity->SetValue(c, e.opacity(isActive ? r : static_cast<std::int32_t>(c)));
+    voxelCount->SetValue(c, isActive ? static_cast<vtkIdType>(regionVoxels[c]) : 0);
+    cellVoxels->SetValue(c, static_cast<vtkIdType>(cells[c].voxelCount));
+    const int bx = cells[c].maximumBin % nx, by = cells[c].maximumBin / nx;
+    maxBin->SetTypedComponent(c, 0, bx);
+    maxBin->SetTypedComponent(c, 1, by);
+    maxValue->SetTypedComponent(c, 0, h.x.center(bx));
+    maxValue->SetTypedComponent(c, 1, h.y.center(by));
+    maxHeight->SetValue(c, cells[c].maximumHeight);
+    area->SetValue(c, static_cast<vtkIdType>(cells[c].area));
+  }
+  for (vtkAbstractArray* col : std::initializer_list<vtkAbstractArray*>{ cellId, regionId, active,
+         visible, color, opacity, voxelCount, cellVoxels, maxBin, maxValue, maxHeight, area })
+  {
+    table->AddColumn(col);
+  }
+  vtkNew<vtkIdTypeArray> counts;
+  counts->SetName("VoxelTally");
+  counts->SetNumberOfComponents(4);
+  counts->SetComponentName(0, "Binned");
+  counts->SetComponentName(1, "NonFinite");
+  counts->SetComponentName(2, "Excluded");
+  counts->SetComponentName(3, "OutOfRange");
+  const vtkIdType t[4] = { static_cast<vtkIdType>(tally.binned),
+    static_cast<vtkIdType>(tally.nonFinite), static_cast<vtkIdType>(tally.excluded),
+    static_cast<vtkIdType>(tally.outOfRange) };
+  counts->InsertNextTypedTuple(t);
+  table->GetFieldData()->AddArray(counts);
+}
+
+void fillHierarchy(vtkTable* table, const gve::Analysis& a)
+{
+  const auto& joins = a.hierarchy.joins;
+  const vtkIdType n = static_cast<vtkIdType>(joins.size());
+  auto step = column<vtkIntArray>("Step", n);
+  auto kept = column<vtkIntArray>("Kept", n);
+  auto absorbed = column<vtkIntArray>("Absorbed", n);
+  auto weight = column<vtkDoubleArray>("Weight", n);
+  auto persistence = column<vtkDoubleArray>("Persistence", n);
+  auto w1 = column<vtkDoubleArray>("W1", n);
+  auto w2 = column<vtkDoubleArray>("W2", n);
+  auto w3 = column<vtkDoubleArray>("W3", n);
+  auto saddle = column<vtkIntArray>("SaddleBin", n);
+  for (vtkIdType s = 0; s < n; ++s)
+  {
+    const auto& j = joins[s];
+    step->SetValue(s, static_cast<int>(s));
+    kept->SetValue(s, j.kept);
+    absorbed->SetValue(s, j.absorbed);
+    weight->SetValue(s, j.weight.total);
+    persistence->SetValue(s, j.weight.persistence);
+    w1->SetValue(s, j.weight.w1);
+    w2->SetValue(s, j.weight.w2);
+    w3->SetValue(s, j.weight.w3);
+    saddle->SetValue(s, j.saddleBin);
+  }
+  for (vtkAbstractArray* col : std::initializer_list<vtkAbstractArray*>{
+         step, kept, absorbed, weight, persistence, w1, w2, w3, saddle })
+  {
+    table->AddColumn(col);
+  }
+}
+
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkHistogramHierarchy::vtkHistogramHierarchy()
+  : Internal(new Internals)
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(4);
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+  this->Internal->Errors->SetName("OperationErrors");
+  this->Internal->AnalysisChanged.Modified();
+}
+
+vtkHistogramHierarchy::~vtkHistogramHierarchy() = default;
+
+void vtkHistogramHierarchy::AnalysisModified()
+{
+  this->Internal->AnalysisChanged.Modified();
+  this->Modified();
+}
+
+#define gveAnalysisSetter(name, type)                                                              \
+  void vtkHistogramHierarchy::Set##name(type value)                                                \
+  {                                                                                                \
+    if (this->name != value)                                                                       \
+    {                                                                                              \
+      this->name = value;                                                                          \
+      this->AnalysisModified();                                                                    \
+    }                                                                                              \
+  }
+gveAnalysisSetter(ScalarsComponent, int);
+gveAnalysisSetter(HeightScale, int);
+gveAnalysisSetter(SmoothingSigma, double);
+gveAnalysisSetter(UseHeightFactor, bool);
+gveAnalysisSetter(UseAreaFactor, bool);
+gveAnalysisSetter(UseDistanceFactor, bool);
+#undef gveAnalysisSetter
+
+void vtkHistogramHierarchy::SetSecondAxis(int mode)
+{
+  mode = mode == POINT_ARRAY ? POINT_ARRAY : GRADIENT_MAGNITUDE;
+  if (this->SecondAxis != mode)
+  {
+    this->SecondAxis = mode;
+    this->AnalysisModified();
+  }
+}
+
+void vtkHistogramHierarchy::SetNumberOfBins(int nx, int ny)
+{
+  if (this->NumberOfBins[0] != nx || this->NumberOfBins[1] != ny)
+  {
+    this->NumberOfBins[0] = nx;
+    this->NumberOfBins[1] = ny;
+    this->AnalysisModified();
+  }
+}
+
+void vtkHistogramHierarchy::AddOperation(const char* line)
+{
+  this->Internal->Operations.emplace_back(line ? line : "");
+  this->Modified();
+}
+
+void vtkHistogramHierarchy::ClearOperations()
+{
+  if (!this->Internal->Operations.empty())
+  {
+    this->Internal->Operations.clear();
+    this->Modified();
+  }
+}
+
+void vtkHistogramHierarchy::SetOperations(const std::vector<std::string>& lines)
+{
+  if (this->Internal->Operations != lines)
+  {
+    this->Internal->Operations = lines;
+    this->Modified();
+  }
+}
+
+int vtkHistogramHierarchy::GetNumberOfOperations() const
+{
+  return static_cast<int>(this->Internal->Operations.size());
+}
+
+const char* vtkHistogramHierarchy::GetOperation(int index) const
+{
+  return index >= 0 && index < this->GetNumberOfOperations()
+           ? this->Internal->Operations[index].c_str()
+           : nullptr;
+}
+
+vtkStringArray* vtkHistogramHierarchy::GetOperationErrors()
+{
+  return this->Internal->Errors;
+}
+
+//------------------------------------------------------------------------------
+int vtkHistogramHierarchy::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+int vtkHistogramHierarchy::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(),
+    port == REGIONS_PORT || port == HIERARCHY_PORT ? "vtkTable" : "vtkImageData");
+  return 1;
+}
+
+int vtkHistogramHierarchy::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  vtkInformation* volumeInfo = outputVector->GetInformationObject(VOLUME_PORT);
+  int whole[6];
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  volumeInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole, 6);
+  volumeInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
+
+  // The histogram's size is only known once the data range is; announce the
+  // last one (or the requested bins) so downstream has a whole extent.
+  vtkInformation* histogramInfo = outputVector->GetInformationObject(HISTOGRAM_PORT);
+  int nx = gve::clampBins(this->NumberOfBins[0]), ny = gve::clampBins(this->NumberOfBins[1]);
+  if (this->Internal->HasAnalysis)
+  {
+    nx = this->Internal->Histogram.nx();
+    ny = this->Internal->Histogram.ny();
+  }
+  const int histogramExtent[6] = { 0, nx - 1, 0, ny - 1, 0, 0 };
+  histogramInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), histogramExtent, 6);
+  histogramInfo->Remove(vtkDataObject::ORIGIN());
+  histogramInfo->Remove(vtkDataObject::SPACING());
+  return 1;
+}
+
+int vtkHistogramHierarchy::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  int port = request->Get(vtkExecutive::FROM_OUTPUT_PORT());
+  port = port < 0 ? VOLUME_PORT : port;
+  vtkInformation* outInfo = outputVector->GetInformationObject(port);
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  const int piece =
+    outInfo->Has(SDDP::UPDATE_PIECE_NUMBER()) ? outInfo->Get(SDDP::UPDATE_PIECE_NUMBER()) : 0;
+  const int pieces = outInfo->Has(SDDP::UPDATE_NUMBER_OF_PIECES())
+                       ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_PIECES())
+                       : 1;
+  const int ghosts = port == VOLUME_PORT && outInfo->Has(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS())
+                       ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS())
+                       : 0;
+  // One more ghost layer than asked for, so central differences at piece
+  // borders see the neighbouring piece's voxels.
+  int whole[6];
+  inInfo->Get(SDDP::WHOLE_EXTENT(), whole);
+  vtkNew<vtkExtentTranslator> translator;
+  translator->SetWholeExtent(whole);
+  translator->SetPiece(piece);
+  translator->SetNumberOfPieces(pieces);
+  translator->SetGhostLevel(pieces > 1 ? ghosts + 1 : 0);
+  translator->PieceToExtent();
+  int extent[6];
+  translator->GetExtent(extent);
+  inInfo->Set(SDDP::UPDATE_EXTENT(), extent, 6);
+  inInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), piece);
+  inInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), pieces);
+  inInfo->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), pieces > 1 ? ghosts + 1 : 0);
+  inInfo->Set(SDDP::EXACT_EXTENT(), 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkHistogramHierarchy::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkImageData* input = vtkImageData::GetData(inputVector[0]);
+  vtkImageData* volume = vtkImageData::GetData(outputVector, VOLUME_PORT);
+  vtkImageData* histogram = vtkImageData::GetData(outputVector, HISTOGRAM_PORT);
+  vtkTable* regions = vtkTable::GetData(outputVector, REGIONS_PORT);
+  vtkTable* joins = vtkTable::GetData(outputVector, HIERARCHY_PORT);
+  if (!input || !volume || !histogram || !regions || !joins)
+  {
+    vtkErrorMacro("Histogram Hierarchy needs an image (vtkImageData) as input.");
+    return 0;
+  }
+  Internals& in = *this->Internal;
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const int rank = controller ? controller->GetLocalProcessId() : 0;
+
+  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector);
+  if (!scalars)
+  {
+    // No selection (e.g. a script that never set Scalars): what a user
+    // expects is the active scalars, else the first numeric point array.
+    scalars = input->GetPointData()->GetScalars();
+    for (int a = 0; !scalars && a < input->GetPointData()->GetNumberOfArrays(); ++a)
+    {
+      vtkDataArray* candidate = input->GetPointData()->GetArray(a);
+      if (candidate && candidate != input->GetPointGhostArray())
+      {
+        scalars = candidate;
+      }
+    }
+  }
+  vtkDataArray* second =
+    this->SecondAxis == POINT_ARRAY ? this->GetInputArrayToProcess(1, inputVector) : nullptr;
+  // Every rank takes part in the reductions, even one whose piece is empty.
+  const bool emptyPiece = input->GetNumberOfPoints() == 0;
+  if (!scalars && !emptyPiece)
+  {
+    vtkErrorMacro("Histogram Hierarchy needs a point scalar array: the input has none selected.");
+    return 0;
+  }
+  if (this->SecondAxis == POINT_ARRAY && !second && !emptyPiece)
+  {
+    vtkErrorMacro("Second Axis is 'Point Array' but no second point array is selected.");
+    return 0;
+  }
+  const std::string scalarsName = scalars && scalars->GetName() ? scalars->GetName() : "";
+  const std::string secondName = second && second->GetName() ? second->GetName() : "";
+  int extent[6];
+  input->GetExtent(extent);
+
+  // The data object's own MTime moves whenever the pipeline touches its
+  // information, so the cache is keyed on what the analysis reads.
+  const InputKey key = InputKey::Of(input, scalars, second);
+  const bool stale =
+    !in.HasAnalysis || in.AnalysisChanged > in.AnalysisComputed || !(key == in.Key);
+  if (stale)
+  {
+    this->UpdateProgress(0.0);
+    const int requestedX = this->NumberOfBins[0], requestedY = this->NumberOfBins[1];
+    if (requestedX != gve::clampBins(requestedX) || requestedY != gve::clampBins(requestedY))
+    {
+      vtkWarningMacro("Number Of Bins " << requestedX << " x " << requestedY << " clamped to "
+                                        << gve::clampBins(requestedX) << " x "
+                                        << gve::clampBins(requestedY) << " (1 to "
+                                        << gve::MaximumBinsPerAxis << " per axis).");
+    }
+    if (scalars && scalars->GetNumberOfComponents() > 1 &&
+        this->ScalarsComponent >= scalars->GetNumberOfComponents())
+    {
+      vtkWarningMacro("Scalars Component " << this->ScalarsComponent << " does not exist in '"
+                                           << scalarsName << "'; using the magnitude.");
+    }
+
+    gve::Grid grid;
+    for (int a = 0; a < 3; ++a)
+    {
+      grid.dims[a] = extent[2 * a + 1] - extent[2 * a] + 1;
+      grid.spacing[a] = input->GetSpacing()[a];
+    }
+    if (emptyPiece)
+    {
+      grid.dims = { 0, 1, 1 };
+    }
+    vtkDataArray* ghosts = input->GetPointGhostArray();
+    int whole[6];
+    vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+    const int piece = controller ? rank : 0;
+    const int pieces = controller ? controller->GetNumberOfProcesses() : 1;
+    const auto uncounted = emptyPiece ? std::vector<std::uint8_t>()
+                                      : uncountedVoxels(extent, whole, piece, pieces, ghosts);
+    const auto hidden = emptyPiece ? std::vector<std::uint8_t>() : hiddenVoxels(ghosts);
+    grid.uncounted = uncounted.empty() ? nullptr : uncounted.data();
+    grid.excluded = hidden.empty() ? nullptr : hidden.data();
+
+    vtkSmartPointer<vtkDataArray> x =
+      scalars ? singleComponent(scalars, this->ScalarsComponent) : nullptr;
+    vtkSmartPointer<vtkDataArray> y = second ? singleComponent(second, 0) : nullptr;
+    // Without data on this rank, the reductions still need a type.
+    vtkNew<vtkDoubleArray> none;
+    vtkDataArray* xArray = x ? x.Get() : none.Get();
+    vtkDataArray* yArray = y ? y.Get() : xArray;
+    const bool gradient = this->SecondAxis == GRADIENT_MAGNITUDE;
+
+    // 1. Ranges, reduced over all ranks.
+    gve::ValueRange xr, yr;
+    switch (xArray->GetDataType())
+    {
+      vtkTemplateMacro(
+        xr = gve::fieldRange(grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0))));
+    }
+    if (gradient)
+    {
+      switch (xArray->GetDataType())
+      {
+        vtkTemplateMacro(
+          yr = secondRangeOf(grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0)), true));
+      }
+    }
+    else
+    {
+      switch (yArray->GetDataType())
+      {
+        vtkTemplateMacro(
+          yr = secondRangeOf(grid, static_cast<const VTK_TT*>(yArray->GetVoidPointer(0)), false));
+      }
+    }
+    xr = reduceRange(controller, xr);
+    yr = reduceRange(controller, yr);
+    this->UpdateProgress(0.2);
+
+    // 2. Bins of every voxel (in the future CellId array) and the counts.
+    gve::Histogram2D& h = in.Histogram;
+    const bool integerX = x ? isIntegerType(x->GetDataType()) : false;
+    const bool integerY = !gradient && y ? isIntegerType(y->GetDataType()) : false;
+    // Reduce the integer flag too, so empty ranks bin like the others.
+    int flags[2] = { integerX, integerY }, globalFlags[2] = { integerX, integerY };
+    if (controller && controller->GetNumberOfProcesses() > 1)
+    {
+      int local[2] = { emptyPiece ? 1 : flags[0], emptyPiece ? 1 : flags[1] };
+      controller->AllReduce(local, globalFlags, 2, vtkCommunicator::LOGICAL_AND_OP);
+    }
+    h.x =
+      gve::AxisBinning::fromRange(xr.min, xr.max, gve::clampBins(requestedX), globalFlags[0] != 0);
+    h.y =
+      gve::AxisBinning::fromRange(yr.min, yr.max, gve::clampBins(requestedY), globalFlags[1] != 0);
+    in.CellIds = vtkSmartPointer<vtkIntArray>::New();
+    in.CellIds->SetName("CellId");
+    in.CellIds->SetNumberOfTuples(static_cast<vtkIdType>(grid.voxelCount()));
+    std::int32_t* bins = in.CellIds->GetPointer(0);
+    gve::VoxelTally tally;
+    switch (xArray->GetDataType())
+    {
+      vtkTemplateMacro(tally = gve::assignScalarBins(
+                         grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0)), h.x, bins));
+    }
+    this->UpdateProgress(0.4);
+    if (gradient)
+    {
+      switch (xArray->GetDataType())
+      {
+        vtkTemplateMacro(
+          tally += gve::addGradientAxis(grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0)),
+            h.y, h.nx(), bins, h.counts));
+      }
+    }
+    else
+    {
+      switch (yArray->GetDataType())
+      {
+        vtkTemplateMacro(
+          tally += gve::addAttributeAxis(grid,
+            static_cast<const VTK_TT*>(yArray->GetVoidPointer(0)), h.y, h.nx(), bins, h.counts));
+      }
+    }
+    if (controller && controller->GetNumberOfProcesses() > 1)
+    {
+      std::vector<unsigned long long> local(h.counts.begin(), h.counts.end()),
+        global(h.counts.size());
+      controller->AllReduce(
+        local.data(), global.data(), static_cast<vtkIdType>(local.size()), vtkCommunicator::SUM_OP);
+      std::copy(global.begin(), global.end(), h.counts.begin());
+      unsigned long long t[4] = { tally.binned, tally.nonFinite, tally.excluded, tally.outOfRange },
+                         gt[4];
+      controller->AllReduce(t, gt, 4, vtkCommunicator::SUM_OP);
+      tally.binned = gt[0];
+      tally.nonFinite = gt[1];
+      tally.excluded = gt[2];
+      tally.outOfRange = gt[3];
+    }
+    in.Tally = tally;
+    this->UpdateProgress(0.7);
+
+    // 3. Cells, graph and hierarchy: identical on every rank.
+    gve::HeightOptions heightOptions;
+    heightOptions.scale =
+      this->HeightScale == LINEAR ? gve::HeightScale::Linear : gve::HeightScale::Log;
+    heightOptions.smoothingSigma = std::max(0.0, this->SmoothingSigma);
+    gve::WeightOptions weightOptions{ this->UseHeightFactor, this->UseAreaFactor,
+      this->UseDistanceFactor };
+    in.Analysis = gve::analyzeHistogram(h, heightOptions, weightOptions);
+    this->UpdateProgress(0.9);
+    gve::relabelInPlace(bins, grid.voxelCount(), in.Analysis.segmentation.cellOfBin);
+
+    if (tally.nonFinite > 0)
+    {
+      vtkWarningMacro(<< tally.nonFinite
+                      << " voxels with NaN or infinite values were left out of the histogram.");
+    }
+    if (tally.binned == 0)
+    {
+      vtkWarningMacro(
+        "No voxel of '" << scalarsName << "' has a finite value: there are no regions.");
+    }
+    in.HasAnalysis = true;
+    ++this->AnalysisCount;
+    in.AnalysisComputed.Modified();
+    in.Key = key;
+  }
+
+  // 4. The exploration state: cheap, redone on every update.
+  const gve::Analysis& analysis = in.Analysis;
+  gve::Exploration exploration(analysis.hierarchy, this->NumberOfRegions);
+  const auto errors = exploration.applyLines(in.Operations);
+  in.Errors->Reset();
+  for (const auto& e : errors)
+  {
+    in.Errors->InsertNextValue(e.describe());
+    if (rank == 0)
+    {
+      vtkErrorMacro("Operation not applied, " << e.describe());
+    }
+  }
+
+  const std::size_t voxels = static_cast<std::size_t>(in.CellIds->GetNumberOfTuples());
+  vtkNew<vtkIntArray> regionIds;
+  regionIds->SetName("RegionId");
+  regionIds->SetNumberOfTuples(static_cast<vtkIdType>(voxels));
+  gve::relabel(
+    in.CellIds->GetPointer(0), voxels, exploration.regionOfCell(), regionIds->GetPointer(0));
+
+  // Colour and opacity of each region as RGBA, for direct volume rendering
+  // without a transfer function (MapScalars off); deleted regions and
+  // excluded voxels are transparent.
+  const std::size_t cellCount = static_cast<std::size_t>(analysis.hierarchy.cellCount);
+  std::vector<std::array<unsigned char, 4>> rgbaOfCell(cellCount + 1, { { 0, 0, 0, 0 } });
+  for (std::size_t c = 0; c < cellCount; ++c)
+  {
+    const std::int32_t r = exploration.regionOfCell()[c];
+    const auto& color = exploration.color(r);
+    const double alpha = exploration.isVisible(r) ? exploration.opacity(r) : 0.0;
+    for (int i = 0; i < 3; ++i)
+    {
+      rgbaOfCell[c][i] = static_cast<unsigned char>(std::lround(255.0 * color[i]));
+    }
+    rgbaOfCell[c][3] = static_cast<unsigned char>(std::lround(255.0 * alpha));
+  }
+  vtkNew<vtkUnsignedCharArray> rgba;
+  rgba->SetName("RegionColor");
+  rgba->SetNumberOfComponents(4);
+  rgba->SetNumberOfTuples(static_cast<vtkIdType>(voxels));
+  {
+    const std::int32_t* cells = in.CellIds->GetPointer(0);
+    auto* out = reinterpret_cast<std::array<unsigned char, 4>*>(rgba->GetPointer(0));
+    gve::parallelFor(0, voxels,
+      [&](std::size_t b, std::size_t e, unsigned)
+      {
+        for (std::size_t v = b; v < e; ++v)
+        {
+          out[v] = rgbaOfCell[cells[v] < 0 ? cellCount : static_cast<std::size_t>(cells[v])];
+        }
+      });
+  }
+  this->UpdateProgress(0.95);
+
+  // Port 0: the input with the labels, cropped to the requested piece.
+  volume->ShallowCopy(input);
+  volume->GetPointData()->AddArray(regionIds);
+  volume->GetPointData()->AddArray(in.CellIds);
+  volume->GetPointData()->AddArray(rgba);
+  vtkInformation* volumeInfo = outputVector->GetInformationObject(VOLUME_PORT);
+  if (volumeInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    int updateExtent[6];
+    volumeInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), updateExtent);
+    if (!std::equal(updateExtent, updateExtent + 6, extent) && volume->GetNumberOfPoints() > 0)
+    {
+      volume->Crop(updateExtent);
+    }
+  }
+  volume->GetFieldData()->AddArray(in.Errors);
+  (void)request;
+
+  // Ports 1-3 hold the same data on every rank; only rank 0 outputs them so
+  // parallel displays and fetches see one copy.
+  histogram->Initialize();
+  regions->Initialize();
+  joins->Initialize();
+  if (rank == 0)
+  {
+    fillHistogram(histogram, in.Histogram, analysis, exploration);
+    fillRegions(regions, in.Histogram, analysis, exploration, in.Tally);
+    fillHierarchy(joins, analysis);
+  }
+  regions->GetFieldData()->AddArray(in.Errors);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkHistogramHierarchy::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfBins: " << this->NumberOfBins[0] << " " << this->NumberOfBins[1] << "\n";
+  os << indent << "NumberOfRegions: " << this->NumberOfRegions << "\n";
+  os << indent << "SecondAxis: " << this->SecondAxis << "\n";
+  os << indent << "HeightScale: " << this->HeightScale << "\n";
+  os << indent << "SmoothingSigma: " << this->SmoothingSigma << "\n";
+  os << indent << "UseHeightFactor: " << this->UseHeightFactor << "\n";
+  os << indent << "UseAreaFactor: " << this->UseAreaFactor << "\n";
+  os << indent << "UseDistanceFactor: " << this->UseDistanceFactor << "\n";
+  os << indent << "Operations: " << this->Internal->Operations.size() << "\n";
+}

@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class vtkHistogramHierarchy
+ * @brief Classifies a volume through a hierarchy of 2D-histogram cells.
+ *
+ * Builds the 2D histogram of a scalar field against its gradient magnitude
+ * (or any second point array), segments it into cells, joins the cells with
+ * the weighted Kruskal of Ponciano et al. (2016) down to NumberOfRegions
+ * regions and applies the user's exploration Operations (split, join,
+ * delete, restore, color, opacity).
+ *
+ * Outputs: 0 the volume with RegionId, CellId and RegionColor (RGBA) point
+ * arrays; 1 the histogram as a 2D image; 2 a table with one row per cell;
+ * 3 the table of joins.
+ *
+ * Changing NumberOfRegions, Operations or anything else that only affects
+ * the exploration reuses the cached histogram, cells and hierarchy and only
+ * relabels the voxels. Under MPI, ranges and histograms are reduced over
+ * all ranks, so each rank builds the same hierarchy; one ghost layer keeps
+ * gradients at piece borders equal to the serial ones.
+ */
+#pragma once
+
+#include "vtkHistogramHierarchyModule.h" // for export macro
+#include "vtkImageAlgorithm.h"
+
+#include <memory> // for std::unique_ptr
+#include <string> // for std::string
+#include <vector> // for std::vector
+
+class vtkStringArray;
+
+class VTKHISTOGRAMHIERARCHY_EXPORT vtkHistogramHierarchy : public vtkImageAlgorithm
+{
+public:
+  static vtkHistogramHierarchy* New();
+  vtkTypeMacro(vtkHistogramHierarchy, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum OutputPorts
+  {
+    VOLUME_PORT = 0,
+    HISTOGRAM_PORT = 1,
+    REGIONS_PORT = 2,
+    HIERARCHY_PORT = 3
+  };
+
+  enum SecondAxisModes
+  {
+    GRADIENT_MAGNITUDE = 0,
+    POINT_ARRAY = 1
+  };
+
+  enum HeightScales
+  {
+    LINEAR = 0,
+    LOG = 1
+  };
+
+  ///@{
+  /// What the histogram is built from; changing these recomputes everything.
+  /// The scalars are input array 0, the second attribute input array 1.
+  void SetScalarsComponent(int component);
+  vtkGetMacro(ScalarsComponent, int);
+  void SetSecondAxis(int mode);
+  vtkGetMacro(SecondAxis, int);
+  void SetNumberOfBins(int nx, int ny);
+  vtkGetVector2Macro(NumberOfBins, int);
+  void SetHeightScale(int scale);
+  vtkGetMacro(HeightScale, int);
+  void SetSmoothingSigma(double sigma);
+  vtkGetMacro(SmoothingSigma, double);
+  void SetUseHeightFactor(bool use);
+  vtkGetMacro(UseHeightFactor, bool);
+  void SetUseAreaFactor(bool use);
+  vtkGetMacro(UseAreaFactor, bool);
+  void SetUseDistanceFactor(bool use);
+  vtkGetMacro(UseDistanceFactor, bool);
+  ///@}
+
+  ///@{
+  /// Exploration; changing these only relabels.
+  vtkSetClampMacro(NumberOfRegions, int, 1, VTK_INT_MAX);
+  vtkGetMacro(NumberOfRegions, int);
+  void AddOperation(const char* line);
+  void ClearOperations();
+  void SetOperations(const std::vector<std::string>& lines);
+  int GetNumberOfOperations() const;
+  const char* GetOperation(int index) const;
+  ///@}
+
+  /// Messages of the operation lines the last update could not apply.
+  vtkStringArray* GetOperationErrors();
+
+  /// How often the histogram, cells and hierarchy were computed: exploration
+  /// changes must leave it alone.
+  vtkGetMacro(AnalysisCount, int);
+
+protected:
+  vtkHistogramHierarchy();
+  ~vtkHistogramHierarchy() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int ScalarsComponent = -1;
+  int SecondAxis = GRADIENT_MAGNITUDE;
+  int NumberOfBins[2] = { 256, 256 };
+  int HeightScale = LOG;
+  double SmoothingSigma = 1.0;
+  bool UseHeightFactor = true;
+  bool UseAreaFactor = true;
+  bool UseDistanceFactor = true;
+  int NumberOfRegions = 6;
+  int AnalysisCount = 0;
+
+private:
+  vtkHistogramHierarchy(const vtkHistogramHierarchy&) = delete;
+  void operator=(const vtkHistogramHierarchy&) = delete;
+
+  /// Marks the cached histogram and hierarchy stale.
+  void AnalysisModified();
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};

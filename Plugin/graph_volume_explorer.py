@@ -1,0 +1,99 @@
+"""Rendering and scripting helpers for the Graph Volume Explorer plugin.
+
+Importable in pvpython and pvbatch once the plugin is loaded::
+
+    from paraview.simple import *
+    LoadDistributedPlugin('GraphVolumeExplorer', remote=False, ns=globals())
+    import graph_volume_explorer as gve
+"""
+
+from paraview import simple, servermanager
+
+VOLUME_PORT, HISTOGRAM_PORT, REGIONS_PORT, HIERARCHY_PORT = 0, 1, 2, 3
+
+
+def fetch(hierarchy, port):
+    """The whole output `port` of a Histogram Hierarchy on the client.
+
+    Ports 1 to 3 are produced by rank 0 only, so the fetch asks rank 0 and
+    works in serial, under MPI and against a pvserver."""
+    hierarchy.UpdatePipeline()
+    return servermanager.Fetch(hierarchy, 0, idx=port)
+
+
+def region_table(hierarchy):
+    """The current regions as a list of dicts (active rows of the Regions table)."""
+    table = fetch(hierarchy, REGIONS_PORT)
+    columns = {}
+    for i in range(table.GetNumberOfColumns()):
+        columns[table.GetColumnName(i)] = table.GetColumn(i)
+    rows = []
+    for r in range(table.GetNumberOfRows()):
+        if not columns["Active"].GetValue(r):
+            continue
+        rows.append({
+            "RegionId": columns["RegionId"].GetValue(r),
+            "Visible": bool(columns["Visible"].GetValue(r)),
+            "Color": tuple(columns["Color"].GetTuple3(r)),
+            "Opacity": columns["Opacity"].GetValue(r),
+            "VoxelCount": columns["VoxelCount"].GetValue(r),
+            "MaxValue": tuple(columns["MaxValue"].GetTuple2(r)),
+        })
+    return rows
+
+
+def operation_errors(hierarchy):
+    """Messages for the operation lines the last update could not apply."""
+    table = fetch(hierarchy, REGIONS_PORT)
+    errors = table.GetFieldData().GetAbstractArray("OperationErrors")
+    if errors is None:
+        return []
+    return [errors.GetValue(i) for i in range(errors.GetNumberOfValues())]
+
+
+def voxel_size(hierarchy):
+    """The largest voxel spacing of the Volume output (0 if unknown)."""
+    info = hierarchy.GetDataInformation(VOLUME_PORT)
+    bounds, extent = info.GetBounds(), info.GetExtent()
+    sizes = [(bounds[2 * a + 1] - bounds[2 * a]) / (extent[2 * a + 1] - extent[2 * a])
+             for a in range(3) if extent[2 * a + 1] > extent[2 * a]]
+    return max(sizes) if sizes else 0.0
+
+
+def show_regions(hierarchy, view=None, shade=True):
+    """Shows the Volume output as a volume in region colours and opacities.
+
+    The filter writes each voxel's region colour and opacity into the RGBA
+    array RegionColor; rendering it directly (Map Scalars off) needs no
+    transfer function, deleted regions are transparent, and nearest
+    sampling keeps one region's colour from bleeding into another's."""
+    view = view or simple.GetActiveViewOrCreate("RenderView")
+    display = simple.Show(hierarchy, view)
+    display.SetRepresentationType("Volume")
+    simple.ColorBy(display, ("POINTS", "RegionColor"))
+    # RGBA rendered as it is: colours straight from the array, and the alpha
+    # through an identity opacity function (0..255 -> 0..1) that must not
+    # be rescaled to the data range.
+    display.MapScalars = 0
+    display.MultiComponentsMapping = 1
+    lut = simple.GetColorTransferFunction("RegionColor")
+    lut.AutomaticRescaleRangeMode = "Never"
+    lut.RescaleTransferFunction(0.0, 255.0)
+    opacity = simple.GetOpacityTransferFunction("RegionColor")
+    opacity.Points = [0.0, 0.0, 0.5, 0.0, 255.0, 1.0, 0.5, 0.0]
+    display.InterpolationType = "Nearest"
+    display.Shade = 1 if shade else 0
+    spacing = voxel_size(hierarchy)
+    if spacing > 0:
+        # Opacity is per voxel: a region at opacity 1 is opaque one voxel deep.
+        display.ScalarOpacityUnitDistance = spacing
+    display.SetScalarBarVisibility(view, False)
+    return display
+
+
+def apply_operations(hierarchy, *lines):
+    """Appends operation lines and updates; returns the errors they caused."""
+    before = len(operation_errors(hierarchy))
+    hierarchy.Operations = list(hierarchy.Operations) + list(lines)
+    hierarchy.UpdatePipeline()
+    return operation_errors(hierarchy)[before:]

@@ -1,0 +1,185 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="HistogramHierarchy"
+                 class="vtkHistogramHierarchy"
+                 label="Histogram Hierarchy">
+      <Documentation
+        long_help="Classify a volume through a hierarchy of 2D-histogram cells and explore it by splitting, joining and deleting regions."
+        short_help="Graph-based interactive volume exploration.">
+        Builds the 2D histogram of a scalar field against its gradient magnitude (or any
+        second point array), segments it into one cell per maximum on a 6-connected mesh,
+        joins adjacent cells with a weighted Kruskal (persistence times height, area and
+        distance factors) down to Number Of Regions regions, and applies the exploration
+        Operations. Outputs: Volume (the input with RegionId, CellId and RegionColor point
+        arrays; render it as a volume coloured by RegionColor with Map Scalars off),
+        Histogram (a 2D image of the bins with Count, Height, CellId, RegionId, Visible,
+        RegionColor), Regions (a table, one row per histogram cell) and Hierarchy (a table
+        of the joins in order). After Ponciano, Seefelder and Marroquim, Graph-based
+        interactive volume exploration, Computers and Graphics 60 (2016).
+      </Documentation>
+
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"/>
+        <Documentation>An image (vtkImageData) with point scalars: CT, MRI, micro-CT, simulation.</Documentation>
+      </InputProperty>
+
+      <StringVectorProperty name="Scalars"
+                            label="Scalars"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The point array on the histogram's x axis (any numeric type).</Documentation>
+      </StringVectorProperty>
+
+      <IntVectorProperty name="ScalarsComponent"
+                         label="Scalars Component"
+                         command="SetScalarsComponent"
+                         number_of_elements="1"
+                         default_values="-1"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="-1" max="8"/>
+        <Documentation>For a multi-component Scalars array: the component to use, or -1 for the magnitude.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="SecondAxis"
+                         label="Second Axis"
+                         command="SetSecondAxis"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Gradient Magnitude"/>
+          <Entry value="1" text="Point Array"/>
+        </EnumerationDomain>
+        <Documentation>The histogram's y axis: the gradient magnitude of Scalars (central differences in physical units), or another point array chosen in Second Array.</Documentation>
+      </IntVectorProperty>
+
+      <StringVectorProperty name="SecondArray"
+                            label="Second Array"
+                            command="SetInputArrayToProcess"
+                            number_of_elements="5"
+                            element_types="0 0 0 0 2"
+                            default_values="1">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SecondAxis" value="1"/>
+        </Hints>
+        <Documentation>The point array on the y axis when Second Axis is Point Array (its first component).</Documentation>
+      </StringVectorProperty>
+
+      <IntVectorProperty name="NumberOfBins"
+                         label="Number Of Bins"
+                         command="SetNumberOfBins"
+                         number_of_elements="2"
+                         default_values="256 256">
+        <IntRangeDomain name="range" min="1 1" max="1024 1024"/>
+        <Documentation>Bins along x and y (at most 1024 each; larger values are clamped with a warning). Integer data whose range is narrower than the bins gets one bin per value, and wider integer ranges get the same whole number of values in every bin, so no empty stripes cut the histogram apart.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="HeightScale"
+                         label="Height Scale"
+                         command="SetHeightScale"
+                         number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Linear"/>
+          <Entry value="1" text="Log"/>
+        </EnumerationDomain>
+        <Documentation>What the segmentation climbs: raw bin counts, or log(1 + count), which keeps thin materials from being swamped by air.</Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="SmoothingSigma"
+                            label="Smoothing Sigma"
+                            command="SetSmoothingSigma"
+                            number_of_elements="1"
+                            default_values="1.0">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>Gaussian smoothing of the heights, in bins (0: none). Empty bins stay empty.</Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="NumberOfRegions"
+                         label="Number Of Regions"
+                         command="SetNumberOfRegions"
+                         number_of_elements="1"
+                         default_values="6">
+        <IntRangeDomain name="range" min="1" max="64"/>
+        <Documentation>k: the regions the hierarchy starts from (all cells when there are fewer). Changing it does not recompute the histogram or the hierarchy.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="UseHeightFactor"
+                         label="Use Height Factor"
+                         command="SetUseHeightFactor"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Multiply the persistence by w1 = 1 + h_low / h_high, so low cells join high ones first.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="UseAreaFactor"
+                         label="Use Area Factor"
+                         command="SetUseAreaFactor"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Multiply the persistence by w2 = 1 + A_small / A_large, so small cells join large ones first.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="UseDistanceFactor"
+                         label="Use Distance Factor"
+                         command="SetUseDistanceFactor"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Multiply the persistence by w3 = 1 + distance between the maxima / histogram diagonal, so close cells join first. All three off gives Wang et al.'s persistence-only hierarchy.</Documentation>
+      </IntVectorProperty>
+
+      <StringVectorProperty name="Operations"
+                            label="Operations"
+                            command="AddOperation"
+                            clean_command="ClearOperations"
+                            repeat_command="1"
+                            number_of_elements_per_command="1"
+                            number_of_elements="0">
+        <Documentation>The exploration, one operation a line, applied in order from the initial k regions: "split R", "join R", "delete R", "restore R", "color R r g b", "opacity R a" (R a region id, colour and opacity in [0, 1]). A line that cannot be applied is reported with its number and skipped; the others still apply.</Documentation>
+      </StringVectorProperty>
+
+      <StringVectorProperty name="OperationErrors"
+                            command="GetOperationErrors"
+                            information_only="1">
+        <StringArrayHelper/>
+        <Documentation>The lines of Operations the last update could not apply, with the reason.</Documentation>
+      </StringVectorProperty>
+
+      <IntVectorProperty name="AnalysisCount"
+                         command="GetAnalysisCount"
+                         information_only="1">
+        <SimpleIntInformationHelper/>
+        <Documentation>How often the histogram, cells and hierarchy have been computed (exploration changes do not recompute them).</Documentation>
+      </IntVectorProperty>
+
+      <OutputPort name="Volume" index="0"/>
+      <OutputPort name="Histogram" index="1"/>
+      <OutputPort name="Regions" index="2"/>
+      <OutputPort name="Hierarchy" index="3"/>
+
+      <Hints>
+        <ShowInMenu category="Graph Volume Explorer"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

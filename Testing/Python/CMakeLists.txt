@@ -1,0 +1,35 @@
+# pvpython / pvbatch tests of the filter, the Python module and the engines
+# ParaView runs it in (serial, MPI, client-server).
+find_program(GVE_PVPYTHON pvpython REQUIRED)
+find_program(GVE_PVBATCH pvbatch REQUIRED)
+find_program(GVE_PVSERVER pvserver REQUIRED)
+find_program(GVE_XVFB_RUN xvfb-run REQUIRED)
+find_program(GVE_MPIEXEC mpiexec REQUIRED)
+
+set(GVE_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
+  "The shared real volumes (headsq_ct.mha, engine_ct.mha, ...)")
+set(gve_plugin_file "$<TARGET_FILE:GraphVolumeExplorer>")
+set(gve_env
+  "GVE_PLUGIN=${gve_plugin_file}"
+  "GVE_DATA_DIR=${GVE_DATA_DIR}"
+  "GVE_BASELINES=${PROJECT_SOURCE_DIR}/Testing/Data/Baseline"
+  "GVE_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary"
+  "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
+  "OMPI_ALLOW_RUN_AS_ROOT=1"
+  "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+  "OMPI_MCA_rmaps_base_oversubscribe=1")
+set(gve_xvfb ${GVE_XVFB_RUN} -a -s "-screen 0 1280x1024x24")
+
+# Tests that render run under Xvfb (Debian's pvbatch aborts without X).
+function (gve_add_python_test name)
+  cmake_parse_arguments(arg "RENDER" "" "COMMAND" ${ARGN})
+  set(command ${arg_COMMAND})
+  if (arg_RENDER)
+    set(command ${gve_xvfb} ${command})
+  endif ()
+  add_test(NAME "pv.${name}" COMMAND ${command})
+  set_tests_properties("pv.${name}" PROPERTIES ENVIRONMENT "${gve_env}" TIMEOUT 600)
+endfunction ()
+
+gve_add_python_test(HistogramHierarchy
+  COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestHistogramHierarchy.py)

@@ -1,0 +1,109 @@
+"""The filter on a real CT: outputs, the k-cut, operations, determinism, caching."""
+import numpy
+from paraview.simple import *
+import gve_testing as t
+
+t.load_plugin(globals())
+import graph_volume_explorer as gve
+
+reader = OpenDataFile(t.data_file("headsq_ct.mha"))
+h = HistogramHierarchy(Input=reader)
+h.UpdatePipeline()
+
+volume = gve.fetch(h, gve.VOLUME_PORT)
+voxels = volume.GetNumberOfPoints()
+t.check_equal(voxels, 64 * 64 * 93, "voxels")
+for name in ("MetaImage", "RegionId", "CellId", "RegionColor"):
+    t.check(volume.GetPointData().GetArray(name) is not None, "Volume has %s" % name)
+t.check_equal(volume.GetPointData().GetArray("RegionColor").GetNumberOfComponents(), 4, "RGBA")
+
+histogram = gve.fetch(h, gve.HISTOGRAM_PORT)
+# int16 0..3926: 16 whole values per bin -> 246 bins, gradient 256 bins
+t.check_equal(histogram.GetDimensions(), (246, 256, 1), "histogram dims")
+for name in ("Count", "Height", "CellId", "RegionId", "Visible"):
+    t.check(histogram.GetPointData().GetArray(name) is not None, "Histogram has %s" % name)
+t.check_equal(int(t.array(histogram, "Count").sum()), voxels, "histogram counts every voxel")
+
+regions = gve.fetch(h, gve.REGIONS_PORT)
+for name in ("CellId", "RegionId", "Active", "Visible", "Color", "Opacity", "VoxelCount", "MaxBin", "MaxHeight", "Area"):
+    t.check(regions.GetColumnByName(name) is not None, "Regions has %s" % name)
+cells = regions.GetNumberOfRows()
+joins = gve.fetch(h, gve.HIERARCHY_PORT)
+for name in ("Step", "Kept", "Absorbed", "Weight", "Persistence", "W1", "W2", "W3", "SaddleBin"):
+    t.check(joins.GetColumnByName(name) is not None, "Hierarchy has %s" % name)
+t.check_equal(joins.GetNumberOfRows(), cells - 1, "one join per cell but the root")
+
+rows = gve.region_table(h)
+t.check_equal(len(rows), 6, "k = 6 regions at start")
+t.check_equal(sum(r["VoxelCount"] for r in rows), voxels, "region voxel counts sum to the voxels")
+labels = t.array(volume, "RegionId")
+ids, counts = numpy.unique(labels, return_counts=True)
+t.check_equal(sorted(ids.tolist()), sorted(r["RegionId"] for r in rows), "RegionId holds the active regions")
+t.check_equal(dict(zip(ids.tolist(), counts.tolist())), {r["RegionId"]: r["VoxelCount"] for r in rows},
+              "VoxelCount matches the labels")
+initial = labels.copy()
+
+# Split then join gives the same labels.
+target = max(rows, key=lambda r: r["VoxelCount"])["RegionId"]
+def analysis_count():
+    h.UpdatePropertyInformation()
+    return h.GetProperty("AnalysisCount")[0]
+
+
+count_before = analysis_count()
+h.Operations = ["split %d" % target]
+h.UpdatePipeline()
+t.check_equal(len(gve.region_table(h)), 7, "split adds a region")
+split_labels = t.array(gve.fetch(h, 0), "RegionId")
+t.check(not numpy.array_equal(split_labels, initial), "split changes labels")
+h.Operations = ["split %d" % target, "join %d" % target]
+h.UpdatePipeline()
+t.check(numpy.array_equal(t.array(gve.fetch(h, 0), "RegionId"), initial), "split + join restores labels")
+
+# Delete: invisible, transparent voxels; restore brings them back.
+victim = rows[0]["RegionId"]
+h.Operations = ["delete %d" % victim]
+h.UpdatePipeline()
+v = gve.fetch(h, 0)
+alpha = t.array(v, "RegionColor")[:, 3]
+t.check(numpy.all(alpha[initial == victim] == 0), "deleted region transparent")
+t.check(numpy.all(alpha[initial != victim] > 0), "others opaque")
+t.check(not [r for r in gve.region_table(h) if r["RegionId"] == victim][0]["Visible"], "deleted not visible")
+
+# Colour and opacity reach the RGBA array.
+other = rows[1]["RegionId"]
+h.Operations = ["color %d 1 0 0" % other, "opacity %d 0.5" % other]
+h.UpdatePipeline()
+rgba = t.array(gve.fetch(h, 0), "RegionColor")[initial == other]
+t.check(numpy.all(rgba == [255, 0, 0, 128]), "colour and opacity in RegionColor")
+
+# Bad lines are reported by line number and the rest still applies.
+h.Operations = ["split 999999", "delete %d" % victim, "frobnicate 3"]
+h.UpdatePipeline()
+errors = gve.operation_errors(h)
+t.check_equal(len(errors), 2, "two bad lines")
+t.check(errors and errors[0].startswith("line 1 ('split 999999')"), "error names line 1: %r" % errors)
+t.check(len(errors) > 1 and errors[1].startswith("line 3"), "error names line 3")
+t.check(not [r for r in gve.region_table(h) if r["RegionId"] == victim][0]["Visible"], "good line applied")
+h.UpdatePropertyInformation()
+t.check_equal(len(h.GetProperty("OperationErrors")), 2, "OperationErrors information property")
+
+# Exploration changes never recompute the histogram or hierarchy.
+h.NumberOfRegions = 9
+h.UpdatePipeline()
+t.check_equal(len(gve.region_table(h)), 9, "k = 9")
+t.check_equal(analysis_count(), count_before, "no recomputation for k and operations")
+h.NumberOfRegions = 100000
+h.Operations = []
+h.UpdatePipeline()
+t.check_equal(len(gve.region_table(h)), cells, "k above the cell count gives every cell")
+h.NumberOfBins = [128, 128]
+h.UpdatePipeline()
+t.check_equal(analysis_count(), count_before + 1, "bins change recomputes")
+
+# Deterministic: a second filter gives the same labels.
+h2 = HistogramHierarchy(Input=reader)
+h2.UpdatePipeline()
+t.check(numpy.array_equal(t.array(gve.fetch(h2, 0), "RegionId"), initial), "deterministic labels")
+
+t.finish()

@@ -1,0 +1,98 @@
+"""Helpers shared by the pvpython and pvbatch tests."""
+
+import os
+import sys
+import tempfile
+
+from paraview import servermanager
+from paraview import simple
+
+PLUGIN = os.environ.get("GVE_PLUGIN", "")
+DATA = os.environ.get("GVE_DATA_DIR", os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared", "data"))
+
+failures = []
+
+
+def load_plugin(namespace):
+    """Loads the plugin into the client and, when there is one, the server."""
+    if not PLUGIN or not os.path.exists(PLUGIN):
+        sys.exit("GVE_PLUGIN must name the built plugin, got %r" % PLUGIN)
+    simple.LoadPlugin(PLUGIN, remote=False, ns=namespace)
+    connection = servermanager.ActiveConnection
+    if connection.IsRemote() or connection.GetNumberOfDataPartitions() > 1:
+        simple.LoadPlugin(PLUGIN, remote=True, ns=namespace)
+
+
+def data_file(name):
+    path = os.path.join(DATA, name)
+    if not os.path.exists(path):
+        sys.exit("missing test data %s (set GVE_DATA_DIR)" % path)
+    return path
+
+
+def check(condition, message):
+    """Records a failed assertion and goes on, so one run reports them all."""
+    if not condition:
+        failures.append(message)
+        print("FAIL:", message, flush=True)
+    return condition
+
+
+def check_equal(actual, expected, message):
+    return check(actual == expected, "%s: expected %r, got %r" % (message, expected, actual))
+
+
+def finish():
+    if failures:
+        print("%d check(s) failed" % len(failures))
+        sys.exit(1)
+    print("all checks passed")
+
+
+def array(data, name, association="point"):
+    """A numpy copy of a point (or row) array of a fetched data object."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    if association == "row":
+        a = data.GetRowData().GetArray(name)
+    else:
+        a = data.GetPointData().GetArray(name)
+    return None if a is None else vtk_to_numpy(a).copy()
+
+
+def write_nrrd(values, spacing=(1.0, 1.0, 1.0), directory=None, name="volume"):
+    """Writes a numpy volume (z, y, x) as .nhdr + .raw; returns the header path.
+
+    NRRD with a detached raw file is what ParaView 5.11 on Debian reads in
+    pieces under MPI (its .vti reader is broken there)."""
+    import numpy
+    directory = directory or tempfile.mkdtemp(prefix="gve-")
+    values = numpy.ascontiguousarray(values)
+    types = {"uint8": "uint8", "int16": "int16", "uint16": "uint16", "float32": "float", "float64": "double"}
+    raw = name + ".raw"
+    values.tofile(os.path.join(directory, raw))
+    header = os.path.join(directory, name + ".nhdr")
+    with open(header, "w") as f:
+        f.write("NRRD0004\n")
+        f.write("type: %s\n" % types[str(values.dtype)])
+        f.write("dimension: 3\n")
+        f.write("sizes: %d %d %d\n" % (values.shape[2], values.shape[1], values.shape[0]))
+        f.write("spacings: %g %g %g\n" % tuple(spacing))
+        f.write("endian: little\n")
+        f.write("encoding: raw\n")
+        f.write("data file: %s\n" % raw)
+    return header
+
+
+def phantom(n=48, seed=3):
+    """A small CT-like phantom: noisy air, a soft shell, a dense core."""
+    import numpy
+    rng = numpy.random.default_rng(seed)
+    z, y, x = numpy.mgrid[0:n, 0:n, 0:n]
+    c = (n - 1) / 2.0
+    r = numpy.sqrt((x - c) ** 2 + (y - c) ** 2 + (z - c) ** 2) / n
+    v = numpy.full((n, n, n), 20.0)
+    v[r < 0.42] = 90.0
+    v[r < 0.30] = 60.0
+    v[r < 0.12] = 200.0
+    v += rng.normal(0.0, 6.0, v.shape)
+    return numpy.clip(v, 0, 255).astype(numpy.uint8)
