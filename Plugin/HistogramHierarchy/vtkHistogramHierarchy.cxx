@@ -543,22 +543,11 @@ int vtkHistogramHierarchy::RequestUpdateExtent(
                        ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS())
                        : 0;
   // One more ghost layer than asked for, so central differences at piece
-  // borders see the neighbouring piece's voxels.
-  int whole[6];
-  inInfo->Get(SDDP::WHOLE_EXTENT(), whole);
-  vtkNew<vtkExtentTranslator> translator;
-  translator->SetWholeExtent(whole);
-  translator->SetPiece(piece);
-  translator->SetNumberOfPieces(pieces);
-  translator->SetGhostLevel(pieces > 1 ? ghosts + 1 : 0);
-  translator->PieceToExtent();
-  int extent[6];
-  translator->GetExtent(extent);
-  inInfo->Set(SDDP::UPDATE_EXTENT(), extent, 6);
+  // borders see the neighbouring piece's voxels. Piece requests (not an
+  // explicit extent) are what ParaView's parallel readers split themselves.
   inInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), piece);
   inInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), pieces);
   inInfo->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), pieces > 1 ? ghosts + 1 : 0);
-  inInfo->Set(SDDP::EXACT_EXTENT(), 1);
   return 1;
 }
 

@@ -33,3 +33,13 @@ endfunction ()
 
 gve_add_python_test(HistogramHierarchy
   COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestHistogramHierarchy.py)
+
+set(gve_parallel_dir "${CMAKE_BINARY_DIR}/Testing/Temporary/Parallel")
+file(MAKE_DIRECTORY "${gve_parallel_dir}")
+gve_add_python_test(ParallelReference
+  COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestParallel.py reference ${gve_parallel_dir})
+gve_add_python_test(Parallel
+  COMMAND ${GVE_MPIEXEC} -n 2 ${GVE_PVBATCH} --force-offscreen-rendering
+          ${CMAKE_CURRENT_SOURCE_DIR}/TestParallel.py compare ${gve_parallel_dir})
+set_tests_properties(pv.ParallelReference PROPERTIES FIXTURES_SETUP gve_parallel)
+set_tests_properties(pv.Parallel PROPERTIES FIXTURES_REQUIRED gve_parallel)

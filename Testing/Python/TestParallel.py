@@ -1,0 +1,64 @@
+"""Serial and MPI runs of the filter give the same labels, voxel for voxel.
+
+    pvpython TestParallel.py reference DIR        # serial: writes DIR/<name>.npz
+    mpiexec -n 2 pvbatch TestParallel.py compare DIR
+
+The NRRD reader hands each rank its own piece (with the ghost layer the
+filter asks for); the reference comes from a separate serial process."""
+import os
+import sys
+
+import numpy
+from paraview import servermanager
+from paraview.simple import *
+
+import gve_testing as t
+
+t.load_plugin(globals())
+import graph_volume_explorer as gve
+
+mode, directory = sys.argv[1], sys.argv[2]
+OPERATIONS = ["split 0", "delete 1"]
+partitions = servermanager.ActiveConnection.GetNumberOfDataPartitions()
+
+for name in ("headsq_ct", "engine_ct"):
+    h = HistogramHierarchy(Input=OpenDataFile(t.data_file(name + ".nhdr")))
+    h.Operations = OPERATIONS
+    h.UpdatePipeline()
+    counts = t.array(gve.fetch(h, gve.HISTOGRAM_PORT), "Count")
+    absorbed = t.array(gve.fetch(h, gve.HIERARCHY_PORT), "Absorbed", "row")
+    voxel_total = sum(r["VoxelCount"] for r in gve.region_table(h))
+    path = os.path.join(directory, name + ".npz")
+
+    if mode == "reference":
+        whole = gve.fetch(h, gve.VOLUME_PORT)
+        labels = t.array(whole, "RegionId").reshape(whole.GetDimensions()[::-1])
+        numpy.savez(path, labels=labels, counts=counts, absorbed=absorbed)
+        t.check_equal(voxel_total, labels.size, "%s: serial voxel counts" % name)
+        continue
+
+    t.check(partitions >= 2, "runs on %d ranks (expected at least 2)" % partitions)
+    reference = numpy.load(path)
+    expected = reference["labels"]
+    t.check(numpy.array_equal(counts, reference["counts"]), "%s: reduced histogram equals the serial one" % name)
+    t.check(numpy.array_equal(absorbed, reference["absorbed"]), "%s: same hierarchy" % name)
+    t.check_equal(voxel_total, expected.size, "%s: voxel counts sum to the voxels, once each" % name)
+
+    # Each rank's piece, placed by its extent: pieces share their border
+    # planes, and every copy must agree with the serial run.
+    covered = numpy.zeros(expected.shape, dtype=bool)
+    mismatches = 0
+    for rank in range(partitions):
+        piece = servermanager.Fetch(h, rank, idx=0)
+        if piece.GetNumberOfPoints() == 0:
+            continue
+        t.check(piece.GetNumberOfPoints() < expected.size, "%s: rank %d holds a piece, not the volume" % (name, rank))
+        e = piece.GetExtent()
+        labels = t.array(piece, "RegionId").reshape(piece.GetDimensions()[::-1])
+        window = (slice(e[4], e[5] + 1), slice(e[2], e[3] + 1), slice(e[0], e[1] + 1))
+        mismatches += int(numpy.count_nonzero(expected[window] != labels))
+        covered[window] = True
+    t.check(bool(covered.all()), "%s: pieces cover the volume" % name)
+    t.check_equal(mismatches, 0, "%s: voxels whose RegionId differs from serial" % name)
+
+t.finish()
