@@ -43,3 +43,8 @@ gve_add_python_test(Parallel
           ${CMAKE_CURRENT_SOURCE_DIR}/TestParallel.py compare ${gve_parallel_dir})
 set_tests_properties(pv.ParallelReference PROPERTIES FIXTURES_SETUP gve_parallel)
 set_tests_properties(pv.Parallel PROPERTIES FIXTURES_REQUIRED gve_parallel)
+
+gve_add_python_test(ClientServer
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_client_server.sh 1 ${CMAKE_CURRENT_SOURCE_DIR}/TestClientServer.py)
+gve_add_python_test(ClientServerMPI
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_client_server.sh 2 ${CMAKE_CURRENT_SOURCE_DIR}/TestClientServer.py)
