@@ -91,9 +91,19 @@ def show_regions(hierarchy, view=None, shade=True):
     return display
 
 
+def set_operations(hierarchy, lines):
+    """Sets the Operations list as one traced change (as the GUI does), so a
+    Python trace of an exploration replays it."""
+    from paraview import smtrace
+    item = smtrace.PropertiesModified(hierarchy) if smtrace.Trace.Output is not None else None
+    hierarchy.Operations = list(lines)
+    if item is not None:
+        item.finalize()
+
+
 def apply_operations(hierarchy, *lines):
     """Appends operation lines and updates; returns the errors they caused."""
     before = len(operation_errors(hierarchy))
-    hierarchy.Operations = list(hierarchy.Operations) + list(lines)
+    set_operations(hierarchy, list(hierarchy.Operations) + list(lines))
     hierarchy.UpdatePipeline()
     return operation_errors(hierarchy)[before:]

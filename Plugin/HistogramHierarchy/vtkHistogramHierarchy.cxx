@@ -241,14 +241,18 @@ vtkSmartPointer<ArrayT> column(const char* name, vtkIdType rows, int components 
   return a;
 }
 
-void fillHistogram(
-  vtkImageData* image, const gve::Histogram2D& h, const gve::Analysis& a, const gve::Exploration& e)
+/// The histogram as an image of exactly the requested bins, so its extent is
+/// known before the data is read (RequestInformation announces it); bins
+/// the data does not reach (integer data with fewer values than bins) are
+/// empty: Count 0, CellId and RegionId -1.
+void fillHistogram(vtkImageData* image, const int outputBins[2], const gve::Histogram2D& h,
+  const gve::Analysis& a, const gve::Exploration& e)
 {
-  const int nx = h.nx(), ny = h.ny();
+  const int nx = outputBins[0], ny = outputBins[1];
   image->SetExtent(0, nx - 1, 0, ny - 1, 0, 0);
   image->SetOrigin(h.x.center(0), h.y.center(0), 0.0);
   image->SetSpacing(h.x.width, h.y.width, 1.0);
-  const vtkIdType n = static_cast<vtkIdType>(h.binCount());
+  const vtkIdType n = static_cast<vtkIdType>(nx) * ny;
   auto count = column<vtkIdTypeArray>("Count", n);
   auto height = column<vtkDoubleArray>("Height", n);
   auto cellId = column<vtkIntArray>("CellId", n);
@@ -256,29 +260,32 @@ void fillHistogram(
   auto visible = column<vtkUnsignedCharArray>("Visible", n);
   auto color = column<vtkUnsignedCharArray>("RegionColor", n, 4);
   const auto& seg = a.segmentation;
-  for (vtkIdType b = 0; b < n; ++b)
+  for (vtkIdType out = 0; out < n; ++out)
   {
-    const std::int32_t c = seg.cellOfBin.empty() ? -1 : seg.cellOfBin[b];
+    const int i = static_cast<int>(out % nx), j = static_cast<int>(out / nx);
+    const bool inData = i < h.nx() && j < h.ny() && !seg.cellOfBin.empty();
+    const vtkIdType b = static_cast<vtkIdType>(j) * h.nx() + i;
+    const std::int32_t c = inData ? seg.cellOfBin[b] : -1;
     const std::int32_t r = c >= 0 ? e.regionOfCell()[c] : -1;
-    count->SetValue(b, static_cast<vtkIdType>(h.counts[b]));
-    height->SetValue(b, seg.heights.empty() ? 0.0 : seg.heights[b]);
-    cellId->SetValue(b, c);
-    regionId->SetValue(b, r);
-    visible->SetValue(b, r >= 0 && e.isVisible(r));
+    count->SetValue(out, inData ? static_cast<vtkIdType>(h.counts[b]) : 0);
+    height->SetValue(out, inData ? seg.heights[b] : 0.0);
+    cellId->SetValue(out, c);
+    regionId->SetValue(out, r);
+    visible->SetValue(out, r >= 0 && e.isVisible(r));
     unsigned char rgba[4] = { 0, 0, 0, 0 };
     if (r >= 0)
     {
       const auto& col = e.color(r);
       // Deleted regions stay in the histogram, greyed.
       const double grey = 0.299 * col[0] + 0.587 * col[1] + 0.114 * col[2];
-      for (int i = 0; i < 3; ++i)
+      for (int k = 0; k < 3; ++k)
       {
-        const double v = e.isVisible(r) ? col[i] : 0.35 + 0.3 * grey;
-        rgba[i] = static_cast<unsigned char>(std::lround(255.0 * v));
+        const double v = e.isVisible(r) ? col[k] : 0.35 + 0.3 * grey;
+        rgba[k] = static_cast<unsigned char>(std::lround(255.0 * v));
       }
       rgba[3] = 255;
     }
-    color->SetTypedTuple(b, rgba);
+    color->SetTypedTuple(out, rgba);
   }
   auto* pd = image->GetPointData();
   pd->AddArray(count);
@@ -510,15 +517,9 @@ int vtkHistogramHierarchy::RequestInformation(
   volumeInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole, 6);
   volumeInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
 
-  // The histogram's size is only known once the data range is; announce the
-  // last one (or the requested bins) so downstream has a whole extent.
+  // The histogram image always has the requested (clamped) bins.
   vtkInformation* histogramInfo = outputVector->GetInformationObject(HISTOGRAM_PORT);
-  int nx = gve::clampBins(this->NumberOfBins[0]), ny = gve::clampBins(this->NumberOfBins[1]);
-  if (this->Internal->HasAnalysis)
-  {
-    nx = this->Internal->Histogram.nx();
-    ny = this->Internal->Histogram.ny();
-  }
+  const int nx = gve::clampBins(this->NumberOfBins[0]), ny = gve::clampBins(this->NumberOfBins[1]);
   const int histogramExtent[6] = { 0, nx - 1, 0, ny - 1, 0, 0 };
   histogramInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), histogramExtent, 6);
   histogramInfo->Remove(vtkDataObject::ORIGIN());
@@ -853,7 +854,9 @@ int vtkHistogramHierarchy::RequestData(
   joins->Initialize();
   if (rank == 0)
   {
-    fillHistogram(histogram, in.Histogram, analysis, exploration);
+    const int outputBins[2] = { gve::clampBins(this->NumberOfBins[0]),
+      gve::clampBins(this->NumberOfBins[1]) };
+    fillHistogram(histogram, outputBins, in.Histogram, analysis, exploration);
     fillRegions(regions, in.Histogram, analysis, exploration, in.Tally);
     fillHierarchy(joins, analysis);
   }

@@ -48,3 +48,9 @@ gve_add_python_test(ClientServer
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_client_server.sh 1 ${CMAKE_CURRENT_SOURCE_DIR}/TestClientServer.py)
 gve_add_python_test(ClientServerMPI
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_client_server.sh 2 ${CMAKE_CURRENT_SOURCE_DIR}/TestClientServer.py)
+
+gve_add_python_test(BadInput
+  COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestBadInput.py)
+
+gve_add_python_test(StateAndTrace
+  COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestStateAndTrace.py)

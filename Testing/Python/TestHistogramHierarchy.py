@@ -18,8 +18,11 @@ for name in ("MetaImage", "RegionId", "CellId", "RegionColor"):
 t.check_equal(volume.GetPointData().GetArray("RegionColor").GetNumberOfComponents(), 4, "RGBA")
 
 histogram = gve.fetch(h, gve.HISTOGRAM_PORT)
-# int16 0..3926: 16 whole values per bin -> 246 bins, gradient 256 bins
-t.check_equal(histogram.GetDimensions(), (246, 256, 1), "histogram dims")
+t.check_equal(histogram.GetDimensions(), (256, 256, 1), "histogram dims")
+# int16 0..3926: 16 whole values per bin -> 246 bins in use, no empty stripes
+used = numpy.nonzero(t.array(histogram, "Count").reshape(256, 256).sum(axis=0))[0]
+t.check_equal((used.min(), used.max()), (0, 245), "int16 bins in use")
+t.check_equal(histogram.GetSpacing()[0], 16.0, "16 values per bin")
 for name in ("Count", "Height", "CellId", "RegionId", "Visible"):
     t.check(histogram.GetPointData().GetArray(name) is not None, "Histogram has %s" % name)
 t.check_equal(int(t.array(histogram, "Count").sum()), voxels, "histogram counts every voxel")

@@ -96,3 +96,36 @@ def phantom(n=48, seed=3):
     v[r < 0.12] = 200.0
     v += rng.normal(0.0, 6.0, v.shape)
     return numpy.clip(v, 0, 255).astype(numpy.uint8)
+
+
+def image_source(expression, name="Scalars", extra="", spacing=(1.0, 1.0, 1.0)):
+    """A ProgrammableSource producing vtkImageData from a numpy expression.
+
+    expression evaluates (with numpy as np) to an array of shape (z, y, x)
+    or (z, y, x, components), or to None for an image without point arrays.
+    extra is more code run with `image` and `np` in scope."""
+    script = """
+import numpy as np
+from vtkmodules.util.numpy_support import numpy_to_vtk
+v = %s
+image = self.GetOutput()
+shape = v.shape if v is not None else (4, 4, 4)
+image.SetDimensions(shape[2], shape[1], shape[0])
+image.SetSpacing(%r, %r, %r)
+if v is not None:
+    comps = 1 if v.ndim == 3 else v.shape[3]
+    a = numpy_to_vtk(np.ascontiguousarray(v).reshape(-1, comps), deep=1)
+    a.SetName(%r)
+    image.GetPointData().SetScalars(a)
+%s
+""" % (expression, spacing[0], spacing[1], spacing[2], name, extra)
+    info = """
+import numpy as np
+v = %s
+shape = v.shape if v is not None else (4, 4, 4)
+executive = self.GetExecutive()
+out = executive.GetOutputInformation(0)
+out.Set(executive.WHOLE_EXTENT(), 0, shape[2] - 1, 0, shape[1] - 1, 0, shape[0] - 1)
+""" % expression
+    return simple.ProgrammableSource(OutputDataSetType="vtkImageData", Script=script,
+                                     ScriptRequestInformation=info)
