@@ -83,6 +83,11 @@ def show_regions(hierarchy, view=None, shade=True):
     opacity.Points = [0.0, 0.0, 0.5, 0.0, 255.0, 1.0, 0.5, 0.0]
     display.InterpolationType = "Nearest"
     display.Shade = 1 if shade else 0
+    # Shading follows the opacity gradient: inside a region it is zero, so
+    # some ambient light keeps uniform regions from turning black.
+    display.Ambient = 0.35
+    display.Diffuse = 0.75
+    display.Specular = 0.2
     spacing = voxel_size(hierarchy)
     if spacing > 0:
         # Opacity is per voxel: a region at opacity 1 is opaque one voxel deep.
@@ -107,3 +112,54 @@ def apply_operations(hierarchy, *lines):
     set_operations(hierarchy, list(hierarchy.Operations) + list(lines))
     hierarchy.UpdatePipeline()
     return operation_errors(hierarchy)[before:]
+
+
+def histogram_rgb(hierarchy):
+    """The coloured histogram as an (ny, nx, 3) uint8 numpy array, row 0 at
+    the top (highest second-axis value): each bin in its region's colour,
+    brighter where log(count) is higher, deleted regions grey, empty bins
+    white and a dark line where two regions meet, as in the paper's figures."""
+    import numpy
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    image = fetch(hierarchy, HISTOGRAM_PORT)
+    nx, ny, _ = image.GetDimensions()
+    pd = image.GetPointData()
+    count = vtk_to_numpy(pd.GetArray("Count")).reshape(ny, nx).astype(float)
+    region = vtk_to_numpy(pd.GetArray("RegionId")).reshape(ny, nx)
+    rgba = vtk_to_numpy(pd.GetArray("RegionColor")).reshape(ny, nx, 4).astype(float)
+    shade = numpy.log1p(count)
+    if shade.max() > 0:
+        shade /= shade.max()
+    rgb = rgba[..., :3] * (0.45 + 0.55 * shade[..., None])
+    rgb[count == 0] = 255.0
+    border = numpy.zeros(region.shape, dtype=bool)
+    for axis in (0, 1):
+        diff = numpy.diff(region, axis=axis) != 0
+        both = (numpy.take(region, range(region.shape[axis] - 1), axis=axis) >= 0) & \
+               (numpy.take(region, range(1, region.shape[axis]), axis=axis) >= 0)
+        edge = diff & both
+        if axis == 0:
+            border[:-1, :] |= edge
+        else:
+            border[:, :-1] |= edge
+    rgb[border] = 40.0
+    return numpy.ascontiguousarray(rgb[::-1].clip(0, 255).astype(numpy.uint8))
+
+
+def save_histogram_png(hierarchy, path, scale=2):
+    """Writes histogram_rgb() as a PNG, each bin scale x scale pixels."""
+    import numpy
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    from vtkmodules.vtkIOImage import vtkPNGWriter
+    rgb = histogram_rgb(hierarchy)
+    rgb = numpy.repeat(numpy.repeat(rgb, scale, axis=0), scale, axis=1)[::-1]
+    image = vtkImageData()
+    image.SetDimensions(rgb.shape[1], rgb.shape[0], 1)
+    colors = numpy_to_vtk(numpy.ascontiguousarray(rgb).reshape(-1, 3), deep=1)
+    colors.SetName("rgb")
+    image.GetPointData().SetScalars(colors)
+    writer = vtkPNGWriter()
+    writer.SetFileName(path)
+    writer.SetInputData(image)
+    writer.Write()

@@ -54,3 +54,6 @@ gve_add_python_test(BadInput
 
 gve_add_python_test(StateAndTrace
   COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestStateAndTrace.py)
+
+gve_add_python_test(Rendering RENDER
+  COMMAND ${GVE_PVBATCH} --force-offscreen-rendering ${CMAKE_CURRENT_SOURCE_DIR}/TestRendering.py)

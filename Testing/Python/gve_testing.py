@@ -129,3 +129,29 @@ out.Set(executive.WHOLE_EXTENT(), 0, shape[2] - 1, 0, shape[1] - 1, 0, shape[0] 
 """ % expression
     return simple.ProgrammableSource(OutputDataSetType="vtkImageData", Script=script,
                                      ScriptRequestInformation=info)
+
+
+def compare_image(image_path, baseline_name, threshold=0.03):
+    """Compares a rendered PNG with Testing/Data/Baseline/<baseline_name>.
+
+    The measure is vtkImageDifference's mean colour error per pixel (0..1
+    scale after dividing by 255, with its one-pixel shift tolerance), so
+    small llvmpipe differences pass and a wrong colour or shape fails."""
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    from vtkmodules.vtkImagingCore import vtkImageDifference
+    baseline = os.path.join(os.environ.get("GVE_BASELINES", ""), baseline_name)
+    if not check(os.path.exists(baseline), "baseline %s exists (new image: %s)" % (baseline, image_path)):
+        return False
+    readers = []
+    for path in (image_path, baseline):
+        r = vtkPNGReader()
+        r.SetFileName(path)
+        r.Update()
+        readers.append(r)
+    diff = vtkImageDifference()
+    diff.SetInputConnection(readers[0].GetOutputPort())
+    diff.SetImageConnection(readers[1].GetOutputPort())
+    diff.Update()
+    error = diff.GetThresholdedError() / 255.0
+    print("image %s vs %s: error %.4f (threshold %.4f)" % (image_path, baseline_name, error, threshold))
+    return check(error <= threshold, "image %s differs from %s: %.4f > %.4f" % (image_path, baseline_name, error, threshold))
