@@ -4,8 +4,14 @@ if (GVE_WITH_WIDGETS)
   add_subdirectory("${PROJECT_SOURCE_DIR}/Widgets" "${CMAKE_CURRENT_BINARY_DIR}/Widgets")
 endif ()
 
+set(required_on_client)
+if (GVE_WITH_WIDGETS)
+  set(required_on_client REQUIRED_ON_CLIENT)
+endif ()
+
 paraview_add_plugin(GraphVolumeExplorer
   REQUIRED_ON_SERVER
+  ${required_on_client}
   VERSION "${PROJECT_VERSION}"
   MODULES GraphVolumeExplorer::HistogramHierarchy
   MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/HistogramHierarchy/vtk.module"
@@ -13,3 +19,16 @@ paraview_add_plugin(GraphVolumeExplorer
   PYTHON_MODULES graph_volume_explorer.py
   UI_INTERFACES ${interfaces}
   SOURCES ${sources})
+
+if (GVE_WITH_WIDGETS)
+  target_link_libraries(GraphVolumeExplorer
+    PRIVATE
+      ParaView::pqApplicationComponents
+      ParaView::pqComponents
+      ParaView::pqCore
+      ParaView::RemotingServerManager
+      ParaView::RemotingViews
+      VTK::CommonCore)
+  target_include_directories(GraphVolumeExplorer PRIVATE
+    "${PROJECT_SOURCE_DIR}/Widgets" "${CMAKE_CURRENT_BINARY_DIR}/Widgets")
+endif ()

@@ -60,13 +60,18 @@ def voxel_size(hierarchy):
     return max(sizes) if sizes else 0.0
 
 
-def show_regions(hierarchy, view=None, shade=True):
+def show_regions(hierarchy, view=None, shade=False):
     """Shows the Volume output as a volume in region colours and opacities.
 
     The filter writes each voxel's region colour and opacity into the RGBA
     array RegionColor; rendering it directly (Map Scalars off) needs no
     transfer function, deleted regions are transparent, and nearest
-    sampling keeps one region's colour from bleeding into another's."""
+    sampling keeps one region's colour from bleeding into another's.
+
+    Shading follows the gradient of the RGBA opacity, which is zero inside
+    a region: it gives crisp surfaces where opaque regions meet deleted
+    ones, but turns translucent regions dark. It is therefore off by
+    default (as in ParaView); turn it on for opaque views."""
     view = view or simple.GetActiveViewOrCreate("RenderView")
     display = simple.Show(hierarchy, view)
     display.SetRepresentationType("Volume")

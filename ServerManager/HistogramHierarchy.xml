@@ -165,6 +165,34 @@
         <Documentation>The lines of Operations the last update could not apply, with the reason.</Documentation>
       </StringVectorProperty>
 
+      <IntVectorProperty name="HighlightRegions"
+                         label="Highlight Regions"
+                         command="AddHighlightRegion"
+                         clean_command="ClearHighlightRegions"
+                         repeat_command="1"
+                         number_of_elements_per_command="1"
+                         number_of_elements="0"
+                         panel_visibility="never">
+        <Documentation>Regions to emphasise for a moment (the Histogram Explorer's Highlight): opaque while the other visible regions turn faint. Not part of the exploration.</Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="HistogramAxes" command="GetHistogramAxes" information_only="1">
+        <DoubleArrayInformationHelper/>
+        <Documentation>nx, ny, x origin, x bin width, y origin, y bin width, counted voxels.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="HistogramCounts" command="GetHistogramCounts" information_only="1">
+        <DoubleArrayInformationHelper/>
+        <Documentation>Voxels per bin, x fastest.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="HistogramRegions" command="GetHistogramRegions" information_only="1">
+        <IntArrayInformationHelper/>
+        <Documentation>Current region of every bin (-1 for empty bins), x fastest.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="RegionSummary" command="GetRegionSummary" information_only="1">
+        <DoubleArrayInformationHelper/>
+        <Documentation>Per current region: id, visible, r, g, b, opacity, voxel count.</Documentation>
+      </DoubleVectorProperty>
+
       <IntVectorProperty name="AnalysisCount"
                          command="GetAnalysisCount"
                          information_only="1">

@@ -75,7 +75,12 @@ struct InputKey
 struct vtkHistogramHierarchy::Internals
 {
   std::vector<std::string> Operations;
+  std::vector<int> Highlight;
   vtkNew<vtkStringArray> Errors;
+  vtkNew<vtkDoubleArray> HistogramAxes;
+  vtkNew<vtkDoubleArray> HistogramCounts;
+  vtkNew<vtkIntArray> HistogramRegions;
+  vtkNew<vtkDoubleArray> RegionSummary;
 
   // What the cached analysis was computed from.
   vtkTimeStamp AnalysisChanged;
@@ -395,6 +400,46 @@ void fillHierarchy(vtkTable* table, const gve::Analysis& a)
 
 } // namespace
 
+void vtkHistogramHierarchy::fillSummaries(Internals& in, const gve::Exploration& e)
+{
+  const gve::Histogram2D& h = in.Histogram;
+  const auto& seg = in.Analysis.segmentation;
+  in.HistogramAxes->SetNumberOfValues(7);
+  const double axes[7] = { static_cast<double>(h.nx()), static_cast<double>(h.ny()), h.x.origin,
+    h.x.width, h.y.origin, h.y.width, static_cast<double>(in.Tally.binned) };
+  for (int i = 0; i < 7; ++i)
+  {
+    in.HistogramAxes->SetValue(i, axes[i]);
+  }
+  const vtkIdType bins = static_cast<vtkIdType>(h.counts.size());
+  in.HistogramCounts->SetNumberOfValues(bins);
+  in.HistogramRegions->SetNumberOfValues(bins);
+  for (vtkIdType b = 0; b < bins; ++b)
+  {
+    in.HistogramCounts->SetValue(b, static_cast<double>(h.counts[b]));
+    const std::int32_t c = seg.cellOfBin.empty() ? -1 : seg.cellOfBin[b];
+    in.HistogramRegions->SetValue(b, c >= 0 ? e.regionOfCell()[c] : -1);
+  }
+  std::vector<std::uint64_t> voxels(seg.cells.size(), 0);
+  for (std::size_t c = 0; c < seg.cells.size(); ++c)
+  {
+    voxels[e.regionOfCell()[c]] += seg.cells[c].voxelCount;
+  }
+  const auto regions = e.regions();
+  in.RegionSummary->SetNumberOfValues(static_cast<vtkIdType>(regions.size() * 7));
+  vtkIdType k = 0;
+  for (const std::int32_t r : regions)
+  {
+    const auto& col = e.color(r);
+    const double row[7] = { static_cast<double>(r), e.isVisible(r) ? 1.0 : 0.0, col[0], col[1],
+      col[2], e.opacity(r), static_cast<double>(voxels[r]) };
+    for (double v : row)
+    {
+      in.RegionSummary->SetValue(k++, v);
+    }
+  }
+}
+
 //------------------------------------------------------------------------------
 vtkHistogramHierarchy::vtkHistogramHierarchy()
   : Internal(new Internals)
@@ -491,6 +536,41 @@ const char* vtkHistogramHierarchy::GetOperation(int index) const
 vtkStringArray* vtkHistogramHierarchy::GetOperationErrors()
 {
   return this->Internal->Errors;
+}
+
+void vtkHistogramHierarchy::AddHighlightRegion(int region)
+{
+  this->Internal->Highlight.push_back(region);
+  this->Modified();
+}
+
+void vtkHistogramHierarchy::ClearHighlightRegions()
+{
+  if (!this->Internal->Highlight.empty())
+  {
+    this->Internal->Highlight.clear();
+    this->Modified();
+  }
+}
+
+vtkDoubleArray* vtkHistogramHierarchy::GetHistogramAxes()
+{
+  return this->Internal->HistogramAxes;
+}
+
+vtkDoubleArray* vtkHistogramHierarchy::GetHistogramCounts()
+{
+  return this->Internal->HistogramCounts;
+}
+
+vtkIntArray* vtkHistogramHierarchy::GetHistogramRegions()
+{
+  return this->Internal->HistogramRegions;
+}
+
+vtkDoubleArray* vtkHistogramHierarchy::GetRegionSummary()
+{
+  return this->Internal->RegionSummary;
 }
 
 //------------------------------------------------------------------------------
@@ -804,7 +884,12 @@ int vtkHistogramHierarchy::RequestData(
   {
     const std::int32_t r = exploration.regionOfCell()[c];
     const auto& color = exploration.color(r);
-    const double alpha = exploration.isVisible(r) ? exploration.opacity(r) : 0.0;
+    double alpha = exploration.isVisible(r) ? exploration.opacity(r) : 0.0;
+    if (!in.Highlight.empty() && alpha > 0.0)
+    {
+      const bool lit = std::find(in.Highlight.begin(), in.Highlight.end(), r) != in.Highlight.end();
+      alpha = lit ? 1.0 : 0.12 * alpha;
+    }
     for (int i = 0; i < 3; ++i)
     {
       rgbaOfCell[c][i] = static_cast<unsigned char>(std::lround(255.0 * color[i]));
@@ -846,6 +931,8 @@ int vtkHistogramHierarchy::RequestData(
   }
   volume->GetFieldData()->AddArray(in.Errors);
   (void)request;
+
+  fillSummaries(in, exploration);
 
   // Ports 1-3 hold the same data on every rank; only rank 0 outputs them so
   // parallel displays and fetches see one copy.

@@ -28,6 +28,12 @@
 #include <string> // for std::string
 #include <vector> // for std::vector
 
+namespace gve
+{
+class Exploration;
+}
+class vtkDoubleArray;
+class vtkIntArray;
 class vtkStringArray;
 
 class VTKHISTOGRAMHIERARCHY_EXPORT vtkHistogramHierarchy : public vtkImageAlgorithm
@@ -89,8 +95,29 @@ public:
   const char* GetOperation(int index) const;
   ///@}
 
+  ///@{
+  /// Temporarily emphasise regions (paper Sec. 8): while set, these visible
+  /// regions are opaque in RegionColor and the other visible ones faint.
+  /// Not part of the exploration state; changing it only relabels.
+  void AddHighlightRegion(int region);
+  void ClearHighlightRegions();
+  ///@}
+
   /// Messages of the operation lines the last update could not apply.
   vtkStringArray* GetOperationErrors();
+
+  ///@{
+  /// Small summaries for client-side widgets (information-only properties,
+  /// so they reach a remote client without fetching whole outputs).
+  /// HistogramAxes: nx, ny, x origin, x bin width, y origin, y bin width,
+  /// counted voxels. HistogramCounts and HistogramRegions: per bin, x
+  /// fastest. RegionSummary: per current region, in id order, the 7 values
+  /// id, visible, r, g, b, opacity, voxel count.
+  vtkDoubleArray* GetHistogramAxes();
+  vtkDoubleArray* GetHistogramCounts();
+  vtkIntArray* GetHistogramRegions();
+  vtkDoubleArray* GetRegionSummary();
+  ///@}
 
   /// How often the histogram, cells and hierarchy were computed: exploration
   /// changes must leave it alone.
@@ -125,5 +152,6 @@ private:
   void AnalysisModified();
 
   struct Internals;
+  static void fillSummaries(Internals& in, const gve::Exploration& exploration);
   std::unique_ptr<Internals> Internal;
 };

@@ -21,7 +21,7 @@ view.ViewSize = [400, 400]
 view.OrientationAxesVisibility = 0
 view.Background = [1, 1, 1]
 view.UseColorPaletteForBackground = 0
-gve.show_regions(h, view)
+gve.show_regions(h, view, shade=True)
 view.CameraPosition = [1, -1, 0.6]
 view.CameraFocalPoint = [0, 0, 0]
 view.CameraViewUp = [0, 0, 1]
@@ -45,7 +45,7 @@ def orange_pixels(path):
 
 before = orange_pixels(volume_png)
 h.Operations = ["delete 0", "delete 7", "delete 1"]
-gve.show_regions(h, view)
+gve.show_regions(h, view, shade=True)
 Render(view)
 deleted_png = os.path.join(out, "EngineMetalDeleted.png")
 SaveScreenshot(deleted_png, view)

@@ -1,0 +1,19 @@
+# Client-side Qt parts, built only when ParaView has Qt (see the top level).
+paraview_plugin_add_dock_window(
+  CLASS_NAME pqHistogramExplorerDock
+  DOCK_AREA Right
+  INTERFACES dock_interfaces
+  SOURCES dock_sources)
+
+set(widget_sources
+  "${CMAKE_CURRENT_SOURCE_DIR}/pqHistogramCellsView.cxx"
+  "${CMAKE_CURRENT_SOURCE_DIR}/pqHistogramCellsView.h"
+  "${CMAKE_CURRENT_SOURCE_DIR}/pqHistogramExplorerDock.cxx"
+  "${CMAKE_CURRENT_SOURCE_DIR}/pqHistogramExplorerDock.h"
+  "${CMAKE_CURRENT_SOURCE_DIR}/pqHistogramHierarchySnapshot.cxx"
+  "${CMAKE_CURRENT_SOURCE_DIR}/pqHistogramHierarchySnapshot.h"
+  "${CMAKE_CURRENT_SOURCE_DIR}/pqRegionRendering.cxx"
+  "${CMAKE_CURRENT_SOURCE_DIR}/pqRegionRendering.h")
+
+set(interfaces ${interfaces} ${dock_interfaces} PARENT_SCOPE)
+set(sources ${sources} ${dock_sources} ${widget_sources} PARENT_SCOPE)

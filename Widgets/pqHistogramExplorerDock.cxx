@@ -1,0 +1,597 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "pqHistogramExplorerDock.h"
+
+#include "pqHistogramCellsView.h"
+#include "pqHistogramHierarchySnapshot.h"
+#include "pqRegionRendering.h"
+
+#include "pqActiveObjects.h"
+#include "pqApplicationCore.h"
+#include "pqPipelineSource.h"
+#include "pqServerManagerModel.h"
+#include "pqUndoStack.h"
+#include "pqView.h"
+
+#include "vtkSMPropertyHelper.h"
+#include "vtkSMProxy.h"
+#include "vtkSMTrace.h"
+
+#include <QCheckBox>
+#include <QColorDialog>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QPushButton>
+#include <QSlider>
+#include <QSpinBox>
+#include <QSplitter>
+#include <QTableWidget>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace
+{
+enum Columns
+{
+  ColorColumn,
+  RegionColumn,
+  VisibleColumn,
+  OpacityColumn,
+  VoxelsColumn,
+  ShareColumn,
+  ColumnCount
+};
+
+bool isHierarchy(pqPipelineSource* source)
+{
+  return source && source->getProxy() &&
+         QString(source->getProxy()->GetXMLName()) == "HistogramHierarchy";
+}
+
+QIcon swatch(const QColor& color)
+{
+  QPixmap p(16, 16);
+  p.fill(color);
+  return QIcon(p);
+}
+}
+
+pqHistogramExplorerDock::pqHistogramExplorerDock(const QString& title, QWidget* parent)
+  : Superclass(title, parent)
+{
+  this->build();
+}
+
+pqHistogramExplorerDock::pqHistogramExplorerDock(QWidget* parent, Qt::WindowFlags flags)
+  : Superclass(parent, flags)
+{
+  this->build();
+}
+
+pqHistogramExplorerDock::~pqHistogramExplorerDock() = default;
+
+void pqHistogramExplorerDock::build()
+{
+  this->setWindowTitle(tr("Histogram Explorer"));
+  this->setObjectName("HistogramExplorerDock");
+  auto* body = new QWidget(this);
+  auto* layout = new QVBoxLayout(body);
+  layout->setContentsMargins(4, 4, 4, 4);
+
+  this->Title = new QLabel(tr("No Histogram Hierarchy filter"), body);
+  this->Title->setObjectName("TitleLabel");
+  layout->addWidget(this->Title);
+
+  auto* splitter = new QSplitter(Qt::Vertical, body);
+  this->CellsView = new pqHistogramCellsView(splitter);
+  this->RegionTable = new QTableWidget(0, ColumnCount, splitter);
+  this->RegionTable->setObjectName("RegionTable");
+  this->RegionTable->setHorizontalHeaderLabels(
+    { tr("Colour"), tr("Region"), tr("Visible"), tr("Opacity"), tr("Voxels"), tr("Share") });
+  this->RegionTable->verticalHeader()->hide();
+  this->RegionTable->setSelectionBehavior(QAbstractItemView::SelectRows);
+  this->RegionTable->setSelectionMode(QAbstractItemView::ExtendedSelection);
+  this->RegionTable->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  this->RegionTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  this->RegionTable->horizontalHeader()->setSectionResizeMode(OpacityColumn, QHeaderView::Stretch);
+  splitter->setStretchFactor(0, 3);
+  splitter->setStretchFactor(1, 2);
+  layout->addWidget(splitter, 1);
+
+  auto* buttons = new QGridLayout();
+  auto addButton = [&](const QString& name, const QString& text, const QString& tip, int row,
+                     int column, void (pqHistogramExplorerDock::*slot)())
+  {
+    auto* b = new QPushButton(text, body);
+    b->setObjectName(name);
+    b->setToolTip(tip);
+    buttons->addWidget(b, row, column);
+    QObject::connect(b, &QPushButton::clicked, this, slot);
+    return b;
+  };
+  addButton("SplitButton", tr("Split"), tr("Undo the latest join into each selected region"), 0, 0,
+    &pqHistogramExplorerDock::splitSelected);
+  addButton("JoinButton", tr("Join"), tr("Redo the latest split of each selected region"), 0, 1,
+    &pqHistogramExplorerDock::joinSelected);
+  addButton("DeleteButton", tr("Delete"), tr("Hide the selected regions"), 0, 2,
+    &pqHistogramExplorerDock::deleteSelected);
+  addButton("RestoreButton", tr("Restore"), tr("Show the selected deleted regions again"), 0, 3,
+    &pqHistogramExplorerDock::restoreSelected);
+  this->UndoButton = addButton("UndoButton", tr("Undo"), tr("Take back the last operation"), 1, 0,
+    &pqHistogramExplorerDock::undo);
+  this->RedoButton = addButton("RedoButton", tr("Redo"),
+    tr("Apply the last undone operation again"), 1, 1, &pqHistogramExplorerDock::redo);
+  addButton("ResetButton", tr("Reset"), tr("Back to the initial k regions"), 1, 2,
+    &pqHistogramExplorerDock::reset);
+  this->HighlightButton = new QPushButton(tr("Highlight"), body);
+  this->HighlightButton->setObjectName("HighlightButton");
+  this->HighlightButton->setCheckable(true);
+  this->HighlightButton->setToolTip(
+    tr("While on, the selected regions are opaque and the others faint (not an operation)"));
+  buttons->addWidget(this->HighlightButton, 1, 3);
+  QObject::connect(
+    this->HighlightButton, &QPushButton::toggled, this, &pqHistogramExplorerDock::setHighlight);
+  layout->addLayout(buttons);
+
+  auto* kRow = new QHBoxLayout();
+  kRow->addWidget(new QLabel(tr("Initial regions (k):"), body));
+  this->RegionCount = new QSpinBox(body);
+  this->RegionCount->setObjectName("RegionCountSpinBox");
+  this->RegionCount->setRange(1, 64);
+  this->RegionCount->setValue(6);
+  this->RegionCount->setKeyboardTracking(false);
+  this->RegionCount->setToolTip(tr("Changing k restarts the exploration from the new k regions"));
+  kRow->addWidget(this->RegionCount);
+  kRow->addStretch(1);
+  layout->addLayout(kRow);
+  QObject::connect(this->RegionCount, QOverload<int>::of(&QSpinBox::valueChanged), this,
+    &pqHistogramExplorerDock::onNumberOfRegionsEdited);
+
+  this->Status = new QLabel(body);
+  this->Status->setObjectName("StatusLabel");
+  this->Status->setWordWrap(true);
+  layout->addWidget(this->Status);
+  this->setWidget(body);
+
+  QObject::connect(this->CellsView, &pqHistogramCellsView::selectionChanged, this,
+    &pqHistogramExplorerDock::setSelectedRegions);
+  QObject::connect(this->RegionTable, &QTableWidget::itemSelectionChanged, this,
+    &pqHistogramExplorerDock::onRegionTableSelectionChanged);
+  QObject::connect(this->RegionTable, &QTableWidget::cellChanged, this,
+    &pqHistogramExplorerDock::onRegionTableItemChanged);
+  QObject::connect(&pqActiveObjects::instance(), &pqActiveObjects::sourceChanged, this,
+    &pqHistogramExplorerDock::onActiveSourceChanged);
+  QObject::connect(pqApplicationCore::instance()->getServerManagerModel(),
+    &pqServerManagerModel::sourceAdded, this, &pqHistogramExplorerDock::onSourceAdded);
+  this->onActiveSourceChanged(pqActiveObjects::instance().activeSource());
+  this->updateStatus();
+}
+
+pqPipelineSource* pqHistogramExplorerDock::hierarchy() const
+{
+  return this->Hierarchy;
+}
+
+void pqHistogramExplorerDock::onActiveSourceChanged(pqPipelineSource* source)
+{
+  // Keep showing the last filter while other objects are active, so the
+  // dock stays usable while the user clicks around the pipeline.
+  if (isHierarchy(source))
+  {
+    this->setHierarchy(source);
+  }
+}
+
+void pqHistogramExplorerDock::onSourceAdded(pqPipelineSource* source)
+{
+  if (isHierarchy(source))
+  {
+    // Set up the region rendering once, when the filter is first applied.
+    this->AwaitingFirstUpdate.push_back(source);
+    QObject::connect(source, QOverload<pqPipelineSource*>::of(&pqPipelineSource::dataUpdated), this,
+      &pqHistogramExplorerDock::onDataUpdated);
+  }
+}
+
+void pqHistogramExplorerDock::onDataUpdated(pqPipelineSource* source)
+{
+  const int index = this->AwaitingFirstUpdate.indexOf(source);
+  if (source && index >= 0)
+  {
+    this->AwaitingFirstUpdate.removeAt(index);
+    pqRegionRendering::show(source, pqActiveObjects::instance().activeView());
+  }
+  if (source == this->Hierarchy)
+  {
+    this->refresh();
+  }
+}
+
+void pqHistogramExplorerDock::setHierarchy(pqPipelineSource* source)
+{
+  if (source == this->Hierarchy)
+  {
+    return;
+  }
+  if (this->Hierarchy)
+  {
+    QObject::disconnect(this->Hierarchy, nullptr, this, nullptr);
+  }
+  this->Hierarchy = source;
+  this->Selection.clear();
+  this->RedoLines.clear();
+  if (source)
+  {
+    QObject::connect(source, QOverload<pqPipelineSource*>::of(&pqPipelineSource::dataUpdated), this,
+      &pqHistogramExplorerDock::onDataUpdated, Qt::UniqueConnection);
+  }
+  this->refresh();
+}
+
+void pqHistogramExplorerDock::refresh()
+{
+  this->Updating = true;
+  pqHistogramHierarchySnapshot snapshot;
+  if (this->Hierarchy)
+  {
+    vtkSMProxy* proxy = this->Hierarchy->getProxy();
+    snapshot = pqHistogramHierarchySnapshot::fromProxy(proxy);
+    this->Title->setText(tr("<b>%1</b>").arg(this->Hierarchy->getSMName().toHtmlEscaped()));
+    const bool gradient = vtkSMPropertyHelper(proxy, "SecondAxis").GetAsInt() == 0;
+    const QString scalars = vtkSMPropertyHelper(proxy, "Scalars").GetAsString(4);
+    const QString second = vtkSMPropertyHelper(proxy, "SecondArray").GetAsString(4);
+    this->CellsView->setAxisTitles(scalars.isEmpty() ? tr("Scalar value") : scalars,
+      gradient ? tr("Gradient magnitude") : second);
+    this->RegionCount->setValue(vtkSMPropertyHelper(proxy, "NumberOfRegions").GetAsInt());
+  }
+  else
+  {
+    this->Title->setText(tr("No Histogram Hierarchy filter"));
+  }
+  this->CellsView->setSnapshot(snapshot);
+  QSet<int> kept;
+  for (int r : this->Selection)
+  {
+    if (snapshot.region(r))
+    {
+      kept.insert(r);
+    }
+  }
+  this->Selection = kept;
+  this->CellsView->setSelection(kept);
+  this->rebuildRegionTable();
+  this->updateStatus();
+  this->Updating = false;
+}
+
+void pqHistogramExplorerDock::rebuildRegionTable()
+{
+  const bool wasUpdating = this->Updating;
+  this->Updating = true;
+  pqHistogramHierarchySnapshot snapshot =
+    this->Hierarchy ? pqHistogramHierarchySnapshot::fromProxy(this->Hierarchy->getProxy())
+                    : pqHistogramHierarchySnapshot();
+  auto* table = this->RegionTable;
+  table->clearContents();
+  table->setRowCount(snapshot.RegionList.size());
+  int row = 0;
+  for (const auto& r : snapshot.RegionList)
+  {
+    auto* colorButton = new QToolButton(table);
+    colorButton->setObjectName(QString("ColorButton%1").arg(r.Id));
+    colorButton->setIcon(swatch(r.Color));
+    colorButton->setToolTip(tr("Change the colour of region %1").arg(r.Id));
+    const int id = r.Id;
+    QObject::connect(
+      colorButton, &QToolButton::clicked, this, [this, id]() { this->chooseColor(id); });
+    table->setCellWidget(row, ColorColumn, colorButton);
+
+    auto* idItem = new QTableWidgetItem(QString::number(r.Id));
+    idItem->setData(Qt::UserRole, r.Id);
+    table->setItem(row, RegionColumn, idItem);
+    auto* visible = new QTableWidgetItem();
+    visible->setFlags(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable | Qt::ItemIsSelectable);
+    visible->setCheckState(r.Visible ? Qt::Checked : Qt::Unchecked);
+    table->setItem(row, VisibleColumn, visible);
+
+    auto* slider = new QSlider(Qt::Horizontal, table);
+    slider->setObjectName(QString("OpacitySlider%1").arg(r.Id));
+    slider->setRange(0, 100);
+    slider->setValue(static_cast<int>(std::lround(r.Opacity * 100)));
+    slider->setToolTip(tr("Opacity of region %1").arg(r.Id));
+    QObject::connect(slider, &QSlider::sliderReleased, this,
+      [this, id, slider]() { this->setOpacity(id, slider->value() / 100.0); });
+    table->setCellWidget(row, OpacityColumn, slider);
+
+    table->setItem(row, VoxelsColumn,
+      new QTableWidgetItem(QString::number(static_cast<qlonglong>(r.VoxelCount))));
+    const double share =
+      snapshot.TotalVoxels > 0 ? 100.0 * r.VoxelCount / snapshot.TotalVoxels : 0.0;
+    table->setItem(row, ShareColumn,
+      new QTableWidgetItem(QString::number(share, 'f', share < 1 ? 2 : 1) + " %"));
+    if (this->Selection.contains(r.Id))
+    {
+      table->selectRow(row);
+    }
+    ++row;
+  }
+  this->Updating = wasUpdating;
+}
+
+void pqHistogramExplorerDock::updateStatus()
+{
+  const QStringList ops = this->operations();
+  int regions = 0, deleted = 0;
+  if (this->Hierarchy)
+  {
+    const auto s = pqHistogramHierarchySnapshot::fromProxy(this->Hierarchy->getProxy());
+    regions = s.RegionList.size();
+    for (const auto& r : s.RegionList)
+    {
+      deleted += r.Visible ? 0 : 1;
+    }
+  }
+  QStringList selected;
+  QList<int> sorted = this->Selection.values();
+  std::sort(sorted.begin(), sorted.end());
+  for (int r : sorted)
+  {
+    selected << QString::number(r);
+  }
+  this->Status->setText(tr("%1 regions, %2 deleted; %3 operations; selected: %4")
+                          .arg(regions)
+                          .arg(deleted)
+                          .arg(ops.size())
+                          .arg(selected.isEmpty() ? tr("none") : selected.join(" ")));
+  this->UndoButton->setEnabled(!ops.isEmpty());
+  this->RedoButton->setEnabled(!this->RedoLines.isEmpty());
+}
+
+void pqHistogramExplorerDock::setSelectedRegions(const QSet<int>& regions)
+{
+  this->Selection = regions;
+  this->CellsView->setSelection(regions);
+  const bool wasUpdating = this->Updating;
+  this->Updating = true;
+  this->RegionTable->clearSelection();
+  for (int row = 0; row < this->RegionTable->rowCount(); ++row)
+  {
+    auto* item = this->RegionTable->item(row, RegionColumn);
+    if (item && regions.contains(item->data(Qt::UserRole).toInt()))
+    {
+      this->RegionTable->selectionModel()->select(this->RegionTable->model()->index(row, 0),
+        QItemSelectionModel::Select | QItemSelectionModel::Rows);
+    }
+  }
+  this->Updating = wasUpdating;
+  if (this->HighlightButton->isChecked())
+  {
+    this->pushHighlight();
+  }
+  this->updateStatus();
+}
+
+void pqHistogramExplorerDock::onRegionTableSelectionChanged()
+{
+  if (this->Updating)
+  {
+    return;
+  }
+  QSet<int> regions;
+  for (auto* item : this->RegionTable->selectedItems())
+  {
+    if (item->column() == RegionColumn)
+    {
+      regions.insert(item->data(Qt::UserRole).toInt());
+    }
+  }
+  this->setSelectedRegions(regions);
+}
+
+void pqHistogramExplorerDock::onRegionTableItemChanged(int row, int column)
+{
+  if (this->Updating || column != VisibleColumn)
+  {
+    return;
+  }
+  const int id = this->RegionTable->item(row, RegionColumn)->data(Qt::UserRole).toInt();
+  const bool visible = this->RegionTable->item(row, VisibleColumn)->checkState() == Qt::Checked;
+  QStringList ops = this->operations();
+  ops << QString("%1 %2").arg(visible ? "restore" : "delete").arg(id);
+  this->commit(ops, visible ? tr("Restore Region") : tr("Delete Region"));
+}
+
+QStringList pqHistogramExplorerDock::operations() const
+{
+  QStringList ops;
+  if (this->Hierarchy)
+  {
+    vtkSMPropertyHelper helper(this->Hierarchy->getProxy(), "Operations");
+    for (unsigned int i = 0; i < helper.GetNumberOfElements(); ++i)
+    {
+      ops << helper.GetAsString(i);
+    }
+  }
+  return ops;
+}
+
+void pqHistogramExplorerDock::commit(
+  const QStringList& operations, const QString& undoLabel, int numberOfRegions)
+{
+  if (!this->Hierarchy)
+  {
+    return;
+  }
+  vtkSMProxy* proxy = this->Hierarchy->getProxy();
+  {
+    pqScopedUndoSet undo(undoLabel);
+    SM_SCOPED_TRACE(PropertiesModified).arg("proxy", proxy);
+    std::vector<std::string> lines;
+    for (const QString& op : operations)
+    {
+      lines.push_back(op.toStdString());
+    }
+    vtkSMPropertyHelper helper(proxy, "Operations");
+    helper.SetNumberOfElements(static_cast<unsigned int>(lines.size()));
+    for (unsigned int i = 0; i < lines.size(); ++i)
+    {
+      helper.Set(i, lines[i].c_str());
+    }
+    if (numberOfRegions > 0)
+    {
+      vtkSMPropertyHelper(proxy, "NumberOfRegions").Set(numberOfRegions);
+    }
+    proxy->UpdateVTKObjects();
+  }
+  // Exploration changes take effect at once; no Apply needed.
+  this->Hierarchy->updatePipeline();
+  this->Hierarchy->setModifiedState(pqProxy::UNMODIFIED);
+  pqApplicationCore::instance()->render();
+  this->refresh();
+}
+
+void pqHistogramExplorerDock::applyToSelection(const QString& verb, const QString& undoLabel)
+{
+  if (this->Selection.isEmpty())
+  {
+    this->Status->setText(
+      tr("Select a region first: click a cell in the histogram or a row in the table."));
+    return;
+  }
+  QList<int> sorted = this->Selection.values();
+  std::sort(sorted.begin(), sorted.end());
+  QStringList ops = this->operations();
+  for (int r : sorted)
+  {
+    ops << QString("%1 %2").arg(verb).arg(r);
+  }
+  this->RedoLines.clear();
+  this->commit(ops, undoLabel);
+}
+
+void pqHistogramExplorerDock::splitSelected()
+{
+  this->applyToSelection("split", tr("Split Region"));
+}
+
+void pqHistogramExplorerDock::joinSelected()
+{
+  this->applyToSelection("join", tr("Join Region"));
+}
+
+void pqHistogramExplorerDock::deleteSelected()
+{
+  this->applyToSelection("delete", tr("Delete Region"));
+}
+
+void pqHistogramExplorerDock::restoreSelected()
+{
+  this->applyToSelection("restore", tr("Restore Region"));
+}
+
+void pqHistogramExplorerDock::undo()
+{
+  QStringList ops = this->operations();
+  if (ops.isEmpty())
+  {
+    return;
+  }
+  this->RedoLines.push_back(ops.takeLast());
+  this->commit(ops, tr("Undo Exploration Step"));
+}
+
+void pqHistogramExplorerDock::redo()
+{
+  if (this->RedoLines.isEmpty())
+  {
+    return;
+  }
+  QStringList ops = this->operations();
+  ops << this->RedoLines.takeLast();
+  this->commit(ops, tr("Redo Exploration Step"));
+}
+
+void pqHistogramExplorerDock::reset()
+{
+  this->RedoLines.clear();
+  this->commit(QStringList(), tr("Reset Exploration"));
+}
+
+void pqHistogramExplorerDock::onNumberOfRegionsEdited()
+{
+  if (this->Updating || !this->Hierarchy)
+  {
+    return;
+  }
+  const int k = this->RegionCount->value();
+  if (k == vtkSMPropertyHelper(this->Hierarchy->getProxy(), "NumberOfRegions").GetAsInt())
+  {
+    return;
+  }
+  // Operations name regions of the old k-cut, so a new k starts afresh.
+  this->RedoLines.clear();
+  this->commit(QStringList(), tr("Change Number Of Regions"), k);
+}
+
+void pqHistogramExplorerDock::chooseColor(int region)
+{
+  const auto snapshot = pqHistogramHierarchySnapshot::fromProxy(
+    this->Hierarchy ? this->Hierarchy->getProxy() : nullptr);
+  const auto* r = snapshot.region(region);
+  const QColor color = QColorDialog::getColor(
+    r ? r->Color : QColor(Qt::white), this, tr("Colour of region %1").arg(region));
+  if (!color.isValid())
+  {
+    return;
+  }
+  QStringList ops = this->operations();
+  ops << QString("color %1 %2 %3 %4")
+           .arg(region)
+           .arg(color.redF(), 0, 'g', 4)
+           .arg(color.greenF(), 0, 'g', 4)
+           .arg(color.blueF(), 0, 'g', 4);
+  this->RedoLines.clear();
+  this->commit(ops, tr("Change Region Colour"));
+}
+
+void pqHistogramExplorerDock::setOpacity(int region, double opacity)
+{
+  QStringList ops = this->operations();
+  ops << QString("opacity %1 %2").arg(region).arg(opacity, 0, 'g', 3);
+  this->RedoLines.clear();
+  this->commit(ops, tr("Change Region Opacity"));
+}
+
+void pqHistogramExplorerDock::setHighlight(bool)
+{
+  this->pushHighlight();
+}
+
+void pqHistogramExplorerDock::pushHighlight()
+{
+  if (!this->Hierarchy)
+  {
+    return;
+  }
+  vtkSMProxy* proxy = this->Hierarchy->getProxy();
+  std::vector<int> regions;
+  if (this->HighlightButton->isChecked())
+  {
+    regions.assign(this->Selection.begin(), this->Selection.end());
+    std::sort(regions.begin(), regions.end());
+  }
+  vtkSMPropertyHelper helper(proxy, "HighlightRegions");
+  helper.SetNumberOfElements(static_cast<unsigned int>(regions.size()));
+  for (unsigned int i = 0; i < regions.size(); ++i)
+  {
+    helper.Set(i, regions[i]);
+  }
+  proxy->UpdateVTKObjects();
+  this->Hierarchy->updatePipeline();
+  this->Hierarchy->setModifiedState(pqProxy::UNMODIFIED);
+  pqApplicationCore::instance()->render();
+}

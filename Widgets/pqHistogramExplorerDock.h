@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <QDockWidget>
+#include <QList>
+#include <QPointer>
+#include <QSet>
+#include <QStringList>
+
+class pqHistogramCellsView;
+class pqPipelineSource;
+class QLabel;
+class QPushButton;
+class QSpinBox;
+class QTableWidget;
+
+/// The "Histogram Explorer" dock: the active Histogram Hierarchy's cells,
+/// its regions, and the exploration actions. Every action edits the
+/// filter's proxy properties (Operations, NumberOfRegions,
+/// HighlightRegions) inside an undo set, so Edit > Undo undoes it, a trace
+/// records it, and it works the same against a remote pvserver.
+class pqHistogramExplorerDock : public QDockWidget
+{
+  Q_OBJECT
+  typedef QDockWidget Superclass;
+
+public:
+  pqHistogramExplorerDock(const QString& title, QWidget* parent = nullptr);
+  pqHistogramExplorerDock(QWidget* parent = nullptr, Qt::WindowFlags flags = Qt::WindowFlags());
+  ~pqHistogramExplorerDock() override;
+
+  /// The filter the dock shows and drives (null when none).
+  pqPipelineSource* hierarchy() const;
+  QSet<int> selectedRegions() const { return this->Selection; }
+
+public Q_SLOTS:
+  void setHierarchy(pqPipelineSource* source);
+  void refresh();
+  void setSelectedRegions(const QSet<int>& regions);
+
+  void splitSelected();
+  void joinSelected();
+  void deleteSelected();
+  void restoreSelected();
+  void undo();
+  void redo();
+  void reset();
+  void setHighlight(bool on);
+
+private Q_SLOTS:
+  void onActiveSourceChanged(pqPipelineSource* source);
+  void onSourceAdded(pqPipelineSource* source);
+  void onDataUpdated(pqPipelineSource* source);
+  void onRegionTableSelectionChanged();
+  void onRegionTableItemChanged(int row, int column);
+  void onNumberOfRegionsEdited();
+
+private:
+  void build();
+  QStringList operations() const;
+  /// Sets Operations (and optionally k) as one undoable, traced change,
+  /// then updates the filter and the views.
+  void commit(const QStringList& operations, const QString& undoLabel, int numberOfRegions = -1);
+  void applyToSelection(const QString& verb, const QString& undoLabel);
+  void pushHighlight();
+  void rebuildRegionTable();
+  void updateStatus();
+  void chooseColor(int region);
+  void setOpacity(int region, double opacity);
+
+  QPointer<pqPipelineSource> Hierarchy;
+  QList<QPointer<pqPipelineSource>> AwaitingFirstUpdate;
+  QSet<int> Selection;
+  QStringList RedoLines;
+  bool Updating = false;
+
+  pqHistogramCellsView* CellsView = nullptr;
+  QTableWidget* RegionTable = nullptr;
+  QLabel* Title = nullptr;
+  QLabel* Status = nullptr;
+  QSpinBox* RegionCount = nullptr;
+  QPushButton* HighlightButton = nullptr;
+  QPushButton* UndoButton = nullptr;
+  QPushButton* RedoButton = nullptr;
+};
