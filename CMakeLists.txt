@@ -21,6 +21,7 @@ if (BUILD_TESTING)
 endif ()
 
 add_subdirectory(Plugin/Core)
+add_subdirectory(Tools/ExpatShim)
 add_subdirectory(Testing/Core)
 
 if (GVE_BUILD_PLUGIN)

@@ -13,9 +13,15 @@ paraview_add_plugin(GraphVolumeExplorer
   REQUIRED_ON_SERVER
   ${required_on_client}
   VERSION "${PROJECT_VERSION}"
-  MODULES GraphVolumeExplorer::HistogramHierarchy
-  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/HistogramHierarchy/vtk.module"
-  SERVER_MANAGER_XML "${PROJECT_SOURCE_DIR}/ServerManager/HistogramHierarchy.xml"
+  MODULES
+    GraphVolumeExplorer::HistogramHierarchy
+    GraphVolumeExplorer::InVesaliusReader
+  MODULE_FILES
+    "${CMAKE_CURRENT_SOURCE_DIR}/HistogramHierarchy/vtk.module"
+    "${CMAKE_CURRENT_SOURCE_DIR}/InVesaliusReader/vtk.module"
+  SERVER_MANAGER_XML
+    "${PROJECT_SOURCE_DIR}/ServerManager/HistogramHierarchy.xml"
+    "${PROJECT_SOURCE_DIR}/ServerManager/InVesaliusReader.xml"
   PYTHON_MODULES graph_volume_explorer.py
   UI_INTERFACES ${interfaces}
   SOURCES ${sources})

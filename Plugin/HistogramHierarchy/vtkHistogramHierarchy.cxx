@@ -15,6 +15,8 @@
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkInformationDoubleVectorKey.h"
+#include "vtkInformationInformationVectorKey.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkMultiProcessController.h"
@@ -228,6 +230,46 @@ std::vector<std::uint8_t> hiddenVoxels(vtkDataArray* ghosts)
     }
   }
   return hidden;
+}
+
+/// Stores ranges the filter already knows in the array's range cache
+/// (VTK's per-component and L2-norm keys), so that ParaView's data
+/// information, gathered after every update, does not rescan millions of
+/// voxels (slow in Debian's -O0 VTK: 1.4 s for a 7 M-voxel CT).
+void seedRanges(vtkDataArray* array, const std::vector<std::array<double, 2>>& components,
+  const std::array<double, 2>& norm)
+{
+  vtkInformation* info = array->GetInformation();
+  for (vtkInformationInformationVectorKey* key :
+    { vtkAbstractArray::PER_COMPONENT(), vtkAbstractArray::PER_FINITE_COMPONENT() })
+  {
+    vtkNew<vtkInformationVector> perComponent;
+    perComponent->SetNumberOfInformationObjects(static_cast<int>(components.size()));
+    for (std::size_t c = 0; c < components.size(); ++c)
+    {
+      perComponent->GetInformationObject(static_cast<int>(c))
+        ->Set(vtkDataArray::COMPONENT_RANGE(), components[c].data(), 2);
+    }
+    info->Set(key, perComponent);
+  }
+  info->Set(vtkDataArray::L2_NORM_RANGE(), norm.data(), 2);
+  info->Set(vtkDataArray::L2_NORM_FINITE_RANGE(), norm.data(), 2);
+}
+
+/// Range of values[i] over the i with present[i] set.
+std::array<double, 2> rangeOver(
+  const std::vector<std::uint8_t>& present, const std::vector<double>& values)
+{
+  std::array<double, 2> r{ { VTK_DOUBLE_MAX, VTK_DOUBLE_MIN } };
+  for (std::size_t i = 0; i < present.size(); ++i)
+  {
+    if (present[i])
+    {
+      r[0] = std::min(r[0], values[i]);
+      r[1] = std::max(r[1], values[i]);
+    }
+  }
+  return r;
 }
 
 template<typename T>
@@ -900,17 +942,63 @@ int vtkHistogramHierarchy::RequestData(
   rgba->SetName("RegionColor");
   rgba->SetNumberOfComponents(4);
   rgba->SetNumberOfTuples(static_cast<vtkIdType>(voxels));
+  // Which cells (last entry: excluded voxels) occur in this piece, to know
+  // the output arrays' ranges without another pass.
+  std::vector<std::uint8_t> present(cellCount + 1, 0);
   {
     const std::int32_t* cells = in.CellIds->GetPointer(0);
     auto* out = reinterpret_cast<std::array<unsigned char, 4>*>(rgba->GetPointer(0));
+    std::vector<std::vector<std::uint8_t>> seen(gve::workerCount());
     gve::parallelFor(0, voxels,
-      [&](std::size_t b, std::size_t e, unsigned)
+      [&](std::size_t b, std::size_t e, unsigned w)
       {
+        auto& mine = seen[w];
+        mine.assign(cellCount + 1, 0);
         for (std::size_t v = b; v < e; ++v)
         {
-          out[v] = rgbaOfCell[cells[v] < 0 ? cellCount : static_cast<std::size_t>(cells[v])];
+          const std::size_t c = cells[v] < 0 ? cellCount : static_cast<std::size_t>(cells[v]);
+          out[v] = rgbaOfCell[c];
+          mine[c] = 1;
         }
       });
+    for (const auto& mine : seen)
+    {
+      for (std::size_t c = 0; c < mine.size(); ++c)
+      {
+        present[c] |= mine.empty() ? 0 : mine[c];
+      }
+    }
+  }
+  std::vector<double> cellValue(cellCount + 1), regionValue(cellCount + 1);
+  std::vector<std::vector<double>> channel(4, std::vector<double>(cellCount + 1));
+  std::vector<double> norm(cellCount + 1);
+  for (std::size_t c = 0; c <= cellCount; ++c)
+  {
+    cellValue[c] = c < cellCount ? static_cast<double>(c) : -1.0;
+    regionValue[c] = c < cellCount ? exploration.regionOfCell()[c] : -1.0;
+    double n2 = 0.0;
+    for (int k = 0; k < 4; ++k)
+    {
+      channel[k][c] = rgbaOfCell[c][k];
+      n2 += channel[k][c] * channel[k][c];
+    }
+    norm[c] = std::sqrt(n2);
+  }
+  if (voxels > 0)
+  {
+    const auto regionRange = rangeOver(present, regionValue);
+    seedRanges(regionIds, { regionRange }, regionRange);
+    std::vector<std::array<double, 2>> channelRanges;
+    for (int k = 0; k < 4; ++k)
+    {
+      channelRanges.push_back(rangeOver(present, channel[k]));
+    }
+    seedRanges(rgba, channelRanges, rangeOver(present, norm));
+    if (stale)
+    {
+      const auto cellRange = rangeOver(present, cellValue);
+      seedRanges(in.CellIds, { cellRange }, cellRange);
+    }
   }
   this->UpdateProgress(0.95);
 

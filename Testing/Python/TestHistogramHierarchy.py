@@ -46,6 +46,27 @@ t.check_equal(dict(zip(ids.tolist(), counts.tolist())), {r["RegionId"]: r["Voxel
               "VoxelCount matches the labels")
 initial = labels.copy()
 
+
+def check_reported_ranges(label):
+    """The ranges ParaView reports (seeded by the filter) equal the data's."""
+    info = h.GetDataInformation(0).GetPointDataInformation()
+    data = gve.fetch(h, 0)
+    for name in ("RegionId", "CellId", "RegionColor"):
+        values = t.array(data, name).reshape(data.GetNumberOfPoints(), -1)
+        array_info = info.GetArrayInformation(name)
+        for c in range(values.shape[1]):
+            t.check_equal(tuple(array_info.GetComponentRange(c)),
+                          (float(values[:, c].min()), float(values[:, c].max())),
+                          "%s: %s component %d range" % (label, name, c))
+        if values.shape[1] > 1:
+            norms = numpy.sqrt((values.astype(float) ** 2).sum(axis=1))
+            reported = array_info.GetComponentRange(-1)
+            t.check(abs(reported[0] - norms.min()) < 1e-6 and abs(reported[1] - norms.max()) < 1e-6,
+                    "%s: %s magnitude range %r vs %r" % (label, name, reported, (norms.min(), norms.max())))
+
+
+check_reported_ranges("initial")
+
 # Split then join gives the same labels.
 target = max(rows, key=lambda r: r["VoxelCount"])["RegionId"]
 def analysis_count():
@@ -72,6 +93,8 @@ alpha = t.array(v, "RegionColor")[:, 3]
 t.check(numpy.all(alpha[initial == victim] == 0), "deleted region transparent")
 t.check(numpy.all(alpha[initial != victim] > 0), "others opaque")
 t.check(not [r for r in gve.region_table(h) if r["RegionId"] == victim][0]["Visible"], "deleted not visible")
+
+check_reported_ranges("after delete")
 
 # Colour and opacity reach the RGBA array.
 other = rows[1]["RegionId"]

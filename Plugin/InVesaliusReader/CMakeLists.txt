@@ -1,0 +1,3 @@
+vtk_module_add_module(GraphVolumeExplorer::InVesaliusReader
+  FORCE_STATIC
+  CLASSES vtkInVesaliusReader)

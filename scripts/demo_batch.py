@@ -1,0 +1,106 @@
+"""Offscreen demo: a short scripted exploration of a volume, with pictures.
+
+    scripts/gve-launch pvbatch scripts/demo_batch.py VOLUME OUTPUT_DIR
+
+Writes, for each step, OUTPUT_DIR/NN-step-volume.png and -histogram.png,
+then regions.csv, and prints the time of every stage."""
+import csv
+import os
+import sys
+import time
+
+from paraview.simple import *
+
+volume_path, out = sys.argv[1], sys.argv[2]
+os.makedirs(out, exist_ok=True)
+LoadPlugin(os.environ["GVE_PLUGIN"], remote=False, ns=globals())
+import graph_volume_explorer as gve
+
+timings = []
+
+
+def timed(label, fn):
+    start = time.perf_counter()
+    result = fn()
+    timings.append((label, time.perf_counter() - start))
+    return result
+
+
+def open_volume(path):
+    if os.path.isdir(path):
+        return DICOMReaderdirectory(FileName=path)
+    reader = OpenDataFile(path)
+    if reader is None:
+        sys.exit("ParaView cannot open %s" % path)
+    return reader
+
+
+reader = open_volume(volume_path)
+timed("read volume", reader.UpdatePipeline)
+info = reader.GetDataInformation()
+print("volume: %s, %d voxels, extent %s" % (volume_path, info.GetNumberOfPoints(), info.GetExtent()))
+
+hierarchy = HistogramHierarchy(Input=reader)
+timed("histogram, cells and hierarchy", hierarchy.UpdatePipeline)
+
+view = CreateView("RenderView")
+view.ViewSize = [800, 800]
+view.OrientationAxesVisibility = 0
+view.Background = [1, 1, 1]
+view.UseColorPaletteForBackground = 0
+display = gve.show_regions(hierarchy, view)
+view.CameraPosition = [0.0, -1.0, 0.35]
+view.CameraFocalPoint = [0.0, 0.0, 0.0]
+view.CameraViewUp = [0.0, 0.0, 1.0]
+view.ResetCamera()
+
+
+def regions_by_value():
+    return sorted(gve.region_table(hierarchy), key=lambda r: r["MaxValue"][0])
+
+
+# The scripted exploration, decided from the regions rather than fixed ids,
+# so it works on any volume: the background is the region with the most
+# voxels; "noise" also takes regions whose peak lies within 10 % of the value
+# range above the background's; the dense structures are those whose peak
+# lies above 30 % of the way from the background to the densest peak.
+rows = regions_by_value()
+background = max(rows, key=lambda r: r["VoxelCount"])
+low, high = background["MaxValue"][0], max(r["MaxValue"][0] for r in rows)
+noise = [r["RegionId"] for r in rows
+         if r is background or r["MaxValue"][0] <= low + 0.10 * (high - low)]
+light = [r["RegionId"] for r in rows
+         if r["RegionId"] not in noise and r["MaxValue"][0] < low + 0.30 * (high - low)]
+steps = [
+    ("initial", [], False),
+    ("noise-removed", ["delete %d" % r for r in noise], True),
+    ("dense-structures", ["delete %d" % r for r in light], True),
+]
+
+operations = []
+for index, (name, lines, shade) in enumerate(steps):
+    operations += lines
+    gve.set_operations(hierarchy, operations)
+    timed("step %s: relabel (%d operations)" % (name, len(operations)), hierarchy.UpdatePipeline)
+    display.Shade = 1 if shade else 0
+    stem = os.path.join(out, "%02d-%s" % (index + 1, name))
+    timed("step %s: render" % name, lambda: Render(view))
+    SaveScreenshot(stem + "-volume.png", view)
+    gve.save_histogram_png(hierarchy, stem + "-histogram.png")
+    print("step %d %-17s operations: %s" % (index + 1, name, "; ".join(lines) or "(none)"))
+
+with open(os.path.join(out, "regions.csv"), "w", newline="") as f:
+    writer = csv.writer(f)
+    writer.writerow(["RegionId", "Visible", "Red", "Green", "Blue", "Opacity", "VoxelCount",
+                     "PeakScalar", "PeakSecond"])
+    for r in gve.region_table(hierarchy):
+        writer.writerow([r["RegionId"], int(r["Visible"])] + ["%.3f" % c for c in r["Color"]] +
+                        ["%.3f" % r["Opacity"], r["VoxelCount"],
+                         "%.6g" % r["MaxValue"][0], "%.6g" % r["MaxValue"][1]])
+with open(os.path.join(out, "operations.txt"), "w") as f:
+    f.write("\n".join(operations) + "\n")
+
+print("\nstage timings (pvbatch, this machine):")
+for label, seconds in timings:
+    print("  %-48s %8.3f s" % (label, seconds))
+print("\nwrote %s" % out)

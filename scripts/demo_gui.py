@@ -1,0 +1,18 @@
+"""Started by scripts/demo.sh inside the ParaView GUI: opens the volume,
+applies Histogram Hierarchy; the Histogram Explorer dock then shows the
+cells and sets up the region rendering."""
+import os
+
+from paraview.simple import *
+
+path = os.environ["GVE_DEMO_VOLUME"]
+reader = DICOMReaderdirectory(FileName=path) if os.path.isdir(path) else OpenDataFile(path)
+hierarchy = HistogramHierarchy(Input=reader)
+SetActiveSource(hierarchy)
+Show(hierarchy)
+view = GetActiveViewOrCreate("RenderView")
+view.CameraPosition = [0.0, -1.0, 0.35]
+view.CameraFocalPoint = [0.0, 0.0, 0.0]
+view.CameraViewUp = [0.0, 0.0, 1.0]
+view.ResetCamera()
+Render()
