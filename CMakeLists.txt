@@ -54,5 +54,8 @@ if (GVE_BUILD_PLUGIN)
 
   if (BUILD_TESTING)
     add_subdirectory(Testing/Python)
+    if (GVE_WITH_WIDGETS)
+      add_subdirectory(Testing/GUI)
+    endif ()
   endif ()
 endif ()

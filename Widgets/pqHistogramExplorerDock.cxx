@@ -78,7 +78,10 @@ void pqHistogramExplorerDock::build()
 {
   this->setWindowTitle(tr("Histogram Explorer"));
   this->setObjectName("HistogramExplorerDock");
+  // Stable object names: GUI tests (ParaView's XML playback) address
+  // widgets by path, e.g. pqClientMainWindow/pqHistogramExplorerDock/Body/...
   auto* body = new QWidget(this);
+  body->setObjectName("Body");
   auto* layout = new QVBoxLayout(body);
   layout->setContentsMargins(4, 4, 4, 4);
 
@@ -87,6 +90,7 @@ void pqHistogramExplorerDock::build()
   layout->addWidget(this->Title);
 
   auto* splitter = new QSplitter(Qt::Vertical, body);
+  splitter->setObjectName("Splitter");
   this->CellsView = new pqHistogramCellsView(splitter);
   this->RegionTable = new QTableWidget(0, ColumnCount, splitter);
   this->RegionTable->setObjectName("RegionTable");

@@ -35,7 +35,7 @@ def open_volume(path):
     return reader
 
 
-reader = open_volume(volume_path)
+reader = timed("open volume (reads the header, or all of an .inv3)", lambda: open_volume(volume_path))
 timed("read volume", reader.UpdatePipeline)
 info = reader.GetDataInformation()
 print("volume: %s, %d voxels, extent %s" % (volume_path, info.GetNumberOfPoints(), info.GetExtent()))
@@ -61,12 +61,13 @@ def regions_by_value():
 
 # The scripted exploration, decided from the regions rather than fixed ids,
 # so it works on any volume: the background is the region with the most
-# voxels; "noise" also takes regions whose peak lies within 10 % of the value
-# range above the background's; the dense structures are those whose peak
-# lies above 30 % of the way from the background to the densest peak.
+# voxels; "noise" also takes regions whose peak lies within 10 % of the way
+# from the background's peak to the data maximum; the dense structures are
+# those whose peak lies above 30 % of that way.
 rows = regions_by_value()
 background = max(rows, key=lambda r: r["VoxelCount"])
-low, high = background["MaxValue"][0], max(r["MaxValue"][0] for r in rows)
+scalars = reader.GetDataInformation().GetPointDataInformation().GetArrayInformation(0)
+low, high = background["MaxValue"][0], scalars.GetComponentRange(0)[1]
 noise = [r["RegionId"] for r in rows
          if r is background or r["MaxValue"][0] <= low + 0.10 * (high - low)]
 light = [r["RegionId"] for r in rows
