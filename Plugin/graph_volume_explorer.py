@@ -122,7 +122,7 @@ def apply_operations(hierarchy, *lines):
 def histogram_rgb(hierarchy):
     """The coloured histogram as an (ny, nx, 3) uint8 numpy array, row 0 at
     the top (highest second-axis value): each bin in its region's colour,
-    brighter where log(count) is higher, deleted regions grey, empty bins
+    stronger where log(count) is higher, deleted regions grey, empty bins
     white and a dark line where two regions meet, as in the paper's figures."""
     import numpy
     from vtkmodules.util.numpy_support import vtk_to_numpy
@@ -135,7 +135,9 @@ def histogram_rgb(hierarchy):
     shade = numpy.log1p(count)
     if shade.max() > 0:
         shade /= shade.max()
-    rgb = rgba[..., :3] * (0.45 + 0.55 * shade[..., None])
+    # Sparse bins fade towards white, so stray voxels do not darken the cells.
+    f = (0.3 + 0.7 * shade)[..., None]
+    rgb = 255.0 * (1.0 - f) + rgba[..., :3] * f
     rgb[count == 0] = 255.0
     border = numpy.zeros(region.shape, dtype=bool)
     for axis in (0, 1):

@@ -92,18 +92,19 @@ void pqHistogramCellsView::rebuildImage()
         line[i] = qRgb(255, 255, 255);
         continue;
       }
-      const double shade = 0.45 + 0.55 * (maxShade > 0 ? std::log1p(s.Counts[b]) / maxShade : 1.0);
+      // Sparse bins fade towards white rather than black, so the cells
+      // stay readable where a few stray voxels scatter over the histogram.
+      const double shade = 0.3 + 0.7 * (maxShade > 0 ? std::log1p(s.Counts[b]) / maxShade : 1.0);
       QColor c = region->Color;
       if (!region->Visible)
       {
-        const int grey = static_cast<int>(120 + 60 * c.valueF());
+        const int grey = static_cast<int>(110 + 60 * c.valueF());
         c = QColor(grey, grey, grey);
       }
       const bool dim = !this->Selection.isEmpty() && !this->Selection.contains(r);
-      const double f = dim ? shade * 0.55 + 0.3 : shade;
-      line[i] = qRgb(std::min(255, static_cast<int>(c.red() * f + (dim ? 60 : 0))),
-        std::min(255, static_cast<int>(c.green() * f + (dim ? 60 : 0))),
-        std::min(255, static_cast<int>(c.blue() * f + (dim ? 60 : 0))));
+      const double f = dim ? 0.35 * shade : shade;
+      auto mix = [f](int channel) { return static_cast<int>(255.0 * (1.0 - f) + channel * f); };
+      line[i] = qRgb(mix(c.red()), mix(c.green()), mix(c.blue()));
     }
   }
 }
