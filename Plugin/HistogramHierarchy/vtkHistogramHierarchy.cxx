@@ -74,6 +74,40 @@ struct InputKey
 
 } // namespace
 
+/// Two reusable output arrays of one kind. Fresh arrays of tens of MB come
+/// from mmap and cost a page fault per 4 KiB on first write (60 ms for the
+/// 8 M-voxel engine, more than the relabelling itself); an array that only
+/// this pool still references (downstream keeps at most the previous
+/// output) is rewritten instead.
+template<typename ArrayT>
+class ArrayPool
+{
+public:
+  ArrayT* next(const char* name, int components, vtkIdType tuples)
+  {
+    for (auto& a : this->Arrays)
+    {
+      if (a && a->GetReferenceCount() == 1 && a->GetNumberOfTuples() == tuples &&
+          a->GetNumberOfComponents() == components)
+      {
+        a->Modified();
+        return a;
+      }
+    }
+    auto& slot = this->Arrays[this->Next];
+    this->Next = 1 - this->Next;
+    slot = vtkSmartPointer<ArrayT>::New();
+    slot->SetName(name);
+    slot->SetNumberOfComponents(components);
+    slot->SetNumberOfTuples(tuples);
+    return slot;
+  }
+
+private:
+  vtkSmartPointer<ArrayT> Arrays[2];
+  int Next = 0;
+};
+
 struct vtkHistogramHierarchy::Internals
 {
   std::vector<std::string> Operations;
@@ -94,6 +128,8 @@ struct vtkHistogramHierarchy::Internals
   gve::Analysis Analysis;
   gve::VoxelTally Tally;
   vtkSmartPointer<vtkIntArray> CellIds; ///< cell of every input voxel
+  ArrayPool<vtkIntArray> RegionIdArrays;
+  ArrayPool<vtkUnsignedCharArray> RegionColorArrays;
 };
 
 namespace
@@ -911,9 +947,7 @@ int vtkHistogramHierarchy::RequestData(
   }
 
   const std::size_t voxels = static_cast<std::size_t>(in.CellIds->GetNumberOfTuples());
-  vtkNew<vtkIntArray> regionIds;
-  regionIds->SetName("RegionId");
-  regionIds->SetNumberOfTuples(static_cast<vtkIdType>(voxels));
+  vtkIntArray* regionIds = in.RegionIdArrays.next("RegionId", 1, static_cast<vtkIdType>(voxels));
   gve::relabel(
     in.CellIds->GetPointer(0), voxels, exploration.regionOfCell(), regionIds->GetPointer(0));
 
@@ -938,10 +972,8 @@ int vtkHistogramHierarchy::RequestData(
     }
     rgbaOfCell[c][3] = static_cast<unsigned char>(std::lround(255.0 * alpha));
   }
-  vtkNew<vtkUnsignedCharArray> rgba;
-  rgba->SetName("RegionColor");
-  rgba->SetNumberOfComponents(4);
-  rgba->SetNumberOfTuples(static_cast<vtkIdType>(voxels));
+  vtkUnsignedCharArray* rgba =
+    in.RegionColorArrays.next("RegionColor", 4, static_cast<vtkIdType>(voxels));
   // Which cells (last entry: excluded voxels) occur in this piece, to know
   // the output arrays' ranges without another pass.
   std::vector<std::uint8_t> present(cellCount + 1, 0);

@@ -14,5 +14,6 @@ include(GoogleTest)
 gtest_discover_tests(GraphVolumeExplorerCoreTests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
 
 find_package(ZLIB REQUIRED)
-add_executable(gve-benchmark BenchmarkCore.cxx TestSupport.cxx VolumeFile.cxx)
+add_executable(gve-benchmark ../Benchmarks/BenchmarkCore.cxx TestSupport.cxx VolumeFile.cxx)
+target_include_directories(gve-benchmark PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(gve-benchmark PRIVATE GraphVolumeExplorer::Core ZLIB::ZLIB)
