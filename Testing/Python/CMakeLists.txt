@@ -57,3 +57,8 @@ gve_add_python_test(StateAndTrace
 
 gve_add_python_test(Rendering RENDER
   COMMAND ${GVE_PVBATCH} --force-offscreen-rendering ${CMAKE_CURRENT_SOURCE_DIR}/TestRendering.py)
+
+# The demo's launcher opens .vti files despite Debian 12's expat (shim).
+gve_add_python_test(DemoVti
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_demo_vti.sh)
+set_property(TEST pv.DemoVti APPEND PROPERTY ENVIRONMENT "GVE_BUILD=${CMAKE_BINARY_DIR}")
