@@ -102,7 +102,7 @@ void pqHistogramCellsView::rebuildImage()
         c = QColor(grey, grey, grey);
       }
       const bool dim = !this->Selection.isEmpty() && !this->Selection.contains(r);
-      const double f = dim ? 0.35 * shade : shade;
+      const double f = dim ? 0.55 * shade : shade;
       auto mix = [f](int channel) { return static_cast<int>(255.0 * (1.0 - f) + channel * f); };
       line[i] = qRgb(mix(c.red()), mix(c.green()), mix(c.blue()));
     }
@@ -149,8 +149,9 @@ void pqHistogramCellsView::paintEvent(QPaintEvent*)
   painter.setRenderHint(QPainter::SmoothPixmapTransform, false);
   painter.drawImage(plot, this->Image);
 
-  // Region borders at screen resolution: thin where two regions meet,
-  // thick around the selected ones.
+  // Region borders at screen resolution where two populated bins of
+  // different regions meet (not around empty bins, which would outline
+  // every stray voxel): thin, or thick next to a selected region.
   const double bw = static_cast<double>(plot.width()) / s.NX;
   const double bh = static_cast<double>(plot.height()) / s.NY;
   QVector<QLineF> thin, thick;
@@ -164,7 +165,7 @@ void pqHistogramCellsView::paintEvent(QPaintEvent*)
       if (i + 1 < s.NX)
       {
         const int q = s.Regions[j * s.NX + i + 1];
-        if (q != r && (q >= 0 || r >= 0))
+        if (q != r && q >= 0 && r >= 0)
         {
           const QLineF l(xAt(i + 1), yAt(j), xAt(i + 1), yAt(j + 1));
           (this->Selection.contains(r) || this->Selection.contains(q) ? thick : thin).push_back(l);
@@ -173,7 +174,7 @@ void pqHistogramCellsView::paintEvent(QPaintEvent*)
       if (j + 1 < s.NY)
       {
         const int q = s.Regions[(j + 1) * s.NX + i];
-        if (q != r && (q >= 0 || r >= 0))
+        if (q != r && q >= 0 && r >= 0)
         {
           const QLineF l(xAt(i), yAt(j + 1), xAt(i + 1), yAt(j + 1));
           (this->Selection.contains(r) || this->Selection.contains(q) ? thick : thin).push_back(l);
