@@ -5,6 +5,7 @@
 #include "Parallel.h"
 #include "Volume.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
@@ -181,10 +182,22 @@ ValueRange fieldRange(const Grid& g, const T* values)
     [&](int, int, std::size_t first, unsigned w)
     {
       ValueRange& r = partial[w];
+      const std::uint8_t* excluded = g.excluded;
+      const std::uint8_t* uncounted = g.uncounted;
+      if (!excluded && !uncounted && !std::is_floating_point_v<T>)
+      {
+        if (g.dims[0] > 0)
+        {
+          const auto [lo, hi] = std::minmax_element(values + first, values + first + g.dims[0]);
+          r.include(static_cast<double>(*lo));
+          r.include(static_cast<double>(*hi));
+        }
+        return;
+      }
       for (int i = 0; i < g.dims[0]; ++i)
       {
         const std::size_t v = first + i;
-        if ((g.excluded && g.excluded[v]) || !g.counts(v) || !detail::isFinite(values[v]))
+        if ((excluded && excluded[v]) || (uncounted && uncounted[v]) || !detail::isFinite(values[v]))
         {
           continue;
         }
@@ -213,15 +226,30 @@ ValueRange gradientMagnitudeRange(const Grid& g, const T* values)
       m2.resize(static_cast<std::size_t>(g.dims[0]));
       stencil.rowMagnitudesSquared(j, k, first, m2.data());
       double lo = INFINITY, hi = -INFINITY;
-      for (int i = 0; i < g.dims[0]; ++i)
+      const std::uint8_t* excluded = g.excluded;
+      const std::uint8_t* uncounted = g.uncounted;
+      if (!excluded && !uncounted && !std::is_floating_point_v<T>)
       {
-        const std::size_t v = first + i;
-        if ((g.excluded && g.excluded[v]) || !g.counts(v) || !detail::isFinite(values[v]))
+        // The common case (a whole integer volume): a branch-free min/max.
+        for (int i = 0; i < g.dims[0]; ++i)
         {
-          continue;
+          lo = std::min(lo, m2[i]);
+          hi = std::max(hi, m2[i]);
         }
-        lo = m2[i] < lo ? m2[i] : lo;
-        hi = m2[i] > hi ? m2[i] : hi;
+      }
+      else
+      {
+        for (int i = 0; i < g.dims[0]; ++i)
+        {
+          const std::size_t v = first + i;
+          if ((excluded && excluded[v]) || (uncounted && uncounted[v]) ||
+            !detail::isFinite(values[v]))
+          {
+            continue;
+          }
+          lo = std::min(lo, m2[i]);
+          hi = std::max(hi, m2[i]);
+        }
       }
       if (hi >= lo)
       {
