@@ -33,7 +33,7 @@ double median(std::vector<double> v)
   return v[v.size() / 2];
 }
 
-const char* const Stages[] = { "ranges", "histogram", "segmentation", "graph+hierarchy",
+const char* const Stages[] = { "ranges", "histogram", "segmentation", "graph", "hierarchy",
   "voxel cells", "voxel regions", "TOTAL", "relabel after split" };
 
 template<typename T>
@@ -65,8 +65,10 @@ void benchmark(const std::string& name, const Grid& g, const T* values, int runs
     times["segmentation"].push_back(millisecondsSince(t));
     t = Clock::now();
     a.edges = buildCellGraph(a.segmentation);
+    times["graph"].push_back(millisecondsSince(t));
+    t = Clock::now();
     a.hierarchy = buildHierarchy(a.segmentation, a.edges, WeightOptions{});
-    times["graph+hierarchy"].push_back(millisecondsSince(t));
+    times["hierarchy"].push_back(millisecondsSince(t));
 
     t = Clock::now();
     relabelInPlace(cells.data(), cells.size(), a.segmentation.cellOfBin);
