@@ -197,7 +197,8 @@ ValueRange fieldRange(const Grid& g, const T* values)
       for (int i = 0; i < g.dims[0]; ++i)
       {
         const std::size_t v = first + i;
-        if ((excluded && excluded[v]) || (uncounted && uncounted[v]) || !detail::isFinite(values[v]))
+        if ((excluded && excluded[v]) || (uncounted && uncounted[v]) ||
+            !detail::isFinite(values[v]))
         {
           continue;
         }
@@ -243,7 +244,7 @@ ValueRange gradientMagnitudeRange(const Grid& g, const T* values)
         {
           const std::size_t v = first + i;
           if ((excluded && excluded[v]) || (uncounted && uncounted[v]) ||
-            !detail::isFinite(values[v]))
+              !detail::isFinite(values[v]))
           {
             continue;
           }

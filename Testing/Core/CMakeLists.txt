@@ -8,7 +8,14 @@ add_executable(GraphVolumeExplorerCoreTests
   TestSegmentation.cxx
   TestHierarchy.cxx
   TestExploration.cxx
+  TestQuality.cxx
+  EvaluationSupport.cxx
+  Phantom.cxx
   TestSupport.cxx)
+# What the default setting achieves on the phantoms today (gve-evaluate,
+# docs/exploration-quality.md): structures found, and the splits they took.
+target_compile_definitions(GraphVolumeExplorerCoreTests PRIVATE
+  GVE_QUALITY_MIN_FOUND=5 GVE_QUALITY_MAX_SPLITS=0)
 target_link_libraries(GraphVolumeExplorerCoreTests PRIVATE GraphVolumeExplorer::Core GTest::gtest GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(GraphVolumeExplorerCoreTests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
@@ -17,3 +24,7 @@ find_package(ZLIB REQUIRED)
 add_executable(gve-benchmark ../Benchmarks/BenchmarkCore.cxx TestSupport.cxx VolumeFile.cxx)
 target_include_directories(gve-benchmark PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(gve-benchmark PRIVATE GraphVolumeExplorer::Core ZLIB::ZLIB)
+
+add_executable(gve-evaluate ../Benchmarks/EvaluatePhantoms.cxx EvaluationSupport.cxx Phantom.cxx VolumeFile.cxx)
+target_include_directories(gve-evaluate PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(gve-evaluate PRIVATE GraphVolumeExplorer::Core ZLIB::ZLIB)

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "Evaluation.h"
+#include "EvaluationSupport.h"
+
+#include <gtest/gtest.h>
+
+using namespace gve;
+using namespace gve::testing;
+
+TEST(Evaluation, ScoresAHandMadeHierarchy)
+{
+  // Cells 0..3; joins: 0 absorbs 3, 1 absorbs 2, 0 absorbs 1. Voxels: one per
+  // cell, structure 1 = cells {1, 2}.
+  Hierarchy h;
+  h.cellCount = 4;
+  h.joins = { Join{ 0, 3, -1, {} }, Join{ 1, 2, -1, {} }, Join{ 0, 1, -1, {} } };
+  const std::vector<std::int32_t> cells = { 0, 1, 2, 3 };
+  const std::vector<std::uint8_t> truth = { 0, 1, 1, 0 };
+  // k = 1: one region {0,1,2,3}; one split separates {1,2}: F1 = 1.
+  auto s = scoreHierarchy(h, 1, cells.data(), truth.data(), nullptr, 4, 1);
+  EXPECT_EQ(s[0].splits, 1);
+  EXPECT_EQ(s[0].deletes, 1);
+  EXPECT_DOUBLE_EQ(s[0].f1, 1.0);
+  // k = 2 already has {1,2} as a region.
+  s = scoreHierarchy(h, 2, cells.data(), truth.data(), nullptr, 4, 1);
+  EXPECT_EQ(s[0].splits, 0);
+}
+
+// The default setting must keep isolating the phantom structures with no
+// more splits than it needs today (docs/exploration-quality.md); a change
+// that makes exploration harder fails here.
+TEST(Quality, DefaultSettingIsolatesThePhantomStructures)
+{
+  const auto config = standardConfigurations().front();
+  int found = 0, splits = 0;
+  for (const auto& [n, noise] :
+    { std::pair<int, double>{ 64, 4.0 }, { 64, 10.0 }, { 96, 4.0 }, { 96, 10.0 } })
+  {
+    const auto scores = evaluatePhantom(makePhantom(n, noise, 7), config);
+    for (const auto& s : scores)
+    {
+      found += s.splits >= 0;
+      splits += s.splits >= 0 ? s.splits : 0;
+    }
+  }
+  EXPECT_GE(found, GVE_QUALITY_MIN_FOUND);
+  EXPECT_LE(splits, GVE_QUALITY_MAX_SPLITS);
+}
+
+TEST(Evaluation, HierarchyShapeOfAChainAndOfABalancedTree)
+{
+  Hierarchy chain; // 0 absorbs 3, then 2, then 1: a chain of depth 3
+  chain.cellCount = 4;
+  chain.joins = { Join{ 0, 3, -1, {} }, Join{ 0, 2, -1, {} }, Join{ 0, 1, -1, {} } };
+  auto s = hierarchyShape(chain);
+  EXPECT_EQ(s.height, 3);
+  EXPECT_EQ(s.leaves, 4);
+  EXPECT_EQ(s.roots, 1);
+  EXPECT_DOUBLE_EQ(s.meanLeafDepth, (3 + 3 + 2 + 1) / 4.0);
+  Hierarchy balanced; // 0 absorbs 1, 2 absorbs 3, then 0 absorbs 2
+  balanced.cellCount = 4;
+  balanced.joins = { Join{ 0, 1, -1, {} }, Join{ 2, 3, -1, {} }, Join{ 0, 2, -1, {} } };
+  s = hierarchyShape(balanced);
+  EXPECT_EQ(s.height, 2);
+  EXPECT_DOUBLE_EQ(s.meanLeafDepth, 2.0);
+}
