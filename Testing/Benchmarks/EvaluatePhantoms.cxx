@@ -1,18 +1,91 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Prints, as a Markdown table, how many splits (and deletes) each phantom
-// structure needs under each configuration.   gve-evaluate [--markdown]
+// Prints, as Markdown tables, how many splits (and deletes) each phantom
+// structure needs under each configuration, and the hierarchy's shape on
+// real volumes:
+//   gve-evaluate [VOLUME ...]
+//   gve-evaluate --labels VOLUME LABELS   # any volume with a label map
+//                                         # (uint8, 0 = background, 1..N)
 #include "Analysis.h"
 #include "EvaluationSupport.h"
+#include "Labeling.h"
 #include "VolumeFile.h"
 
+#include <algorithm>
 #include <cmath>
+#include <string>
 
 #include <cstdio>
 
 using namespace gve::testing;
 
+namespace
+{
+
+int evaluateLabelled(const std::string& volumePath, const std::string& labelPath)
+{
+  const auto f = readVolumeFile(volumePath);
+  const auto l = readVolumeFile(labelPath);
+  if (l.type != "uint8" || l.dims != f.dims || f.type != "uint8")
+  {
+    std::fprintf(stderr, "need a uint8 volume and a uint8 label map of the same size\n");
+    return 1;
+  }
+  Phantom p;
+  p.n = f.dims[0];
+  if (f.dims[1] != p.n || f.dims[2] != p.n)
+  {
+    std::fprintf(stderr, "the evaluator takes cubic volumes\n");
+    return 1;
+  }
+  p.values.assign(f.bytes.begin(), f.bytes.end());
+  p.truth.assign(l.bytes.begin(), l.bytes.end());
+  p.scored.assign(p.values.size(), 1);
+  int structures = 0;
+  for (auto t : p.truth)
+  {
+    structures = std::max<int>(structures, t);
+  }
+  std::printf("| configuration |");
+  for (int s = 1; s <= structures; ++s)
+  {
+    std::printf(" label %d splits / deletes |", s);
+  }
+  std::printf("\n|---|");
+  for (int s = 1; s <= structures; ++s)
+  {
+    std::printf("---|");
+  }
+  std::printf("\n");
+  for (const auto& config : standardConfigurations())
+  {
+    gve::Grid g;
+    g.dims = f.dims;
+    std::vector<std::int32_t> cells(p.values.size());
+    gve::VoxelTally tally;
+    const auto h = gve::buildHistogram<std::uint8_t>(
+      g, p.values.data(), nullptr, gve::HistogramOptions{}, cells.data(), tally);
+    const auto a = gve::analyzeHistogram(h, config.heights, config.weights);
+    gve::relabelInPlace(cells.data(), cells.size(), a.segmentation.cellOfBin);
+    const auto scores = gve::scoreHierarchy(
+      a.hierarchy, 6, cells.data(), p.truth.data(), nullptr, cells.size(), structures);
+    std::printf("| %s |", config.name.c_str());
+    for (const auto& sc : scores)
+    {
+      std::printf(" %d / %d |", sc.splits, sc.deletes);
+    }
+    std::printf("\n");
+  }
+  return 0;
+}
+
+} // namespace
+
 int main(int argc, char** argv)
 {
+  if (argc == 4 && std::string(argv[1]) == "--labels")
+  {
+    return evaluateLabelled(argv[2], argv[3]);
+  }
   struct Case
   {
     int n;
