@@ -37,6 +37,9 @@ struct Neighbour
   std::int32_t saddleBin;
   EdgeOrigin origin;
   std::uint32_t version;
+  /// The factors that stay fixed while both cells stay representatives
+  /// (persistence, w1, w3); only w2 moves as areas grow.
+  EdgeWeight fixed;
 };
 
 class Kruskal
@@ -60,9 +63,10 @@ public:
   {
     for (const CellEdge& e : edges)
     {
-      Adjacency[e.a][e.b] = Neighbour{ e.saddleBin, e.origin, 0 };
-      Adjacency[e.b][e.a] = Neighbour{ e.saddleBin, e.origin, 0 };
-      push(e.a, e.b, 0);
+      const Neighbour n{ e.saddleBin, e.origin, 0, weightOf(e.a, e.b, e.saddleBin) };
+      Adjacency[e.a][e.b] = n;
+      Adjacency[e.b][e.a] = n;
+      push(e.a, e.b, n);
     }
     Hierarchy result;
     result.cellCount = static_cast<std::int32_t>(Seg.cells.size());
@@ -99,14 +103,17 @@ private:
     return computeWeight(c, Options);
   }
 
-  void push(std::int32_t a, std::int32_t b, std::uint32_t version)
+  /// The queue key: computeWeight's product, in the same order so that
+  /// keys and recorded join weights agree to the bit.
+  void push(std::int32_t a, std::int32_t b, const Neighbour& n)
   {
     if (a > b)
     {
       std::swap(a, b);
     }
-    const double w = weightOf(a, b, Adjacency[a].at(b).saddleBin).total;
-    Queue.push(QueueEntry{ w, a, b, version });
+    const double w2 = Options.useArea ? balanceFactor(Area[a], Area[b]) : 1.0;
+    const double key = n.fixed.persistence * n.fixed.w1 * w2 * n.fixed.w3;
+    Queue.push(QueueEntry{ key, a, b, n.version });
   }
 
   void setNeighbour(std::int32_t a, std::int32_t b, const Neighbour& n)
@@ -135,25 +142,27 @@ private:
       }
       Adjacency[other].erase(absorbed);
       const auto existing = Adjacency[kept].find(other);
-      Neighbour merged = n;
       // Two routes to the same neighbour: keep the better representative.
-      if (existing != Adjacency[kept].end() &&
-          !isBetterRepresentative(Seg.heights, n.saddleBin, n.origin, existing->second.saddleBin,
+      if (existing == Adjacency[kept].end() ||
+          isBetterRepresentative(Seg.heights, n.saddleBin, n.origin, existing->second.saddleBin,
             existing->second.origin))
       {
-        merged = existing->second;
+        setNeighbour(
+          kept, other, Neighbour{ n.saddleBin, n.origin, 0, weightOf(kept, other, n.saddleBin) });
       }
-      setNeighbour(kept, other, merged);
     }
     Adjacency[absorbed].clear();
     Area[kept] += Area[absorbed];
     // The kept cell's area changed, so every one of its edges is re-keyed.
+    // Only the (smaller id, larger id) side's version is checked on pop.
     for (auto& [other, n] : Adjacency[kept])
     {
-      Neighbour updated = n;
-      updated.version = ++VersionCounter;
-      setNeighbour(kept, other, updated);
-      push(kept, other, updated.version);
+      n.version = ++VersionCounter;
+      if (other < kept)
+      {
+        Adjacency[other].at(kept).version = n.version;
+      }
+      push(kept, other, n);
     }
     return j;
   }

@@ -5,17 +5,12 @@
 
 namespace gve
 {
-namespace
-{
-
-double ratioFactor(double a, double b)
+double balanceFactor(double a, double b)
 {
   const double lo = std::min(a, b);
   const double hi = std::max(a, b);
   return hi > 0.0 ? 1.0 + lo / hi : 2.0;
 }
-
-} // namespace
 
 EdgeWeight computeWeight(const JoinCandidate& c, const WeightOptions& options)
 {
@@ -23,11 +18,11 @@ EdgeWeight computeWeight(const JoinCandidate& c, const WeightOptions& options)
   w.persistence = std::max(0.0, std::min(c.maximumHeightA, c.maximumHeightB) - c.saddleHeight);
   if (options.useHeight)
   {
-    w.w1 = ratioFactor(c.maximumHeightA, c.maximumHeightB);
+    w.w1 = balanceFactor(c.maximumHeightA, c.maximumHeightB);
   }
   if (options.useArea)
   {
-    w.w2 = ratioFactor(c.areaA, c.areaB);
+    w.w2 = balanceFactor(c.areaA, c.areaB);
   }
   if (options.useDistance && c.diagonal > 0.0)
   {

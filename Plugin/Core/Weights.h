@@ -41,4 +41,7 @@ struct EdgeWeight
 /// A disabled factor is 1.
 EdgeWeight computeWeight(const JoinCandidate& c, const WeightOptions& options);
 
+/// 1 + smaller / larger, in [1, 2] (2 when both are 0): w1 and w2.
+double balanceFactor(double a, double b);
+
 } // namespace gve
