@@ -4,6 +4,9 @@
 #include "Analysis.h"
 #include "Exploration.h"
 #include "Histogram.h"
+#include "HistogramHierarchyArrays.h"
+#include "HistogramHierarchyPieces.h"
+#include "HistogramHierarchyTables.h"
 #include "Labeling.h"
 
 #include "vtkCommunicator.h"
@@ -36,6 +39,8 @@
 #include <numeric>
 
 vtkStandardNewMacro(vtkHistogramHierarchy);
+
+using namespace gve::vtkhelpers;
 
 namespace
 {
@@ -74,40 +79,6 @@ struct InputKey
 
 } // namespace
 
-/// Two reusable output arrays of one kind. Fresh arrays of tens of MB come
-/// from mmap and cost a page fault per 4 KiB on first write (60 ms for the
-/// 8 M-voxel engine, more than the relabelling itself); an array that only
-/// this pool still references (downstream keeps at most the previous
-/// output) is rewritten instead.
-template<typename ArrayT>
-class ArrayPool
-{
-public:
-  ArrayT* next(const char* name, int components, vtkIdType tuples)
-  {
-    for (auto& a : this->Arrays)
-    {
-      if (a && a->GetReferenceCount() == 1 && a->GetNumberOfTuples() == tuples &&
-          a->GetNumberOfComponents() == components)
-      {
-        a->Modified();
-        return a;
-      }
-    }
-    auto& slot = this->Arrays[this->Next];
-    this->Next = 1 - this->Next;
-    slot = vtkSmartPointer<ArrayT>::New();
-    slot->SetName(name);
-    slot->SetNumberOfComponents(components);
-    slot->SetNumberOfTuples(tuples);
-    return slot;
-  }
-
-private:
-  vtkSmartPointer<ArrayT> Arrays[2];
-  int Next = 0;
-};
-
 struct vtkHistogramHierarchy::Internals
 {
   std::vector<std::string> Operations;
@@ -135,345 +106,10 @@ struct vtkHistogramHierarchy::Internals
 namespace
 {
 
-/// The scalars as a contiguous single-component array the core can read:
-/// the array itself when it already is one, else a double copy of the
-/// chosen component or the magnitude.
-vtkSmartPointer<vtkDataArray> singleComponent(vtkDataArray* array, int component)
-{
-  if (array->GetNumberOfComponents() == 1 && array->HasStandardMemoryLayout())
-  {
-    return array;
-  }
-  vtkNew<vtkDoubleArray> copy;
-  copy->SetName(array->GetName());
-  const vtkIdType n = array->GetNumberOfTuples();
-  copy->SetNumberOfTuples(n);
-  const int nc = array->GetNumberOfComponents();
-  for (vtkIdType t = 0; t < n; ++t)
-  {
-    double v = 0.0;
-    if (component >= 0 && component < nc)
-    {
-      v = array->GetComponent(t, component);
-    }
-    else
-    {
-      for (int c = 0; c < nc; ++c)
-      {
-        const double x = array->GetComponent(t, c);
-        v += x * x;
-      }
-      v = std::sqrt(v);
-    }
-    copy->SetValue(t, v);
-  }
-  return copy;
-}
-
-bool isIntegerType(int vtkType)
-{
-  return vtkType != VTK_FLOAT && vtkType != VTK_DOUBLE;
-}
-
-gve::ValueRange reduceRange(vtkMultiProcessController* controller, const gve::ValueRange& local)
-{
-  if (!controller || controller->GetNumberOfProcesses() < 2)
-  {
-    return local;
-  }
-  double mins[1] = { local.valid ? local.min : std::numeric_limits<double>::infinity() };
-  double maxs[1] = { local.valid ? local.max : -std::numeric_limits<double>::infinity() };
-  double gmin[1], gmax[1];
-  controller->AllReduce(mins, gmin, 1, vtkCommunicator::MIN_OP);
-  controller->AllReduce(maxs, gmax, 1, vtkCommunicator::MAX_OP);
-  gve::ValueRange r;
-  if (gmin[0] <= gmax[0])
-  {
-    r.include(gmin[0]);
-    r.include(gmax[0]);
-  }
-  return r;
-}
-
-/// Voxels this piece counts: under MPI, pieces overlap by their ghost
-/// layers and share their boundary planes, so each voxel is counted by the
-/// one piece whose ghost-free extent holds it, the upper plane going to the
-/// next piece unless it is the whole extent's.
-std::vector<std::uint8_t> uncountedVoxels(
-  const int dataExtent[6], const int wholeExtent[6], int piece, int pieces, vtkDataArray* ghosts)
-{
-  const int dims[3] = { dataExtent[1] - dataExtent[0] + 1, dataExtent[3] - dataExtent[2] + 1,
-    dataExtent[5] - dataExtent[4] + 1 };
-  const std::size_t n = static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
-  std::vector<std::uint8_t> uncounted;
-  const bool isWhole = std::equal(dataExtent, dataExtent + 6, wholeExtent);
-  if (pieces > 1 && !isWhole)
-  {
-    vtkNew<vtkExtentTranslator> translator;
-    translator->SetWholeExtent(const_cast<int*>(wholeExtent));
-    translator->SetPiece(piece);
-    translator->SetNumberOfPieces(pieces);
-    translator->SetGhostLevel(0);
-    translator->PieceToExtent();
-    int own[6];
-    translator->GetExtent(own);
-    uncounted.assign(n, 0);
-    std::size_t v = 0;
-    for (int k = dataExtent[4]; k <= dataExtent[5]; ++k)
-    {
-      for (int j = dataExtent[2]; j <= dataExtent[3]; ++j)
-      {
-        for (int i = dataExtent[0]; i <= dataExtent[1]; ++i, ++v)
-        {
-          const int ijk[3] = { i, j, k };
-          bool owned = true;
-          for (int a = 0; a < 3 && owned; ++a)
-          {
-            const int lo = own[2 * a], hi = own[2 * a + 1];
-            const bool upperIsWhole = hi == wholeExtent[2 * a + 1];
-            owned = ijk[a] >= lo && (ijk[a] < hi || (upperIsWhole && ijk[a] == hi));
-          }
-          uncounted[v] = !owned;
-        }
-      }
-    }
-  }
-  else if (ghosts)
-  {
-    // A single piece that arrives with ghost points (e.g. from a
-    // redistribution filter) leaves its duplicates to their owners.
-    uncounted.assign(n, 0);
-    for (std::size_t v = 0; v < n; ++v)
-    {
-      uncounted[v] =
-        (static_cast<int>(ghosts->GetComponent(v, 0)) & vtkDataSetAttributes::DUPLICATEPOINT) != 0;
-    }
-  }
-  return uncounted;
-}
-
-std::vector<std::uint8_t> hiddenVoxels(vtkDataArray* ghosts)
-{
-  std::vector<std::uint8_t> hidden;
-  if (ghosts)
-  {
-    const vtkIdType n = ghosts->GetNumberOfTuples();
-    hidden.assign(static_cast<std::size_t>(n), 0);
-    for (vtkIdType v = 0; v < n; ++v)
-    {
-      hidden[v] =
-        (static_cast<int>(ghosts->GetComponent(v, 0)) & vtkDataSetAttributes::HIDDENPOINT) != 0;
-    }
-  }
-  return hidden;
-}
-
-/// Stores ranges the filter already knows in the array's range cache
-/// (VTK's per-component and L2-norm keys), so that ParaView's data
-/// information, gathered after every update, does not rescan millions of
-/// voxels (slow in Debian's -O0 VTK: 1.4 s for a 7 M-voxel CT).
-void seedRanges(vtkDataArray* array, const std::vector<std::array<double, 2>>& components,
-  const std::array<double, 2>& norm)
-{
-  vtkInformation* info = array->GetInformation();
-  for (vtkInformationInformationVectorKey* key :
-    { vtkAbstractArray::PER_COMPONENT(), vtkAbstractArray::PER_FINITE_COMPONENT() })
-  {
-    vtkNew<vtkInformationVector> perComponent;
-    perComponent->SetNumberOfInformationObjects(static_cast<int>(components.size()));
-    for (std::size_t c = 0; c < components.size(); ++c)
-    {
-      perComponent->GetInformationObject(static_cast<int>(c))
-        ->Set(vtkDataArray::COMPONENT_RANGE(), components[c].data(), 2);
-    }
-    info->Set(key, perComponent);
-  }
-  info->Set(vtkDataArray::L2_NORM_RANGE(), norm.data(), 2);
-  info->Set(vtkDataArray::L2_NORM_FINITE_RANGE(), norm.data(), 2);
-}
-
-/// Range of values[i] over the i with present[i] set.
-std::array<double, 2> rangeOver(
-  const std::vector<std::uint8_t>& present, const std::vector<double>& values)
-{
-  std::array<double, 2> r{ { VTK_DOUBLE_MAX, VTK_DOUBLE_MIN } };
-  for (std::size_t i = 0; i < present.size(); ++i)
-  {
-    if (present[i])
-    {
-      r[0] = std::min(r[0], values[i]);
-      r[1] = std::max(r[1], values[i]);
-    }
-  }
-  return r;
-}
-
 template<typename T>
 gve::ValueRange secondRangeOf(const gve::Grid& g, const T* values, bool gradient)
 {
   return gradient ? gve::gradientMagnitudeRange(g, values) : gve::fieldRange(g, values);
-}
-
-template<typename ArrayT>
-vtkSmartPointer<ArrayT> column(const char* name, vtkIdType rows, int components = 1)
-{
-  auto a = vtkSmartPointer<ArrayT>::New();
-  a->SetName(name);
-  a->SetNumberOfComponents(components);
-  a->SetNumberOfTuples(rows);
-  return a;
-}
-
-/// The histogram as an image of exactly the requested bins, so its extent is
-/// known before the data is read (RequestInformation announces it); bins
-/// the data does not reach (integer data with fewer values than bins) are
-/// empty: Count 0, CellId and RegionId -1.
-void fillHistogram(vtkImageData* image, const int outputBins[2], const gve::Histogram2D& h,
-  const gve::Analysis& a, const gve::Exploration& e)
-{
-  const int nx = outputBins[0], ny = outputBins[1];
-  image->SetExtent(0, nx - 1, 0, ny - 1, 0, 0);
-  image->SetOrigin(h.x.center(0), h.y.center(0), 0.0);
-  image->SetSpacing(h.x.width, h.y.width, 1.0);
-  const vtkIdType n = static_cast<vtkIdType>(nx) * ny;
-  auto count = column<vtkIdTypeArray>("Count", n);
-  auto height = column<vtkDoubleArray>("Height", n);
-  auto cellId = column<vtkIntArray>("CellId", n);
-  auto regionId = column<vtkIntArray>("RegionId", n);
-  auto visible = column<vtkUnsignedCharArray>("Visible", n);
-  auto color = column<vtkUnsignedCharArray>("RegionColor", n, 4);
-  const auto& seg = a.segmentation;
-  for (vtkIdType out = 0; out < n; ++out)
-  {
-    const int i = static_cast<int>(out % nx), j = static_cast<int>(out / nx);
-    const bool inData = i < h.nx() && j < h.ny() && !seg.cellOfBin.empty();
-    const vtkIdType b = static_cast<vtkIdType>(j) * h.nx() + i;
-    const std::int32_t c = inData ? seg.cellOfBin[b] : -1;
-    const std::int32_t r = c >= 0 ? e.regionOfCell()[c] : -1;
-    count->SetValue(out, inData ? static_cast<vtkIdType>(h.counts[b]) : 0);
-    height->SetValue(out, inData ? seg.heights[b] : 0.0);
-    cellId->SetValue(out, c);
-    regionId->SetValue(out, r);
-    visible->SetValue(out, r >= 0 && e.isVisible(r));
-    unsigned char rgba[4] = { 0, 0, 0, 0 };
-    if (r >= 0)
-    {
-      const auto& col = e.color(r);
-      // Deleted regions stay in the histogram, greyed.
-      const double grey = 0.299 * col[0] + 0.587 * col[1] + 0.114 * col[2];
-      for (int k = 0; k < 3; ++k)
-      {
-        const double v = e.isVisible(r) ? col[k] : 0.35 + 0.3 * grey;
-        rgba[k] = static_cast<unsigned char>(std::lround(255.0 * v));
-      }
-      rgba[3] = 255;
-    }
-    color->SetTypedTuple(out, rgba);
-  }
-  auto* pd = image->GetPointData();
-  pd->AddArray(count);
-  pd->AddArray(height);
-  pd->AddArray(cellId);
-  pd->AddArray(regionId);
-  pd->AddArray(visible);
-  pd->AddArray(color);
-  pd->SetActiveScalars("Height");
-}
-
-void fillRegions(vtkTable* table, const gve::Histogram2D& h, const gve::Analysis& a,
-  const gve::Exploration& e, const gve::VoxelTally& tally)
-{
-  const auto& cells = a.segmentation.cells;
-  const vtkIdType n = static_cast<vtkIdType>(cells.size());
-  std::vector<std::uint64_t> regionVoxels(cells.size(), 0);
-  for (std::size_t c = 0; c < cells.size(); ++c)
-  {
-    regionVoxels[e.regionOfCell()[c]] += cells[c].voxelCount;
-  }
-  auto cellId = column<vtkIntArray>("CellId", n);
-  auto regionId = column<vtkIntArray>("RegionId", n);
-  auto active = column<vtkUnsignedCharArray>("Active", n);
-  auto visible = column<vtkUnsignedCharArray>("Visible", n);
-  auto color = column<vtkDoubleArray>("Color", n, 3);
-  auto opacity = column<vtkDoubleArray>("Opacity", n);
-  auto voxelCount = column<vtkIdTypeArray>("VoxelCount", n);
-  auto cellVoxels = column<vtkIdTypeArray>("CellVoxelCount", n);
-  auto maxBin = column<vtkIntArray>("MaxBin", n, 2);
-  auto maxValue = column<vtkDoubleArray>("MaxValue", n, 2);
-  auto maxHeight = column<vtkDoubleArray>("MaxHeight", n);
-  auto area = column<vtkIdTypeArray>("Area", n);
-  const int nx = std::max(1, h.nx());
-  for (vtkIdType c = 0; c < n; ++c)
-  {
-    const std::int32_t r = e.regionOfCell()[c];
-    const bool isActive = r == c;
-    cellId->SetValue(c, static_cast<int>(c));
-    regionId->SetValue(c, r);
-    active->SetValue(c, isActive);
-    visible->SetValue(c, e.isVisible(r));
-    const auto& col = e.color(isActive ? r : static_cast<std::int32_t>(c));
-    color->SetTuple3(c, col[0], col[1], col[2]);
-    opacity->SetValue(c, e.opacity(isActive ? r : static_cast<std::int32_t>(c)));
-    voxelCount->SetValue(c, isActive ? static_cast<vtkIdType>(regionVoxels[c]) : 0);
-    cellVoxels->SetValue(c, static_cast<vtkIdType>(cells[c].voxelCount));
-    const int bx = cells[c].maximumBin % nx, by = cells[c].maximumBin / nx;
-    maxBin->SetTypedComponent(c, 0, bx);
-    maxBin->SetTypedComponent(c, 1, by);
-    maxValue->SetTypedComponent(c, 0, h.x.center(bx));
-    maxValue->SetTypedComponent(c, 1, h.y.center(by));
-    maxHeight->SetValue(c, cells[c].maximumHeight);
-    area->SetValue(c, static_cast<vtkIdType>(cells[c].area));
-  }
-  for (vtkAbstractArray* col : std::initializer_list<vtkAbstractArray*>{ cellId, regionId, active,
-         visible, color, opacity, voxelCount, cellVoxels, maxBin, maxValue, maxHeight, area })
-  {
-    table->AddColumn(col);
-  }
-  vtkNew<vtkIdTypeArray> counts;
-  counts->SetName("VoxelTally");
-  counts->SetNumberOfComponents(4);
-  counts->SetComponentName(0, "Binned");
-  counts->SetComponentName(1, "NonFinite");
-  counts->SetComponentName(2, "Excluded");
-  counts->SetComponentName(3, "OutOfRange");
-  const vtkIdType t[4] = { static_cast<vtkIdType>(tally.binned),
-    static_cast<vtkIdType>(tally.nonFinite), static_cast<vtkIdType>(tally.excluded),
-    static_cast<vtkIdType>(tally.outOfRange) };
-  counts->InsertNextTypedTuple(t);
-  table->GetFieldData()->AddArray(counts);
-}
-
-void fillHierarchy(vtkTable* table, const gve::Analysis& a)
-{
-  const auto& joins = a.hierarchy.joins;
-  const vtkIdType n = static_cast<vtkIdType>(joins.size());
-  auto step = column<vtkIntArray>("Step", n);
-  auto kept = column<vtkIntArray>("Kept", n);
-  auto absorbed = column<vtkIntArray>("Absorbed", n);
-  auto weight = column<vtkDoubleArray>("Weight", n);
-  auto persistence = column<vtkDoubleArray>("Persistence", n);
-  auto w1 = column<vtkDoubleArray>("W1", n);
-  auto w2 = column<vtkDoubleArray>("W2", n);
-  auto w3 = column<vtkDoubleArray>("W3", n);
-  auto saddle = column<vtkIntArray>("SaddleBin", n);
-  for (vtkIdType s = 0; s < n; ++s)
-  {
-    const auto& j = joins[s];
-    step->SetValue(s, static_cast<int>(s));
-    kept->SetValue(s, j.kept);
-    absorbed->SetValue(s, j.absorbed);
-    weight->SetValue(s, j.weight.total);
-    persistence->SetValue(s, j.weight.persistence);
-    w1->SetValue(s, j.weight.w1);
-    w2->SetValue(s, j.weight.w2);
-    w3->SetValue(s, j.weight.w3);
-    saddle->SetValue(s, j.saddleBin);
-  }
-  for (vtkAbstractArray* col : std::initializer_list<vtkAbstractArray*>{
-         step, kept, absorbed, weight, persistence, w1, w2, w3, saddle })
-  {
-    table->AddColumn(col);
-  }
 }
 
 } // namespace
@@ -712,7 +348,7 @@ int vtkHistogramHierarchy::RequestUpdateExtent(
 
 //------------------------------------------------------------------------------
 int vtkHistogramHierarchy::RequestData(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkImageData* volume = vtkImageData::GetData(outputVector, VOLUME_PORT);
@@ -1050,7 +686,6 @@ int vtkHistogramHierarchy::RequestData(
     }
   }
   volume->GetFieldData()->AddArray(in.Errors);
-  (void)request;
 
   fillSummaries(in, exploration);
 

@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Output-array helpers of vtkHistogramHierarchy (private to the module).
+#pragma once
+
+#include "vtkAbstractArray.h"
+#include "vtkDataArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationDoubleVectorKey.h"
+#include "vtkInformationInformationVectorKey.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkSmartPointer.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace gve
+{
+namespace vtkhelpers
+{
+
+/// Two reusable output arrays of one kind. Fresh arrays of tens of MB come
+/// from mmap and cost a page fault per 4 KiB on first write (60 ms for the
+/// 8 M-voxel engine, more than the relabelling itself); an array that only
+/// this pool still references (downstream keeps at most the previous
+/// output) is rewritten instead.
+template<typename ArrayT>
+class ArrayPool
+{
+public:
+  ArrayT* next(const char* name, int components, vtkIdType tuples)
+  {
+    for (auto& a : this->Arrays)
+    {
+      if (a && a->GetReferenceCount() == 1 && a->GetNumberOfTuples() == tuples &&
+          a->GetNumberOfComponents() == components)
+      {
+        a->Modified();
+        return a;
+      }
+    }
+    auto& slot = this->Arrays[this->Next];
+    this->Next = 1 - this->Next;
+    slot = vtkSmartPointer<ArrayT>::New();
+    slot->SetName(name);
+    slot->SetNumberOfComponents(components);
+    slot->SetNumberOfTuples(tuples);
+    return slot;
+  }
+
+private:
+  vtkSmartPointer<ArrayT> Arrays[2];
+  int Next = 0;
+};
+
+inline /// Stores ranges the filter already knows in the array's range cache
+  /// (VTK's per-component and L2-norm keys), so that ParaView's data
+  /// information, gathered after every update, does not rescan millions of
+  /// voxels (slow in Debian's -O0 VTK: 1.4 s for a 7 M-voxel CT).
+  void
+  seedRanges(vtkDataArray* array, const std::vector<std::array<double, 2>>& components,
+    const std::array<double, 2>& norm)
+{
+  vtkInformation* info = array->GetInformation();
+  for (vtkInformationInformationVectorKey* key :
+    { vtkAbstractArray::PER_COMPONENT(), vtkAbstractArray::PER_FINITE_COMPONENT() })
+  {
+    vtkNew<vtkInformationVector> perComponent;
+    perComponent->SetNumberOfInformationObjects(static_cast<int>(components.size()));
+    for (std::size_t c = 0; c < components.size(); ++c)
+    {
+      perComponent->GetInformationObject(static_cast<int>(c))
+        ->Set(vtkDataArray::COMPONENT_RANGE(), components[c].data(), 2);
+    }
+    info->Set(key, perComponent);
+  }
+  info->Set(vtkDataArray::L2_NORM_RANGE(), norm.data(), 2);
+  info->Set(vtkDataArray::L2_NORM_FINITE_RANGE(), norm.data(), 2);
+}
+
+/// Range of values[i] over the i with present[i] set.
+inline std::array<double, 2> rangeOver(
+  const std::vector<std::uint8_t>& present, const std::vector<double>& values)
+{
+  std::array<double, 2> r{ { VTK_DOUBLE_MAX, VTK_DOUBLE_MIN } };
+  for (std::size_t i = 0; i < present.size(); ++i)
+  {
+    if (present[i])
+    {
+      r[0] = std::min(r[0], values[i]);
+      r[1] = std::max(r[1], values[i]);
+    }
+  }
+  return r;
+}
+
+} // namespace vtkhelpers
+} // namespace gve

@@ -1,0 +1,189 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "HistogramHierarchyTables.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
+#include "vtkIntArray.h"
+#include "vtkPointData.h"
+#include "vtkSmartPointer.h"
+#include "vtkTable.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <cmath>
+#include <initializer_list>
+
+namespace gve
+{
+namespace vtkhelpers
+{
+namespace
+{
+
+template<typename ArrayT>
+vtkSmartPointer<ArrayT> column(const char* name, vtkIdType rows, int components = 1)
+{
+  auto a = vtkSmartPointer<ArrayT>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  a->SetNumberOfTuples(rows);
+  return a;
+}
+
+} // namespace
+
+/// The histogram as an image of exactly the requested bins, so its extent is
+/// known before the data is read (RequestInformation announces it); bins
+/// the data does not reach (integer data with fewer values than bins) are
+/// empty: Count 0, CellId and RegionId -1.
+void fillHistogram(vtkImageData* image, const int outputBins[2], const Histogram2D& h,
+  const Analysis& a, const Exploration& e)
+{
+  const int nx = outputBins[0], ny = outputBins[1];
+  image->SetExtent(0, nx - 1, 0, ny - 1, 0, 0);
+  image->SetOrigin(h.x.center(0), h.y.center(0), 0.0);
+  image->SetSpacing(h.x.width, h.y.width, 1.0);
+  const vtkIdType n = static_cast<vtkIdType>(nx) * ny;
+  auto count = column<vtkIdTypeArray>("Count", n);
+  auto height = column<vtkDoubleArray>("Height", n);
+  auto cellId = column<vtkIntArray>("CellId", n);
+  auto regionId = column<vtkIntArray>("RegionId", n);
+  auto visible = column<vtkUnsignedCharArray>("Visible", n);
+  auto color = column<vtkUnsignedCharArray>("RegionColor", n, 4);
+  const auto& seg = a.segmentation;
+  for (vtkIdType out = 0; out < n; ++out)
+  {
+    const int i = static_cast<int>(out % nx), j = static_cast<int>(out / nx);
+    const bool inData = i < h.nx() && j < h.ny() && !seg.cellOfBin.empty();
+    const vtkIdType b = static_cast<vtkIdType>(j) * h.nx() + i;
+    const std::int32_t c = inData ? seg.cellOfBin[b] : -1;
+    const std::int32_t r = c >= 0 ? e.regionOfCell()[c] : -1;
+    count->SetValue(out, inData ? static_cast<vtkIdType>(h.counts[b]) : 0);
+    height->SetValue(out, inData ? seg.heights[b] : 0.0);
+    cellId->SetValue(out, c);
+    regionId->SetValue(out, r);
+    visible->SetValue(out, r >= 0 && e.isVisible(r));
+    unsigned char rgba[4] = { 0, 0, 0, 0 };
+    if (r >= 0)
+    {
+      const auto& col = e.color(r);
+      // Deleted regions stay in the histogram, greyed.
+      const double grey = 0.299 * col[0] + 0.587 * col[1] + 0.114 * col[2];
+      for (int k = 0; k < 3; ++k)
+      {
+        const double v = e.isVisible(r) ? col[k] : 0.35 + 0.3 * grey;
+        rgba[k] = static_cast<unsigned char>(std::lround(255.0 * v));
+      }
+      rgba[3] = 255;
+    }
+    color->SetTypedTuple(out, rgba);
+  }
+  auto* pd = image->GetPointData();
+  pd->AddArray(count);
+  pd->AddArray(height);
+  pd->AddArray(cellId);
+  pd->AddArray(regionId);
+  pd->AddArray(visible);
+  pd->AddArray(color);
+  pd->SetActiveScalars("Height");
+}
+
+void fillRegions(vtkTable* table, const gve::Histogram2D& h, const gve::Analysis& a,
+  const gve::Exploration& e, const gve::VoxelTally& tally)
+{
+  const auto& cells = a.segmentation.cells;
+  const vtkIdType n = static_cast<vtkIdType>(cells.size());
+  std::vector<std::uint64_t> regionVoxels(cells.size(), 0);
+  for (std::size_t c = 0; c < cells.size(); ++c)
+  {
+    regionVoxels[e.regionOfCell()[c]] += cells[c].voxelCount;
+  }
+  auto cellId = column<vtkIntArray>("CellId", n);
+  auto regionId = column<vtkIntArray>("RegionId", n);
+  auto active = column<vtkUnsignedCharArray>("Active", n);
+  auto visible = column<vtkUnsignedCharArray>("Visible", n);
+  auto color = column<vtkDoubleArray>("Color", n, 3);
+  auto opacity = column<vtkDoubleArray>("Opacity", n);
+  auto voxelCount = column<vtkIdTypeArray>("VoxelCount", n);
+  auto cellVoxels = column<vtkIdTypeArray>("CellVoxelCount", n);
+  auto maxBin = column<vtkIntArray>("MaxBin", n, 2);
+  auto maxValue = column<vtkDoubleArray>("MaxValue", n, 2);
+  auto maxHeight = column<vtkDoubleArray>("MaxHeight", n);
+  auto area = column<vtkIdTypeArray>("Area", n);
+  const int nx = std::max(1, h.nx());
+  for (vtkIdType c = 0; c < n; ++c)
+  {
+    const std::int32_t r = e.regionOfCell()[c];
+    const bool isActive = r == c;
+    cellId->SetValue(c, static_cast<int>(c));
+    regionId->SetValue(c, r);
+    active->SetValue(c, isActive);
+    visible->SetValue(c, e.isVisible(r));
+    const auto& col = e.color(isActive ? r : static_cast<std::int32_t>(c));
+    color->SetTuple3(c, col[0], col[1], col[2]);
+    opacity->SetValue(c, e.opacity(isActive ? r : static_cast<std::int32_t>(c)));
+    voxelCount->SetValue(c, isActive ? static_cast<vtkIdType>(regionVoxels[c]) : 0);
+    cellVoxels->SetValue(c, static_cast<vtkIdType>(cells[c].voxelCount));
+    const int bx = cells[c].maximumBin % nx, by = cells[c].maximumBin / nx;
+    maxBin->SetTypedComponent(c, 0, bx);
+    maxBin->SetTypedComponent(c, 1, by);
+    maxValue->SetTypedComponent(c, 0, h.x.center(bx));
+    maxValue->SetTypedComponent(c, 1, h.y.center(by));
+    maxHeight->SetValue(c, cells[c].maximumHeight);
+    area->SetValue(c, static_cast<vtkIdType>(cells[c].area));
+  }
+  for (vtkAbstractArray* col : std::initializer_list<vtkAbstractArray*>{ cellId, regionId, active,
+         visible, color, opacity, voxelCount, cellVoxels, maxBin, maxValue, maxHeight, area })
+  {
+    table->AddColumn(col);
+  }
+  vtkNew<vtkIdTypeArray> counts;
+  counts->SetName("VoxelTally");
+  counts->SetNumberOfComponents(4);
+  counts->SetComponentName(0, "Binned");
+  counts->SetComponentName(1, "NonFinite");
+  counts->SetComponentName(2, "Excluded");
+  counts->SetComponentName(3, "OutOfRange");
+  const vtkIdType t[4] = { static_cast<vtkIdType>(tally.binned),
+    static_cast<vtkIdType>(tally.nonFinite), static_cast<vtkIdType>(tally.excluded),
+    static_cast<vtkIdType>(tally.outOfRange) };
+  counts->InsertNextTypedTuple(t);
+  table->GetFieldData()->AddArray(counts);
+}
+
+void fillHierarchy(vtkTable* table, const gve::Analysis& a)
+{
+  const auto& joins = a.hierarchy.joins;
+  const vtkIdType n = static_cast<vtkIdType>(joins.size());
+  auto step = column<vtkIntArray>("Step", n);
+  auto kept = column<vtkIntArray>("Kept", n);
+  auto absorbed = column<vtkIntArray>("Absorbed", n);
+  auto weight = column<vtkDoubleArray>("Weight", n);
+  auto persistence = column<vtkDoubleArray>("Persistence", n);
+  auto w1 = column<vtkDoubleArray>("W1", n);
+  auto w2 = column<vtkDoubleArray>("W2", n);
+  auto w3 = column<vtkDoubleArray>("W3", n);
+  auto saddle = column<vtkIntArray>("SaddleBin", n);
+  for (vtkIdType s = 0; s < n; ++s)
+  {
+    const auto& j = joins[s];
+    step->SetValue(s, static_cast<int>(s));
+    kept->SetValue(s, j.kept);
+    absorbed->SetValue(s, j.absorbed);
+    weight->SetValue(s, j.weight.total);
+    persistence->SetValue(s, j.weight.persistence);
+    w1->SetValue(s, j.weight.w1);
+    w2->SetValue(s, j.weight.w2);
+    w3->SetValue(s, j.weight.w3);
+    saddle->SetValue(s, j.saddleBin);
+  }
+  for (vtkAbstractArray* col : std::initializer_list<vtkAbstractArray*>{
+         step, kept, absorbed, weight, persistence, w1, w2, w3, saddle })
+  {
+    table->AddColumn(col);
+  }
+}
+
+} // namespace vtkhelpers
+} // namespace gve
