@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <queue>
 #include <tuple>
 
 namespace gve
@@ -19,24 +18,118 @@ std::int32_t Hierarchy::joinsForRegions(std::int32_t k) const
 namespace
 {
 
-struct QueueEntry
+/// A candidate join; a < b. Ordered by (key, a, b), so ties are deterministic.
+struct Edge
 {
-  double weight;
+  double key;
   std::int32_t a;
   std::int32_t b;
-  std::uint32_t version;
 
-  bool operator>(const QueueEntry& o) const
+  bool operator<(const Edge& o) const { return std::tie(key, a, b) < std::tie(o.key, o.a, o.b); }
+};
+
+/// Binary min-heap of edge ids whose keys can move either way in place.
+/// Re-keying an edge after a join sifts it a few levels (w2 changes little)
+/// instead of queueing a stale copy, so the heap stays as small as the live
+/// edges and keeps in cache.
+class EdgeHeap
+{
+public:
+  explicit EdgeHeap(const std::vector<Edge>& edges)
+    : Edges(edges)
   {
-    return std::tie(weight, a, b) > std::tie(o.weight, o.a, o.b);
   }
+
+  bool empty() const { return Heap.empty(); }
+  std::int32_t top() const { return Heap.front(); }
+
+  void insert(std::int32_t id)
+  {
+    if (static_cast<std::size_t>(id) >= Position.size())
+    {
+      Position.resize(static_cast<std::size_t>(id) + 1, -1);
+    }
+    Position[id] = static_cast<std::int32_t>(Heap.size());
+    Heap.push_back(id);
+    siftUp(Position[id]);
+  }
+
+  void erase(std::int32_t id)
+  {
+    const std::int32_t at = Position[id];
+    const std::int32_t last = Heap.back();
+    Heap.pop_back();
+    Position[id] = -1;
+    if (last != id)
+    {
+      Heap[at] = last;
+      Position[last] = at;
+      update(last);
+    }
+  }
+
+  /// Restores the order after the key or ends of edge id changed.
+  void update(std::int32_t id)
+  {
+    const std::int32_t at = Position[id];
+    if (siftUp(at) == at)
+    {
+      siftDown(at);
+    }
+  }
+
+private:
+  bool less(std::int32_t i, std::int32_t j) const { return Edges[Heap[i]] < Edges[Heap[j]]; }
+
+  void swapAt(std::int32_t i, std::int32_t j)
+  {
+    std::swap(Heap[i], Heap[j]);
+    Position[Heap[i]] = i;
+    Position[Heap[j]] = j;
+  }
+
+  std::int32_t siftUp(std::int32_t i)
+  {
+    while (i > 0 && less(i, (i - 1) / 2))
+    {
+      swapAt(i, (i - 1) / 2);
+      i = (i - 1) / 2;
+    }
+    return i;
+  }
+
+  void siftDown(std::int32_t i)
+  {
+    const std::int32_t n = static_cast<std::int32_t>(Heap.size());
+    for (;;)
+    {
+      std::int32_t smallest = i;
+      for (const std::int32_t c : { 2 * i + 1, 2 * i + 2 })
+      {
+        if (c < n && less(c, smallest))
+        {
+          smallest = c;
+        }
+      }
+      if (smallest == i)
+      {
+        return;
+      }
+      swapAt(i, smallest);
+      i = smallest;
+    }
+  }
+
+  const std::vector<Edge>& Edges;
+  std::vector<std::int32_t> Heap;
+  std::vector<std::int32_t> Position;
 };
 
 struct Neighbour
 {
   std::int32_t saddleBin;
   EdgeOrigin origin;
-  std::uint32_t version;
+  std::int32_t edge; ///< id in the edge store, the same on both sides
   /// The factors that stay fixed while both cells stay representatives
   /// (persistence, w1, w3); only w2 moves as areas grow.
   EdgeWeight fixed;
@@ -50,6 +143,7 @@ public:
     , Options(options)
     , Adjacency(s.cells.size())
     , Area(s.cells.size())
+    , Queue(Edges)
   {
     const double w = std::max(0, s.mesh.nx - 1), h = std::max(0, s.mesh.ny - 1);
     Diagonal = std::sqrt(w * w + h * h);
@@ -61,25 +155,23 @@ public:
 
   Hierarchy run(const std::vector<CellEdge>& edges)
   {
+    Edges.reserve(edges.size());
     for (const CellEdge& e : edges)
     {
-      const Neighbour n{ e.saddleBin, e.origin, 0, weightOf(e.a, e.b, e.saddleBin) };
+      const auto id = static_cast<std::int32_t>(Edges.size());
+      const Neighbour n{ e.saddleBin, e.origin, id, weightOf(e.a, e.b, e.saddleBin) };
       Adjacency[e.a][e.b] = n;
       Adjacency[e.b][e.a] = n;
-      push(e.a, e.b, n);
+      Edges.push_back(Edge{ keyOf(e.a, e.b, n), std::min(e.a, e.b), std::max(e.a, e.b) });
+      Queue.insert(id);
     }
     Hierarchy result;
     result.cellCount = static_cast<std::int32_t>(Seg.cells.size());
     while (!Queue.empty())
     {
-      const QueueEntry top = Queue.top();
-      Queue.pop();
-      const auto it = Adjacency[top.a].find(top.b);
-      if (it == Adjacency[top.a].end() || it->second.version != top.version)
-      {
-        continue;
-      }
-      result.joins.push_back(join(top.a, top.b));
+      const std::int32_t id = Queue.top();
+      Queue.erase(id);
+      result.joins.push_back(join(Edges[id].a, Edges[id].b));
     }
     return result;
   }
@@ -105,15 +197,10 @@ private:
 
   /// The queue key: computeWeight's product, in the same order so that
   /// keys and recorded join weights agree to the bit.
-  void push(std::int32_t a, std::int32_t b, const Neighbour& n)
+  double keyOf(std::int32_t a, std::int32_t b, const Neighbour& n) const
   {
-    if (a > b)
-    {
-      std::swap(a, b);
-    }
     const double w2 = Options.useArea ? balanceFactor(Area[a], Area[b]) : 1.0;
-    const double key = n.fixed.persistence * n.fixed.w1 * w2 * n.fixed.w3;
-    Queue.push(QueueEntry{ key, a, b, n.version });
+    return n.fixed.persistence * n.fixed.w1 * w2 * n.fixed.w3;
   }
 
   void setNeighbour(std::int32_t a, std::int32_t b, const Neighbour& n)
@@ -142,27 +229,31 @@ private:
       }
       Adjacency[other].erase(absorbed);
       const auto existing = Adjacency[kept].find(other);
+      if (existing == Adjacency[kept].end())
+      {
+        // The absorbed cell's edge becomes the kept cell's (same id).
+        setNeighbour(kept, other,
+          Neighbour{ n.saddleBin, n.origin, n.edge, weightOf(kept, other, n.saddleBin) });
+        continue;
+      }
       // Two routes to the same neighbour: keep the better representative.
-      if (existing == Adjacency[kept].end() ||
-          isBetterRepresentative(Seg.heights, n.saddleBin, n.origin, existing->second.saddleBin,
+      const std::int32_t keptEdge = existing->second.edge;
+      if (isBetterRepresentative(Seg.heights, n.saddleBin, n.origin, existing->second.saddleBin,
             existing->second.origin))
       {
-        setNeighbour(
-          kept, other, Neighbour{ n.saddleBin, n.origin, 0, weightOf(kept, other, n.saddleBin) });
+        setNeighbour(kept, other,
+          Neighbour{ n.saddleBin, n.origin, keptEdge, weightOf(kept, other, n.saddleBin) });
       }
+      Queue.erase(n.edge);
     }
     Adjacency[absorbed].clear();
     Area[kept] += Area[absorbed];
-    // The kept cell's area changed, so every one of its edges is re-keyed.
-    // Only the (smaller id, larger id) side's version is checked on pop.
-    for (auto& [other, n] : Adjacency[kept])
+    // The kept cell's area changed, so every one of its edges is re-keyed
+    // (and edges taken over from the absorbed cell get their new ends).
+    for (const auto& [other, n] : Adjacency[kept])
     {
-      n.version = ++VersionCounter;
-      if (other < kept)
-      {
-        Adjacency[other].at(kept).version = n.version;
-      }
-      push(kept, other, n);
+      Edges[n.edge] = Edge{ keyOf(kept, other, n), std::min(kept, other), std::max(kept, other) };
+      Queue.update(n.edge);
     }
     return j;
   }
@@ -172,8 +263,8 @@ private:
   std::vector<std::map<std::int32_t, Neighbour>> Adjacency;
   std::vector<double> Area;
   double Diagonal = 0.0;
-  std::uint32_t VersionCounter = 0;
-  std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<QueueEntry>> Queue;
+  std::vector<Edge> Edges;
+  EdgeHeap Queue;
 };
 
 } // namespace

@@ -42,8 +42,8 @@ struct Hierarchy
 /// cell's area grows, its edges to the absorbed cell's neighbours keep the
 /// lower representative saddle, and the weights of all its edges are
 /// recomputed. w2 can fall when a cell grows past a neighbour's area, so
-/// the queue re-keys edges in both directions (stale entries are skipped by
-/// version), instead of relying on the paper's claim that weights only rise.
+/// the queue (an indexed heap) re-keys edges in both directions in place,
+/// instead of relying on the paper's claim that weights only rise.
 /// Ties are broken by (a, b) cell ids, so the result is deterministic.
 Hierarchy buildHierarchy(
   const Segmentation& s, const std::vector<CellEdge>& edges, const WeightOptions& options);
