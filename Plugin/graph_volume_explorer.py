@@ -112,11 +112,12 @@ def set_operations(hierarchy, lines):
 
 
 def apply_operations(hierarchy, *lines):
-    """Appends operation lines and updates; returns the errors they caused."""
-    before = len(operation_errors(hierarchy))
+    """Appends operation lines and updates; returns the errors of the new lines."""
+    first_new = len(hierarchy.Operations) + 1
     set_operations(hierarchy, list(hierarchy.Operations) + list(lines))
     hierarchy.UpdatePipeline()
-    return operation_errors(hierarchy)[before:]
+    # Each message starts "line N (...)", N counting from 1 over the whole list.
+    return [e for e in operation_errors(hierarchy) if int(e.split()[1]) >= first_new]
 
 
 def histogram_rgb(hierarchy):

@@ -114,6 +114,12 @@ t.check(not [r for r in gve.region_table(h) if r["RegionId"] == victim][0]["Visi
 h.UpdatePropertyInformation()
 t.check_equal(len(h.GetProperty("OperationErrors")), 2, "OperationErrors information property")
 
+# apply_operations reports only the errors of the lines it adds.
+h.Operations = ["split 999999"]
+new_errors = gve.apply_operations(h, "delete 424242", "opacity %d 0.5" % victim)
+t.check_equal(len(new_errors), 1, "errors of the appended lines only: %r" % new_errors)
+t.check(new_errors and new_errors[0].startswith("line 2"), "appended error numbered in the whole list")
+
 # Exploration changes never recompute the histogram or hierarchy.
 h.NumberOfRegions = 9
 h.UpdatePipeline()
