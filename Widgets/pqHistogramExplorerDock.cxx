@@ -239,11 +239,11 @@ void pqHistogramExplorerDock::setHierarchy(pqPipelineSource* source)
 void pqHistogramExplorerDock::refresh()
 {
   this->Updating = true;
-  pqHistogramHierarchySnapshot snapshot;
+  this->Snapshot = pqHistogramHierarchySnapshot();
   if (this->Hierarchy)
   {
     vtkSMProxy* proxy = this->Hierarchy->getProxy();
-    snapshot = pqHistogramHierarchySnapshot::fromProxy(proxy);
+    this->Snapshot = pqHistogramHierarchySnapshot::fromProxy(proxy);
     this->Title->setText(tr("<b>%1</b>").arg(this->Hierarchy->getSMName().toHtmlEscaped()));
     const bool gradient = vtkSMPropertyHelper(proxy, "SecondAxis").GetAsInt() == 0;
     const QString scalars = vtkSMPropertyHelper(proxy, "Scalars").GetAsString(4);
@@ -256,11 +256,11 @@ void pqHistogramExplorerDock::refresh()
   {
     this->Title->setText(tr("No Histogram Hierarchy filter"));
   }
-  this->CellsView->setSnapshot(snapshot);
+  this->CellsView->setSnapshot(this->Snapshot);
   QSet<int> kept;
   for (int r : this->Selection)
   {
-    if (snapshot.region(r))
+    if (this->Snapshot.region(r))
     {
       kept.insert(r);
     }
@@ -276,9 +276,7 @@ void pqHistogramExplorerDock::rebuildRegionTable()
 {
   const bool wasUpdating = this->Updating;
   this->Updating = true;
-  pqHistogramHierarchySnapshot snapshot =
-    this->Hierarchy ? pqHistogramHierarchySnapshot::fromProxy(this->Hierarchy->getProxy())
-                    : pqHistogramHierarchySnapshot();
+  const pqHistogramHierarchySnapshot& snapshot = this->Snapshot;
   auto* table = this->RegionTable;
   table->clearContents();
   table->setRowCount(snapshot.RegionList.size());
@@ -329,15 +327,11 @@ void pqHistogramExplorerDock::rebuildRegionTable()
 void pqHistogramExplorerDock::updateStatus()
 {
   const QStringList ops = this->operations();
-  int regions = 0, deleted = 0;
-  if (this->Hierarchy)
+  const int regions = this->Snapshot.RegionList.size();
+  int deleted = 0;
+  for (const auto& r : this->Snapshot.RegionList)
   {
-    const auto s = pqHistogramHierarchySnapshot::fromProxy(this->Hierarchy->getProxy());
-    regions = s.RegionList.size();
-    for (const auto& r : s.RegionList)
-    {
-      deleted += r.Visible ? 0 : 1;
-    }
+    deleted += r.Visible ? 0 : 1;
   }
   QStringList selected;
   QList<int> sorted = this->Selection.values();
@@ -543,9 +537,7 @@ void pqHistogramExplorerDock::onNumberOfRegionsEdited()
 
 void pqHistogramExplorerDock::chooseColor(int region)
 {
-  const auto snapshot = pqHistogramHierarchySnapshot::fromProxy(
-    this->Hierarchy ? this->Hierarchy->getProxy() : nullptr);
-  const auto* r = snapshot.region(region);
+  const auto* r = this->Snapshot.region(region);
   const QColor color = QColorDialog::getColor(
     r ? r->Color : QColor(Qt::white), this, tr("Colour of region %1").arg(region));
   if (!color.isValid())

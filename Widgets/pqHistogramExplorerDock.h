@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include "pqHistogramHierarchySnapshot.h"
+
 #include <QDockWidget>
 #include <QList>
 #include <QPointer>
@@ -69,6 +71,9 @@ private:
   void setOpacity(int region, double opacity);
 
   QPointer<pqPipelineSource> Hierarchy;
+  /// What the filter reported at the last refresh: one read of its
+  /// information properties (a server round trip) serves every widget.
+  pqHistogramHierarchySnapshot Snapshot;
   QList<QPointer<pqPipelineSource>> AwaitingFirstUpdate;
   QSet<int> Selection;
   QStringList RedoLines;
