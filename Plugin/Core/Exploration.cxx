@@ -221,4 +221,14 @@ bool Exploration::redo()
   return true;
 }
 
+std::vector<std::uint64_t> regionVoxelCounts(const std::vector<Cell>& cells, const Exploration& e)
+{
+  std::vector<std::uint64_t> voxels(cells.size(), 0);
+  for (std::size_t c = 0; c < cells.size(); ++c)
+  {
+    voxels[e.regionOfCell()[c]] += cells[c].voxelCount;
+  }
+  return voxels;
+}
+
 } // namespace gve

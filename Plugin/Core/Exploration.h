@@ -85,4 +85,8 @@ private:
   std::vector<Operation> RedoStack;
 };
 
+/// Voxels of each current region (indexed by region id; 0 for ids that are
+/// not current regions), from the voxel counts of the cells.
+std::vector<std::uint64_t> regionVoxelCounts(const std::vector<Cell>& cells, const Exploration& e);
+
 } // namespace gve

@@ -94,11 +94,7 @@ void fillRegions(vtkTable* table, const gve::Histogram2D& h, const gve::Analysis
 {
   const auto& cells = a.segmentation.cells;
   const vtkIdType n = static_cast<vtkIdType>(cells.size());
-  std::vector<std::uint64_t> regionVoxels(cells.size(), 0);
-  for (std::size_t c = 0; c < cells.size(); ++c)
-  {
-    regionVoxels[e.regionOfCell()[c]] += cells[c].voxelCount;
-  }
+  const auto regionVoxels = regionVoxelCounts(cells, e);
   auto cellId = column<vtkIntArray>("CellId", n);
   auto regionId = column<vtkIntArray>("RegionId", n);
   auto active = column<vtkUnsignedCharArray>("Active", n);

@@ -134,11 +134,7 @@ void vtkHistogramHierarchy::fillSummaries(Internals& in, const gve::Exploration&
     const std::int32_t c = seg.cellOfBin.empty() ? -1 : seg.cellOfBin[b];
     in.HistogramRegions->SetValue(b, c >= 0 ? e.regionOfCell()[c] : -1);
   }
-  std::vector<std::uint64_t> voxels(seg.cells.size(), 0);
-  for (std::size_t c = 0; c < seg.cells.size(); ++c)
-  {
-    voxels[e.regionOfCell()[c]] += seg.cells[c].voxelCount;
-  }
+  const auto voxels = gve::regionVoxelCounts(seg.cells, e);
   const auto regions = e.regions();
   in.RegionSummary->SetNumberOfValues(static_cast<vtkIdType>(regions.size() * 7));
   vtkIdType k = 0;
