@@ -50,6 +50,10 @@ if (GVE_BUILD_PLUGIN)
     LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
     LIBRARY_SUBDIRECTORY "${PARAVIEW_PLUGIN_SUBDIR}"
     PLUGINS ${plugins}
+    # ParaView 5.11 writes the AUTOLOAD flags only into this XML (beside the
+    # plugin directories): list it in PV_PLUGIN_CONFIG_FILE, or open it in
+    # the Plugin Manager, and the plugin loads at start-up.
+    PLUGINS_FILE_NAME "GraphVolumeExplorer.plugins.xml"
     AUTOLOAD ${plugins})
 
   if (BUILD_TESTING)

@@ -15,12 +15,15 @@ paraview_add_plugin(GraphVolumeExplorer
   VERSION "${PROJECT_VERSION}"
   MODULES
     GraphVolumeExplorer::HistogramHierarchy
+    GraphVolumeExplorer::RegionTransferFunction
     GraphVolumeExplorer::InVesaliusReader
   MODULE_FILES
     "${CMAKE_CURRENT_SOURCE_DIR}/HistogramHierarchy/vtk.module"
+    "${CMAKE_CURRENT_SOURCE_DIR}/RegionTransferFunction/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/InVesaliusReader/vtk.module"
   SERVER_MANAGER_XML
     "${PROJECT_SOURCE_DIR}/ServerManager/HistogramHierarchy.xml"
+    "${PROJECT_SOURCE_DIR}/ServerManager/RegionTransferFunction2D.xml"
     "${PROJECT_SOURCE_DIR}/ServerManager/InVesaliusReader.xml"
   PYTHON_MODULES graph_volume_explorer.py
   UI_INTERFACES ${interfaces}
@@ -34,7 +37,8 @@ if (GVE_WITH_WIDGETS)
       ParaView::pqCore
       ParaView::RemotingServerManager
       ParaView::RemotingViews
-      VTK::CommonCore)
+      VTK::CommonCore
+      GraphVolumeExplorer::Core)
   target_include_directories(GraphVolumeExplorer PRIVATE
     "${PROJECT_SOURCE_DIR}/Widgets" "${CMAKE_CURRENT_BINARY_DIR}/Widgets")
 endif ()

@@ -51,52 +51,140 @@ def operation_errors(hierarchy):
     return [errors.GetValue(i) for i in range(errors.GetNumberOfValues())]
 
 
-def voxel_size(hierarchy):
-    """The largest voxel spacing of the Volume output (0 if unknown)."""
+def voxel_size(hierarchy, smallest=False):
+    """The largest (or smallest) voxel spacing of the Volume output (0 if unknown)."""
     info = hierarchy.GetDataInformation(VOLUME_PORT)
     bounds, extent = info.GetBounds(), info.GetExtent()
     sizes = [(bounds[2 * a + 1] - bounds[2 * a]) / (extent[2 * a + 1] - extent[2 * a])
              for a in range(3) if extent[2 * a + 1] > extent[2 * a]]
-    return max(sizes) if sizes else 0.0
+    if not sizes:
+        return 0.0
+    return min(sizes) if smallest else max(sizes)
 
 
-def show_regions(hierarchy, view=None, shade=False):
-    """Shows the Volume output as a volume in region colours and opacities.
+# The two ways to show the regions (see show_regions).
+SHADED, FLAT = "shaded", "flat"
 
-    The filter writes each voxel's region colour and opacity into the RGBA
-    array RegionColor; rendering it directly (Map Scalars off) needs no
-    transfer function, deleted regions are transparent, and nearest
-    sampling keeps one region's colour from bleeding into another's.
 
-    Shading follows the gradient of the RGBA opacity, which is zero inside
-    a region: it gives crisp surfaces where opaque regions meet deleted
-    ones, but turns translucent regions dark. It is therefore off by
-    default (as in ParaView); turn it on for opaque views."""
+def rendering_hints(tf):
+    """The lighting the regions are shown with, from the RegionTransferFunction2D
+    proxy's XML hints (the GUI reads the same): {"Ambient": ..., ...}."""
+    hints = tf.SMProxy.GetHints()
+    element = hints.FindNestedElementByName("RegionRendering") if hints else None
+    values = {}
+    for key in ("Ambient", "Diffuse", "Specular", "SpecularPower"):
+        for name in (key, "Flat" + key):
+            text = element.GetAttribute(name) if element is not None else None
+            if text is not None:
+                values[name] = float(text)
+    return values
+
+
+def scalars_name(hierarchy):
+    """The point array the filter's x axis is (what the shaded view colours by)."""
+    chosen = hierarchy.Scalars
+    name = chosen[1] if len(chosen) > 1 else ""
+    if name:
+        return name
+    info = hierarchy.GetDataInformation(VOLUME_PORT).GetPointDataInformation()
+    for i in range(info.GetNumberOfArrays()):
+        a = info.GetArrayInformation(i).GetName()
+        if a not in ("RegionId", "CellId", "GradientMagnitude", "RegionColor", "vtkGhostType"):
+            return a
+    return ""
+
+
+def region_transfer_function(hierarchy):
+    """The RegionTransferFunction2D proxy that shows this filter's regions.
+
+    One per filter, registered with the proxy manager so a state file keeps
+    it; the image follows the filter after every update."""
+    pxm = servermanager.ProxyManager()
+    name = "RegionTransferFunction2D.%s" % hierarchy.GetGlobalIDAsString()
+    existing = pxm.GetProxy("transfer_2d_functions", name)
+    if existing is not None:
+        return existing
+    tf = servermanager._getPyProxy(
+        servermanager.CreateProxy("transfer_2d_functions", "RegionTransferFunction2D"))
+    tf.Hierarchy = hierarchy
+    pxm.RegisterProxy("transfer_2d_functions", name, tf)
+    return tf
+
+
+def show_regions(hierarchy, view=None, mode=SHADED, border_smoothing=1.0, shade=None):
+    """Shows the Volume output in region colours and opacities.
+
+    mode SHADED (the default, as in the GUI): the original scalars, sampled
+    linearly and shaded, coloured through a 2D transfer function of the
+    regions (x: the scalars, y: the filter's GradientMagnitude array or the
+    second array). Surfaces are smooth and lit, translucent regions read as
+    veils, and an exploration step only rebuilds the transfer function.
+
+    mode FLAT ("Flat regions", for slow CPUs): the per-voxel RGBA array
+    RegionColor rendered as it is (Map Scalars off, nearest sampling,
+    unshaded unless shade=True): every voxel exactly its region's colour,
+    about 3x faster on a software renderer, but blocky.
+
+    border_smoothing (SHADED): smoothing of the transfer function across
+    region borders, in histogram bins (0: exact regions)."""
+    if mode not in (SHADED, FLAT):
+        raise ValueError("mode must be %r or %r, not %r" % (SHADED, FLAT, mode))
     view = view or simple.GetActiveViewOrCreate("RenderView")
+    hierarchy.OutputRegionColors = 1 if mode == FLAT else 0
+    hierarchy.UpdatePipeline()
+    existing = servermanager.GetRepresentation(hierarchy, view)
+    if existing is not None and existing.UseTransfer2D != (0 if mode == FLAT else 1):
+        # VTK 9.2's GPU mapper keeps sampling the old kind of transfer
+        # function when a representation switches between 1D and 2D: a
+        # switch of mode gets a new representation.
+        servermanager.ParaViewPipelineController().UnRegisterProxy(existing)
     display = simple.Show(hierarchy, view)
     display.SetRepresentationType("Volume")
-    simple.ColorBy(display, ("POINTS", "RegionColor"))
-    # RGBA rendered as it is: colours straight from the array, and the alpha
-    # through an identity opacity function (0..255 -> 0..1) that must not
-    # be rescaled to the data range.
-    display.MapScalars = 0
-    display.MultiComponentsMapping = 1
-    lut = simple.GetColorTransferFunction("RegionColor")
-    lut.AutomaticRescaleRangeMode = "Never"
-    lut.RescaleTransferFunction(0.0, 255.0)
-    opacity = simple.GetOpacityTransferFunction("RegionColor")
-    opacity.Points = [0.0, 0.0, 0.5, 0.0, 255.0, 1.0, 0.5, 0.0]
-    display.InterpolationType = "Nearest"
-    display.Shade = 1 if shade else 0
-    # Shading follows the opacity gradient: inside a region it is zero, so
-    # some ambient light keeps uniform regions from turning black.
-    display.Ambient = 0.35
-    display.Diffuse = 0.75
-    display.Specular = 0.2
-    spacing = voxel_size(hierarchy)
-    if spacing > 0:
-        # Opacity is per voxel: a region at opacity 1 is opaque one voxel deep.
-        display.ScalarOpacityUnitDistance = spacing
+    spacing = voxel_size(hierarchy, smallest=True)
+    if mode == FLAT:
+        display.UseTransfer2D = 0
+        simple.ColorBy(display, ("POINTS", "RegionColor"))
+        # RGBA rendered as it is: colours straight from the array, and the
+        # alpha through an identity opacity function (0..255 -> 0..1) that
+        # must not be rescaled to the data range.
+        display.MapScalars = 0
+        display.MultiComponentsMapping = 1
+        lut = simple.GetColorTransferFunction("RegionColor")
+        lut.AutomaticRescaleRangeMode = "Never"
+        lut.RescaleTransferFunction(0.0, 255.0)
+        opacity = simple.GetOpacityTransferFunction("RegionColor")
+        opacity.Points = [0.0, 0.0, 0.5, 0.0, 255.0, 1.0, 0.5, 0.0]
+        display.InterpolationType = "Nearest"
+        # Shading follows the RGBA opacity's gradient, zero inside a region:
+        # translucent regions turn dark, so it is off unless asked for.
+        display.Shade = 1 if shade else 0
+        hints = rendering_hints(region_transfer_function(hierarchy))
+        for key in ("Ambient", "Diffuse", "Specular"):
+            if "Flat" + key in hints:
+                setattr(display, key, hints["Flat" + key])
+        if spacing > 0:
+            # Opacity is per voxel: a region at opacity 1 is opaque one voxel deep.
+            display.ScalarOpacityUnitDistance = voxel_size(hierarchy)
+    else:
+        simple.ColorBy(display, ("POINTS", scalars_name(hierarchy)))
+        display.MapScalars = 1
+        display.InterpolationType = "Linear"
+        display.Shade = 0 if shade is False else 1
+        tf = region_transfer_function(hierarchy)
+        for key, value in rendering_hints(tf).items():
+            if not key.startswith("Flat"):
+                setattr(display, key, value)
+        display.UseTransfer2D = 1
+        display.UseGradientForTransfer2D = 0
+        second = "GradientMagnitude"
+        if hierarchy.SecondAxis == "Point Array" and len(hierarchy.SecondArray) > 1:
+            second = hierarchy.SecondArray[1]
+        display.ColorArray2Name = ["POINTS", second]
+        tf.BorderSmoothing = border_smoothing
+        # ColorBy resets the representation's 2D transfer function: set it after.
+        display.TransferFunction2D = tf
+        if spacing > 0:
+            display.ScalarOpacityUnitDistance = spacing
     display.SetScalarBarVisibility(view, False)
     return display
 
@@ -122,24 +210,17 @@ def apply_operations(hierarchy, *lines):
 
 def histogram_rgb(hierarchy):
     """The coloured histogram as an (ny, nx, 3) uint8 numpy array, row 0 at
-    the top (highest second-axis value): each bin in its region's colour,
-    stronger where log(count) is higher, deleted regions grey, empty bins
-    white and a dark line where two regions meet, as in the paper's figures."""
+    the top (highest second-axis value): the filter's Display array (each
+    bin in its region's colour, stronger where log(count) is higher, deleted
+    regions grey, empty bins white: the same rule as the Histogram Explorer)
+    with a dark line where two regions meet, as in the paper's figures."""
     import numpy
     from vtkmodules.util.numpy_support import vtk_to_numpy
     image = fetch(hierarchy, HISTOGRAM_PORT)
     nx, ny, _ = image.GetDimensions()
     pd = image.GetPointData()
-    count = vtk_to_numpy(pd.GetArray("Count")).reshape(ny, nx).astype(float)
     region = vtk_to_numpy(pd.GetArray("RegionId")).reshape(ny, nx)
-    rgba = vtk_to_numpy(pd.GetArray("RegionColor")).reshape(ny, nx, 4).astype(float)
-    shade = numpy.log1p(count)
-    if shade.max() > 0:
-        shade /= shade.max()
-    # Sparse bins fade towards white, so stray voxels do not darken the cells.
-    f = (0.3 + 0.7 * shade)[..., None]
-    rgb = 255.0 * (1.0 - f) + rgba[..., :3] * f
-    rgb[count == 0] = 255.0
+    rgb = vtk_to_numpy(pd.GetArray("Display")).reshape(ny, nx, 3).astype(float)
     border = numpy.zeros(region.shape, dtype=bool)
     for axis in (0, 1):
         diff = numpy.diff(region, axis=axis) != 0

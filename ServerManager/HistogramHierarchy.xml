@@ -10,8 +10,9 @@
         second point array), segments it into one cell per maximum on a 6-connected mesh,
         joins adjacent cells with a weighted Kruskal (persistence times height, area and
         distance factors) down to Number Of Regions regions, and applies the exploration
-        Operations. Outputs: Volume (the input with RegionId, CellId and RegionColor point
-        arrays; render it as a volume coloured by RegionColor with Map Scalars off),
+        Operations. Outputs: Volume (the input with RegionId, CellId and GradientMagnitude
+        point arrays, and RegionColor when asked for; the Histogram Explorer renders it as a
+        volume of the original scalars through a 2D transfer function of the regions),
         Histogram (a 2D image of the bins with Count, Height, CellId, RegionId, Visible,
         RegionColor), Regions (a table, one row per histogram cell) and Hierarchy (a table
         of the joins in order). After Ponciano, Seefelder and Marroquim, Graph-based
@@ -26,7 +27,7 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkImageData"/>
         </DataTypeDomain>
-        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"/>
+        <InputArrayDomain name="input_array" attribute_type="point"/>
         <Documentation>An image (vtkImageData) with point scalars: CT, MRI, micro-CT, simulation.</Documentation>
       </InputProperty>
 
@@ -40,7 +41,7 @@
             <Property name="Input" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
-        <Documentation>The point array on the histogram's x axis (any numeric type).</Documentation>
+        <Documentation>The point array on the histogram's x axis (any numeric type; for a multi-component array, Scalars Component picks a component or the magnitude).</Documentation>
       </StringVectorProperty>
 
       <IntVectorProperty name="ScalarsComponent"
@@ -121,6 +122,28 @@
         <Documentation>k: the regions the hierarchy starts from (all cells when there are fewer). Changing it does not recompute the histogram or the hierarchy.</Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="InitialOpacities"
+                         label="Initial Opacities"
+                         command="SetInitialOpacities"
+                         number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Opaque"/>
+          <Entry value="1" text="Suggested"/>
+        </EnumerationDomain>
+        <Documentation>How the k regions look before any operation. Suggested: the background (the region with the lowest peak value among those holding at least 10 % of the voxels, e.g. the air of a CT) starts deleted, and every other region gets the opacity at which its typical depth (cube root of its voxels) absorbs 50 % (lowest peak value) up to 99.5 % (highest), so a large soft region is a veil and a small dense one nearly opaque. Opaque: the paper's start, every region visible at opacity 1. Changing it does not recompute the hierarchy.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="OutputRegionColors"
+                         label="Output Region Colors"
+                         command="SetOutputRegionColors"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Also write RegionColor, the RGBA colour of every voxel's region (4 bytes a voxel), for the Flat regions rendering. The default rendering, a 2D transfer function on the original scalars and GradientMagnitude, does not need it.</Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="UseHeightFactor"
                          label="Use Height Factor"
                          command="SetUseHeightFactor"
@@ -180,18 +203,17 @@
         <DoubleArrayInformationHelper/>
         <Documentation>nx, ny, x origin, x bin width, y origin, y bin width, counted voxels.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="HistogramCounts" command="GetHistogramCounts" information_only="1">
-        <DoubleArrayInformationHelper/>
-        <Documentation>Voxels per bin, x fastest.</Documentation>
-      </DoubleVectorProperty>
-      <IntVectorProperty name="HistogramRegions" command="GetHistogramRegions" information_only="1">
-        <IntArrayInformationHelper/>
-        <Documentation>Current region of every bin (-1 for empty bins), x fastest.</Documentation>
-      </IntVectorProperty>
       <DoubleVectorProperty name="RegionSummary" command="GetRegionSummary" information_only="1">
         <DoubleArrayInformationHelper/>
-        <Documentation>Per current region: id, visible, r, g, b, opacity, voxel count.</Documentation>
+        <Documentation>Per current region: id, visible, r, g, b, opacity, voxel count, can split, can join.</Documentation>
       </DoubleVectorProperty>
+
+      <StringVectorProperty name="ScalarsUsed"
+                            command="GetScalarsUsed"
+                            information_only="1">
+        <SimpleStringInformationHelper/>
+        <Documentation>The scalars array the latest update read (the active scalars when Scalars names none).</Documentation>
+      </StringVectorProperty>
 
       <IntVectorProperty name="AnalysisCount"
                          command="GetAnalysisCount"
@@ -207,6 +229,14 @@
 
       <Hints>
         <ShowInMenu category="Graph Volume Explorer"/>
+        <!-- Apply shows the labelled volume as a volume; the histogram image
+             and the two tables are read by the Histogram Explorer dock and
+             the Python module, so they open no view of their own (a user
+             can still show them with the eye icon). -->
+        <RepresentationType view="RenderView" type="Volume" port="0"/>
+        <View type="None" port="1"/>
+        <View type="None" port="2"/>
+        <View type="None" port="3"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pqHistogramCellsView.h"
 
+#include "HistogramShading.h"
+
 #include <QHelpEvent>
 #include <QMouseEvent>
 #include <QPainter>
@@ -71,11 +73,10 @@ void pqHistogramCellsView::rebuildImage()
     this->Image = QImage();
     return;
   }
-  double maxShade = 0.0;
-  for (double c : s.Counts)
-  {
-    maxShade = std::max(maxShade, std::log1p(c));
-  }
+  // The one shading rule of the project (core), as the filter's Display
+  // array and the Python module's PNG draw it.
+  const std::vector<double> counts(s.Counts.begin(), s.Counts.end());
+  const auto shading = gve::HistogramShading::forCounts(counts);
   // One pixel per bin, row 0 at the top (highest second-axis value); drawn
   // scaled without smoothing, so it stays crisp at any dock size.
   this->Image = QImage(s.NX, s.NY, QImage::Format_RGB32);
@@ -87,24 +88,16 @@ void pqHistogramCellsView::rebuildImage()
       const int b = j * s.NX + i;
       const int r = s.Regions[b];
       const auto* region = r >= 0 ? s.region(r) : nullptr;
-      if (s.Counts[b] <= 0.0 || !region)
+      if (!region)
       {
         line[i] = qRgb(255, 255, 255);
         continue;
       }
-      // Sparse bins fade towards white rather than black, so the cells
-      // stay readable where a few stray voxels scatter over the histogram.
-      const double shade = 0.3 + 0.7 * (maxShade > 0 ? std::log1p(s.Counts[b]) / maxShade : 1.0);
-      QColor c = region->Color;
-      if (!region->Visible)
-      {
-        const int grey = static_cast<int>(110 + 60 * c.valueF());
-        c = QColor(grey, grey, grey);
-      }
+      const gve::Color color{ { region->Color.redF(), region->Color.greenF(),
+        region->Color.blueF() } };
       const bool dim = !this->Selection.isEmpty() && !this->Selection.contains(r);
-      const double f = dim ? 0.55 * shade : shade;
-      auto mix = [f](int channel) { return static_cast<int>(255.0 * (1.0 - f) + channel * f); };
-      line[i] = qRgb(mix(c.red()), mix(c.green()), mix(c.blue()));
+      const auto rgb = shading.shade(s.Counts[b], color, region->Visible, dim);
+      line[i] = qRgb(rgb[0], rgb[1], rgb[2]);
     }
   }
 }

@@ -12,6 +12,7 @@
 #include "pqUndoStack.h"
 #include "pqView.h"
 
+#include "vtkDataObject.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
 #include "vtkSMTrace.h"
@@ -27,6 +28,7 @@
 #include <QSpinBox>
 #include <QSplitter>
 #include <QTableWidget>
+#include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -117,20 +119,25 @@ void pqHistogramExplorerDock::build()
     QObject::connect(b, &QPushButton::clicked, this, slot);
     return b;
   };
-  addButton("SplitButton", tr("Split"), tr("Undo the latest join into each selected region"), 0, 0,
-    &pqHistogramExplorerDock::splitSelected);
-  addButton("JoinButton", tr("Join"), tr("Redo the latest split of each selected region"), 0, 1,
+  this->SplitButton = addButton("SplitButton", tr("Split"),
+    tr("Undo the latest join into each selected region: a region that the hierarchy had "
+       "joined into it appears in a colour of its own"),
+    0, 0, &pqHistogramExplorerDock::splitSelected);
+  this->JoinButton = addButton("JoinButton", tr("Join"),
+    tr("Redo the latest split of each selected region"), 0, 1,
     &pqHistogramExplorerDock::joinSelected);
-  addButton("DeleteButton", tr("Delete"), tr("Hide the selected regions"), 0, 2,
+  this->DeleteButton = addButton("DeleteButton", tr("Delete"),
+    tr("Hide the selected regions in the volume (they stay grey in the histogram)"), 0, 2,
     &pqHistogramExplorerDock::deleteSelected);
-  addButton("RestoreButton", tr("Restore"), tr("Show the selected deleted regions again"), 0, 3,
-    &pqHistogramExplorerDock::restoreSelected);
+  this->RestoreButton = addButton("RestoreButton", tr("Restore"),
+    tr("Show the selected deleted regions again"), 0, 3, &pqHistogramExplorerDock::restoreSelected);
   this->UndoButton = addButton("UndoButton", tr("Undo"), tr("Take back the last operation"), 1, 0,
     &pqHistogramExplorerDock::undo);
   this->RedoButton = addButton("RedoButton", tr("Redo"),
     tr("Apply the last undone operation again"), 1, 1, &pqHistogramExplorerDock::redo);
-  addButton("ResetButton", tr("Reset"), tr("Back to the initial k regions"), 1, 2,
-    &pqHistogramExplorerDock::reset);
+  this->ResetButton = addButton("ResetButton", tr("Reset"),
+    tr("Back to the initial k regions (every operation is cleared; Edit > Undo brings them back)"),
+    1, 2, &pqHistogramExplorerDock::reset);
   this->HighlightButton = new QPushButton(tr("Highlight"), body);
   this->HighlightButton->setObjectName("HighlightButton");
   this->HighlightButton->setCheckable(true);
@@ -151,6 +158,14 @@ void pqHistogramExplorerDock::build()
   this->RegionCount->setToolTip(tr("Changing k restarts the exploration from the new k regions"));
   kRow->addWidget(this->RegionCount);
   kRow->addStretch(1);
+  this->FlatButton = new QCheckBox(tr("Flat regions"), body);
+  this->FlatButton->setObjectName("FlatRegionsCheckBox");
+  this->FlatButton->setToolTip(
+    tr("Show each voxel in its region's flat colour (fast on slow CPUs, blocky) instead of the "
+       "shaded rendering of the original scalars through the regions' 2D transfer function"));
+  kRow->addWidget(this->FlatButton);
+  QObject::connect(this->FlatButton, &QCheckBox::toggled, this,
+    &pqHistogramExplorerDock::setFlatRendering);
   layout->addLayout(kRow);
   QObject::connect(this->RegionCount, QOverload<int>::of(&QSpinBox::valueChanged), this,
     &pqHistogramExplorerDock::onNumberOfRegionsEdited);
@@ -207,7 +222,36 @@ void pqHistogramExplorerDock::onDataUpdated(pqPipelineSource* source)
   if (source && index >= 0)
   {
     this->AwaitingFirstUpdate.removeAt(index);
-    pqRegionRendering::show(source, pqActiveObjects::instance().activeView());
+    // A filter made before its input was updated has an empty Scalars
+    // (ParaView's array domain saw no arrays); show the array it read.
+    vtkSMProxy* proxy = source->getProxy();
+    vtkSMPropertyHelper scalars(proxy, "Scalars");
+    const char* chosen = scalars.GetNumberOfElements() >= 5 ? scalars.GetAsString(4) : nullptr;
+    if (!chosen || !*chosen)
+    {
+      proxy->UpdatePropertyInformation();
+      const char* used = vtkSMPropertyHelper(proxy, "ScalarsUsed").GetAsString();
+      if (used && *used)
+      {
+        BEGIN_UNDO_EXCLUDE();
+        scalars.SetInputArrayToProcess(vtkDataObject::POINT, used);
+        proxy->UpdateVTKObjects();
+        END_UNDO_EXCLUDE();
+        source->setModifiedState(pqProxy::UNMODIFIED);
+      }
+    }
+    // After the Apply has finished: ParaView's apply behaviour would
+    // otherwise show a colour legend for the scalars over our set-up.
+    QPointer<pqPipelineSource> later(source);
+    QTimer::singleShot(0, this,
+      [this, later]()
+      {
+        if (later)
+        {
+          pqRegionRendering::show(later, pqActiveObjects::instance().activeView(),
+            this->FlatButton->isChecked() ? pqRegionRendering::Flat : pqRegionRendering::Shaded);
+        }
+      });
   }
   if (source == this->Hierarchy)
   {
@@ -302,11 +346,17 @@ void pqHistogramExplorerDock::rebuildRegionTable()
 
     auto* slider = new QSlider(Qt::Horizontal, table);
     slider->setObjectName(QString("OpacitySlider%1").arg(r.Id));
-    slider->setRange(0, 100);
-    slider->setValue(static_cast<int>(std::lround(r.Opacity * 100)));
-    slider->setToolTip(tr("Opacity of region %1").arg(r.Id));
+    // Quadratic: the opacities that matter for translucent regions are
+    // small (per voxel), so the slider gives them most of its travel.
+    slider->setRange(0, 1000);
+    slider->setValue(static_cast<int>(std::lround(std::sqrt(r.Opacity) * 1000)));
+    slider->setToolTip(tr("Opacity of region %1: %2 per voxel").arg(r.Id).arg(r.Opacity, 0, 'g', 3));
     QObject::connect(slider, &QSlider::sliderReleased, this,
-      [this, id, slider]() { this->setOpacity(id, slider->value() / 100.0); });
+      [this, id, slider]()
+      {
+        const double t = slider->value() / 1000.0;
+        this->setOpacity(id, t * t);
+      });
     table->setCellWidget(row, OpacityColumn, slider);
 
     table->setItem(row, VoxelsColumn,
@@ -347,6 +397,46 @@ void pqHistogramExplorerDock::updateStatus()
                           .arg(selected.isEmpty() ? tr("none") : selected.join(" ")));
   this->UndoButton->setEnabled(!ops.isEmpty());
   this->RedoButton->setEnabled(!this->RedoLines.isEmpty());
+  this->ResetButton->setEnabled(!ops.isEmpty());
+  // A button is enabled only when it applies to some selected region, so
+  // a click never ends in an error message.
+  this->SplitButton->setEnabled(!this->applicable("split").isEmpty());
+  this->JoinButton->setEnabled(!this->applicable("join").isEmpty());
+  this->DeleteButton->setEnabled(!this->applicable("delete").isEmpty());
+  this->RestoreButton->setEnabled(!this->applicable("restore").isEmpty());
+  this->HighlightButton->setEnabled(this->HighlightButton->isChecked() || !this->Selection.isEmpty());
+}
+
+QList<int> pqHistogramExplorerDock::applicable(const QString& verb) const
+{
+  QList<int> regions;
+  for (int id : this->Selection)
+  {
+    const auto* r = this->Snapshot.region(id);
+    if (!r)
+    {
+      continue;
+    }
+    const bool applies = verb == "split" ? r->CanSplit
+      : verb == "join"                   ? r->CanJoin
+      : verb == "delete"                 ? r->Visible
+                                         : !r->Visible;
+    if (applies)
+    {
+      regions.push_back(id);
+    }
+  }
+  std::sort(regions.begin(), regions.end());
+  return regions;
+}
+
+void pqHistogramExplorerDock::setFlatRendering(bool flat)
+{
+  if (this->Hierarchy)
+  {
+    pqRegionRendering::show(this->Hierarchy, pqActiveObjects::instance().activeView(),
+      flat ? pqRegionRendering::Flat : pqRegionRendering::Shaded);
+  }
 }
 
 void pqHistogramExplorerDock::setSelectedRegions(const QSet<int>& regions)
@@ -460,10 +550,15 @@ void pqHistogramExplorerDock::applyToSelection(const QString& verb, const QStrin
       tr("Select a region first: click a cell in the histogram or a row in the table."));
     return;
   }
-  QList<int> sorted = this->Selection.values();
-  std::sort(sorted.begin(), sorted.end());
+  // Only the regions the operation applies to (a mixed selection of
+  // deleted and visible regions restores only the deleted ones).
+  const QList<int> regions = this->applicable(verb);
+  if (regions.isEmpty())
+  {
+    return;
+  }
   QStringList ops = this->operations();
-  for (int r : sorted)
+  for (int r : regions)
   {
     ops << QString("%1 %2").arg(verb).arg(r);
   }

@@ -11,6 +11,7 @@
 
 class pqHistogramCellsView;
 class pqPipelineSource;
+class QCheckBox;
 class QLabel;
 class QPushButton;
 class QSpinBox;
@@ -69,6 +70,9 @@ private:
   void updateStatus();
   void chooseColor(int region);
   void setOpacity(int region, double opacity);
+  /// The selected regions the verb (split, join, delete, restore) applies to.
+  QList<int> applicable(const QString& verb) const;
+  void setFlatRendering(bool flat);
 
   QPointer<pqPipelineSource> Hierarchy;
   /// What the filter reported at the last refresh: one read of its
@@ -87,4 +91,10 @@ private:
   QPushButton* HighlightButton = nullptr;
   QPushButton* UndoButton = nullptr;
   QPushButton* RedoButton = nullptr;
+  QPushButton* ResetButton = nullptr;
+  QPushButton* SplitButton = nullptr;
+  QPushButton* JoinButton = nullptr;
+  QPushButton* DeleteButton = nullptr;
+  QPushButton* RestoreButton = nullptr;
+  QCheckBox* FlatButton = nullptr;
 };

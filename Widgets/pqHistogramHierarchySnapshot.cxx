@@ -1,8 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pqHistogramHierarchySnapshot.h"
 
+#include "pqUndoStack.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkPointData.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
+#include "vtkSMSessionProxyManager.h"
+#include "vtkSMSourceProxy.h"
+#include "vtkSmartPointer.h"
 
 #include <vector>
 
@@ -17,6 +26,46 @@ const pqHistogramHierarchySnapshot::Region* pqHistogramHierarchySnapshot::region
   }
   return nullptr;
 }
+
+namespace
+{
+/// The filter's Histogram output as a client-side image.
+vtkSmartPointer<vtkImageData> fetchHistogram(vtkSMProxy* proxy)
+{
+  auto* source = vtkSMSourceProxy::SafeDownCast(proxy);
+  if (!source)
+  {
+    return nullptr;
+  }
+  // Reading is not an exploration step: nothing here goes on Edit > Undo.
+  BEGIN_UNDO_EXCLUDE();
+  vtkSMSessionProxyManager* pxm = source->GetSessionProxyManager();
+  vtkSmartPointer<vtkSMSourceProxy> mover;
+  mover.TakeReference(
+    vtkSMSourceProxy::SafeDownCast(pxm->NewProxy("filters", "ClientServerMoveData")));
+  if (mover)
+  {
+    vtkSMPropertyHelper(mover, "Input").Set(source, 1);
+    vtkSMPropertyHelper(mover, "OutputDataType").Set(VTK_IMAGE_DATA);
+    mover->UpdateVTKObjects();
+    mover->UpdatePipeline();
+  }
+  END_UNDO_EXCLUDE();
+  if (!mover)
+  {
+    return nullptr;
+  }
+  auto* algorithm = vtkAlgorithm::SafeDownCast(mover->GetClientSideObject());
+  auto* image = algorithm ? vtkImageData::SafeDownCast(algorithm->GetOutputDataObject(0)) : nullptr;
+  if (!image)
+  {
+    return nullptr;
+  }
+  auto copy = vtkSmartPointer<vtkImageData>::New();
+  copy->ShallowCopy(image);
+  return copy;
+}
+} // namespace
 
 pqHistogramHierarchySnapshot pqHistogramHierarchySnapshot::fromProxy(vtkSMProxy* proxy)
 {
@@ -38,19 +87,43 @@ pqHistogramHierarchySnapshot pqHistogramHierarchySnapshot::fromProxy(vtkSMProxy*
   s.YOrigin = axes.GetAsDouble(4);
   s.YWidth = axes.GetAsDouble(5);
   s.TotalVoxels = axes.GetAsDouble(6);
-  const std::vector<double> counts =
-    vtkSMPropertyHelper(proxy, "HistogramCounts").GetArray<double>();
-  const std::vector<int> regions = vtkSMPropertyHelper(proxy, "HistogramRegions").GetArray<int>();
-  if (counts.size() != static_cast<std::size_t>(s.NX) * s.NY || regions.size() != counts.size())
+  // The per-bin counts and regions come from the Histogram output port,
+  // moved to the client the way ParaView's own 2D-histogram editor does
+  // (ClientServerMoveData; rank 0 holds the whole histogram): information
+  // properties would do it too, but ParaView saves those in state files
+  // (5.9 MB for 256 x 256 bins).
+  vtkSmartPointer<vtkImageData> image = fetchHistogram(proxy);
+  if (!image)
   {
     s.NX = s.NY = 0;
     return s;
   }
-  s.Counts = QVector<double>(counts.begin(), counts.end());
-  s.Regions = QVector<int>(regions.begin(), regions.end());
+  int dims[3];
+  image->GetDimensions(dims);
+  auto* counts = vtkDataArray::SafeDownCast(image->GetPointData()->GetArray("Count"));
+  auto* regions = vtkDataArray::SafeDownCast(image->GetPointData()->GetArray("RegionId"));
+  const vtkIdType bins = static_cast<vtkIdType>(dims[0]) * dims[1];
+  if (!counts || !regions || counts->GetNumberOfTuples() != bins ||
+      regions->GetNumberOfTuples() != bins || bins == 0)
+  {
+    s.NX = s.NY = 0;
+    return s;
+  }
+  s.NX = dims[0];
+  s.NY = dims[1];
+  s.Counts.resize(static_cast<int>(bins));
+  s.Regions.resize(static_cast<int>(bins));
+  for (vtkIdType b = 0; b < bins; ++b)
+  {
+    s.Counts[static_cast<int>(b)] = counts->GetTuple1(b);
+    s.Regions[static_cast<int>(b)] = static_cast<int>(regions->GetTuple1(b));
+  }
   const std::vector<double> summary =
     vtkSMPropertyHelper(proxy, "RegionSummary").GetArray<double>();
-  for (std::size_t i = 0; i + 6 < summary.size(); i += 7)
+  // Per region: id, visible, r, g, b, opacity, voxels, can split, can join
+  // (vtkHistogramHierarchy::RegionSummaryWidth).
+  constexpr std::size_t width = 9;
+  for (std::size_t i = 0; i + width <= summary.size(); i += width)
   {
     Region r;
     r.Id = static_cast<int>(summary[i]);
@@ -58,6 +131,8 @@ pqHistogramHierarchySnapshot pqHistogramHierarchySnapshot::fromProxy(vtkSMProxy*
     r.Color = QColor::fromRgbF(summary[i + 2], summary[i + 3], summary[i + 4]);
     r.Opacity = summary[i + 5];
     r.VoxelCount = summary[i + 6];
+    r.CanSplit = summary[i + 7] != 0.0;
+    r.CanJoin = summary[i + 8] != 0.0;
     s.RegionList.push_back(r);
   }
   return s;

@@ -19,6 +19,8 @@ struct pqHistogramHierarchySnapshot
     QColor Color;
     double Opacity = 1.0;
     double VoxelCount = 0.0;
+    bool CanSplit = false;
+    bool CanJoin = false;
   };
 
   int NX = 0;

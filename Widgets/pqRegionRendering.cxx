@@ -3,23 +3,31 @@
 
 #include "pqOutputPort.h"
 #include "pqPipelineSource.h"
+#include "pqUndoStack.h"
 #include "pqView.h"
 
 #include "vtkDataObject.h"
 #include "vtkNew.h"
+#include "vtkPVArrayInformation.h"
 #include "vtkPVDataInformation.h"
+#include "vtkPVDataSetAttributesInformation.h"
+#include "vtkPVXMLElement.h"
 #include "vtkSMPVRepresentationProxy.h"
 #include "vtkSMParaViewPipelineControllerWithRendering.h"
 #include "vtkSMPropertyHelper.h"
+#include "vtkSMSessionProxyManager.h"
 #include "vtkSMSourceProxy.h"
 #include "vtkSMTransferFunctionProxy.h"
 #include "vtkSMViewProxy.h"
+#include "vtkSmartPointer.h"
 
 #include <algorithm>
+#include <string>
 
 namespace
 {
-double voxelSize(vtkPVDataInformation* info)
+/// The largest or smallest voxel spacing of the data (0 if unknown).
+double voxelSize(vtkPVDataInformation* info, bool smallest)
 {
   const double* b = info->GetBounds();
   const int* e = info->GetExtent();
@@ -28,54 +36,170 @@ double voxelSize(vtkPVDataInformation* info)
   {
     if (e[2 * a + 1] > e[2 * a])
     {
-      size = std::max(size, (b[2 * a + 1] - b[2 * a]) / (e[2 * a + 1] - e[2 * a]));
+      const double s = (b[2 * a + 1] - b[2 * a]) / (e[2 * a + 1] - e[2 * a]);
+      size = size == 0.0 ? s : (smallest ? std::min(size, s) : std::max(size, s));
     }
   }
   return size;
 }
+
+/// Applies the lighting of the RegionRendering hint (prefix "" or "Flat"),
+/// the same values the Python module's show_regions reads.
+void applyLighting(vtkSMProxy* repr, vtkSMProxy* tf, const char* prefix)
+{
+  vtkPVXMLElement* hints = tf ? tf->GetHints() : nullptr;
+  vtkPVXMLElement* element = hints ? hints->FindNestedElementByName("RegionRendering") : nullptr;
+  if (!element)
+  {
+    return;
+  }
+  for (const char* key : { "Ambient", "Diffuse", "Specular", "SpecularPower" })
+  {
+    double value = 0.0;
+    if (element->GetScalarAttribute((std::string(prefix) + key).c_str(), &value))
+    {
+      vtkSMPropertyHelper(repr, key).Set(value);
+    }
+  }
 }
 
-void pqRegionRendering::show(pqPipelineSource* hierarchy, pqView* view)
+/// The x-axis array the filter reads: the shaded view colours by it.
+std::string scalarsName(vtkSMSourceProxy* producer)
+{
+  vtkSMPropertyHelper scalars(producer, "Scalars");
+  const char* chosen = scalars.GetNumberOfElements() >= 5 ? scalars.GetAsString(4) : nullptr;
+  if (chosen && *chosen)
+  {
+    return chosen;
+  }
+  vtkPVDataSetAttributesInformation* info =
+    producer->GetDataInformation(0)->GetPointDataInformation();
+  for (int i = 0; i < info->GetNumberOfArrays(); ++i)
+  {
+    const std::string name = info->GetArrayInformation(i)->GetName();
+    if (name != "RegionId" && name != "CellId" && name != "GradientMagnitude" &&
+        name != "RegionColor" && name != "vtkGhostType")
+    {
+      return name;
+    }
+  }
+  return std::string();
+}
+} // namespace
+
+vtkSMProxy* pqRegionRendering::transferFunction(pqPipelineSource* hierarchy)
+{
+  auto* producer = vtkSMSourceProxy::SafeDownCast(hierarchy->getProxy());
+  vtkSMSessionProxyManager* pxm = producer->GetSessionProxyManager();
+  // The same name the Python module uses, so both find the same proxy.
+  const std::string name = "RegionTransferFunction2D." + std::to_string(producer->GetGlobalID());
+  vtkSMProxy* tf = pxm->GetProxy("transfer_2d_functions", name.c_str());
+  if (!tf)
+  {
+    vtkSmartPointer<vtkSMProxy> created;
+    created.TakeReference(pxm->NewProxy("transfer_2d_functions", "RegionTransferFunction2D"));
+    if (!created)
+    {
+      return nullptr;
+    }
+    vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
+    controller->InitializeProxy(created);
+    vtkSMPropertyHelper(created, "Hierarchy").Set(producer);
+    created->UpdateVTKObjects();
+    pxm->RegisterProxy("transfer_2d_functions", name.c_str(), created);
+    tf = created;
+  }
+  return tf;
+}
+
+void pqRegionRendering::show(pqPipelineSource* hierarchy, pqView* view, Mode mode)
 {
   if (!hierarchy || !view)
   {
     return;
   }
+  // Setting up the display is part of showing the filter, not a step of
+  // the exploration: it stays off Edit > Undo.
+  BEGIN_UNDO_EXCLUDE();
+  pqRegionRendering::setUp(hierarchy, view, mode);
+  END_UNDO_EXCLUDE();
+  view->resetDisplay();
+  view->render();
+}
+
+void pqRegionRendering::setUp(pqPipelineSource* hierarchy, pqView* view, Mode mode)
+{
   auto* producer = vtkSMSourceProxy::SafeDownCast(hierarchy->getProxy());
   auto* viewProxy = view->getViewProxy();
+  vtkSMPropertyHelper(producer, "OutputRegionColors").Set(mode == Flat ? 1 : 0);
+  producer->UpdateVTKObjects();
+  producer->UpdatePipeline();
   vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
   vtkSMProxy* repr = controller->Show(producer, 0, viewProxy);
   if (!repr)
   {
     return;
   }
+  vtkSMProxy* tf = pqRegionRendering::transferFunction(hierarchy);
   vtkSMRepresentationProxy::SetRepresentationType(repr, "Volume");
-  vtkSMPVRepresentationProxy::SetScalarColoring(repr, "RegionColor", vtkDataObject::POINT);
-  vtkSMPropertyHelper(repr, "MapScalars").Set(0);
-  vtkSMPropertyHelper(repr, "MultiComponentsMapping").Set(1);
-  vtkSMPropertyHelper(repr, "InterpolationType").Set(0); // nearest
-  // Shading darkens translucent regions (their opacity gradient is zero),
-  // so it starts off, as ParaView's volumes do.
-  vtkSMPropertyHelper(repr, "Shade").Set(0);
-  vtkSMPropertyHelper(repr, "Ambient").Set(0.35);
-  vtkSMPropertyHelper(repr, "Diffuse").Set(0.75);
-  vtkSMPropertyHelper(repr, "Specular").Set(0.2);
-  const double size = voxelSize(hierarchy->getOutputPort(0)->getDataInformation());
-  if (size > 0.0)
+  vtkPVDataInformation* info = hierarchy->getOutputPort(0)->getDataInformation();
+  if (mode == Flat)
   {
-    vtkSMPropertyHelper(repr, "ScalarOpacityUnitDistance").Set(size);
-  }
-  if (vtkSMProxy* lut = vtkSMPropertyHelper(repr, "LookupTable").GetAsProxy())
-  {
-    vtkSMPropertyHelper(lut, "AutomaticRescaleRangeMode").Set(-1); // never
-    vtkSMTransferFunctionProxy::RescaleTransferFunction(lut, 0.0, 255.0);
-    if (vtkSMProxy* opacity = vtkSMPropertyHelper(lut, "ScalarOpacityFunction").GetAsProxy())
+    vtkSMPropertyHelper(repr, "UseTransfer2D").Set(0);
+    vtkSMPVRepresentationProxy::SetScalarColoring(repr, "RegionColor", vtkDataObject::POINT);
+    vtkSMPropertyHelper(repr, "MapScalars").Set(0);
+    vtkSMPropertyHelper(repr, "MultiComponentsMapping").Set(1);
+    vtkSMPropertyHelper(repr, "InterpolationType").Set(0); // nearest
+    // The RGBA opacity's gradient is zero inside a region: shading would
+    // turn translucent regions dark.
+    vtkSMPropertyHelper(repr, "Shade").Set(0);
+    applyLighting(repr, tf, "Flat");
+    const double size = voxelSize(info, false);
+    if (size > 0.0)
     {
-      const double points[8] = { 0.0, 0.0, 0.5, 0.0, 255.0, 1.0, 0.5, 0.0 };
-      vtkSMPropertyHelper(opacity, "Points").Set(points, 8);
-      opacity->UpdateVTKObjects();
+      vtkSMPropertyHelper(repr, "ScalarOpacityUnitDistance").Set(size);
     }
-    lut->UpdateVTKObjects();
+    if (vtkSMProxy* lut = vtkSMPropertyHelper(repr, "LookupTable").GetAsProxy())
+    {
+      vtkSMPropertyHelper(lut, "AutomaticRescaleRangeMode").Set(-1); // never
+      vtkSMTransferFunctionProxy::RescaleTransferFunction(lut, 0.0, 255.0);
+      if (vtkSMProxy* opacity = vtkSMPropertyHelper(lut, "ScalarOpacityFunction").GetAsProxy())
+      {
+        const double points[8] = { 0.0, 0.0, 0.5, 0.0, 255.0, 1.0, 0.5, 0.0 };
+        vtkSMPropertyHelper(opacity, "Points").Set(points, 8);
+        opacity->UpdateVTKObjects();
+      }
+      lut->UpdateVTKObjects();
+    }
+  }
+  else
+  {
+    vtkSMPVRepresentationProxy::SetScalarColoring(
+      repr, scalarsName(producer).c_str(), vtkDataObject::POINT);
+    vtkSMPropertyHelper(repr, "MapScalars").Set(1);
+    vtkSMPropertyHelper(repr, "InterpolationType").Set(1); // linear
+    vtkSMPropertyHelper(repr, "Shade").Set(1);
+    applyLighting(repr, tf, "");
+    vtkSMPropertyHelper(repr, "UseTransfer2D").Set(1);
+    vtkSMPropertyHelper(repr, "UseGradientForTransfer2D").Set(0);
+    std::string second = "GradientMagnitude";
+    if (vtkSMPropertyHelper(producer, "SecondAxis").GetAsInt() == 1)
+    {
+      vtkSMPropertyHelper array(producer, "SecondArray");
+      if (array.GetNumberOfElements() >= 5 && array.GetAsString(4) && *array.GetAsString(4))
+      {
+        second = array.GetAsString(4);
+      }
+    }
+    vtkSMPropertyHelper color2(repr, "ColorArray2Name");
+    color2.SetInputArrayToProcess(vtkDataObject::POINT, second.c_str());
+    // Set after the colouring: SetScalarColoring resets the 2D function.
+    vtkSMPropertyHelper(repr, "TransferFunction2D").Set(tf);
+    const double size = voxelSize(info, true);
+    if (size > 0.0)
+    {
+      vtkSMPropertyHelper(repr, "ScalarOpacityUnitDistance").Set(size);
+    }
   }
   vtkSMPVRepresentationProxy::SetScalarBarVisibility(repr, viewProxy, false);
   repr->UpdateVTKObjects();
@@ -86,6 +210,4 @@ void pqRegionRendering::show(pqPipelineSource* hierarchy, pqView* view)
       controller->Hide(input, 0, viewProxy);
     }
   }
-  view->resetDisplay();
-  view->render();
 }

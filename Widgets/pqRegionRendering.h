@@ -3,13 +3,27 @@
 
 class pqPipelineSource;
 class pqView;
+class vtkSMProxy;
 
 /// Shows a Histogram Hierarchy's Volume output the way the Python module's
-/// show_regions() does (keep the two in step): a volume coloured straight
-/// from the RGBA RegionColor array (Map Scalars off, identity opacity
-/// function that is never rescaled), nearest sampling so region colours do
-/// not bleed into each other, shading off, and the input hidden.
+/// show_regions() does (keep the two in step; the lighting both use comes
+/// from the RegionTransferFunction2D proxy's XML hints):
+/// - Shaded (default): the original scalars, linear and shaded, through the
+///   RegionTransferFunction2D of the filter (y axis: GradientMagnitude);
+/// - Flat: the RGBA RegionColor array as it is (Map Scalars off, identity
+///   opacity never rescaled), nearest sampling, unshaded.
+/// The input is hidden.
 namespace pqRegionRendering
 {
-void show(pqPipelineSource* hierarchy, pqView* view);
+enum Mode
+{
+  Shaded,
+  Flat
+};
+void show(pqPipelineSource* hierarchy, pqView* view, Mode mode = Shaded);
+/// show() without the undo exclusion and the render.
+void setUp(pqPipelineSource* hierarchy, pqView* view, Mode mode);
+/// The filter's region transfer function proxy, created and registered on
+/// first use (one per filter, found again by name).
+vtkSMProxy* transferFunction(pqPipelineSource* hierarchy);
 }

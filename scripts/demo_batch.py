@@ -68,22 +68,26 @@ rows = regions_by_value()
 background = max(rows, key=lambda r: r["VoxelCount"])
 scalars = reader.GetDataInformation().GetPointDataInformation().GetArrayInformation(0)
 low, high = background["MaxValue"][0], scalars.GetComponentRange(0)[1]
+# The suggested start has already hidden the background: delete only what
+# is still visible.
+visible = {r["RegionId"] for r in rows if r["Visible"]}
 noise = [r["RegionId"] for r in rows
-         if r is background or r["MaxValue"][0] <= low + 0.10 * (high - low)]
+         if (r is background or r["MaxValue"][0] <= low + 0.10 * (high - low))
+         and r["RegionId"] in visible]
 light = [r["RegionId"] for r in rows
-         if r["RegionId"] not in noise and r["MaxValue"][0] < low + 0.30 * (high - low)]
+         if r["RegionId"] not in noise and r["RegionId"] in visible
+         and r["MaxValue"][0] < low + 0.30 * (high - low)]
 steps = [
-    ("initial", [], False),
-    ("noise-removed", ["delete %d" % r for r in noise], True),
-    ("dense-structures", ["delete %d" % r for r in light], True),
+    ("initial", []),
+    ("noise-removed", ["delete %d" % r for r in noise]),
+    ("dense-structures", ["delete %d" % r for r in light]),
 ]
 
 operations = []
-for index, (name, lines, shade) in enumerate(steps):
+for index, (name, lines) in enumerate(steps):
     operations += lines
     gve.set_operations(hierarchy, operations)
     timed("step %s: relabel (%d operations)" % (name, len(operations)), hierarchy.UpdatePipeline)
-    display.Shade = 1 if shade else 0
     stem = os.path.join(out, "%02d-%s" % (index + 1, name))
     timed("step %s: render" % name, lambda: Render(view))
     SaveScreenshot(stem + "-volume.png", view)

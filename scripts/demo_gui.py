@@ -7,6 +7,8 @@ from paraview.simple import *
 
 path = os.environ["GVE_DEMO_VOLUME"]
 reader = DICOMReaderdirectory(FileName=path) if os.path.isdir(path) else OpenDataFile(path)
+# Read first, so the filter's Scalars list offers the volume's arrays.
+reader.UpdatePipeline()
 hierarchy = HistogramHierarchy(Input=reader)
 SetActiveSource(hierarchy)
 Show(hierarchy)

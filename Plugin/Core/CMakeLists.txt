@@ -6,11 +6,14 @@ add_library(GraphVolumeExplorerCore STATIC
   CellGraph.cxx
   Exploration.cxx
   Heights.cxx
+  HistogramShading.cxx
   Hierarchy.cxx
   Labeling.cxx
   Operation.cxx
   Palette.cxx
   Segmentation.cxx
+  Suggestion.cxx
+  TransferImage.cxx
   Weights.cxx)
 add_library(GraphVolumeExplorer::Core ALIAS GraphVolumeExplorerCore)
 target_compile_features(GraphVolumeExplorerCore PUBLIC cxx_std_17)

@@ -11,7 +11,8 @@ std::string OperationError::describe() const
   return "line " + std::to_string(line) + " ('" + text + "'): " + reason;
 }
 
-Exploration::Exploration(const Hierarchy& hierarchy, std::int32_t k)
+Exploration::Exploration(
+  const Hierarchy& hierarchy, std::int32_t k, const StartAppearance& start)
   : Tree(&hierarchy)
   , K(std::max<std::int32_t>(1, k))
   , CutJoins(hierarchy.joinsForRegions(K))
@@ -31,6 +32,17 @@ Exploration::Exploration(const Hierarchy& hierarchy, std::int32_t k)
   s.HasColor.assign(n, 0);
   s.Colors.assign(n, Color{ { 0.5, 0.5, 0.5 } });
   s.Opacity.assign(n, DefaultOpacity);
+  if (start.opacity.size() == n)
+  {
+    for (std::size_t c = 0; c < n; ++c)
+    {
+      s.Opacity[c] = std::clamp(start.opacity[c], 0.0, 1.0);
+    }
+  }
+  if (start.deleted.size() == n)
+  {
+    s.Deleted = start.deleted;
+  }
   updateRegions(s);
   for (std::size_t c = 0; c < n; ++c)
   {
@@ -81,6 +93,28 @@ bool Exploration::isRegion(std::int32_t r) const
 {
   return r >= 0 && r < static_cast<std::int32_t>(Current.RegionOfCell.size()) &&
          Current.RegionOfCell[r] == r;
+}
+
+bool Exploration::canSplit(std::int32_t r) const
+{
+  if (!isRegion(r))
+  {
+    return false;
+  }
+  const auto& steps = KeptAt[r];
+  return std::any_of(
+    steps.begin(), steps.end(), [&](std::int32_t step) { return Current.Applied[step] != 0; });
+}
+
+bool Exploration::canJoin(std::int32_t r) const
+{
+  if (!isRegion(r))
+  {
+    return false;
+  }
+  const auto& steps = KeptAt[r];
+  return std::any_of(steps.begin(), steps.end(),
+    [&](std::int32_t step) { return step < CutJoins && Current.Applied[step] == 0; });
 }
 
 std::optional<std::string> Exploration::applyTo(State& s, const Operation& op) const

@@ -24,6 +24,15 @@ struct OperationError
   std::string describe() const;
 };
 
+/// How the regions look before any operation: per cell, the opacity and
+/// whether it starts deleted (a region takes the values of its own cell).
+/// Empty vectors mean the paper's start: every region visible and opaque.
+struct StartAppearance
+{
+  std::vector<double> opacity;       ///< per cell, in [0, 1]
+  std::vector<std::uint8_t> deleted; ///< per cell
+};
+
 /// The user's view of the hierarchy (paper Sec. 5): which joins are in
 /// effect, which regions are deleted, and each region's colour and opacity.
 /// It is a pure function of (hierarchy, k, operations): undo and redo
@@ -31,7 +40,7 @@ struct OperationError
 class Exploration
 {
 public:
-  Exploration(const Hierarchy& hierarchy, std::int32_t k);
+  Exploration(const Hierarchy& hierarchy, std::int32_t k, const StartAppearance& start = {});
 
   std::int32_t regionCount() const { return static_cast<std::int32_t>(regions().size()); }
   std::int32_t k() const { return K; }
@@ -54,6 +63,9 @@ public:
   bool isRegion(std::int32_t r) const;
   bool isVisible(std::int32_t r) const { return !Current.Deleted.at(r); }
   const Color& color(std::int32_t r) const { return Current.Colors.at(r); }
+  /// Whether "split r" / "join r" would apply (r must be a current region).
+  bool canSplit(std::int32_t r) const;
+  bool canJoin(std::int32_t r) const;
   double opacity(std::int32_t r) const { return Current.Opacity.at(r); }
 
   static constexpr double DefaultOpacity = 1.0;

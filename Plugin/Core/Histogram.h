@@ -399,12 +399,23 @@ VoxelTally addSecondAxis(const Grid& g, const AxisBinning& yBinning, int nx, std
 
 } // namespace detail
 
+/// Where the gradient pass also stores each voxel's gradient magnitude,
+/// quantised to 16 bits over [min, max] (0 for non-finite ones): the y-axis
+/// array a 2D transfer function renders with, at half a float's memory.
+struct QuantizedGradient
+{
+  std::uint16_t* values = nullptr;
+  double min = 0.0;
+  double max = 0.0;
+};
+
 /// Second pass, gradient magnitude as the y axis.
 template<typename T>
 VoxelTally addGradientAxis(const Grid& g, const T* values, const AxisBinning& yBinning, int nx,
-  std::int32_t* bins, std::vector<std::uint64_t>& counts)
+  std::int32_t* bins, std::vector<std::uint64_t>& counts, QuantizedGradient quantized = {})
 {
   const detail::GradientStencil<T> stencil(g, values);
+  const double q = quantized.max > quantized.min ? 65535.0 / (quantized.max - quantized.min) : 0.0;
   return detail::addSecondAxis(g, yBinning, nx, bins, counts,
     [&](int j, int k, std::size_t first, double* out)
     {
@@ -412,6 +423,15 @@ VoxelTally addGradientAxis(const Grid& g, const T* values, const AxisBinning& yB
       for (int i = 0; i < g.dims[0]; ++i)
       {
         out[i] = std::sqrt(out[i]);
+      }
+      if (quantized.values)
+      {
+        std::uint16_t* row = quantized.values + first;
+        for (int i = 0; i < g.dims[0]; ++i)
+        {
+          const double t = (out[i] - quantized.min) * q;
+          row[i] = std::isfinite(t) ? static_cast<std::uint16_t>(std::clamp(t, 0.0, 65535.0) + 0.5) : 0;
+        }
       }
     });
 }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "HistogramHierarchyTables.h"
 
+#include "HistogramShading.h"
+
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
@@ -11,6 +13,7 @@
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <array>
 #include <cmath>
 #include <initializer_list>
 
@@ -51,6 +54,9 @@ void fillHistogram(vtkImageData* image, const int outputBins[2], const Histogram
   auto regionId = column<vtkIntArray>("RegionId", n);
   auto visible = column<vtkUnsignedCharArray>("Visible", n);
   auto color = column<vtkUnsignedCharArray>("RegionColor", n, 4);
+  // What the Histogram Explorer and the Python module's PNG draw.
+  auto display = column<vtkUnsignedCharArray>("Display", n, 3);
+  const auto shading = HistogramShading::forCounts(h.counts);
   const auto& seg = a.segmentation;
   for (vtkIdType out = 0; out < n; ++out)
   {
@@ -65,18 +71,21 @@ void fillHistogram(vtkImageData* image, const int outputBins[2], const Histogram
     regionId->SetValue(out, r);
     visible->SetValue(out, r >= 0 && e.isVisible(r));
     unsigned char rgba[4] = { 0, 0, 0, 0 };
+    std::array<std::uint8_t, 3> shown{ { 255, 255, 255 } };
     if (r >= 0)
     {
       const auto& col = e.color(r);
       // Deleted regions stay in the histogram, greyed.
-      const double grey = 0.299 * col[0] + 0.587 * col[1] + 0.114 * col[2];
+      const double grey = HistogramShading::deletedGrey(col);
       for (int k = 0; k < 3; ++k)
       {
-        const double v = e.isVisible(r) ? col[k] : 0.35 + 0.3 * grey;
+        const double v = e.isVisible(r) ? col[k] : grey;
         rgba[k] = static_cast<unsigned char>(std::lround(255.0 * v));
       }
       rgba[3] = 255;
+      shown = shading.shade(static_cast<double>(h.counts[b]), col, e.isVisible(r));
     }
+    display->SetTypedTuple(out, shown.data());
     color->SetTypedTuple(out, rgba);
   }
   auto* pd = image->GetPointData();
@@ -86,6 +95,7 @@ void fillHistogram(vtkImageData* image, const int outputBins[2], const Histogram
   pd->AddArray(regionId);
   pd->AddArray(visible);
   pd->AddArray(color);
+  pd->AddArray(display);
   pd->SetActiveScalars("Height");
 }
 

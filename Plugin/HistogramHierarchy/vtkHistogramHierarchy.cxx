@@ -8,6 +8,8 @@
 #include "HistogramHierarchyPieces.h"
 #include "HistogramHierarchyTables.h"
 #include "Labeling.h"
+#include "Suggestion.h"
+#include "TransferImage.h"
 
 #include "vtkCommunicator.h"
 #include "vtkDataArray.h"
@@ -30,6 +32,7 @@
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkUnsignedShortArray.h"
 
 #include <algorithm>
 #include <array>
@@ -37,6 +40,7 @@
 #include <initializer_list>
 #include <limits>
 #include <numeric>
+#include <optional>
 
 vtkStandardNewMacro(vtkHistogramHierarchy);
 
@@ -85,8 +89,6 @@ struct vtkHistogramHierarchy::Internals
   std::vector<int> Highlight;
   vtkNew<vtkStringArray> Errors;
   vtkNew<vtkDoubleArray> HistogramAxes;
-  vtkNew<vtkDoubleArray> HistogramCounts;
-  vtkNew<vtkIntArray> HistogramRegions;
   vtkNew<vtkDoubleArray> RegionSummary;
 
   // What the cached analysis was computed from.
@@ -98,9 +100,18 @@ struct vtkHistogramHierarchy::Internals
   gve::Histogram2D Histogram;
   gve::Analysis Analysis;
   gve::VoxelTally Tally;
-  vtkSmartPointer<vtkIntArray> CellIds; ///< cell of every input voxel
+  gve::ValueRange ScalarRange; ///< global, of the x axis
+  gve::ValueRange SecondRange; ///< global, of the y axis
+  std::vector<std::int32_t> NearestCell; ///< per bin (gve::nearestCellOfBins)
+  vtkSmartPointer<vtkIntArray> CellIds;  ///< cell of every input voxel
+  vtkSmartPointer<vtkUnsignedShortArray> Gradient; ///< quantised, when the y axis is the gradient
   ArrayPool<vtkIntArray> RegionIdArrays;
   ArrayPool<vtkUnsignedCharArray> RegionColorArrays;
+
+  std::unique_ptr<gve::Exploration> Explored; ///< the latest update's
+  std::optional<std::vector<std::string>> ReportedOperations;
+  gve::TransferSource Source;
+  vtkTimeStamp SourceTime;
 };
 
 namespace
@@ -110,6 +121,39 @@ template<typename T>
 gve::ValueRange secondRangeOf(const gve::Grid& g, const T* values, bool gradient)
 {
   return gradient ? gve::gradientMagnitudeRange(g, values) : gve::fieldRange(g, values);
+}
+
+/// Which cells (last entry: excluded voxels) occur in a piece; also writes
+/// each voxel's RGBA when out is given, in the same pass.
+std::vector<std::uint8_t> presentCells(const std::int32_t* cells, std::size_t voxels,
+  std::size_t cellCount, std::array<unsigned char, 4>* out,
+  const std::vector<std::array<unsigned char, 4>>& rgbaOfCell)
+{
+  std::vector<std::uint8_t> present(cellCount + 1, 0);
+  std::vector<std::vector<std::uint8_t>> seen(gve::workerCount());
+  gve::parallelFor(0, voxels,
+    [&](std::size_t b, std::size_t e, unsigned w)
+    {
+      auto& mine = seen[w];
+      mine.assign(cellCount + 1, 0);
+      for (std::size_t v = b; v < e; ++v)
+      {
+        const std::size_t c = cells[v] < 0 ? cellCount : static_cast<std::size_t>(cells[v]);
+        if (out)
+        {
+          out[v] = rgbaOfCell[c];
+        }
+        mine[c] = 1;
+      }
+    });
+  for (const auto& mine : seen)
+  {
+    for (std::size_t c = 0; c < mine.size(); ++c)
+    {
+      present[c] |= mine[c];
+    }
+  }
+  return present;
 }
 
 } // namespace
@@ -125,24 +169,16 @@ void vtkHistogramHierarchy::fillSummaries(Internals& in, const gve::Exploration&
   {
     in.HistogramAxes->SetValue(i, axes[i]);
   }
-  const vtkIdType bins = static_cast<vtkIdType>(h.counts.size());
-  in.HistogramCounts->SetNumberOfValues(bins);
-  in.HistogramRegions->SetNumberOfValues(bins);
-  for (vtkIdType b = 0; b < bins; ++b)
-  {
-    in.HistogramCounts->SetValue(b, static_cast<double>(h.counts[b]));
-    const std::int32_t c = seg.cellOfBin.empty() ? -1 : seg.cellOfBin[b];
-    in.HistogramRegions->SetValue(b, c >= 0 ? e.regionOfCell()[c] : -1);
-  }
   const auto voxels = gve::regionVoxelCounts(seg.cells, e);
   const auto regions = e.regions();
-  in.RegionSummary->SetNumberOfValues(static_cast<vtkIdType>(regions.size() * 7));
+  in.RegionSummary->SetNumberOfValues(static_cast<vtkIdType>(regions.size() * RegionSummaryWidth));
   vtkIdType k = 0;
   for (const std::int32_t r : regions)
   {
     const auto& col = e.color(r);
-    const double row[7] = { static_cast<double>(r), e.isVisible(r) ? 1.0 : 0.0, col[0], col[1],
-      col[2], e.opacity(r), static_cast<double>(voxels[r]) };
+    const double row[RegionSummaryWidth] = { static_cast<double>(r), e.isVisible(r) ? 1.0 : 0.0,
+      col[0], col[1], col[2], e.opacity(r), static_cast<double>(voxels[r]),
+      e.canSplit(r) ? 1.0 : 0.0, e.canJoin(r) ? 1.0 : 0.0 };
     for (double v : row)
     {
       in.RegionSummary->SetValue(k++, v);
@@ -162,7 +198,10 @@ vtkHistogramHierarchy::vtkHistogramHierarchy()
   this->Internal->AnalysisChanged.Modified();
 }
 
-vtkHistogramHierarchy::~vtkHistogramHierarchy() = default;
+vtkHistogramHierarchy::~vtkHistogramHierarchy()
+{
+  this->SetScalarsUsed(nullptr);
+}
 
 void vtkHistogramHierarchy::AnalysisModified()
 {
@@ -268,16 +307,6 @@ vtkDoubleArray* vtkHistogramHierarchy::GetHistogramAxes()
   return this->Internal->HistogramAxes;
 }
 
-vtkDoubleArray* vtkHistogramHierarchy::GetHistogramCounts()
-{
-  return this->Internal->HistogramCounts;
-}
-
-vtkIntArray* vtkHistogramHierarchy::GetHistogramRegions()
-{
-  return this->Internal->HistogramRegions;
-}
-
 vtkDoubleArray* vtkHistogramHierarchy::GetRegionSummary()
 {
   return this->Internal->RegionSummary;
@@ -343,6 +372,131 @@ int vtkHistogramHierarchy::RequestUpdateExtent(
 }
 
 //------------------------------------------------------------------------------
+struct vtkHistogramHierarchy::Arrays
+{
+  vtkDataArray* Scalars = nullptr;
+  vtkDataArray* Second = nullptr;
+  std::string ScalarsName;
+  bool EmptyPiece = false;
+};
+
+namespace
+{
+
+const char* associationName(int association)
+{
+  switch (association)
+  {
+    case vtkDataObject::FIELD_ASSOCIATION_CELLS:
+      return "a cell array";
+    case vtkDataObject::FIELD_ASSOCIATION_NONE:
+      return "a field array";
+    case vtkDataObject::FIELD_ASSOCIATION_ROWS:
+      return "a row array";
+    default:
+      return "not a point array";
+  }
+}
+
+std::string pointArrayNames(vtkImageData* input)
+{
+  std::string names;
+  vtkPointData* pd = input->GetPointData();
+  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = pd->GetArray(a);
+    if (array && array->GetName() && array != input->GetPointGhostArray())
+    {
+      names += (names.empty() ? "'" : ", '") + std::string(array->GetName()) + "'";
+    }
+  }
+  return names.empty() ? "none" : names;
+}
+
+} // namespace
+
+/// Resolves the arrays the user chose (input arrays 0 and 1) and checks
+/// them before anything reads them: traces and state files can name any
+/// array of any association, not only what the GUI lists.
+bool vtkHistogramHierarchy::SelectArrays(
+  vtkInformationVector** inputVector, vtkImageData* input, Arrays& arrays)
+{
+  arrays.EmptyPiece = input->GetNumberOfPoints() == 0;
+  const bool needSecond = this->SecondAxis == POINT_ARRAY;
+  for (int idx = 0; idx < (needSecond ? 2 : 1); ++idx)
+  {
+    const char* role = idx == 0 ? "Scalars" : "Second Array";
+    vtkInformation* info = this->GetInputArrayInformation(idx);
+    const char* name = info && info->Has(vtkDataObject::FIELD_NAME())
+                         ? info->Get(vtkDataObject::FIELD_NAME())
+                         : nullptr;
+    const int association = info && info->Has(vtkDataObject::FIELD_ASSOCIATION())
+                              ? info->Get(vtkDataObject::FIELD_ASSOCIATION())
+                              : vtkDataObject::FIELD_ASSOCIATION_POINTS;
+    vtkDataArray* array = nullptr;
+    if (name && *name)
+    {
+      if (association != vtkDataObject::FIELD_ASSOCIATION_POINTS &&
+          association != vtkDataObject::FIELD_ASSOCIATION_POINTS_THEN_CELLS)
+      {
+        vtkErrorMacro(<< role << " '" << name << "' is " << associationName(association)
+                      << "; Histogram Hierarchy needs a point array (one value per voxel).");
+        return false;
+      }
+      array = input->GetPointData()->GetArray(name);
+      if (!array && !arrays.EmptyPiece)
+      {
+        const bool other = input->GetPointData()->GetAbstractArray(name) != nullptr;
+        vtkErrorMacro(<< role << " '" << name << "' "
+                      << (other ? "is not a numeric array" : "is not a point array of the input")
+                      << "; the input's numeric point arrays: " << pointArrayNames(input) << ".");
+        return false;
+      }
+    }
+    else if (idx == 0)
+    {
+      // Nothing chosen (a script that never set Scalars): the active
+      // scalars, else the first numeric point array, as ParaView's filters do.
+      array = input->GetPointData()->GetScalars();
+      for (int a = 0; !array && a < input->GetPointData()->GetNumberOfArrays(); ++a)
+      {
+        vtkDataArray* candidate = input->GetPointData()->GetArray(a);
+        if (candidate && candidate != input->GetPointGhostArray())
+        {
+          array = candidate;
+        }
+      }
+      if (!array && !arrays.EmptyPiece)
+      {
+        vtkErrorMacro("Histogram Hierarchy needs a numeric point array: the input has none.");
+        return false;
+      }
+    }
+    else if (!arrays.EmptyPiece)
+    {
+      vtkErrorMacro("Second Axis is 'Point Array' but no Second Array is chosen.");
+      return false;
+    }
+    if (array && array->GetNumberOfTuples() != input->GetNumberOfPoints())
+    {
+      vtkErrorMacro(<< role << " '" << (array->GetName() ? array->GetName() : "") << "' has "
+                    << array->GetNumberOfTuples() << " values for " << input->GetNumberOfPoints()
+                    << " voxels.");
+      return false;
+    }
+    (idx == 0 ? arrays.Scalars : arrays.Second) = array;
+  }
+  (void)inputVector;
+  arrays.ScalarsName =
+    arrays.Scalars && arrays.Scalars->GetName() ? arrays.Scalars->GetName() : "";
+  if (!arrays.EmptyPiece)
+  {
+    this->SetScalarsUsed(arrays.ScalarsName.c_str());
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 int vtkHistogramHierarchy::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -359,331 +513,46 @@ int vtkHistogramHierarchy::RequestData(
   Internals& in = *this->Internal;
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   const int rank = controller ? controller->GetLocalProcessId() : 0;
+  const bool distributed = controller && controller->GetNumberOfProcesses() > 1;
 
-  vtkDataArray* scalars = this->GetInputArrayToProcess(0, inputVector);
-  if (!scalars)
+  Arrays arrays;
+  if (!this->SelectArrays(inputVector, input, arrays))
   {
-    // No selection (e.g. a script that never set Scalars): what a user
-    // expects is the active scalars, else the first numeric point array.
-    scalars = input->GetPointData()->GetScalars();
-    for (int a = 0; !scalars && a < input->GetPointData()->GetNumberOfArrays(); ++a)
-    {
-      vtkDataArray* candidate = input->GetPointData()->GetArray(a);
-      if (candidate && candidate != input->GetPointGhostArray())
-      {
-        scalars = candidate;
-      }
-    }
-  }
-  vtkDataArray* second =
-    this->SecondAxis == POINT_ARRAY ? this->GetInputArrayToProcess(1, inputVector) : nullptr;
-  // Every rank takes part in the reductions, even one whose piece is empty.
-  const bool emptyPiece = input->GetNumberOfPoints() == 0;
-  if (!scalars && !emptyPiece)
-  {
-    vtkErrorMacro("Histogram Hierarchy needs a point scalar array: the input has none selected.");
+    in.HasAnalysis = false;
+    in.Source = gve::TransferSource();
+    in.SourceTime.Modified();
     return 0;
   }
-  if (this->SecondAxis == POINT_ARRAY && !second && !emptyPiece)
-  {
-    vtkErrorMacro("Second Axis is 'Point Array' but no second point array is selected.");
-    return 0;
-  }
-  const std::string scalarsName = scalars && scalars->GetName() ? scalars->GetName() : "";
-  const std::string secondName = second && second->GetName() ? second->GetName() : "";
-  int extent[6];
-  input->GetExtent(extent);
 
   // The data object's own MTime moves whenever the pipeline touches its
   // information, so the cache is keyed on what the analysis reads.
-  const InputKey key = InputKey::Of(input, scalars, second);
+  const InputKey key = InputKey::Of(input, arrays.Scalars, arrays.Second);
   const bool stale =
     !in.HasAnalysis || in.AnalysisChanged > in.AnalysisComputed || !(key == in.Key);
   if (stale)
   {
-    this->UpdateProgress(0.0);
-    const int requestedX = this->NumberOfBins[0], requestedY = this->NumberOfBins[1];
-    if (requestedX != gve::clampBins(requestedX) || requestedY != gve::clampBins(requestedY))
+    if (!this->Analyze(inputVector, input, arrays))
     {
-      vtkWarningMacro("Number Of Bins " << requestedX << " x " << requestedY << " clamped to "
-                                        << gve::clampBins(requestedX) << " x "
-                                        << gve::clampBins(requestedY) << " (1 to "
-                                        << gve::MaximumBinsPerAxis << " per axis).");
+      return 0;
     }
-    if (scalars && scalars->GetNumberOfComponents() > 1 &&
-        this->ScalarsComponent >= scalars->GetNumberOfComponents())
-    {
-      vtkWarningMacro("Scalars Component " << this->ScalarsComponent << " does not exist in '"
-                                           << scalarsName << "'; using the magnitude.");
-    }
-
-    gve::Grid grid;
-    for (int a = 0; a < 3; ++a)
-    {
-      grid.dims[a] = extent[2 * a + 1] - extent[2 * a] + 1;
-      grid.spacing[a] = input->GetSpacing()[a];
-    }
-    if (emptyPiece)
-    {
-      grid.dims = { 0, 1, 1 };
-    }
-    vtkDataArray* ghosts = input->GetPointGhostArray();
-    int whole[6];
-    vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-    inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-    const int piece = controller ? rank : 0;
-    const int pieces = controller ? controller->GetNumberOfProcesses() : 1;
-    const auto uncounted = emptyPiece ? std::vector<std::uint8_t>()
-                                      : uncountedVoxels(extent, whole, piece, pieces, ghosts);
-    const auto hidden = emptyPiece ? std::vector<std::uint8_t>() : hiddenVoxels(ghosts);
-    grid.uncounted = uncounted.empty() ? nullptr : uncounted.data();
-    grid.excluded = hidden.empty() ? nullptr : hidden.data();
-
-    vtkSmartPointer<vtkDataArray> x =
-      scalars ? singleComponent(scalars, this->ScalarsComponent) : nullptr;
-    vtkSmartPointer<vtkDataArray> y = second ? singleComponent(second, 0) : nullptr;
-    // Without data on this rank, the reductions still need a type.
-    vtkNew<vtkDoubleArray> none;
-    vtkDataArray* xArray = x ? x.Get() : none.Get();
-    vtkDataArray* yArray = y ? y.Get() : xArray;
-    const bool gradient = this->SecondAxis == GRADIENT_MAGNITUDE;
-
-    // 1. Ranges, reduced over all ranks.
-    gve::ValueRange xr, yr;
-    switch (xArray->GetDataType())
-    {
-      vtkTemplateMacro(
-        xr = gve::fieldRange(grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0))));
-    }
-    if (gradient)
-    {
-      switch (xArray->GetDataType())
-      {
-        vtkTemplateMacro(
-          yr = secondRangeOf(grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0)), true));
-      }
-    }
-    else
-    {
-      switch (yArray->GetDataType())
-      {
-        vtkTemplateMacro(
-          yr = secondRangeOf(grid, static_cast<const VTK_TT*>(yArray->GetVoidPointer(0)), false));
-      }
-    }
-    xr = reduceRange(controller, xr);
-    yr = reduceRange(controller, yr);
-    this->UpdateProgress(0.2);
-
-    // 2. Bins of every voxel (in the future CellId array) and the counts.
-    gve::Histogram2D& h = in.Histogram;
-    const bool integerX = x ? isIntegerType(x->GetDataType()) : false;
-    const bool integerY = !gradient && y ? isIntegerType(y->GetDataType()) : false;
-    // Reduce the integer flag too, so empty ranks bin like the others.
-    int flags[2] = { integerX, integerY }, globalFlags[2] = { integerX, integerY };
-    if (controller && controller->GetNumberOfProcesses() > 1)
-    {
-      int local[2] = { emptyPiece ? 1 : flags[0], emptyPiece ? 1 : flags[1] };
-      controller->AllReduce(local, globalFlags, 2, vtkCommunicator::LOGICAL_AND_OP);
-    }
-    h.x =
-      gve::AxisBinning::fromRange(xr.min, xr.max, gve::clampBins(requestedX), globalFlags[0] != 0);
-    h.y =
-      gve::AxisBinning::fromRange(yr.min, yr.max, gve::clampBins(requestedY), globalFlags[1] != 0);
-    in.CellIds = vtkSmartPointer<vtkIntArray>::New();
-    in.CellIds->SetName("CellId");
-    in.CellIds->SetNumberOfTuples(static_cast<vtkIdType>(grid.voxelCount()));
-    std::int32_t* bins = in.CellIds->GetPointer(0);
-    gve::VoxelTally tally;
-    switch (xArray->GetDataType())
-    {
-      vtkTemplateMacro(tally = gve::assignScalarBins(
-                         grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0)), h.x, bins));
-    }
-    this->UpdateProgress(0.4);
-    if (gradient)
-    {
-      switch (xArray->GetDataType())
-      {
-        vtkTemplateMacro(
-          tally += gve::addGradientAxis(grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0)),
-            h.y, h.nx(), bins, h.counts));
-      }
-    }
-    else
-    {
-      switch (yArray->GetDataType())
-      {
-        vtkTemplateMacro(
-          tally += gve::addAttributeAxis(grid,
-            static_cast<const VTK_TT*>(yArray->GetVoidPointer(0)), h.y, h.nx(), bins, h.counts));
-      }
-    }
-    if (controller && controller->GetNumberOfProcesses() > 1)
-    {
-      std::vector<unsigned long long> local(h.counts.begin(), h.counts.end()),
-        global(h.counts.size());
-      controller->AllReduce(
-        local.data(), global.data(), static_cast<vtkIdType>(local.size()), vtkCommunicator::SUM_OP);
-      std::copy(global.begin(), global.end(), h.counts.begin());
-      unsigned long long t[4] = { tally.binned, tally.nonFinite, tally.excluded, tally.outOfRange },
-                         gt[4];
-      controller->AllReduce(t, gt, 4, vtkCommunicator::SUM_OP);
-      tally.binned = gt[0];
-      tally.nonFinite = gt[1];
-      tally.excluded = gt[2];
-      tally.outOfRange = gt[3];
-    }
-    in.Tally = tally;
-    this->UpdateProgress(0.7);
-
-    // 3. Cells, graph and hierarchy: identical on every rank.
-    gve::HeightOptions heightOptions;
-    heightOptions.scale =
-      this->HeightScale == LINEAR ? gve::HeightScale::Linear : gve::HeightScale::Log;
-    heightOptions.smoothingSigma = std::max(0.0, this->SmoothingSigma);
-    gve::WeightOptions weightOptions{ this->UseHeightFactor, this->UseAreaFactor,
-      this->UseDistanceFactor };
-    in.Analysis = gve::analyzeHistogram(h, heightOptions, weightOptions);
-    this->UpdateProgress(0.9);
-    gve::relabelInPlace(bins, grid.voxelCount(), in.Analysis.segmentation.cellOfBin);
-
-    if (tally.nonFinite > 0)
-    {
-      vtkWarningMacro(<< tally.nonFinite
-                      << " voxels with NaN or infinite values were left out of the histogram.");
-    }
-    if (tally.binned == 0)
-    {
-      vtkWarningMacro(
-        "No voxel of '" << scalarsName << "' has a finite value: there are no regions.");
-    }
-    in.HasAnalysis = true;
-    ++this->AnalysisCount;
-    in.AnalysisComputed.Modified();
     in.Key = key;
   }
 
-  // 4. The exploration state: cheap, redone on every update.
-  const gve::Analysis& analysis = in.Analysis;
-  gve::Exploration exploration(analysis.hierarchy, this->NumberOfRegions);
-  const auto errors = exploration.applyLines(in.Operations);
-  in.Errors->Reset();
-  for (const auto& e : errors)
+  this->Explore(rank);
+  this->UpdateProgress(0.92);
+  this->WriteVolume(input, volume, outputVector->GetInformationObject(VOLUME_PORT), stale,
+    distributed);
+  if (distributed && arrays.Scalars && in.Tally.binned > 0)
   {
-    in.Errors->InsertNextValue(e.describe());
-    if (rank == 0)
-    {
-      vtkErrorMacro("Operation not applied, " << e.describe());
-    }
+    // Each rank's renderer maps the scalars over the array's range; give
+    // every rank the global one, so all ranks use the same transfer function.
+    const std::array<double, 2> xr{ { in.ScalarRange.min, in.ScalarRange.max } };
+    std::vector<std::array<double, 2>> components(
+      static_cast<std::size_t>(arrays.Scalars->GetNumberOfComponents()), xr);
+    seedRanges(arrays.Scalars, components, xr);
   }
-
-  const std::size_t voxels = static_cast<std::size_t>(in.CellIds->GetNumberOfTuples());
-  vtkIntArray* regionIds = in.RegionIdArrays.next("RegionId", 1, static_cast<vtkIdType>(voxels));
-  gve::relabel(
-    in.CellIds->GetPointer(0), voxels, exploration.regionOfCell(), regionIds->GetPointer(0));
-
-  // Colour and opacity of each region as RGBA, for direct volume rendering
-  // without a transfer function (MapScalars off); deleted regions and
-  // excluded voxels are transparent.
-  const std::size_t cellCount = static_cast<std::size_t>(analysis.hierarchy.cellCount);
-  std::vector<std::array<unsigned char, 4>> rgbaOfCell(cellCount + 1, { { 0, 0, 0, 0 } });
-  for (std::size_t c = 0; c < cellCount; ++c)
-  {
-    const std::int32_t r = exploration.regionOfCell()[c];
-    const auto& color = exploration.color(r);
-    double alpha = exploration.isVisible(r) ? exploration.opacity(r) : 0.0;
-    if (!in.Highlight.empty() && alpha > 0.0)
-    {
-      const bool lit = std::find(in.Highlight.begin(), in.Highlight.end(), r) != in.Highlight.end();
-      alpha = lit ? 1.0 : 0.12 * alpha;
-    }
-    for (int i = 0; i < 3; ++i)
-    {
-      rgbaOfCell[c][i] = static_cast<unsigned char>(std::lround(255.0 * color[i]));
-    }
-    rgbaOfCell[c][3] = static_cast<unsigned char>(std::lround(255.0 * alpha));
-  }
-  vtkUnsignedCharArray* rgba =
-    in.RegionColorArrays.next("RegionColor", 4, static_cast<vtkIdType>(voxels));
-  // Which cells (last entry: excluded voxels) occur in this piece, to know
-  // the output arrays' ranges without another pass.
-  std::vector<std::uint8_t> present(cellCount + 1, 0);
-  {
-    const std::int32_t* cells = in.CellIds->GetPointer(0);
-    auto* out = reinterpret_cast<std::array<unsigned char, 4>*>(rgba->GetPointer(0));
-    std::vector<std::vector<std::uint8_t>> seen(gve::workerCount());
-    gve::parallelFor(0, voxels,
-      [&](std::size_t b, std::size_t e, unsigned w)
-      {
-        auto& mine = seen[w];
-        mine.assign(cellCount + 1, 0);
-        for (std::size_t v = b; v < e; ++v)
-        {
-          const std::size_t c = cells[v] < 0 ? cellCount : static_cast<std::size_t>(cells[v]);
-          out[v] = rgbaOfCell[c];
-          mine[c] = 1;
-        }
-      });
-    for (const auto& mine : seen)
-    {
-      for (std::size_t c = 0; c < mine.size(); ++c)
-      {
-        present[c] |= mine.empty() ? 0 : mine[c];
-      }
-    }
-  }
-  std::vector<double> cellValue(cellCount + 1), regionValue(cellCount + 1);
-  std::vector<std::vector<double>> channel(4, std::vector<double>(cellCount + 1));
-  std::vector<double> norm(cellCount + 1);
-  for (std::size_t c = 0; c <= cellCount; ++c)
-  {
-    cellValue[c] = c < cellCount ? static_cast<double>(c) : -1.0;
-    regionValue[c] = c < cellCount ? exploration.regionOfCell()[c] : -1.0;
-    double n2 = 0.0;
-    for (int k = 0; k < 4; ++k)
-    {
-      channel[k][c] = rgbaOfCell[c][k];
-      n2 += channel[k][c] * channel[k][c];
-    }
-    norm[c] = std::sqrt(n2);
-  }
-  if (voxels > 0)
-  {
-    const auto regionRange = rangeOver(present, regionValue);
-    seedRanges(regionIds, { regionRange }, regionRange);
-    std::vector<std::array<double, 2>> channelRanges;
-    for (int k = 0; k < 4; ++k)
-    {
-      channelRanges.push_back(rangeOver(present, channel[k]));
-    }
-    seedRanges(rgba, channelRanges, rangeOver(present, norm));
-    if (stale)
-    {
-      const auto cellRange = rangeOver(present, cellValue);
-      seedRanges(in.CellIds, { cellRange }, cellRange);
-    }
-  }
-  this->UpdateProgress(0.95);
-
-  // Port 0: the input with the labels, cropped to the requested piece.
-  volume->ShallowCopy(input);
-  volume->GetPointData()->AddArray(regionIds);
-  volume->GetPointData()->AddArray(in.CellIds);
-  volume->GetPointData()->AddArray(rgba);
-  vtkInformation* volumeInfo = outputVector->GetInformationObject(VOLUME_PORT);
-  if (volumeInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
-  {
-    int updateExtent[6];
-    volumeInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), updateExtent);
-    if (!std::equal(updateExtent, updateExtent + 6, extent) && volume->GetNumberOfPoints() > 0)
-    {
-      volume->Crop(updateExtent);
-    }
-  }
-  volume->GetFieldData()->AddArray(in.Errors);
-
-  fillSummaries(in, exploration);
+  this->UpdateTransferSource();
+  fillSummaries(in, *in.Explored);
 
   // Ports 1-3 hold the same data on every rank; only rank 0 outputs them so
   // parallel displays and fetches see one copy.
@@ -694,13 +563,420 @@ int vtkHistogramHierarchy::RequestData(
   {
     const int outputBins[2] = { gve::clampBins(this->NumberOfBins[0]),
       gve::clampBins(this->NumberOfBins[1]) };
-    fillHistogram(histogram, outputBins, in.Histogram, analysis, exploration);
-    fillRegions(regions, in.Histogram, analysis, exploration, in.Tally);
-    fillHierarchy(joins, analysis);
+    fillHistogram(histogram, outputBins, in.Histogram, in.Analysis, *in.Explored);
+    fillRegions(regions, in.Histogram, in.Analysis, *in.Explored, in.Tally);
+    fillHierarchy(joins, in.Analysis);
   }
   regions->GetFieldData()->AddArray(in.Errors);
   this->UpdateProgress(1.0);
   return 1;
+}
+
+//------------------------------------------------------------------------------
+/// Ranges, histogram, cells and hierarchy (and the gradient magnitude array
+/// the region transfer function renders with), reduced over all ranks.
+bool vtkHistogramHierarchy::Analyze(
+  vtkInformationVector** inputVector, vtkImageData* input, const Arrays& arrays)
+{
+  Internals& in = *this->Internal;
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const bool distributed = controller && controller->GetNumberOfProcesses() > 1;
+  this->UpdateProgress(0.0);
+  const int requestedX = this->NumberOfBins[0], requestedY = this->NumberOfBins[1];
+  if (requestedX != gve::clampBins(requestedX) || requestedY != gve::clampBins(requestedY))
+  {
+    vtkWarningMacro("Number Of Bins " << requestedX << " x " << requestedY << " clamped to "
+                                      << gve::clampBins(requestedX) << " x "
+                                      << gve::clampBins(requestedY) << " (1 to "
+                                      << gve::MaximumBinsPerAxis << " per axis).");
+  }
+  vtkDataArray* scalars = arrays.Scalars;
+  if (scalars && scalars->GetNumberOfComponents() > 1 &&
+      (this->ScalarsComponent >= scalars->GetNumberOfComponents() || this->ScalarsComponent < -1))
+  {
+    vtkWarningMacro("Scalars Component " << this->ScalarsComponent << " does not exist in '"
+                                         << arrays.ScalarsName << "' (components 0 to "
+                                         << scalars->GetNumberOfComponents() - 1
+                                         << "); using the magnitude.");
+  }
+  double sigma = this->SmoothingSigma;
+  if (!(sigma >= 0.0 && sigma <= MaximumSmoothingSigma))
+  {
+    const double clamped = sigma > MaximumSmoothingSigma ? MaximumSmoothingSigma : 0.0;
+    vtkWarningMacro("Smoothing Sigma " << sigma << " is outside [0, " << MaximumSmoothingSigma
+                                       << "]; using " << clamped << ".");
+    sigma = clamped;
+  }
+
+  int extent[6];
+  input->GetExtent(extent);
+  gve::Grid grid;
+  for (int a = 0; a < 3; ++a)
+  {
+    grid.dims[a] = extent[2 * a + 1] - extent[2 * a] + 1;
+    grid.spacing[a] = input->GetSpacing()[a];
+  }
+  if (arrays.EmptyPiece)
+  {
+    grid.dims = { 0, 1, 1 };
+  }
+  vtkDataArray* ghosts = input->GetPointGhostArray();
+  int whole[6];
+  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  const int piece = controller ? controller->GetLocalProcessId() : 0;
+  const int pieces = controller ? controller->GetNumberOfProcesses() : 1;
+  const auto uncounted = arrays.EmptyPiece
+                           ? std::vector<std::uint8_t>()
+                           : uncountedVoxels(extent, whole, piece, pieces, ghosts);
+  const auto hidden = arrays.EmptyPiece ? std::vector<std::uint8_t>() : hiddenVoxels(ghosts);
+  grid.uncounted = uncounted.empty() ? nullptr : uncounted.data();
+  grid.excluded = hidden.empty() ? nullptr : hidden.data();
+
+  vtkSmartPointer<vtkDataArray> x = scalars ? singleComponent(scalars, this->ScalarsComponent) : nullptr;
+  vtkSmartPointer<vtkDataArray> y = arrays.Second ? singleComponent(arrays.Second, 0) : nullptr;
+  // Without data on this rank, the reductions still need a type.
+  vtkNew<vtkDoubleArray> none;
+  vtkDataArray* xArray = x ? x.Get() : none.Get();
+  vtkDataArray* yArray = y ? y.Get() : xArray;
+  const bool gradient = this->SecondAxis == GRADIENT_MAGNITUDE;
+
+  // 1. Ranges, reduced over all ranks.
+  gve::ValueRange xr, yr;
+  switch (xArray->GetDataType())
+  {
+    vtkTemplateMacro(
+      xr = gve::fieldRange(grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0))));
+  }
+  vtkDataArray* yFrom = gradient ? xArray : yArray;
+  switch (yFrom->GetDataType())
+  {
+    vtkTemplateMacro(
+      yr = secondRangeOf(grid, static_cast<const VTK_TT*>(yFrom->GetVoidPointer(0)), gradient));
+  }
+  xr = reduceRange(controller, xr);
+  yr = reduceRange(controller, yr);
+  this->UpdateProgress(0.2);
+  if (this->GetAbortExecute())
+  {
+    return false;
+  }
+
+  // 2. Bins of every voxel (in the future CellId array) and the counts.
+  gve::Histogram2D& h = in.Histogram;
+  const bool integerX = x ? isIntegerType(x->GetDataType()) : false;
+  const bool integerY = !gradient && y ? isIntegerType(y->GetDataType()) : false;
+  // Reduce the integer flag too, so empty ranks bin like the others.
+  int globalFlags[2] = { integerX, integerY };
+  if (distributed)
+  {
+    int local[2] = { arrays.EmptyPiece ? 1 : integerX, arrays.EmptyPiece ? 1 : integerY };
+    controller->AllReduce(local, globalFlags, 2, vtkCommunicator::LOGICAL_AND_OP);
+  }
+  h.x = gve::AxisBinning::fromRange(xr.min, xr.max, gve::clampBins(requestedX), globalFlags[0] != 0);
+  h.y = gve::AxisBinning::fromRange(yr.min, yr.max, gve::clampBins(requestedY), globalFlags[1] != 0);
+  in.CellIds = vtkSmartPointer<vtkIntArray>::New();
+  in.CellIds->SetName("CellId");
+  in.CellIds->SetNumberOfTuples(static_cast<vtkIdType>(grid.voxelCount()));
+  std::int32_t* bins = in.CellIds->GetPointer(0);
+  gve::VoxelTally tally;
+  switch (xArray->GetDataType())
+  {
+    vtkTemplateMacro(tally = gve::assignScalarBins(
+                       grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0)), h.x, bins));
+  }
+  this->UpdateProgress(0.4);
+  in.Gradient = nullptr;
+  if (gradient)
+  {
+    // The y axis of the region transfer function: the same gradient as the
+    // histogram's, stored in the same pass, 16 bits over the global range.
+    in.Gradient = vtkSmartPointer<vtkUnsignedShortArray>::New();
+    in.Gradient->SetName(GradientArrayName);
+    in.Gradient->SetNumberOfTuples(static_cast<vtkIdType>(grid.voxelCount()));
+    const gve::QuantizedGradient quantized{ grid.voxelCount() > 0 ? in.Gradient->GetPointer(0)
+                                                                  : nullptr,
+      yr.min, yr.max };
+    switch (xArray->GetDataType())
+    {
+      vtkTemplateMacro(
+        tally += gve::addGradientAxis(grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0)),
+          h.y, h.nx(), bins, h.counts, quantized));
+    }
+  }
+  else
+  {
+    switch (yArray->GetDataType())
+    {
+      vtkTemplateMacro(
+        tally += gve::addAttributeAxis(grid, static_cast<const VTK_TT*>(yArray->GetVoidPointer(0)),
+          h.y, h.nx(), bins, h.counts));
+    }
+  }
+  if (distributed)
+  {
+    std::vector<unsigned long long> local(h.counts.begin(), h.counts.end()), global(h.counts.size());
+    controller->AllReduce(
+      local.data(), global.data(), static_cast<vtkIdType>(local.size()), vtkCommunicator::SUM_OP);
+    std::copy(global.begin(), global.end(), h.counts.begin());
+    unsigned long long t[4] = { tally.binned, tally.nonFinite, tally.excluded, tally.outOfRange },
+                       gt[4];
+    controller->AllReduce(t, gt, 4, vtkCommunicator::SUM_OP);
+    tally.binned = gt[0];
+    tally.nonFinite = gt[1];
+    tally.excluded = gt[2];
+    tally.outOfRange = gt[3];
+  }
+  in.Tally = tally;
+  in.ScalarRange = xr;
+  in.SecondRange = yr;
+  this->UpdateProgress(0.7);
+  if (this->GetAbortExecute())
+  {
+    return false;
+  }
+
+  // 3. Cells, graph and hierarchy: identical on every rank.
+  gve::HeightOptions heightOptions;
+  heightOptions.scale =
+    this->HeightScale == LINEAR ? gve::HeightScale::Linear : gve::HeightScale::Log;
+  heightOptions.smoothingSigma = sigma;
+  gve::WeightOptions weightOptions{ this->UseHeightFactor, this->UseAreaFactor,
+    this->UseDistanceFactor };
+  in.Explored.reset();
+  in.Analysis = gve::analyzeHistogram(h, heightOptions, weightOptions);
+  in.NearestCell = gve::nearestCellOfBins(in.Analysis.segmentation.cellOfBin, h.nx(), h.ny());
+  this->UpdateProgress(0.9);
+  gve::relabelInPlace(bins, grid.voxelCount(), in.Analysis.segmentation.cellOfBin);
+
+  if (tally.nonFinite > 0)
+  {
+    vtkWarningMacro(<< tally.nonFinite
+                    << " voxels with NaN or infinite values were left out of the histogram.");
+  }
+  if (tally.binned == 0)
+  {
+    vtkWarningMacro("No voxel of '" << arrays.ScalarsName << "' has a finite value: there are no regions.");
+  }
+  in.HasAnalysis = true;
+  ++this->AnalysisCount;
+  in.AnalysisComputed.Modified();
+  in.ReportedOperations.reset();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+/// The exploration state from the k-cut, the start appearance and the
+/// operations: cheap, redone on every update.
+void vtkHistogramHierarchy::Explore(int rank)
+{
+  Internals& in = *this->Internal;
+  const auto& seg = in.Analysis.segmentation;
+  const auto start = gve::suggestStart(in.Analysis.hierarchy, seg.cells, in.Histogram.nx(),
+    this->NumberOfRegions,
+    this->InitialOpacities == SUGGESTED ? gve::StartMode::Suggested : gve::StartMode::Opaque);
+  in.Explored =
+    std::make_unique<gve::Exploration>(in.Analysis.hierarchy, this->NumberOfRegions, start);
+  const auto errors = in.Explored->applyLines(in.Operations);
+  in.Errors->Reset();
+  for (const auto& e : errors)
+  {
+    in.Errors->InsertNextValue(e.describe());
+  }
+  // Report the bad lines once per change of the list, not at every update
+  // (a highlight or a render would repeat them).
+  if (rank == 0 && !errors.empty() &&
+      (!in.ReportedOperations || *in.ReportedOperations != in.Operations))
+  {
+    std::string all;
+    for (const auto& e : errors)
+    {
+      all += "\n  " + e.describe();
+    }
+    vtkErrorMacro("Operation" << (errors.size() > 1 ? "s" : "") << " not applied:" << all);
+  }
+  in.ReportedOperations = in.Operations;
+}
+
+//------------------------------------------------------------------------------
+/// Port 0: the input with RegionId, CellId, the gradient magnitude and
+/// (optionally) RegionColor, cropped to the requested piece.
+void vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* volume,
+  vtkInformation* volumeInfo, bool analysed, bool distributed)
+{
+  Internals& in = *this->Internal;
+  const gve::Exploration& exploration = *in.Explored;
+  const std::size_t voxels = static_cast<std::size_t>(in.CellIds->GetNumberOfTuples());
+  vtkIntArray* regionIds = in.RegionIdArrays.next("RegionId", 1, static_cast<vtkIdType>(voxels));
+  gve::relabel(
+    in.CellIds->GetPointer(0), voxels, exploration.regionOfCell(), regionIds->GetPointer(0));
+
+  const std::size_t cellCount = static_cast<std::size_t>(in.Analysis.hierarchy.cellCount);
+  const auto rgbaOfCell = this->CellColors();
+  vtkUnsignedCharArray* rgba = this->OutputRegionColors
+    ? in.RegionColorArrays.next("RegionColor", 4, static_cast<vtkIdType>(voxels))
+    : nullptr;
+  // Which cells (last entry: excluded voxels) occur in this piece, to know
+  // the output arrays' ranges without another pass.
+  const auto present = presentCells(in.CellIds->GetPointer(0), voxels, cellCount,
+    rgba ? reinterpret_cast<std::array<unsigned char, 4>*>(rgba->GetPointer(0)) : nullptr,
+    rgbaOfCell);
+  if (voxels > 0)
+  {
+    std::vector<double> cellValue(cellCount + 1), regionValue(cellCount + 1), norm(cellCount + 1);
+    std::vector<std::vector<double>> channel(4, std::vector<double>(cellCount + 1));
+    for (std::size_t c = 0; c <= cellCount; ++c)
+    {
+      cellValue[c] = c < cellCount ? static_cast<double>(c) : -1.0;
+      regionValue[c] = c < cellCount ? exploration.regionOfCell()[c] : -1.0;
+      double n2 = 0.0;
+      for (int k = 0; k < 4; ++k)
+      {
+        channel[k][c] = rgbaOfCell[c][k];
+        n2 += channel[k][c] * channel[k][c];
+      }
+      norm[c] = std::sqrt(n2);
+    }
+    const auto regionRange = rangeOver(present, regionValue);
+    seedRanges(regionIds, { regionRange }, regionRange);
+    if (rgba)
+    {
+      std::vector<std::array<double, 2>> channelRanges;
+      for (int k = 0; k < 4; ++k)
+      {
+        channelRanges.push_back(rangeOver(present, channel[k]));
+      }
+      seedRanges(rgba, channelRanges, rangeOver(present, norm));
+    }
+    if (analysed)
+    {
+      const auto cellRange = rangeOver(present, cellValue);
+      seedRanges(in.CellIds, { cellRange }, cellRange);
+      if (in.Gradient)
+      {
+        // The renderer normalises the y axis over this range: the full
+        // 16 bits on every rank, whatever its piece holds.
+        const std::array<double, 2> full{ { 0.0, 65535.0 } };
+        seedRanges(in.Gradient, { full }, full);
+      }
+    }
+  }
+  (void)distributed;
+
+  volume->ShallowCopy(input);
+  volume->GetPointData()->AddArray(regionIds);
+  volume->GetPointData()->AddArray(in.CellIds);
+  if (in.Gradient)
+  {
+    volume->GetPointData()->AddArray(in.Gradient);
+  }
+  if (rgba)
+  {
+    volume->GetPointData()->AddArray(rgba);
+  }
+  if (volumeInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  {
+    int updateExtent[6], extent[6];
+    input->GetExtent(extent);
+    volumeInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), updateExtent);
+    if (!std::equal(updateExtent, updateExtent + 6, extent) && volume->GetNumberOfPoints() > 0)
+    {
+      volume->Crop(updateExtent);
+    }
+  }
+  volume->GetFieldData()->AddArray(in.Errors);
+  if (in.Gradient)
+  {
+    vtkNew<vtkDoubleArray> gradientRange;
+    gradientRange->SetName(GradientRangeArrayName);
+    gradientRange->InsertNextValue(in.SecondRange.min);
+    gradientRange->InsertNextValue(in.SecondRange.max);
+    volume->GetFieldData()->AddArray(gradientRange);
+  }
+}
+
+//------------------------------------------------------------------------------
+/// RGBA of every cell (last entry: excluded voxels) as the volume shows it:
+/// region colour, opacity x 255, 0 for deleted regions; with a highlight,
+/// the highlighted regions opaque and the other visible ones faint.
+std::vector<std::array<unsigned char, 4>> vtkHistogramHierarchy::CellColors() const
+{
+  const Internals& in = *this->Internal;
+  const gve::Exploration& exploration = *in.Explored;
+  const std::size_t cellCount = static_cast<std::size_t>(in.Analysis.hierarchy.cellCount);
+  std::vector<std::array<unsigned char, 4>> rgbaOfCell(cellCount + 1, { { 0, 0, 0, 0 } });
+  for (std::size_t c = 0; c < cellCount; ++c)
+  {
+    const std::int32_t r = exploration.regionOfCell()[c];
+    const auto& color = exploration.color(r);
+    const double alpha = this->ShownOpacity(r);
+    for (int i = 0; i < 3; ++i)
+    {
+      rgbaOfCell[c][i] = static_cast<unsigned char>(std::lround(255.0 * color[i]));
+    }
+    rgbaOfCell[c][3] = static_cast<unsigned char>(std::lround(255.0 * alpha));
+  }
+  return rgbaOfCell;
+}
+
+double vtkHistogramHierarchy::ShownOpacity(int region) const
+{
+  const Internals& in = *this->Internal;
+  const gve::Exploration& exploration = *in.Explored;
+  double alpha = exploration.isVisible(region) ? exploration.opacity(region) : 0.0;
+  if (!in.Highlight.empty() && alpha > 0.0)
+  {
+    const bool lit =
+      std::find(in.Highlight.begin(), in.Highlight.end(), region) != in.Highlight.end();
+    alpha = lit ? 1.0 : 0.12 * alpha;
+  }
+  return alpha;
+}
+
+//------------------------------------------------------------------------------
+/// The colour of every bin for the region transfer function: empty bins
+/// take their nearest cell's region, deleted regions are transparent.
+void vtkHistogramHierarchy::UpdateTransferSource()
+{
+  Internals& in = *this->Internal;
+  gve::TransferSource& s = in.Source;
+  s.x = in.Histogram.x;
+  s.y = in.Histogram.y;
+  s.xData = { { in.ScalarRange.min, in.ScalarRange.max } };
+  s.yData = { { in.SecondRange.min, in.SecondRange.max } };
+  const std::size_t bins = in.NearestCell.size();
+  s.binRgba.assign(4 * bins, 0.0f);
+  if (in.Tally.binned == 0)
+  {
+    s.binRgba.clear();
+  }
+  const gve::Exploration& exploration = *in.Explored;
+  for (std::size_t b = 0; b < bins && !s.binRgba.empty(); ++b)
+  {
+    const std::int32_t c = in.NearestCell[b];
+    if (c < 0)
+    {
+      continue;
+    }
+    const std::int32_t r = exploration.regionOfCell()[c];
+    const auto& color = exploration.color(r);
+    for (int k = 0; k < 3; ++k)
+    {
+      s.binRgba[4 * b + k] = static_cast<float>(color[k]);
+    }
+    s.binRgba[4 * b + 3] = static_cast<float>(this->ShownOpacity(r));
+  }
+  in.SourceTime.Modified();
+}
+
+const gve::TransferSource& vtkHistogramHierarchy::GetTransferSource() const
+{
+  return this->Internal->Source;
+}
+
+vtkMTimeType vtkHistogramHierarchy::GetTransferSourceTime() const
+{
+  return this->Internal->SourceTime.GetMTime();
 }
 
 //------------------------------------------------------------------------------

@@ -24,6 +24,7 @@
 #include "vtkHistogramHierarchyModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
 
+#include <array>  // for std::array
 #include <memory> // for std::unique_ptr
 #include <string> // for std::string
 #include <vector> // for std::vector
@@ -31,6 +32,7 @@
 namespace gve
 {
 class Exploration;
+struct TransferSource;
 }
 class vtkDoubleArray;
 class vtkIntArray;
@@ -63,6 +65,15 @@ public:
     LOG = 1
   };
 
+  /// The documented domain of SmoothingSigma (in bins); values outside are
+  /// clamped with a warning (state files and scripts bypass the GUI's check).
+  static constexpr double MaximumSmoothingSigma = 10.0;
+  /// The Volume output's gradient magnitude array (16-bit: 0..65535 over the
+  /// range held in the field array GradientMagnitudeRange).
+  static constexpr const char* GradientArrayName = "GradientMagnitude";
+  static constexpr const char* GradientRangeArrayName = "GradientMagnitudeRange";
+  static constexpr int RegionSummaryWidth = 9;
+
   ///@{
   /// What the histogram is built from; changing these recomputes everything.
   /// The scalars are input array 0, the second attribute input array 1.
@@ -84,10 +95,23 @@ public:
   vtkGetMacro(UseDistanceFactor, bool);
   ///@}
 
+  enum InitialOpacityModes
+  {
+    OPAQUE_REGIONS = 0, ///< the paper: every region visible at opacity 1
+    SUGGESTED = 1       ///< background hidden, the others translucent (gve::suggestStart)
+  };
+
   ///@{
   /// Exploration; changing these only relabels.
   vtkSetClampMacro(NumberOfRegions, int, 1, VTK_INT_MAX);
   vtkGetMacro(NumberOfRegions, int);
+  vtkSetClampMacro(InitialOpacities, int, OPAQUE_REGIONS, SUGGESTED);
+  vtkGetMacro(InitialOpacities, int);
+  /// Also write the per-voxel RGBA array RegionColor (4 bytes a voxel), for
+  /// the "Flat regions" rendering; the default rendering, a 2D transfer
+  /// function on the original scalars, does not need it.
+  vtkSetMacro(OutputRegionColors, bool);
+  vtkGetMacro(OutputRegionColors, bool);
   void AddOperation(const char* line);
   void ClearOperations();
   void SetOperations(const std::vector<std::string>& lines);
@@ -103,25 +127,39 @@ public:
   void ClearHighlightRegions();
   ///@}
 
+  /// The name of the scalars array the latest update read (the active
+  /// scalars when Scalars names none): the GUI fills an empty Scalars with it.
+  vtkGetStringMacro(ScalarsUsed);
+
   /// Messages of the operation lines the last update could not apply.
   vtkStringArray* GetOperationErrors();
 
   ///@{
   /// Small summaries for client-side widgets (information-only properties,
-  /// so they reach a remote client without fetching whole outputs).
+  /// so they reach a remote client without fetching whole outputs; the
+  /// per-bin data comes from the Histogram port, since ParaView saves every
+  /// information property in state files).
   /// HistogramAxes: nx, ny, x origin, x bin width, y origin, y bin width,
-  /// counted voxels. HistogramCounts and HistogramRegions: per bin, x
-  /// fastest. RegionSummary: per current region, in id order, the 7 values
-  /// id, visible, r, g, b, opacity, voxel count.
+  /// counted voxels. RegionSummary: per current region, in id order, the
+  /// RegionSummaryWidth values id, visible, r, g, b, opacity, voxel count,
+  /// can split, can join.
   vtkDoubleArray* GetHistogramAxes();
-  vtkDoubleArray* GetHistogramCounts();
-  vtkIntArray* GetHistogramRegions();
   vtkDoubleArray* GetRegionSummary();
   ///@}
 
   /// How often the histogram, cells and hierarchy were computed: exploration
   /// changes must leave it alone.
   vtkGetMacro(AnalysisCount, int);
+
+#ifndef __VTK_WRAP__
+  /// What a region 2D transfer function is built from after the latest
+  /// update (histogram binning, rendered ranges, colour of every bin);
+  /// invalid before the first successful update. Read by
+  /// vtkRegionTransferFunction2D in the same process.
+  const gve::TransferSource& GetTransferSource() const;
+#endif
+  /// Bumped whenever GetTransferSource() changes.
+  vtkMTimeType GetTransferSourceTime() const;
 
 protected:
   vtkHistogramHierarchy();
@@ -142,7 +180,11 @@ protected:
   bool UseAreaFactor = true;
   bool UseDistanceFactor = true;
   int NumberOfRegions = 6;
+  int InitialOpacities = SUGGESTED;
+  bool OutputRegionColors = false;
   int AnalysisCount = 0;
+  char* ScalarsUsed = nullptr;
+  vtkSetStringMacro(ScalarsUsed);
 
 private:
   vtkHistogramHierarchy(const vtkHistogramHierarchy&) = delete;
@@ -152,6 +194,18 @@ private:
   void AnalysisModified();
 
   struct Internals;
+  struct Arrays;
+
+  /// The stages of RequestData, in order.
+  bool SelectArrays(vtkInformationVector** inputVector, vtkImageData* input, Arrays& arrays);
+  bool Analyze(vtkInformationVector** inputVector, vtkImageData* input, const Arrays& arrays);
+  void Explore(int rank);
+  void WriteVolume(vtkImageData* input, vtkImageData* volume, vtkInformation* volumeInfo,
+    bool analysed, bool distributed);
+  void UpdateTransferSource();
+
+  std::vector<std::array<unsigned char, 4>> CellColors() const;
+  double ShownOpacity(int region) const;
   static void fillSummaries(Internals& in, const gve::Exploration& exploration);
   std::unique_ptr<Internals> Internal;
 };

@@ -8,6 +8,8 @@ add_executable(GraphVolumeExplorerCoreTests
   TestSegmentation.cxx
   TestHierarchy.cxx
   TestExploration.cxx
+  TestSuggestion.cxx
+  TestTransferImage.cxx
   TestQuality.cxx
   EvaluationSupport.cxx
   Phantom.cxx

@@ -1,44 +1,60 @@
 <?xml version="1.0" ?>
 <!-- Drives the real Histogram Explorer dock in a real ParaView client:
-     open a CT, apply Histogram Hierarchy, click cells, delete, split,
-     undo with Edit > Undo, and check what the dock reports and shows. -->
+     open Debian's Cranium CT, apply Histogram Hierarchy, click cells,
+     restore and delete, split, undo with Edit > Undo, and check what the
+     dock reports; then CheckNativeBehaviour.py (run in ParaView's Python
+     shell) checks the views, the representations and a saved state file. -->
 <pqevents>
   <pqevent object="pqClientMainWindow/MainControlsToolbar/actionOpenData" command="activate" arguments="" />
-  <pqevent object="pqClientMainWindow/FileOpenDialog" command="filesSelected" arguments="$PARAVIEW_DATA_ROOT/headsq_ct.mha" />
+  <pqevent object="pqClientMainWindow/FileOpenDialog" command="filesSelected" arguments="$PARAVIEW_DATA_ROOT/Cranium.inv3" />
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/Accept" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menuFilters" />
   <pqevent object="pqClientMainWindow/menubar/menuFilters/Alphabetical" command="activate" arguments="HistogramHierarchy" />
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/Accept" command="activate" arguments="" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 0 deleted; 0 operations; selected: none" />
+  <!-- The suggested start: the air (region 0) starts deleted. -->
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 0 operations; selected: none" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/SplitButton" property="enabled" arguments="false" />
 
   <!-- Low value, low gradient: the air around the head (region 0). -->
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/Splitter/HistogramCellsView" command="mousePress" arguments="1,1,0,62,258" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/Splitter/HistogramCellsView" command="mouseRelease" arguments="1,0,0,62,258" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 0 deleted; 0 operations; selected: 0" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 0 operations; selected: 0" />
+  <!-- A deleted region can be restored, not deleted again: no error popup. -->
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/DeleteButton" property="enabled" arguments="false" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/RestoreButton" property="enabled" arguments="true" />
+  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/RestoreButton" command="activate" arguments="" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 0 deleted; 1 operations; selected: 0" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/RestoreButton" property="enabled" arguments="false" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/DeleteButton" command="activate" arguments="" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 1 operations; selected: 0" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 2 operations; selected: 0" />
 
-  <!-- Ctrl+click adds region 1 (soft tissue) to the selection; split both. -->
-  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/Splitter/HistogramCellsView" command="mousePress" arguments="1,1,67108864,160,258" />
-  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/Splitter/HistogramCellsView" command="mouseRelease" arguments="1,0,67108864,160,258" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 1 operations; selected: 0 1" />
+  <!-- Ctrl+click adds region 1 (soft tissue, about 0 HU) to the selection; split both. -->
+  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/Splitter/HistogramCellsView" command="mousePress" arguments="1,1,67108864,131,258" />
+  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/Splitter/HistogramCellsView" command="mouseRelease" arguments="1,0,67108864,131,258" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 2 operations; selected: 0 1" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/SplitButton" command="activate" arguments="" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="8 regions, 1 deleted; 3 operations; selected: 0 1" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="8 regions, 2 deleted; 4 operations; selected: 0 1" />
 
   <!-- ParaView's own Edit > Undo takes the split back. -->
   <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menu_Edit" />
   <pqevent object="pqClientMainWindow/menubar/menu_Edit" command="activate" arguments="actionEditUndo" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 1 operations; selected: 0 1" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 2 operations; selected: 0 1" />
 
   <!-- The dock's own Undo / Redo walk the operation list; Reset clears it. -->
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/UndoButton" command="activate" arguments="" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 0 deleted; 0 operations; selected: 0 1" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 0 deleted; 1 operations; selected: 0 1" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/RedoButton" command="activate" arguments="" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 1 operations; selected: 0 1" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 2 operations; selected: 0 1" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/ResetButton" command="activate" arguments="" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 0 deleted; 0 operations; selected: 0 1" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 0 operations; selected: 0 1" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/ResetButton" property="enabled" arguments="false" />
 
   <!-- A new k re-cuts the hierarchy without recomputing it. -->
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/RegionCountSpinBox" command="set_int" arguments="8" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="8 regions, 0 deleted; 0 operations; selected: 0 1" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="8 regions, 1 deleted; 0 operations; selected: 0 1" />
+
+  <!-- Views, representations and the state file, checked in Python. -->
+  <pqevent object="pqClientMainWindow/menubar/menu_View" command="activate" arguments="Python Shell" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/runScriptButton" command="activate" arguments="" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/PythonShellRunScriptDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/CheckNativeBehaviour.py" />
 </pqevents>

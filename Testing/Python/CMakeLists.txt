@@ -6,12 +6,22 @@ find_program(GVE_PVSERVER pvserver REQUIRED)
 find_program(GVE_XVFB_RUN xvfb-run REQUIRED)
 find_program(GVE_MPIEXEC mpiexec REQUIRED)
 
-set(GVE_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH
-  "The shared real volumes (headsq_ct.mha, engine_ct.mha, ...)")
+# Every test below reads only the Debian-packaged Cranium CT and volumes it
+# generates, so a bare clone passes. The shared real volumes (a CI checkout
+# has them beside it) add extra tests, registered only when they are there.
+set(GVE_CRANIUM "/usr/share/doc/invesalius-examples/examples/Cranium.inv3" CACHE FILEPATH
+  "The Debian-packaged real CT the tests use (package invesalius-examples)")
+set(gve_shared_default "")
+if (EXISTS "${PROJECT_SOURCE_DIR}/../shared/data/engine_ct.nhdr")
+  get_filename_component(gve_shared_default "${PROJECT_SOURCE_DIR}/../shared/data" ABSOLUTE)
+endif ()
+set(GVE_DATA_DIR "${gve_shared_default}" CACHE PATH
+  "Optional folder of extra real volumes (headsq_ct.nhdr, engine_ct.nhdr, ...) for extra tests")
 set(gve_plugin_file "$<TARGET_FILE:GraphVolumeExplorer>")
 set(gve_env
   "GVE_PLUGIN=${gve_plugin_file}"
   "GVE_DATA_DIR=${GVE_DATA_DIR}"
+  "GVE_CRANIUM=${GVE_CRANIUM}"
   "GVE_BASELINES=${PROJECT_SOURCE_DIR}/Testing/Data/Baseline"
   "GVE_TEST_OUTPUT=${CMAKE_BINARY_DIR}/Testing/Temporary"
   "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
@@ -44,6 +54,21 @@ gve_add_python_test(Parallel
 set_tests_properties(pv.ParallelReference PROPERTIES FIXTURES_SETUP gve_parallel)
 set_tests_properties(pv.Parallel PROPERTIES FIXTURES_REQUIRED gve_parallel)
 
+if (GVE_DATA_DIR AND EXISTS "${GVE_DATA_DIR}/engine_ct.nhdr")
+  # Extra: the shared engine and head CTs, serial against MPI.
+  set(gve_shared_dir "${CMAKE_BINARY_DIR}/Testing/Temporary/ParallelShared")
+  file(MAKE_DIRECTORY "${gve_shared_dir}")
+  set(gve_shared_volumes "${GVE_DATA_DIR}/headsq_ct.nhdr" "${GVE_DATA_DIR}/engine_ct.nhdr")
+  gve_add_python_test(Shared.ParallelReference
+    COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestParallel.py reference ${gve_shared_dir}
+            ${gve_shared_volumes})
+  gve_add_python_test(Shared.Parallel
+    COMMAND ${GVE_MPIEXEC} -n 2 ${GVE_PVBATCH} --force-offscreen-rendering
+            ${CMAKE_CURRENT_SOURCE_DIR}/TestParallel.py compare ${gve_shared_dir} ${gve_shared_volumes})
+  set_tests_properties(pv.Shared.ParallelReference PROPERTIES FIXTURES_SETUP gve_parallel_shared)
+  set_tests_properties(pv.Shared.Parallel PROPERTIES FIXTURES_REQUIRED gve_parallel_shared)
+endif ()
+
 gve_add_python_test(ClientServer
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_client_server.sh 1 ${CMAKE_CURRENT_SOURCE_DIR}/TestClientServer.py)
 gve_add_python_test(ClientServerMPI
@@ -57,6 +82,11 @@ gve_add_python_test(StateAndTrace
 
 gve_add_python_test(Rendering RENDER
   COMMAND ${GVE_PVBATCH} --force-offscreen-rendering ${CMAKE_CURRENT_SOURCE_DIR}/TestRendering.py)
+# The same pictures rendered by a pvserver with 1 and 2 ranks.
+gve_add_python_test(RenderingClientServer RENDER
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_client_server.sh 1 ${CMAKE_CURRENT_SOURCE_DIR}/TestRendering.py)
+gve_add_python_test(RenderingClientServerMPI RENDER
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_client_server.sh 2 ${CMAKE_CURRENT_SOURCE_DIR}/TestRendering.py)
 
 # The demo's launcher opens .vti files despite Debian 12's expat (shim).
 gve_add_python_test(DemoVti

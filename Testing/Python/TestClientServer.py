@@ -17,14 +17,18 @@ t.check_equal(servermanager.ActiveConnection.GetNumberOfDataPartitions(), ranks,
 t.load_plugin(globals())
 import graph_volume_explorer as gve
 
-h = HistogramHierarchy(Input=OpenDataFile(t.data_file("headsq_ct.nhdr")))
+# The server runs on this machine, so it reads the volume the client writes:
+# a generated phantom as NRRD + raw, which the NRRD reader splits over ranks.
+n = 48
+header = t.write_nrrd(t.phantom(n))
+h = HistogramHierarchy(Input=OpenDataFile(header))
 h.UpdatePipeline()
 rows = gve.region_table(h)
 t.check_equal(len(rows), 6, "six regions reach the client")
-t.check_equal(sum(r["VoxelCount"] for r in rows), 64 * 64 * 93, "voxel counts")
+t.check_equal(sum(r["VoxelCount"] for r in rows), n ** 3, "voxel counts")
 histogram = gve.fetch(h, gve.HISTOGRAM_PORT)
 t.check_equal(histogram.GetDimensions(), (256, 256, 1), "histogram reaches the client")
-t.check_equal(int(t.array(histogram, "Count").sum()), 64 * 64 * 93, "histogram counts")
+t.check_equal(int(t.array(histogram, "Count").sum()), n ** 3, "histogram counts")
 joins = gve.fetch(h, gve.HIERARCHY_PORT)
 t.check(joins.GetNumberOfRows() > 0, "hierarchy reaches the client")
 

@@ -1,4 +1,5 @@
-"""The filter on a real CT: outputs, the k-cut, operations, determinism, caching."""
+"""The filter on a real CT (Debian's Cranium): outputs, the k-cut, operations,
+determinism, caching."""
 import numpy
 from paraview.simple import *
 import gve_testing as t
@@ -6,22 +7,53 @@ import gve_testing as t
 t.load_plugin(globals())
 import graph_volume_explorer as gve
 
-reader = OpenDataFile(t.data_file("headsq_ct.mha"))
+reader = OpenDataFile(t.cranium())
 h = HistogramHierarchy(Input=reader)
+h.UpdatePipeline()
+# The reader was not updated before the filter was made, so ParaView's array
+# domain had nothing to offer (Scalars stays empty, as for ParaView's own
+# filters); the filter reads the active scalars and says which.
+h.UpdatePropertyInformation()
+t.check_equal(h.GetProperty("ScalarsUsed").GetElement(0), "HU", "the active scalars are used")
+
+# The defaults: a suggested start (background hidden, the rest translucent)
+# and no per-voxel RGBA (the shaded rendering reads the scalars and the
+# 16-bit gradient magnitude instead).
+default_rows = gve.region_table(h)
+hidden = [r for r in default_rows if not r["Visible"]]
+t.check_equal(len(hidden), 1, "one region starts hidden")
+t.check(hidden and hidden[0]["MaxValue"][0] < -900, "the hidden one is the air: %r" % hidden)
+shown = sorted((r for r in default_rows if r["Visible"]), key=lambda r: r["MaxValue"][0])
+t.check(all(0 < r["Opacity"] < 1 for r in shown), "shown regions translucent")
+t.check(shown[-1]["Opacity"] > 5 * shown[0]["Opacity"], "the densest region is the most opaque")
+v0 = gve.fetch(h, 0)
+t.check(v0.GetPointData().GetArray("RegionColor") is None, "no RegionColor unless asked for")
+g = v0.GetPointData().GetArray("GradientMagnitude")
+t.check(g is not None and g.GetDataTypeAsString() == "unsigned short", "16-bit GradientMagnitude")
+grange = v0.GetFieldData().GetArray("GradientMagnitudeRange")
+t.check(grange is not None and grange.GetNumberOfTuples() == 2, "GradientMagnitudeRange field array")
+if g is not None:
+    q = t.array(v0, "GradientMagnitude")
+    t.check_equal((int(q.min()), int(q.max())), (0, 65535), "quantised over the whole range")
+
+# The rest of this test checks the per-voxel colours, from the paper's start.
+h.InitialOpacities = "Opaque"
+h.OutputRegionColors = 1
 h.UpdatePipeline()
 
 volume = gve.fetch(h, gve.VOLUME_PORT)
 voxels = volume.GetNumberOfPoints()
-t.check_equal(voxels, 64 * 64 * 93, "voxels")
-for name in ("MetaImage", "RegionId", "CellId", "RegionColor"):
+t.check_equal(voxels, t.CRANIUM_VOXELS, "voxels")
+for name in ("HU", "RegionId", "CellId", "RegionColor"):
     t.check(volume.GetPointData().GetArray(name) is not None, "Volume has %s" % name)
 t.check_equal(volume.GetPointData().GetArray("RegionColor").GetNumberOfComponents(), 4, "RGBA")
 
 histogram = gve.fetch(h, gve.HISTOGRAM_PORT)
 t.check_equal(histogram.GetDimensions(), (256, 256, 1), "histogram dims")
-# int16 0..3926: 16 whole values per bin -> 246 bins in use, no empty stripes
+# int16 -1024..2986 (4011 values): 16 whole values per bin -> 251 bins in
+# use, no empty stripes
 used = numpy.nonzero(t.array(histogram, "Count").reshape(256, 256).sum(axis=0))[0]
-t.check_equal((used.min(), used.max()), (0, 245), "int16 bins in use")
+t.check_equal((used.min(), used.max()), (0, 250), "int16 bins in use")
 t.check_equal(histogram.GetSpacing()[0], 16.0, "16 values per bin")
 for name in ("Count", "Height", "CellId", "RegionId", "Visible"):
     t.check(histogram.GetPointData().GetArray(name) is not None, "Histogram has %s" % name)

@@ -1,10 +1,13 @@
 """Serial and MPI runs of the filter give the same labels, voxel for voxel.
 
-    pvpython TestParallel.py reference DIR        # serial: writes DIR/<name>.npz
-    mpiexec -n 2 pvbatch TestParallel.py compare DIR
+    pvpython TestParallel.py reference DIR [VOLUME.nhdr ...]   # serial: DIR/<name>.npz
+    mpiexec -n 2 pvbatch TestParallel.py compare DIR [VOLUME.nhdr ...]
 
-The NRRD reader hands each rank its own piece (with the ghost layer the
-filter asks for); the reference comes from a separate serial process."""
+Without volumes, the reference run writes the Debian Cranium CT and a
+generated phantom into DIR as NRRD + raw (what ParaView reads in pieces)
+and both runs use those. The NRRD reader hands each rank its own piece
+(with the ghost layer the filter asks for); the reference comes from a
+separate serial process."""
 import os
 import sys
 
@@ -21,8 +24,19 @@ mode, directory = sys.argv[1], sys.argv[2]
 OPERATIONS = ["split 0", "delete 1"]
 partitions = servermanager.ActiveConnection.GetNumberOfDataPartitions()
 
-for name in ("headsq_ct", "engine_ct"):
-    h = HistogramHierarchy(Input=OpenDataFile(t.data_file(name + ".nhdr")))
+volumes = sys.argv[3:]
+if not volumes:
+    volumes = [os.path.join(directory, "cranium.nhdr"), os.path.join(directory, "phantom.nhdr")]
+    if mode == "reference":
+        values, spacing = t.cranium_values()
+        t.write_nrrd(values, spacing, directory, "cranium")
+        t.write_nrrd(t.phantom(57, seed=5), (1.0, 1.0, 1.0), directory, "phantom")
+
+for volume in volumes:
+    if not os.path.exists(volume):
+        sys.exit("missing volume %s (the reference run writes it)" % volume)
+    name = os.path.splitext(os.path.basename(volume))[0]
+    h = HistogramHierarchy(Input=OpenDataFile(volume))
     h.Operations = OPERATIONS
     h.UpdatePipeline()
     counts = t.array(gve.fetch(h, gve.HISTOGRAM_PORT), "Count")

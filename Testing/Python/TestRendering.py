@@ -1,60 +1,123 @@
-"""pvbatch, offscreen: the volume in region colours and the coloured histogram
-match their baselines; deleted regions vanish from the picture."""
+"""The volume in region colours, both renderings, serial or through a pvserver
+(GVE_SERVER_URL): visible regions appear in their colours, deleted ones do
+not; the shaded picture and the coloured histogram match their baselines.
+
+    pvbatch TestRendering.py                  # serial, offscreen
+    run_client_server.sh 1 TestRendering.py   # the same through a pvserver"""
 import os
 
 import numpy
+from paraview import servermanager
 from paraview.simple import *
 
 import gve_testing as t
 
+url = os.environ.get("GVE_SERVER_URL")
+if url:
+    host, port = url[len("cs://"):].split(":")
+    Connect(host, int(port))
+    t.check(servermanager.ActiveConnection.IsRemote(), "connected to a remote server")
 t.load_plugin(globals())
 import graph_volume_explorer as gve
 
+MODES = os.environ.get("GVE_MODES", "shaded flat").split()
 out = os.environ.get("GVE_TEST_OUTPUT", ".")
 os.makedirs(out, exist_ok=True)
+suffix = "-remote%s" % os.environ.get("GVE_SERVER_RANKS", "") if url else ""
 
-h = HistogramHierarchy(Input=OpenDataFile(t.data_file("engine_ct.mha")))
-h.Operations = ["delete 0", "delete 7"]
+# A phantom: air (20), a soft shell (90), an inner layer (60) and a dense
+# core (200), noise 6; written as NRRD so a pvserver on this machine reads it.
+h = HistogramHierarchy(Input=OpenDataFile(t.write_nrrd(t.phantom(48))))
+# Enough regions that the small core has its own (this test is about the
+# picture, not the hierarchy): every region is coloured by the material its
+# peak value is nearest to.
+h.NumberOfRegions = 12
 h.UpdatePipeline()
-view = CreateView("RenderView")
-view.ViewSize = [400, 400]
-view.OrientationAxesVisibility = 0
-view.Background = [1, 1, 1]
-view.UseColorPaletteForBackground = 0
-gve.show_regions(h, view, shade=True)
-view.CameraPosition = [1, -1, 0.6]
-view.CameraFocalPoint = [0, 0, 0]
-view.CameraViewUp = [0, 0, 1]
-view.ResetCamera()
-Render(view)
-volume_png = os.path.join(out, "EngineRegions.png")
-SaveScreenshot(volume_png, view)
-t.compare_image(volume_png, "EngineRegions.png")
+rows = gve.region_table(h)
+MATERIALS = {"air": 20, "shell": 90, "inner": 60, "core": 200}
+group = {name: [] for name in MATERIALS}
+for r in rows:
+    nearest = min(MATERIALS, key=lambda m: abs(MATERIALS[m] - r["MaxValue"][0]))
+    group[nearest].append(r["RegionId"])
+t.check(all(group[m] for m in MATERIALS), "every material has a region: %r" % group)
+t.check(all(not r["Visible"] for r in rows if r["RegionId"] == 0), "the air's main region starts deleted")
 
-# The picture follows the state: with the metal deleted too, the orange
-# body is gone (few orange pixels remain).
-def orange_pixels(path):
+
+def lines(verb, regions, *args):
+    return ["%s %d%s" % (verb, r, "".join(" %s" % a for a in args)) for r in regions]
+
+
+BASE = (["restore 0"] + lines("delete", group["air"]) +
+        lines("color", group["shell"], 1, 0, 0) + lines("opacity", group["shell"], 0.03) +
+        lines("color", group["inner"], 0, 1, 0) + lines("opacity", group["inner"], 0.02) +
+        lines("color", group["core"], 0, 0, 1) + lines("opacity", group["core"], 1))
+NO_SHELL = BASE + lines("delete", group["shell"])
+CORE_ONLY = NO_SHELL + lines("delete", group["inner"])
+
+view = CreateView("RenderView")
+view.ViewSize = [300, 300]
+view.OrientationAxesVisibility = 0
+view.Background = [0, 0, 0]
+view.UseColorPaletteForBackground = 0
+
+
+def pixels(path):
     from vtkmodules.vtkIOImage import vtkPNGReader
     from vtkmodules.util.numpy_support import vtk_to_numpy
     r = vtkPNGReader()
     r.SetFileName(path)
     r.Update()
-    rgb = vtk_to_numpy(r.GetOutput().GetPointData().GetScalars())[:, :3].astype(int)
-    return int(numpy.count_nonzero((rgb[:, 0] > 120) & (rgb[:, 1] > 40) & (rgb[:, 1] < 140) & (rgb[:, 2] < 60)))
+    rgb = vtk_to_numpy(r.GetOutput().GetPointData().GetScalars())[:, :3].astype(float)
+    # A pixel is of a colour when that channel dominates (lighting scales
+    # the colour; white highlights and the black background count as none).
+    counts = {}
+    for name, c in (("red", 0), ("green", 1), ("blue", 2)):
+        others = [rgb[:, k] for k in range(3) if k != c]
+        counts[name] = int(numpy.count_nonzero(
+            (rgb[:, c] > 25) & (rgb[:, c] > 1.6 * others[0]) & (rgb[:, c] > 1.6 * others[1])))
+    # Blue seen through red: purple counts.
+    counts["bluish"] = int(numpy.count_nonzero((rgb[:, 2] > 40) & (rgb[:, 2] > 1.3 * rgb[:, 1])))
+    return counts
 
 
-before = orange_pixels(volume_png)
-h.Operations = ["delete 0", "delete 7", "delete 1"]
-gve.show_regions(h, view, shade=True)
-Render(view)
-deleted_png = os.path.join(out, "EngineMetalDeleted.png")
-SaveScreenshot(deleted_png, view)
-after = orange_pixels(deleted_png)
-t.check(before > 5000 and after < before / 10, "orange metal pixels: %d before, %d after delete" % (before, after))
+def render(name, operations, mode):
+    gve.set_operations(h, operations)
+    gve.show_regions(h, view, mode=mode)
+    view.CameraPosition = [1, -1, 0.6]
+    view.CameraFocalPoint = [0, 0, 0]
+    view.CameraViewUp = [0, 0, 1]
+    view.ResetCamera()
+    Render(view)
+    path = os.path.join(out, "Phantom%s-%s%s.png" % (name, mode, suffix))
+    SaveScreenshot(path, view)
+    return path, pixels(path)
 
-histogram_png = os.path.join(out, "EngineHistogram.png")
-h.Operations = ["delete 0", "delete 7"]
-gve.save_histogram_png(h, histogram_png)
-t.compare_image(histogram_png, "EngineHistogram.png", threshold=0.01)
 
+for mode in MODES:
+    path, all_three = render("All", BASE, mode)
+    print(mode, "all three:", all_three)
+    t.check(all_three["red"] > 2000, "%s: the shell shows red: %r" % (mode, all_three))
+    t.check(all_three["bluish"] > 300, "%s: the core shows blue through it: %r" % (mode, all_three))
+    if mode == gve.SHADED:
+        t.compare_image(path, "PhantomShaded.png", threshold=0.05)
+    _, no_shell = render("NoShell", NO_SHELL, mode)
+    print(mode, "shell deleted:", no_shell)
+    t.check(no_shell["red"] < all_three["red"] / 50, "%s: a deleted shell leaves no red: %r" % (mode, no_shell))
+    t.check(no_shell["green"] > 1000, "%s: the inner layer shows green: %r" % (mode, no_shell))
+    t.check(no_shell["blue"] > 300, "%s: and the core blue: %r" % (mode, no_shell))
+    _, core_only = render("CoreOnly", CORE_ONLY, mode)
+    print(mode, "core only:", core_only)
+    t.check(core_only["green"] < no_shell["green"] / 50, "%s: no green left: %r" % (mode, core_only))
+    t.check(core_only["red"] < all_three["red"] / 50, "%s: no red left: %r" % (mode, core_only))
+    t.check(core_only["blue"] > 300, "%s: the core alone: %r" % (mode, core_only))
+
+# The coloured histogram: the same image as the Histogram Explorer draws.
+if not url:
+    histogram_png = os.path.join(out, "PhantomHistogram.png")
+    gve.set_operations(h, BASE)
+    gve.save_histogram_png(h, histogram_png)
+    t.compare_image(histogram_png, "PhantomHistogram.png", threshold=0.01)
+
+if url:
+    Disconnect()
 t.finish()

@@ -11,9 +11,10 @@ import gve_testing as t
 t.load_plugin(globals())
 import graph_volume_explorer as gve
 
-reader = OpenDataFile(t.data_file("headsq_ct.mha"))
+reader = OpenDataFile(t.cranium())
 h = HistogramHierarchy(Input=reader)
 h.NumberOfRegions = 7
+h.InitialOpacities = "Opaque"
 h.Operations = ["split 0", "delete 1", "color 3 1 0 0.5", "opacity 3 0.25"]
 h.UpdatePipeline()
 expected_labels = t.array(gve.fetch(h, 0), "RegionId")
@@ -23,6 +24,11 @@ state = os.path.join(tempfile.mkdtemp(prefix="gve-state-"), "exploration.pvsm")
 SaveState(state)
 text = open(state).read()
 t.check("delete 1" in text and "opacity 3 0.25" in text, "state file holds the operations")
+# The histogram summaries are information, not state: a .pvsm of one
+# exploration stays small (it was 5.9 MB when they were saved).
+t.check(os.path.getsize(state) < 200 * 1024, "state file is %d bytes (< 200 kB)" % os.path.getsize(state))
+t.check("HistogramCounts" not in text and "HistogramRegions" not in text,
+        "information-only summaries are not saved in the state")
 
 ResetSession()
 t.load_plugin(globals())

@@ -8,7 +8,13 @@ from paraview import servermanager
 from paraview import simple
 
 PLUGIN = os.environ.get("GVE_PLUGIN", "")
-DATA = os.environ.get("GVE_DATA_DIR", os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared", "data"))
+# Optional real volumes (../shared/data beside a CI checkout); only the extra
+# tests registered when that folder exists read them.
+DATA = os.environ.get("GVE_DATA_DIR", "")
+# The real CT every test may use: Debian's invesalius-examples package.
+CRANIUM = os.environ.get("GVE_CRANIUM", "/usr/share/doc/invesalius-examples/examples/Cranium.inv3")
+CRANIUM_DIMS = (256, 256, 108)
+CRANIUM_VOXELS = 256 * 256 * 108
 
 failures = []
 
@@ -24,10 +30,32 @@ def load_plugin(namespace):
 
 
 def data_file(name):
+    """A volume of the optional shared data folder; fails at once if absent."""
     path = os.path.join(DATA, name)
-    if not os.path.exists(path):
-        sys.exit("missing test data %s (set GVE_DATA_DIR)" % path)
+    if not DATA or not os.path.exists(path):
+        sys.exit("missing test data %s: this test is registered only when GVE_DATA_DIR "
+                 "holds the shared volumes" % path)
     return path
+
+
+def cranium():
+    """The Debian-packaged Cranium CT (.inv3); fails at once if absent."""
+    if not os.path.exists(CRANIUM):
+        sys.exit("missing %s: install the Debian package invesalius-examples "
+                 "(scripts/setup.sh does)" % CRANIUM)
+    return CRANIUM
+
+
+def cranium_values():
+    """The Cranium's Hounsfield values as a numpy int16 array (z, y, x)."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    reader = simple.OpenDataFile(cranium())
+    reader.UpdatePipeline()
+    data = servermanager.Fetch(reader)
+    nx, ny, nz = data.GetDimensions()
+    values = vtk_to_numpy(data.GetPointData().GetScalars()).reshape(nz, ny, nx).copy()
+    simple.Delete(reader)
+    return values, data.GetSpacing()
 
 
 def check(condition, message):

@@ -2,20 +2,55 @@
 # Starts a pvserver (optionally under mpiexec with N ranks) on a free
 # localhost port, runs a pvpython client script against it, stops the server.
 #   run_client_server.sh RANKS client.py [args...]
+# Under Xvfb a server rank now and then fails to open its X connection
+# ("bad X server connection", or the view then reports remote rendering as
+# unavailable); such a run, and only such a run, is tried again (3 tries).
 set -euo pipefail
 ranks="$1"; shift
-port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+
+run_once() {
+  local port log server status=0
+  port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+  log="$1"
+  if [ "$ranks" -gt 1 ]; then
+    mpiexec -n "$ranks" pvserver --server-port="$port" --force-offscreen-rendering >"$log" 2>&1 &
+  else
+    pvserver --server-port="$port" --force-offscreen-rendering >"$log" 2>&1 &
+  fi
+  server=$!
+  for _ in $(seq 1 120); do
+    grep -q "Accepting connection" "$log" && break
+    sleep 0.5
+  done
+  if ! grep -q "Accepting connection" "$log"; then
+    kill "$server" 2>/dev/null || true
+    wait "$server" 2>/dev/null || true
+    cat "$log"
+    echo "pvserver did not start"
+    return 1
+  fi
+  GVE_SERVER_URL="cs://localhost:$port" GVE_SERVER_RANKS="$ranks" pvpython "${args[@]}" || status=$?
+  kill "$server" 2>/dev/null || true
+  wait "$server" 2>/dev/null || true
+  if [ "$status" -ne 0 ] || [ -n "${GVE_SHOW_SERVER_LOG:-}" ]; then
+    echo "--- pvserver output ---"
+    cat "$log"
+  fi
+  return "$status"
+}
+
+args=("$@")
 log=$(mktemp)
-if [ "$ranks" -gt 1 ]; then
-  mpiexec -n "$ranks" pvserver --server-port="$port" --force-offscreen-rendering >"$log" 2>&1 &
-else
-  pvserver --server-port="$port" --force-offscreen-rendering >"$log" 2>&1 &
-fi
-server=$!
-trap 'kill $server 2>/dev/null || true; wait $server 2>/dev/null || true; rm -f "$log"' EXIT
-for _ in $(seq 1 120); do
-  grep -q "Accepting connection" "$log" && break
-  sleep 0.5
+trap 'rm -f "$log"' EXIT
+for try in 1 2 3; do
+  status=0
+  run_once "$log" || status=$?
+  if [ "$status" -eq 0 ]; then
+    exit 0
+  fi
+  if ! grep -q "bad X server connection\|remote rendering which, however, is not available" "$log"; then
+    exit "$status"
+  fi
+  echo "--- try $try failed on the X display, not the test: trying again ---"
 done
-grep -q "Accepting connection" "$log" || { cat "$log"; echo "pvserver did not start"; exit 1; }
-GVE_SERVER_URL="cs://localhost:$port" GVE_SERVER_RANKS="$ranks" pvpython "$@"
+exit "$status"

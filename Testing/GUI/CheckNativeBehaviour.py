@@ -1,0 +1,49 @@
+"""Run inside the GUI by ExploreInDock.xml (ParaView's Python shell): after
+Apply, ParaView shows the filter the way a native one is shown. Writes
+GVE_GUI_CHECKS (a file run_gui_test.sh reads): "ok", or the problems."""
+import os
+
+from paraview.simple import *
+
+problems = []
+views = GetViews()
+kinds = sorted(v.GetXMLName() for v in views)
+if kinds != ["RenderView"]:
+    problems.append("views open: %r (expected one RenderView, no spreadsheet)" % kinds)
+h = FindSource("HistogramHierarchy1")
+if h is None:
+    problems.append("no HistogramHierarchy1")
+visible = []
+for view in views:
+    for rep in view.Representations:
+        if rep.GetProperty("Input") is not None and rep.Visibility:
+            producer = rep.Input
+            visible.append((producer.GetXMLName(), producer.Port if hasattr(producer, "Port") else 0,
+                            rep.Representation))
+if len(visible) != 1 or visible[0][0] != "HistogramHierarchy" or visible[0][2] != "Volume":
+    problems.append("visible representations: %r (expected the Volume output only)" % visible)
+else:
+    rep = GetDisplayProperties(h, views[0])
+    if not rep.UseTransfer2D or rep.TransferFunction2D is None:
+        problems.append("the volume is not shown through the region 2D transfer function")
+    if rep.IsScalarBarVisible(views[0]):
+        problems.append("a colour legend is shown for the scalars")
+state = os.path.join(os.environ.get("GVE_GUI_DIR", "."), "exploration.pvsm")
+SaveState(state)
+size = os.path.getsize(state)
+# ParaView 5.11 writes about 190 kB for a reader shown as a volume and about
+# 170 kB more for any filter's representations, lookup tables and domains;
+# what this plugin adds itself must stay small (its histogram summaries made
+# the file 5.9 MB when they were information properties).
+if size >= 400 * 1024:
+    problems.append("state file is %d bytes (limit 400 kB)" % size)
+import re
+text = open(state).read()
+for kind, limit in (("HistogramHierarchy", 20000), ("RegionTransferFunction2D", 10000)):
+    m = re.search(r'<Proxy group="[^"]+" type="%s".*?</Proxy>' % kind, text, re.S)
+    if m is None:
+        problems.append("no %s in the state file" % kind)
+    elif len(m.group(0)) >= limit:
+        problems.append("%s takes %d bytes of the state file (limit %d)" % (kind, len(m.group(0)), limit))
+with open(os.environ["GVE_GUI_CHECKS"], "w") as f:
+    f.write("ok\n" if not problems else "\n".join(problems) + "\n")
