@@ -144,11 +144,56 @@
         <Documentation>Also write RegionColor, the RGBA colour of every voxel's region (4 bytes a voxel), for the Flat regions rendering. The default rendering, a 2D transfer function on the original scalars and GradientMagnitude, does not need it.</Documentation>
       </IntVectorProperty>
 
+      <IntVectorProperty name="HierarchyRules"
+                         label="Hierarchy Rules"
+                         command="SetHierarchyRules"
+                         number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Measured"/>
+          <Entry value="1" text="Paper"/>
+        </EnumerationDomain>
+        <Documentation>Measured: the join rules below, whose defaults (highest saddle, a noise tier of 0.05 % of the voxels, the distance factor only) isolate 38 of the 42 reachable structures of 12 test phantoms (36 within one split) against 19 (16) for the paper's rules, and keep the hierarchies of real CTs 23-32 splits deep instead of 126-842. Paper: exactly Ponciano et al. 2016 (lowest saddle, all three factors, no noise tier), whatever the properties below say.</Documentation>
+      </IntVectorProperty>
+
+      <IntVectorProperty name="RepresentativeSaddle"
+                         label="Representative Saddle"
+                         command="SetRepresentativeSaddle"
+                         number_of_elements="1"
+                         default_values="1"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Lowest"/>
+          <Entry value="1" text="Highest"/>
+        </EnumerationDomain>
+        <Documentation>Which of the saddles two cells share represents their edge: Highest (topological persistence, where the two cells meet first, as Wang et al. and TTK use) keeps the halves of one material together; Lowest (the paper) picks a point on the sparse fringe, so halves of one material stay apart high in the tree.</Documentation>
+      </IntVectorProperty>
+
+      <DoubleVectorProperty name="NoiseFraction"
+                            label="Noise Fraction"
+                            command="SetNoiseFraction"
+                            number_of_elements="1"
+                            default_values="0.0005"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="0.5"/>
+        <Documentation>Noise tier: cells holding fewer than this fraction of the voxels are joined to their nearest neighbour (closest peak) before any other join, so the hundreds of sparse fringe cells of a real histogram do not form chains at the top of the tree. 0 turns it off.</Documentation>
+      </DoubleVectorProperty>
+
+      <IntVectorProperty name="NoisePeakCount"
+                         label="Noise Peak Count"
+                         command="SetNoisePeakCount"
+                         number_of_elements="1"
+                         default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>Also put in the noise tier every cell whose peak bin holds fewer voxels than this (0: off; measured no better than the voxel fraction alone).</Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="UseHeightFactor"
                          label="Use Height Factor"
                          command="SetUseHeightFactor"
                          number_of_elements="1"
-                         default_values="1">
+                         default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>Multiply the persistence by w1 = 1 + h_low / h_high, so low cells join high ones first.</Documentation>
       </IntVectorProperty>
@@ -157,7 +202,7 @@
                          label="Use Area Factor"
                          command="SetUseAreaFactor"
                          number_of_elements="1"
-                         default_values="1">
+                         default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>Multiply the persistence by w2 = 1 + A_small / A_large, so small cells join large ones first.</Documentation>
       </IntVectorProperty>

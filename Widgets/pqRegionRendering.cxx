@@ -141,6 +141,9 @@ void pqRegionRendering::setUp(pqPipelineSource* hierarchy, pqView* view, Mode mo
     return;
   }
   vtkSMProxy* tf = pqRegionRendering::transferFunction(hierarchy);
+  // Whatever ParaView coloured by at Apply (and the legend it showed for it)
+  // gives way to the region rendering.
+  vtkSMPVRepresentationProxy::SetScalarBarVisibility(repr, viewProxy, false);
   vtkSMRepresentationProxy::SetRepresentationType(repr, "Volume");
   vtkPVDataInformation* info = hierarchy->getOutputPort(0)->getDataInformation();
   if (mode == Flat)

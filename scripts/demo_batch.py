@@ -49,9 +49,14 @@ view.OrientationAxesVisibility = 0
 view.Background = [1, 1, 1]
 view.UseColorPaletteForBackground = 0
 display = gve.show_regions(hierarchy, view)
-view.CameraPosition = [0.0, -1.0, 0.35]
+# A three-quarter front view. InVesalius projects store the head with y
+# running down it and z from the back to the face; other volumes get the
+# usual medical convention, z up.
+if volume_path.lower().endswith(".inv3"):
+    view.CameraPosition, view.CameraViewUp = [0.6, -0.3, -1.0], [0.0, -1.0, 0.0]
+else:
+    view.CameraPosition, view.CameraViewUp = [0.6, -1.0, 0.35], [0.0, 0.0, 1.0]
 view.CameraFocalPoint = [0.0, 0.0, 0.0]
-view.CameraViewUp = [0.0, 0.0, 1.0]
 view.ResetCamera()
 
 

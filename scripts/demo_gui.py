@@ -13,8 +13,13 @@ hierarchy = HistogramHierarchy(Input=reader)
 SetActiveSource(hierarchy)
 Show(hierarchy)
 view = GetActiveViewOrCreate("RenderView")
-view.CameraPosition = [0.0, -1.0, 0.35]
+# A three-quarter front view. InVesalius projects store the head with y
+# running down it and z from the back to the face; other volumes get the
+# usual medical convention, z up.
+if path.lower().endswith(".inv3"):
+    view.CameraPosition, view.CameraViewUp = [0.6, -0.3, -1.0], [0.0, -1.0, 0.0]
+else:
+    view.CameraPosition, view.CameraViewUp = [0.6, -1.0, 0.35], [0.0, 0.0, 1.0]
 view.CameraFocalPoint = [0.0, 0.0, 0.0]
-view.CameraViewUp = [0.0, 0.0, 1.0]
 view.ResetCamera()
 Render()

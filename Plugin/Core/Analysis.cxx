@@ -11,7 +11,7 @@ Analysis analyzeHistogram(const Histogram2D& histogram, const HeightOptions& hei
   const auto heights =
     computeHeights(histogram.counts, histogram.nx(), histogram.ny(), heightOptions);
   a.segmentation = segmentHistogram(histogram.counts, heights, histogram.nx(), histogram.ny());
-  a.edges = buildCellGraph(a.segmentation);
+  a.edges = buildCellGraph(a.segmentation, weightOptions.saddle);
   a.hierarchy = buildHierarchy(a.segmentation, a.edges, weightOptions);
   return a;
 }

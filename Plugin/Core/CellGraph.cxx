@@ -21,13 +21,13 @@ std::uint64_t pairKey(std::int32_t a, std::int32_t b)
 
 struct Candidate
 {
-  std::int32_t lowestSaddle = -1;
+  std::int32_t lowestSaddle = -1; ///< the representative saddle (lowest or highest, by rule)
   std::int32_t highestBoundary = -1;
 };
 
 } // namespace
 
-std::vector<CellEdge> buildCellGraph(const Segmentation& s)
+std::vector<CellEdge> buildCellGraph(const Segmentation& s, SaddleRule rule)
 {
   const auto& h = s.heights;
   const auto& cellOf = s.cellOfBin;
@@ -90,7 +90,9 @@ std::vector<CellEdge> buildCellGraph(const Segmentation& s)
         if (other != cellOf[b])
         {
           Candidate& c = pairs[pairKey(cellOf[b], other)];
-          if (c.lowestSaddle < 0 || isAbove(h, c.lowestSaddle, b))
+          if (c.lowestSaddle < 0 ||
+              (rule == SaddleRule::Lowest ? isAbove(h, c.lowestSaddle, b)
+                                          : isAbove(h, b, c.lowestSaddle)))
           {
             c.lowestSaddle = b;
           }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "Segmentation.h"
+#include "Weights.h"
 
 #include <cstdint>
 #include <vector>
@@ -19,9 +20,12 @@ enum class EdgeOrigin : std::uint8_t
 
 /// Which of two candidate representatives of one edge to keep: a real
 /// (saddle or boundary) point before an empty-bin crossing, then the lower
-/// one (paper Sec. 4: the representative saddle is the lowest).
+/// one (paper Sec. 4: the representative saddle is the lowest) or, with
+/// SaddleRule::Highest, the higher one (topological persistence: where the
+/// two cells' floods meet first).
 inline bool isBetterRepresentative(const std::vector<double>& heights, std::int32_t bin,
-  EdgeOrigin origin, std::int32_t otherBin, EdgeOrigin otherOrigin)
+  EdgeOrigin origin, std::int32_t otherBin, EdgeOrigin otherOrigin,
+  SaddleRule rule = SaddleRule::Lowest)
 {
   const bool background = origin == EdgeOrigin::Background;
   const bool otherBackground = otherOrigin == EdgeOrigin::Background;
@@ -29,7 +33,8 @@ inline bool isBetterRepresentative(const std::vector<double>& heights, std::int3
   {
     return otherBackground;
   }
-  return isAbove(heights, otherBin, bin);
+  return rule == SaddleRule::Lowest ? isAbove(heights, otherBin, bin)
+                                    : isAbove(heights, bin, otherBin);
 }
 
 /// Graph edge between two adjacent cells (a < b).
@@ -64,6 +69,7 @@ struct CellEdge
 /// empty bin, height 0: their persistence is the lower maximum, so a
 /// one-voxel island is absorbed at once while a real material separated by
 /// a gap joins late. The graph of a non-empty histogram is then connected.
-std::vector<CellEdge> buildCellGraph(const Segmentation& s);
+std::vector<CellEdge> buildCellGraph(
+  const Segmentation& s, SaddleRule rule = SaddleRule::Lowest);
 
 } // namespace gve

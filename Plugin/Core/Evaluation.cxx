@@ -184,4 +184,51 @@ HierarchyShape hierarchyShape(const Hierarchy& hierarchy)
   return shape;
 }
 
+std::vector<double> reachableF1(std::int32_t cellCount, const std::int32_t* cellOfVoxel,
+  const std::uint8_t* truth, const std::uint8_t* scored, std::size_t voxelCount,
+  int structureCount)
+{
+  const std::size_t cells = static_cast<std::size_t>(std::max(0, cellCount));
+  const std::size_t width = static_cast<std::size_t>(structureCount) + 1;
+  std::vector<std::uint64_t> perCell(cells * width, 0), size(width, 0);
+  std::vector<std::uint64_t> cellTotal(cells, 0);
+  for (std::size_t v = 0; v < voxelCount; ++v)
+  {
+    if ((scored && !scored[v]) || cellOfVoxel[v] < 0 || truth[v] > structureCount)
+    {
+      continue;
+    }
+    const std::size_t c = static_cast<std::size_t>(cellOfVoxel[v]);
+    ++perCell[c * width + truth[v]];
+    ++cellTotal[c];
+    ++size[truth[v]];
+  }
+  std::vector<double> best(static_cast<std::size_t>(structureCount), 0.0);
+  std::vector<std::size_t> order(cells);
+  for (int s = 1; s <= structureCount; ++s)
+  {
+    for (std::size_t c = 0; c < cells; ++c)
+    {
+      order[c] = c;
+    }
+    auto share = [&](std::size_t c)
+    { return cellTotal[c] ? double(perCell[c * width + s]) / double(cellTotal[c]) : 0.0; };
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b)
+      { return share(a) != share(b) ? share(a) > share(b) : a < b; });
+    std::uint64_t tp = 0, taken = 0;
+    for (const std::size_t c : order)
+    {
+      if (perCell[c * width + s] == 0)
+      {
+        break;
+      }
+      tp += perCell[c * width + s];
+      taken += cellTotal[c];
+      const double f1 = 2.0 * double(tp) / double(taken + size[s]);
+      best[static_cast<std::size_t>(s - 1)] = std::max(best[static_cast<std::size_t>(s - 1)], f1);
+    }
+  }
+  return best;
+}
+
 } // namespace gve

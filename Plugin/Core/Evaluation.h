@@ -32,6 +32,14 @@ std::vector<StructureScore> scoreHierarchy(const Hierarchy& hierarchy, std::int3
 namespace gve
 {
 
+/// For each structure, the best F1 any union of histogram cells reaches (the
+/// most a 2D-histogram classification can do, whatever the hierarchy): the
+/// best prefix of the cells sorted by their share of the structure, which
+/// is optimal for F1 over unions of disjoint cells.
+std::vector<double> reachableF1(std::int32_t cellCount, const std::int32_t* cellOfVoxel,
+  const std::uint8_t* truth, const std::uint8_t* scored, std::size_t voxelCount,
+  int structureCount);
+
 /// Shape of the split tree of a hierarchy (paper Sec. 4.2 aims for a
 /// balanced tree: the shallower, the fewer splits an exploration needs).
 struct HierarchyShape

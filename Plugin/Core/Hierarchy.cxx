@@ -18,14 +18,19 @@ std::int32_t Hierarchy::joinsForRegions(std::int32_t k) const
 namespace
 {
 
-/// A candidate join; a < b. Ordered by (key, a, b), so ties are deterministic.
+/// A candidate join; a < b. Ordered by (tier, key, a, b), so the noise tier
+/// goes first and ties are deterministic.
 struct Edge
 {
   double key;
   std::int32_t a;
   std::int32_t b;
+  int tier = 1; ///< 0: it joins a noise cell (WeightOptions noise tier)
 
-  bool operator<(const Edge& o) const { return std::tie(key, a, b) < std::tie(o.key, o.a, o.b); }
+  bool operator<(const Edge& o) const
+  {
+    return std::tie(tier, key, a, b) < std::tie(o.tier, o.key, o.a, o.b);
+  }
 };
 
 /// Binary min-heap of edge ids whose keys can move either way in place.
@@ -147,9 +152,12 @@ public:
   {
     const double w = std::max(0, s.mesh.nx - 1), h = std::max(0, s.mesh.ny - 1);
     Diagonal = std::sqrt(w * w + h * h);
+    Voxels.resize(s.cells.size());
     for (std::size_t c = 0; c < s.cells.size(); ++c)
     {
       Area[c] = static_cast<double>(s.cells[c].area);
+      Voxels[c] = s.cells[c].voxelCount;
+      TotalVoxels += s.cells[c].voxelCount;
     }
   }
 
@@ -162,7 +170,7 @@ public:
       const Neighbour n{ e.saddleBin, e.origin, id, weightOf(e.a, e.b, e.saddleBin) };
       Adjacency[e.a][e.b] = n;
       Adjacency[e.b][e.a] = n;
-      Edges.push_back(Edge{ keyOf(e.a, e.b, n), std::min(e.a, e.b), std::max(e.a, e.b) });
+      Edges.push_back(edgeOf(e.a, e.b, n));
       Queue.insert(id);
     }
     Hierarchy result;
@@ -203,6 +211,33 @@ private:
     return n.fixed.persistence * n.fixed.w1 * w2 * n.fixed.w3;
   }
 
+  /// A cell is noise while it holds fewer voxels than the noise fraction of
+  /// all, or its peak bin fewer than the noise peak count.
+  bool isNoise(std::int32_t c) const
+  {
+    const bool few = Options.noiseFraction > 0.0 &&
+                     static_cast<double>(Voxels[c]) < Options.noiseFraction * TotalVoxels;
+    const bool flat = Options.noisePeakCount > 0 &&
+                      Seg.cells[c].peakCount < static_cast<std::uint64_t>(Options.noisePeakCount);
+    return few || flat;
+  }
+
+  /// Noise edges are keyed by the distance between the maxima (the nearest
+  /// neighbour wins), the others by the weight.
+  Edge edgeOf(std::int32_t a, std::int32_t b, const Neighbour& n) const
+  {
+    Edge e{ keyOf(a, b, n), std::min(a, b), std::max(a, b) };
+    if (Options.hasNoiseTier() && (isNoise(a) || isNoise(b)))
+    {
+      const int nx = Seg.mesh.nx;
+      const double dx = Seg.cells[a].maximumBin % nx - Seg.cells[b].maximumBin % nx;
+      const double dy = Seg.cells[a].maximumBin / nx - Seg.cells[b].maximumBin / nx;
+      e.tier = 0;
+      e.key = std::sqrt(dx * dx + dy * dy);
+    }
+    return e;
+  }
+
   void setNeighbour(std::int32_t a, std::int32_t b, const Neighbour& n)
   {
     Adjacency[a][b] = n;
@@ -239,7 +274,7 @@ private:
       // Two routes to the same neighbour: keep the better representative.
       const std::int32_t keptEdge = existing->second.edge;
       if (isBetterRepresentative(Seg.heights, n.saddleBin, n.origin, existing->second.saddleBin,
-            existing->second.origin))
+            existing->second.origin, Options.saddle))
       {
         setNeighbour(kept, other,
           Neighbour{ n.saddleBin, n.origin, keptEdge, weightOf(kept, other, n.saddleBin) });
@@ -248,11 +283,12 @@ private:
     }
     Adjacency[absorbed].clear();
     Area[kept] += Area[absorbed];
+    Voxels[kept] += Voxels[absorbed];
     // The kept cell's area changed, so every one of its edges is re-keyed
     // (and edges taken over from the absorbed cell get their new ends).
     for (const auto& [other, n] : Adjacency[kept])
     {
-      Edges[n.edge] = Edge{ keyOf(kept, other, n), std::min(kept, other), std::max(kept, other) };
+      Edges[n.edge] = edgeOf(kept, other, n);
       Queue.update(n.edge);
     }
     return j;
@@ -262,6 +298,8 @@ private:
   WeightOptions Options;
   std::vector<std::map<std::int32_t, Neighbour>> Adjacency;
   std::vector<double> Area;
+  std::vector<std::uint64_t> Voxels; ///< per representative cell, for the noise tier
+  std::uint64_t TotalVoxels = 0;
   double Diagonal = 0.0;
   std::vector<Edge> Edges;
   EdgeHeap Queue;

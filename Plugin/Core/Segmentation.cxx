@@ -90,6 +90,7 @@ Segmentation segmentHistogram(
       Cell c;
       c.maximumBin = b;
       c.maximumHeight = heights[b];
+      c.peakCount = counts[b];
       s.cellOfBin[b] = static_cast<std::int32_t>(s.cells.size());
       s.cells.push_back(c);
     }

@@ -24,6 +24,7 @@ struct Cell
   double maximumHeight = 0.0;
   std::int64_t area = 0; ///< number of bins
   std::uint64_t voxelCount = 0;
+  std::uint64_t peakCount = 0; ///< voxels in the maximum's bin
 };
 
 /// The mesh over an nx*ny bin grid. Each quad is split along its

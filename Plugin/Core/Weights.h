@@ -1,16 +1,36 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <cstdint>
+
 namespace gve
 {
 
-/// Which factors multiply the persistence (paper Sec. 4.1, eq. 5).
-/// All off reproduces Wang et al.'s persistence-only criterion.
+/// Which saddle represents two adjacent cells.
+enum class SaddleRule : std::uint8_t
+{
+  Lowest, ///< the paper (Sec. 4): the lowest shared saddle
+  Highest ///< topological persistence (Wang et al., TTK): where the two cells meet first
+};
+
+/// Everything the join order depends on. Factors: which ones multiply the
+/// persistence (paper Sec. 4.1, eq. 5); all off reproduces Wang et al.'s
+/// persistence-only criterion. The defaults are the paper's; the filter's
+/// defaults are chosen by measurement (docs/exploration-quality.md).
 struct WeightOptions
 {
   bool useHeight = true;   ///< w1
   bool useArea = true;     ///< w2
   bool useDistance = true; ///< w3
+  SaddleRule saddle = SaddleRule::Lowest;
+  /// Noise tier: a cell holding fewer than this fraction of the voxels, or
+  /// whose peak bin holds fewer than noisePeakCount voxels, is joined to
+  /// its nearest neighbour (closest maximum) before any other join; 0
+  /// turns each criterion off.
+  double noiseFraction = 0.0;
+  int noisePeakCount = 0;
+
+  bool hasNoiseTier() const { return noiseFraction > 0.0 || noisePeakCount > 0; }
 };
 
 /// What the weight of a candidate join depends on.

@@ -221,6 +221,10 @@ void vtkHistogramHierarchy::AnalysisModified()
 gveAnalysisSetter(ScalarsComponent, int);
 gveAnalysisSetter(HeightScale, int);
 gveAnalysisSetter(SmoothingSigma, double);
+gveAnalysisSetter(RepresentativeSaddle, int);
+gveAnalysisSetter(NoiseFraction, double);
+gveAnalysisSetter(NoisePeakCount, int);
+gveAnalysisSetter(HierarchyRules, int);
 gveAnalysisSetter(UseHeightFactor, bool);
 gveAnalysisSetter(UseAreaFactor, bool);
 gveAnalysisSetter(UseDistanceFactor, bool);
@@ -741,8 +745,7 @@ bool vtkHistogramHierarchy::Analyze(
   heightOptions.scale =
     this->HeightScale == LINEAR ? gve::HeightScale::Linear : gve::HeightScale::Log;
   heightOptions.smoothingSigma = sigma;
-  gve::WeightOptions weightOptions{ this->UseHeightFactor, this->UseAreaFactor,
-    this->UseDistanceFactor };
+  gve::WeightOptions weightOptions = this->HierarchyWeightOptions();
   in.Explored.reset();
   in.Analysis = gve::analyzeHistogram(h, heightOptions, weightOptions);
   in.NearestCell = gve::nearestCellOfBins(in.Analysis.segmentation.cellOfBin, h.nx(), h.ny());
@@ -763,6 +766,41 @@ bool vtkHistogramHierarchy::Analyze(
   in.AnalysisComputed.Modified();
   in.ReportedOperations.reset();
   return true;
+}
+
+//------------------------------------------------------------------------------
+/// The join rules from the properties, each checked against its domain
+/// (scripts and state files bypass the GUI's ranges).
+gve::WeightOptions vtkHistogramHierarchy::HierarchyWeightOptions()
+{
+  gve::WeightOptions w;
+  if (this->HierarchyRules == PAPER_RULES)
+  {
+    return w; // the core's defaults are the paper's
+  }
+  w.useHeight = this->UseHeightFactor;
+  w.useArea = this->UseAreaFactor;
+  w.useDistance = this->UseDistanceFactor;
+  w.saddle =
+    this->RepresentativeSaddle == LOWEST_SADDLE ? gve::SaddleRule::Lowest : gve::SaddleRule::Highest;
+  if (this->RepresentativeSaddle != LOWEST_SADDLE && this->RepresentativeSaddle != HIGHEST_SADDLE)
+  {
+    vtkWarningMacro("Representative Saddle " << this->RepresentativeSaddle
+                                             << " is neither 0 (Lowest) nor 1 (Highest); using Highest.");
+  }
+  w.noiseFraction = this->NoiseFraction;
+  if (!(w.noiseFraction >= 0.0 && w.noiseFraction <= 0.5))
+  {
+    w.noiseFraction = w.noiseFraction > 0.5 ? 0.5 : 0.0;
+    vtkWarningMacro("Noise Fraction " << this->NoiseFraction << " is outside [0, 0.5]; using "
+                                      << w.noiseFraction << ".");
+  }
+  w.noisePeakCount = std::max(0, this->NoisePeakCount);
+  if (this->NoisePeakCount < 0)
+  {
+    vtkWarningMacro("Noise Peak Count " << this->NoisePeakCount << " is negative; using 0 (off).");
+  }
+  return w;
 }
 
 //------------------------------------------------------------------------------

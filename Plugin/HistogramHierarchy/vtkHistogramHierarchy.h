@@ -33,6 +33,7 @@ namespace gve
 {
 class Exploration;
 struct TransferSource;
+struct WeightOptions;
 }
 class vtkDoubleArray;
 class vtkIntArray;
@@ -87,6 +88,14 @@ public:
   vtkGetMacro(HeightScale, int);
   void SetSmoothingSigma(double sigma);
   vtkGetMacro(SmoothingSigma, double);
+  void SetRepresentativeSaddle(int rule);
+  vtkGetMacro(RepresentativeSaddle, int);
+  void SetNoiseFraction(double fraction);
+  vtkGetMacro(NoiseFraction, double);
+  void SetNoisePeakCount(int count);
+  vtkGetMacro(NoisePeakCount, int);
+  void SetHierarchyRules(int rules);
+  vtkGetMacro(HierarchyRules, int);
   void SetUseHeightFactor(bool use);
   vtkGetMacro(UseHeightFactor, bool);
   void SetUseAreaFactor(bool use);
@@ -94,6 +103,18 @@ public:
   void SetUseDistanceFactor(bool use);
   vtkGetMacro(UseDistanceFactor, bool);
   ///@}
+
+  enum SaddleRules
+  {
+    LOWEST_SADDLE = 0, ///< the paper
+    HIGHEST_SADDLE = 1 ///< topological persistence
+  };
+
+  enum HierarchyRuleSets
+  {
+    CUSTOM_RULES = 0, ///< the properties below (their defaults are measured)
+    PAPER_RULES = 1   ///< exactly the paper: lowest saddle, all three factors, no noise tier
+  };
 
   enum InitialOpacityModes
   {
@@ -176,8 +197,14 @@ protected:
   int NumberOfBins[2] = { 256, 256 };
   int HeightScale = LOG;
   double SmoothingSigma = 1.0;
-  bool UseHeightFactor = true;
-  bool UseAreaFactor = true;
+  // Defaults measured on 12 phantoms and 4 real CT/MRI volumes
+  // (docs/exploration-quality.md); HierarchyRules = PAPER_RULES restores the paper.
+  int HierarchyRules = CUSTOM_RULES;
+  int RepresentativeSaddle = HIGHEST_SADDLE;
+  double NoiseFraction = 0.0005;
+  int NoisePeakCount = 0;
+  bool UseHeightFactor = false;
+  bool UseAreaFactor = false;
   bool UseDistanceFactor = true;
   int NumberOfRegions = 6;
   int InitialOpacities = SUGGESTED;
@@ -205,6 +232,7 @@ private:
   void UpdateTransferSource();
 
   std::vector<std::array<unsigned char, 4>> CellColors() const;
+  gve::WeightOptions HierarchyWeightOptions();
   double ShownOpacity(int region) const;
   static void fillSummaries(Internals& in, const gve::Exploration& exploration);
   std::unique_ptr<Internals> Internal;

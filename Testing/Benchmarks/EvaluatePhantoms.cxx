@@ -86,24 +86,33 @@ int main(int argc, char** argv)
   {
     return evaluateLabelled(argv[2], argv[3]);
   }
-  struct Case
-  {
-    int n;
-    double noise;
-  };
-  const Case cases[] = { { 64, 4.0 }, { 64, 10.0 }, { 96, 4.0 }, { 96, 10.0 } };
   std::vector<Phantom> phantoms;
-  for (const auto& c : cases)
+  for (const auto& c : phantomFamily())
   {
-    phantoms.push_back(makePhantom(c.n, c.noise, 7));
+    phantoms.push_back(makePhantom(c.n, c.noise, c.seed));
   }
-  std::printf("| configuration | found (of %d) | total splits | total deletes |",
+  // What any union of cells can reach does not depend on the join order,
+  // only on the segmentation (the same for every configuration here).
+  int reachable = 0;
+  for (const auto& p : phantoms)
+  {
+    std::vector<double> best;
+    evaluatePhantom(p, standardConfigurations().front(), 6, &best);
+    for (const double f : best)
+    {
+      reachable += f >= 0.9;
+    }
+  }
+  std::printf("%d of %d phantom structures are reachable by some union of histogram cells "
+              "(F1 >= 0.9 away from borders).\n\n",
+    reachable, static_cast<int>(phantoms.size()) * Phantom::StructureCount);
+  std::printf("| configuration | found (of %d) | within one split | total splits | total deletes |",
     static_cast<int>(phantoms.size()) * Phantom::StructureCount);
   for (int s = 1; s <= Phantom::StructureCount; ++s)
   {
     std::printf(" %s |", Phantom::structureName(s));
   }
-  std::printf("\n|---|---|---|---|");
+  std::printf("\n|---|---|---|---|---|");
   for (int s = 1; s <= Phantom::StructureCount; ++s)
   {
     std::printf("---|");
@@ -111,7 +120,7 @@ int main(int argc, char** argv)
   std::printf("\n");
   for (const auto& config : standardConfigurations())
   {
-    int found = 0, splits = 0, deletes = 0;
+    int found = 0, splits = 0, deletes = 0, withinOne = 0;
     std::vector<std::string> perStructure(Phantom::StructureCount);
     for (const auto& p : phantoms)
     {
@@ -122,6 +131,7 @@ int main(int argc, char** argv)
         if (sc.splits >= 0)
         {
           ++found;
+          withinOne += sc.splits <= 1;
           splits += sc.splits;
           deletes += sc.deletes;
         }
@@ -131,7 +141,7 @@ int main(int argc, char** argv)
         perStructure[s] += cell;
       }
     }
-    std::printf("| %s | %d | %d | %d |", config.name.c_str(), found, splits, deletes);
+    std::printf("| %s | %d | %d | %d | %d |", config.name.c_str(), found, withinOne, splits, deletes);
     for (const auto& s : perStructure)
     {
       std::printf(" %s |", s.c_str());
@@ -140,8 +150,8 @@ int main(int argc, char** argv)
   }
   if (argc > 1)
   {
-    std::printf("\n| volume | cells | tree height (splits) | mean splits to a cell | log2(cells) "
-                "|\n|---|---|---|---|---|\n");
+    std::printf("\n| volume | configuration | cells | tree height (splits) | mean splits to a cell | "
+                "log2(cells) |\n|---|---|---|---|---|---|\n");
   }
   for (int i = 1; i < argc; ++i)
   {
@@ -167,14 +177,25 @@ int main(int argc, char** argv)
     else
       h = gve::buildHistogram<float>(g, reinterpret_cast<const float*>(f.bytes.data()), nullptr,
         gve::HistogramOptions{}, bins.data(), tally);
-    const auto a = gve::analyzeHistogram(h, gve::HeightOptions{}, gve::WeightOptions{});
-    const auto shape = gve::hierarchyShape(a.hierarchy);
     const std::string path = argv[i];
-    std::printf("| %s | %d | %d | %.1f | %.1f |\n", path.substr(path.find_last_of('/') + 1).c_str(),
-      a.hierarchy.cellCount, shape.height, shape.meanLeafDepth,
-      std::log2(std::max(1, a.hierarchy.cellCount)));
+    // The filter's default and the paper's configuration, at the filter's
+    // heights (log, sigma 1).
+    const auto configs = standardConfigurations();
+    for (const auto* config : { &configs[0], &configs[1] })
+    {
+      const auto a = gve::analyzeHistogram(h, config->heights, config->weights);
+      const auto shape = gve::hierarchyShape(a.hierarchy);
+      std::printf("| %s | %s | %d | %d | %.1f | %.1f |\n",
+        path.substr(path.find_last_of('/') + 1).c_str(), config == &configs[0] ? "default" : "paper",
+        a.hierarchy.cellCount, shape.height, shape.meanLeafDepth,
+        std::log2(std::max(1, a.hierarchy.cellCount)));
+    }
   }
-  std::printf("\nPer structure: splits for the phantoms 64^3 noise 4, 64^3 noise 10, 96^3 noise 4,"
-              " 96^3 noise 10 ('-': no region reaches F1 0.9).\n");
+  std::printf("\nPer structure: splits for each phantom (");
+  for (const auto& c : phantomFamily())
+  {
+    std::printf("%d^3 noise %g seed %u%s", c.n, c.noise, c.seed, &c == &phantomFamily().back() ? "" : ", ");
+  }
+  std::printf("; '-': no region reaches F1 0.9).\n");
   return 0;
 }

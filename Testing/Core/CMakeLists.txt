@@ -14,10 +14,12 @@ add_executable(GraphVolumeExplorerCoreTests
   EvaluationSupport.cxx
   Phantom.cxx
   TestSupport.cxx)
-# What the default setting achieves on the phantoms today (gve-evaluate,
-# docs/exploration-quality.md): structures found, and the splits they took.
+# What the default setting achieves on the 12 phantoms today (gve-evaluate,
+# docs/exploration-quality.md; 42 of their 60 structures are reachable by
+# any union of cells): structures found, and found within one split; and
+# what the paper's rules find.
 target_compile_definitions(GraphVolumeExplorerCoreTests PRIVATE
-  GVE_QUALITY_MIN_FOUND=5 GVE_QUALITY_MAX_SPLITS=0)
+  GVE_QUALITY_MIN_FOUND=38 GVE_QUALITY_MIN_WITHIN_ONE=36 GVE_QUALITY_PAPER_FOUND=19)
 target_link_libraries(GraphVolumeExplorerCoreTests PRIVATE GraphVolumeExplorer::Core GTest::gtest GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(GraphVolumeExplorerCoreTests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)

@@ -22,7 +22,19 @@ struct Configuration
 /// The configurations compared in docs/exploration-quality.md.
 std::vector<Configuration> standardConfigurations();
 
-/// Scores of one phantom under one configuration (k = 6).
-std::vector<StructureScore> evaluatePhantom(const Phantom& p, const Configuration& c, int k = 6);
+/// Scores of one phantom under one configuration (k = 6); with reachable,
+/// also the best F1 any union of its histogram cells reaches per structure.
+std::vector<StructureScore> evaluatePhantom(
+  const Phantom& p, const Configuration& c, int k = 6, std::vector<double>* reachable = nullptr);
+
+/// The phantom family of docs/exploration-quality.md: 12 volumes, 64^3 to
+/// 160^3, noise 3 to 12, several seeds.
+struct PhantomCase
+{
+  int n;
+  double noise;
+  unsigned seed;
+};
+std::vector<PhantomCase> phantomFamily();
 
 } // namespace gve::testing

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Analysis.h"
+#include "CellGraph.h"
 #include "Hierarchy.h"
 #include "TestSupport.h"
 #include "Weights.h"
@@ -268,4 +269,100 @@ TEST(Hierarchy, EmptyHistogramHasNoCells)
   const auto a = analyzeHistogram(h, HeightOptions{}, WeightOptions{});
   EXPECT_EQ(a.hierarchy.cellCount, 0);
   EXPECT_TRUE(a.hierarchy.joins.empty());
+}
+
+TEST(Hierarchy, HighestSaddleRuleKeepsTheHigherSharedSaddle)
+{
+  int differing = 0;
+  for (int seed = 0; seed < 20; ++seed)
+  {
+    const auto a = randomAnalysis(seed, WeightOptions{}, 0.1);
+    const auto& s = a.segmentation;
+    const auto lowest = buildCellGraph(s, SaddleRule::Lowest);
+    const auto highest = buildCellGraph(s, SaddleRule::Highest);
+    ASSERT_EQ(lowest.size(), highest.size()) << "the same pairs of cells touch";
+    for (std::size_t i = 0; i < lowest.size(); ++i)
+    {
+      ASSERT_EQ(lowest[i].a, highest[i].a);
+      ASSERT_EQ(lowest[i].b, highest[i].b);
+      ASSERT_EQ(lowest[i].origin, highest[i].origin);
+      if (lowest[i].origin == EdgeOrigin::Saddle)
+      {
+        EXPECT_GE(s.heights[highest[i].saddleBin], s.heights[lowest[i].saddleBin]);
+        differing += highest[i].saddleBin != lowest[i].saddleBin;
+      }
+    }
+  }
+  EXPECT_GT(differing, 0) << "some cells share more than one saddle";
+}
+
+TEST(Hierarchy, NoiseTierJoinsSmallCellsFirstToTheirNearestNeighbour)
+{
+  for (int seed = 0; seed < 10; ++seed)
+  {
+    WeightOptions o;
+    o.saddle = SaddleRule::Highest;
+    o.noiseFraction = 0.02;
+    const auto a = randomAnalysis(seed, o, 0.2);
+    const auto& cells = a.segmentation.cells;
+    std::uint64_t total = 0;
+    for (const auto& c : cells)
+    {
+      total += c.voxelCount;
+    }
+    std::vector<std::uint64_t> voxels(cells.size());
+    for (std::size_t c = 0; c < cells.size(); ++c)
+    {
+      voxels[c] = cells[c].voxelCount;
+    }
+    auto noise = [&](std::int32_t c) { return double(voxels[c]) < o.noiseFraction * total; };
+    bool tierOver = false;
+    int noiseJoins = 0;
+    for (const auto& j : a.hierarchy.joins)
+    {
+      const bool touchesNoise = noise(j.kept) || noise(j.absorbed);
+      if (!touchesNoise)
+      {
+        tierOver = true;
+      }
+      EXPECT_FALSE(tierOver && touchesNoise) << "seed " << seed << ": a noise cell joined late";
+      noiseJoins += touchesNoise;
+      voxels[j.kept] += voxels[j.absorbed];
+    }
+    EXPECT_GT(noiseJoins, 0) << "seed " << seed;
+    EXPECT_EQ(a.hierarchy.componentCount(), 1);
+    // The first join is the shortest noise edge (distance between maxima).
+    const int nx = a.segmentation.mesh.nx;
+    auto distance = [&](std::int32_t p, std::int32_t q)
+    {
+      const double dx = cells[p].maximumBin % nx - cells[q].maximumBin % nx;
+      const double dy = cells[p].maximumBin / nx - cells[q].maximumBin / nx;
+      return std::sqrt(dx * dx + dy * dy);
+    };
+    double shortest = std::numeric_limits<double>::infinity();
+    for (const auto& e : a.edges)
+    {
+      if (double(cells[e.a].voxelCount) < o.noiseFraction * total ||
+          double(cells[e.b].voxelCount) < o.noiseFraction * total)
+      {
+        shortest = std::min(shortest, distance(e.a, e.b));
+      }
+    }
+    const auto& first = a.hierarchy.joins.front();
+    EXPECT_DOUBLE_EQ(distance(first.kept, first.absorbed), shortest) << "seed " << seed;
+  }
+}
+
+TEST(Hierarchy, NoiseTierOffIsThePapersOrder)
+{
+  WeightOptions o;
+  o.noiseFraction = 0.0;
+  o.noisePeakCount = 0;
+  const auto a = randomAnalysis(4, o, 0.1);
+  const auto b = randomAnalysis(4, WeightOptions{}, 0.1);
+  ASSERT_EQ(a.hierarchy.joins.size(), b.hierarchy.joins.size());
+  for (std::size_t i = 0; i < a.hierarchy.joins.size(); ++i)
+  {
+    EXPECT_EQ(a.hierarchy.joins[i].absorbed, b.hierarchy.joins[i].absorbed);
+  }
 }

@@ -28,23 +28,44 @@ TEST(Evaluation, ScoresAHandMadeHierarchy)
 
 // The default setting must keep isolating the phantom structures with no
 // more splits than it needs today (docs/exploration-quality.md); a change
-// that makes exploration harder fails here.
-TEST(Quality, DefaultSettingIsolatesThePhantomStructures)
+// that makes exploration harder fails here. The paper's rules are pinned
+// too, so the comparison in the docs stays true.
+namespace
 {
-  const auto config = standardConfigurations().front();
-  int found = 0, splits = 0;
-  for (const auto& [n, noise] :
-    { std::pair<int, double>{ 64, 4.0 }, { 64, 10.0 }, { 96, 4.0 }, { 96, 10.0 } })
+struct FamilyScore
+{
+  int found = 0;
+  int withinOneSplit = 0;
+};
+
+FamilyScore scoreFamily(const Configuration& config)
+{
+  FamilyScore f;
+  for (const auto& c : phantomFamily())
   {
-    const auto scores = evaluatePhantom(makePhantom(n, noise, 7), config);
-    for (const auto& s : scores)
+    for (const auto& s : evaluatePhantom(makePhantom(c.n, c.noise, c.seed), config))
     {
-      found += s.splits >= 0;
-      splits += s.splits >= 0 ? s.splits : 0;
+      f.found += s.splits >= 0;
+      f.withinOneSplit += s.splits >= 0 && s.splits <= 1;
     }
   }
-  EXPECT_GE(found, GVE_QUALITY_MIN_FOUND);
-  EXPECT_LE(splits, GVE_QUALITY_MAX_SPLITS);
+  return f;
+}
+} // namespace
+
+TEST(Quality, DefaultSettingIsolatesThePhantomStructures)
+{
+  const auto f = scoreFamily(standardConfigurations().front());
+  EXPECT_GE(f.found, GVE_QUALITY_MIN_FOUND);
+  EXPECT_GE(f.withinOneSplit, GVE_QUALITY_MIN_WITHIN_ONE);
+}
+
+TEST(Quality, ThePapersRulesFindFewer)
+{
+  const auto paper = scoreFamily(standardConfigurations()[1]);
+  const auto ours = scoreFamily(standardConfigurations().front());
+  EXPECT_LT(paper.found, ours.found);
+  EXPECT_LE(paper.found, GVE_QUALITY_PAPER_FOUND);
 }
 
 TEST(Evaluation, HierarchyShapeOfAChainAndOfABalancedTree)

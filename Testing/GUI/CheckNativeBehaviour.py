@@ -28,6 +28,10 @@ else:
         problems.append("the volume is not shown through the region 2D transfer function")
     if rep.IsScalarBarVisible(views[0]):
         problems.append("a colour legend is shown for the scalars")
+    legends = [r for r in views[0].Representations
+               if r.GetXMLName() == "ScalarBarWidgetRepresentation" and r.Visibility]
+    if legends:
+        problems.append("%d colour legend(s) shown: %r" % (len(legends), [l.Title for l in legends]))
 state = os.path.join(os.environ.get("GVE_GUI_DIR", "."), "exploration.pvsm")
 SaveState(state)
 size = os.path.getsize(state)
