@@ -60,14 +60,17 @@ void benchmark(const std::string& name, const Grid& g, const T* values, int runs
 
     t = Clock::now();
     Analysis a;
-    const auto heights = computeHeights(h.counts, h.nx(), h.ny(), HeightOptions{});
+    // The filter's defaults: log heights, sigma 1, the measured join rules.
+    const auto heights =
+      computeHeights(h.counts, h.nx(), h.ny(), HeightOptions{ HeightScale::Log, 1.0 });
     a.segmentation = segmentHistogram(h.counts, heights, h.nx(), h.ny());
     times["segmentation"].push_back(millisecondsSince(t));
     t = Clock::now();
-    a.edges = buildCellGraph(a.segmentation);
+    const WeightOptions rules{ false, false, true, SaddleRule::Highest, 0.0005, 0 };
+    a.edges = buildCellGraph(a.segmentation, rules.saddle);
     times["graph"].push_back(millisecondsSince(t));
     t = Clock::now();
-    a.hierarchy = buildHierarchy(a.segmentation, a.edges, WeightOptions{});
+    a.hierarchy = buildHierarchy(a.segmentation, a.edges, rules);
     times["hierarchy"].push_back(millisecondsSince(t));
 
     t = Clock::now();
