@@ -28,7 +28,15 @@ AxisBinning AxisBinning::fromRange(double min, double max, int requestedBins, bo
   }
   b.bins = requestedBins;
   b.origin = min;
-  b.width = (max - min) / requestedBins;
+  // Divided first, so a range wider than the largest double (values near
+  // +-1.7e308) still gets finite bins.
+  b.width = max / requestedBins - min / requestedBins;
+  if (!(b.width > 0.0))
+  {
+    // A range so narrow its bins would underflow to zero: one bin.
+    b.bins = 1;
+    b.width = max - min > 0.0 ? max - min : 1.0;
+  }
   return b;
 }
 

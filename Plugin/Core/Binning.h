@@ -35,14 +35,20 @@ class BinLookup
 public:
   explicit BinLookup(const AxisBinning& b)
     : Origin(b.origin)
+    , Width(b.width)
     , Inverse(1.0 / b.width)
     , Bins(b.bins)
+    , Divide(!std::isfinite(1.0 / b.width))
+    , Huge(!std::isfinite(b.width * b.bins))
   {
   }
 
   int operator()(double v) const
   {
-    const double t = (v - Origin) * Inverse;
+    // Denormal bin widths have no finite inverse: divide. Ranges wider than
+    // the largest double would overflow v - origin: scale first.
+    const double t = Divide ? (v - Origin) / Width
+                            : (Huge ? v * Inverse - Origin * Inverse : (v - Origin) * Inverse);
     if (!(t >= 0.0))
     {
       return -1;
@@ -52,14 +58,18 @@ public:
     {
       return b;
     }
-    // The maximum of a float range sits exactly on the upper edge.
-    return t <= Bins * (1.0 + 1e-12) ? Bins - 1 : -1;
+    // The maximum of a float range sits exactly on the upper edge (denormal
+    // widths carry only about 38 bits, hence their wider tolerance).
+    return t <= Bins * (1.0 + (Divide ? 1e-9 : 1e-12)) ? Bins - 1 : -1;
   }
 
 private:
   double Origin;
+  double Width;
   double Inverse;
   int Bins;
+  bool Divide;
+  bool Huge;
 };
 
 inline int AxisBinning::binOf(double v) const

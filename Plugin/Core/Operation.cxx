@@ -4,7 +4,9 @@
 #include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <system_error>
 #include <sstream>
 #include <vector>
 
@@ -23,13 +25,39 @@ bool parseRegion(const std::string& word, std::int32_t& region)
   return true;
 }
 
+/// A number in [0, 1], read the same whatever the C locale says (a script
+/// that sets a decimal-comma locale must still read "0.5"; strtod would not).
 bool parseUnit(const std::string& word, double& value)
 {
-  errno = 0;
-  char* end = nullptr;
-  value = std::strtod(word.c_str(), &end);
-  return errno == 0 && end && *end == '\0' && !word.empty() && std::isfinite(value) &&
-         value >= 0.0 && value <= 1.0;
+  if (word.empty())
+  {
+    return false;
+  }
+  const char* first = word.data();
+  const char* last = word.data() + word.size();
+  if (*first == '+')
+  {
+    ++first; // from_chars takes no leading '+', people write one
+  }
+  const auto result = std::from_chars(first, last, value, std::chars_format::general);
+  return result.ec == std::errc() && result.ptr == last && std::isfinite(value) && value >= 0.0 &&
+         value <= 1.0;
+}
+
+/// The first control character of a line (other than tab), or 0. A state
+/// file is XML, which cannot hold them: such a line would make the saved
+/// exploration impossible to load again.
+unsigned char controlCharacter(const std::string& line)
+{
+  for (const char ch : line)
+  {
+    const auto c = static_cast<unsigned char>(ch);
+    if ((c < 0x20 && c != '\t') || c == 0x7f)
+    {
+      return c;
+    }
+  }
+  return 0;
 }
 
 // Shortest text that reads back to the same double, so replaying the
@@ -69,6 +97,14 @@ std::string Operation::toString() const
 
 std::optional<Operation> parseOperation(const std::string& line, std::string& error)
 {
+  if (const unsigned char c = controlCharacter(line))
+  {
+    char code[8];
+    std::snprintf(code, sizeof(code), "%04X", static_cast<unsigned>(c));
+    error = std::string("contains the control character U+") + code +
+            ", which a state file cannot hold; remove it";
+    return std::nullopt;
+  }
   const std::string text = line.substr(0, line.find('#'));
   std::istringstream in(text);
   std::vector<std::string> words;

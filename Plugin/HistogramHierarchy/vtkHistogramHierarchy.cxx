@@ -520,6 +520,12 @@ int vtkHistogramHierarchy::RequestData(
   const bool distributed = controller && controller->GetNumberOfProcesses() > 1;
 
   Arrays arrays;
+  if (!distributed && input->GetNumberOfPoints() == 0)
+  {
+    vtkErrorMacro("The input image has no voxels (did its reader fail?).");
+    in.HasAnalysis = false;
+    return 0;
+  }
   if (!this->SelectArrays(inputVector, input, arrays))
   {
     in.HasAnalysis = false;
@@ -810,11 +816,14 @@ void vtkHistogramHierarchy::Explore(int rank)
 {
   Internals& in = *this->Internal;
   const auto& seg = in.Analysis.segmentation;
-  const auto start = gve::suggestStart(in.Analysis.hierarchy, seg.cells, in.Histogram.nx(),
-    this->NumberOfRegions,
+  const int k = std::max(1, this->NumberOfRegions);
+  if (k != this->NumberOfRegions && rank == 0)
+  {
+    vtkWarningMacro("Number Of Regions " << this->NumberOfRegions << " is below 1; using 1.");
+  }
+  const auto start = gve::suggestStart(in.Analysis.hierarchy, seg.cells, in.Histogram.nx(), k,
     this->InitialOpacities == SUGGESTED ? gve::StartMode::Suggested : gve::StartMode::Opaque);
-  in.Explored =
-    std::make_unique<gve::Exploration>(in.Analysis.hierarchy, this->NumberOfRegions, start);
+  in.Explored = std::make_unique<gve::Exploration>(in.Analysis.hierarchy, k, start);
   const auto errors = in.Explored->applyLines(in.Operations);
   in.Errors->Reset();
   for (const auto& e : errors)

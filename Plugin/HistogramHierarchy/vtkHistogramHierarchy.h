@@ -124,7 +124,8 @@ public:
 
   ///@{
   /// Exploration; changing these only relabels.
-  vtkSetClampMacro(NumberOfRegions, int, 1, VTK_INT_MAX);
+  /// k; below 1 is reported and taken as 1 (scripts and state files can set anything).
+  vtkSetMacro(NumberOfRegions, int);
   vtkGetMacro(NumberOfRegions, int);
   vtkSetClampMacro(InitialOpacities, int, OPAQUE_REGIONS, SUGGESTED);
   vtkGetMacro(InitialOpacities, int);

@@ -57,3 +57,25 @@ TEST(Binning, Uint8FullRangeUsesAll256Bins)
   EXPECT_EQ(b.bins, 256);
   EXPECT_EQ(b.binOf(255), 255);
 }
+
+TEST(Binning, RangesWiderThanTheLargestDoubleStillGetTheirBins)
+{
+  const double big = 1.7e308;
+  const auto b = AxisBinning::fromRange(-big, big, 256, false);
+  EXPECT_EQ(b.bins, 256);
+  EXPECT_TRUE(std::isfinite(b.width));
+  EXPECT_EQ(b.binOf(-big), 0);
+  EXPECT_EQ(b.binOf(big), 255);
+  EXPECT_EQ(b.binOf(0.0), 128);
+}
+
+TEST(Binning, DenormalRangesStillGetTheirBins)
+{
+  const auto b = AxisBinning::fromRange(0.0, 1e-310, 256, false);
+  EXPECT_GE(b.bins, 1);
+  EXPECT_GT(b.width, 0.0);
+  EXPECT_EQ(b.binOf(0.0), 0);
+  EXPECT_EQ(b.binOf(1e-310), b.bins - 1);
+  EXPECT_LT(b.binOf(0.5e-310), b.bins);
+  EXPECT_GE(b.binOf(0.5e-310), 0);
+}

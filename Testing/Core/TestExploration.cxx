@@ -259,3 +259,23 @@ TEST(Labeling, VoxelsFollowCellsToRegionsAndCountsAreConserved)
   const auto counts = countLabels(region.data(), region.size(), 3);
   EXPECT_EQ(counts, (std::vector<std::uint64_t>{ 5, 0, 2 }));
 }
+
+TEST(Operation, ControlCharactersAreRejectedSoStateFilesStayLoadable)
+{
+  std::string error;
+  EXPECT_FALSE(parseOperation("delete 3 # note\f", error).has_value());
+  EXPECT_NE(error.find("U+000C"), std::string::npos) << error;
+  EXPECT_FALSE(parseOperation(std::string("split 1\x01", 8), error).has_value());
+  EXPECT_TRUE(parseOperation("split\t1", error).has_value()) << "tab is white space";
+}
+
+TEST(Operation, NumbersAreReadWithoutTheLocale)
+{
+  std::string error;
+  const auto op = parseOperation("opacity 2 +0.25", error);
+  ASSERT_TRUE(op.has_value()) << error;
+  EXPECT_DOUBLE_EQ(op->opacity, 0.25);
+  EXPECT_FALSE(parseOperation("opacity 2 0,25", error).has_value());
+  EXPECT_FALSE(parseOperation("opacity 2 nan", error).has_value());
+  EXPECT_FALSE(parseOperation("color 2 1 0 1e400", error).has_value());
+}

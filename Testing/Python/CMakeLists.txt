@@ -77,6 +77,10 @@ gve_add_python_test(ClientServerMPI
 gve_add_python_test(BadInput
   COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestBadInput.py)
 
+gve_add_python_test(InputMessages
+  COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestInputMessages.py)
+set_property(TEST pv.InputMessages APPEND PROPERTY ENVIRONMENT "GVE_PVPYTHON=${GVE_PVPYTHON}")
+
 gve_add_python_test(StateAndTrace
   COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestStateAndTrace.py)
 
