@@ -6,7 +6,7 @@
       <Documentation
         short_help="Read the CT volume of an InVesalius 3 project (.inv3)."
         long_help="Reads the volume of an InVesalius 3 project (.inv3).">
-        An .inv3 file is a gzip-compressed tar archive holding main.plist (type, shape and
+        An .inv3 file is a tar archive (gzip-compressed, or plain when InVesalius saves without compression) holding main.plist (type, shape and
         spacing of the volume) and the raw int16 volume. The reader keeps the stored values
         (Hounsfield units for CT) in a point array named HU, and the voxel spacing.
       </Documentation>

@@ -1,3 +1,5 @@
 vtk_module_add_module(GraphVolumeExplorer::InVesaliusReader
   FORCE_STATIC
-  CLASSES vtkInVesaliusReader)
+  CLASSES vtkInVesaliusReader
+  SOURCES InVesaliusProject.cxx
+  PRIVATE_HEADERS InVesaliusProject.h)

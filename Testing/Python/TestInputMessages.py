@@ -8,10 +8,56 @@ crash, a hang or a silent substitute.
 ParaView prints filter messages through its logger, out of Python's
 reach, so the parent reads the child's output: each case prints a marker,
 then its update."""
+import gzip
+import io
 import os
 import subprocess
 import sys
+import tarfile
+import tempfile
 import time
+
+import numpy
+
+# Damaged and unusual InVesalius projects, made here.
+work = tempfile.mkdtemp(prefix="gve-inv3-")
+
+
+def plist(shape=(2, 3, 4), spacing=("0.5", "0.5", "1.5"), dtype="int16"):
+    numbers = "".join("<integer>%s</integer>" % n for n in shape)
+    reals = "".join("<real>%s</real>" % x for x in spacing)
+    return ("<?xml version=\"1.0\"?><plist><dict><key>matrix</key><dict>"
+            "<key>dtype</key><string>%s</string><key>filename</key><string>matrix.dat</string>"
+            "<key>shape</key><array>%s</array></dict><key>spacing</key><array>%s</array>"
+            "</dict></plist>" % (dtype, numbers, reals)).encode()
+
+
+def project(name, members, compress=True):
+    buffer = io.BytesIO()
+    with tarfile.open(fileobj=buffer, mode="w", format=tarfile.USTAR_FORMAT) as tar:
+        for member, data in members:
+            info = tarfile.TarInfo(member)
+            info.size = len(data)
+            tar.addfile(info, io.BytesIO(data))
+    data = buffer.getvalue()
+    path = os.path.join(work, name)
+    with open(path, "wb") as f:
+        f.write(gzip.compress(data, 1) if compress else data)
+    return path
+
+
+voxels = numpy.arange(24, dtype="<i2").tobytes()
+good_plain = project("plain.inv3", [("main.plist", plist()), ("matrix.dat", voxels)], compress=False)
+mismatch = project("mismatch.inv3", [("main.plist", plist()), ("matrix.dat", voxels[:10])])
+negative = project("negative.inv3", [("main.plist", plist(shape=(2, -3, 4))), ("matrix.dat", voxels)])
+nan_spacing = project("nan.inv3", [("main.plist", plist(spacing=("0.5", "nan", "1"))), ("matrix.dat", voxels)])
+no_plist = project("noplist.inv3", [("matrix.dat", voxels)])
+# A bomb: a small declared shape and a 200 MB member of zeros (200 kB packed).
+bomb = project("bomb.inv3", [("main.plist", plist()), ("matrix.dat", bytes(200 << 20))])
+cranium_bytes = open(os.environ.get("GVE_CRANIUM", "/usr/share/doc/invesalius-examples/examples/Cranium.inv3"), "rb").read()
+truncated = os.path.join(work, "truncated.inv3")
+with open(truncated, "wb") as f:
+    f.write(cranium_bytes[:len(cranium_bytes) // 3])
 
 CASES = [
     # (name, setup code run with h = the filter, expected message parts)
@@ -33,7 +79,27 @@ CASES = [
      ["Noise Fraction -0.5 is outside [0, 0.5]; using 0"]),
     ("control character in an operation", 'h.Operations = ["delete 3 # note\\f"]',
      ["U+000C", "a state file cannot hold"]),
-    ("bad lines reported once", 'h.Operations = ["split 99999"]; h.UpdatePipeline(); h.HighlightRegions = [0]',
+    ("reader: a directory", "r = InVesaliusProjectReader(FileName=%r); r.UpdatePipeline()" % work,
+     ["it is a directory, not an InVesalius project file"]),
+    ("reader: truncated", "r = InVesaliusProjectReader(FileName=%r); r.UpdatePipeline()" % truncated,
+     ["ends early (truncated"]),
+    ("reader: size mismatch", "r = InVesaliusProjectReader(FileName=%r); r.UpdatePipeline()" % mismatch,
+     ["matrix.dat holds 10 bytes, but the shape 2 x 3 x 4 of int16 needs 48"]),
+    ("reader: negative shape", "r = InVesaliusProjectReader(FileName=%r); r.UpdatePipeline()" % negative,
+     ["matrix shape entry y = -3"]),
+    ("reader: NaN spacing", "r = InVesaliusProjectReader(FileName=%r); r.UpdatePipeline()" % nan_spacing,
+     ["spacing entry 1"]),
+    ("reader: no main.plist", "r = InVesaliusProjectReader(FileName=%r); r.UpdatePipeline()" % no_plist,
+     ["the archive has no main.plist"]),
+    ("reader: compression bomb", "r = InVesaliusProjectReader(FileName=%r); r.UpdatePipeline()" % bomb,
+     ["matrix.dat holds 209715200 bytes"]),
+    ("reader: plain tar and a comma locale",
+     "import locale\ntry:\n    locale.setlocale(locale.LC_NUMERIC, 'de_DE.UTF-8')\nexcept locale.Error:\n    pass\n"
+     "r = InVesaliusProjectReader(FileName=%r); r.UpdatePipeline()\n"
+     "i = r.GetDataInformation()\n"
+     "print('READ %%d %%s %%s' %% (i.GetNumberOfPoints(), r.PointData['HU'].GetRange(), i.GetBounds()), file=sys.stderr)" % good_plain,
+     ["READ 24 (0.0, 23.0) (0.0, 1.5, 0.0, 1.0, 0.0, 1.5)"]),
+    ("bad lines reported once", 'h.Scalars = ["POINTS", "Density"]; h.Operations = ["split 99999"]; h.UpdatePipeline(); h.HighlightRegions = [0]',
      ["region 99999 is not a current region"]),
 ]
 
