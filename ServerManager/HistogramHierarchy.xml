@@ -110,7 +110,7 @@
                             number_of_elements="1"
                             default_values="1.0">
         <DoubleRangeDomain name="range" min="0" max="10"/>
-        <Documentation>Gaussian smoothing of the heights, in bins (0: none). Empty bins stay empty.</Documentation>
+        <Documentation>Gaussian smoothing of the heights, in bins (0: none; values below 0.05 have no effect and count as 0; above 10 are clamped to 10, with a warning). Empty bins stay empty.</Documentation>
       </DoubleVectorProperty>
 
       <IntVectorProperty name="NumberOfRegions"

@@ -21,6 +21,31 @@ void relabel(const std::int32_t* in, std::size_t count, const std::vector<std::i
     });
 }
 
+void relabel(const std::int16_t* in, std::size_t count, const std::vector<std::int32_t>& table,
+  std::int16_t* out)
+{
+  const std::int32_t* t = table.data();
+  parallelFor(0, count,
+    [&](std::size_t b, std::size_t e, unsigned)
+    {
+      for (std::size_t v = b; v < e; ++v)
+      {
+        const std::int16_t l = in[v];
+        out[v] = l < 0 ? std::int16_t(-1) : static_cast<std::int16_t>(t[l]);
+      }
+    });
+}
+
+void compactLabels(std::int32_t* labels, std::size_t count)
+{
+  auto* out = reinterpret_cast<std::int16_t*>(labels);
+  for (std::size_t v = 0; v < count; ++v)
+  {
+    const std::int32_t l = labels[v];
+    out[v] = static_cast<std::int16_t>(l < 0 ? -1 : l);
+  }
+}
+
 void relabelInPlace(std::int32_t* labels, std::size_t count, const std::vector<std::int32_t>& table)
 {
   relabel(labels, count, table, labels);

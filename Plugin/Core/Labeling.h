@@ -19,6 +19,21 @@ void relabelInPlace(
 void relabel(const std::int32_t* in, std::size_t count, const std::vector<std::int32_t>& table,
   std::int32_t* out);
 
+/// The same for 16-bit labels (volumes whose histogram has at most
+/// MaximumCompactLabel + 1 cells, which is every real one measured here).
+void relabel(const std::int16_t* in, std::size_t count, const std::vector<std::int32_t>& table,
+  std::int16_t* out);
+
+/// Largest label compactLabels keeps.
+constexpr std::int32_t MaximumCompactLabel = 32767;
+
+/// Rewrites labels (each -1 or 0..MaximumCompactLabel) as 16-bit values in
+/// the first half of the same buffer, so the caller can shrink it to half:
+/// the per-voxel cell ids then cost 2 bytes instead of 4, and the peak
+/// never holds both. Serial, front to back (a value's 16-bit slot never
+/// overlaps a 32-bit value still to be read).
+void compactLabels(std::int32_t* labels, std::size_t count);
+
 /// Voxels per entry of labels (entries < 0 are not counted).
 std::vector<std::uint64_t> countLabels(
   const std::int32_t* labels, std::size_t count, std::size_t labelCount);

@@ -21,38 +21,38 @@ namespace gve
 namespace vtkhelpers
 {
 
-/// Two reusable output arrays of one kind. Fresh arrays of tens of MB come
-/// from mmap and cost a page fault per 4 KiB on first write (60 ms for the
-/// 8 M-voxel engine, more than the relabelling itself); an array that only
-/// this pool still references (downstream keeps at most the previous
-/// output) is rewritten instead.
+/// One reusable output array of one kind, rewritten in place by every
+/// update that keeps its size. Fresh arrays of tens of MB come from mmap and
+/// cost a page fault per 4 KiB on first write (60 ms for the 8 M-voxel
+/// engine, more than the relabelling itself; it made the first operation
+/// after an analysis 0.1-0.4 s against 15 ms for the next ones), and a
+/// second array would cost another 4 bytes per voxel. Rewriting in place is
+/// safe here: downstream (ParaView's representations, its delivery to the
+/// client) shares the array through the output and renders what the latest
+/// update wrote; Modified() tells the mappers to upload it again.
 template<typename ArrayT>
 class ArrayPool
 {
 public:
   ArrayT* next(const char* name, int components, vtkIdType tuples)
   {
-    for (auto& a : this->Arrays)
+    if (this->Array && this->Array->GetNumberOfTuples() == tuples &&
+        this->Array->GetNumberOfComponents() == components)
     {
-      if (a && a->GetReferenceCount() == 1 && a->GetNumberOfTuples() == tuples &&
-          a->GetNumberOfComponents() == components)
-      {
-        a->Modified();
-        return a;
-      }
+      this->Array->Modified();
+      return this->Array;
     }
-    auto& slot = this->Arrays[this->Next];
-    this->Next = 1 - this->Next;
-    slot = vtkSmartPointer<ArrayT>::New();
-    slot->SetName(name);
-    slot->SetNumberOfComponents(components);
-    slot->SetNumberOfTuples(tuples);
-    return slot;
+    this->Array = vtkSmartPointer<ArrayT>::New();
+    this->Array->SetName(name);
+    this->Array->SetNumberOfComponents(components);
+    this->Array->SetNumberOfTuples(tuples);
+    return this->Array;
   }
 
+  void release() { this->Array = nullptr; }
+
 private:
-  vtkSmartPointer<ArrayT> Arrays[2];
-  int Next = 0;
+  vtkSmartPointer<ArrayT> Array;
 };
 
 inline /// Stores ranges the filter already knows in the array's range cache

@@ -32,11 +32,13 @@
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkShortArray.h"
 #include "vtkUnsignedShortArray.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <initializer_list>
 #include <limits>
 #include <numeric>
@@ -103,9 +105,12 @@ struct vtkHistogramHierarchy::Internals
   gve::ValueRange ScalarRange; ///< global, of the x axis
   gve::ValueRange SecondRange; ///< global, of the y axis
   std::vector<std::int32_t> NearestCell; ///< per bin (gve::nearestCellOfBins)
-  vtkSmartPointer<vtkIntArray> CellIds;  ///< cell of every input voxel
+  /// Cell of every input voxel: a vtkShortArray (2 bytes a voxel) when the
+  /// histogram has at most 32768 cells, else a vtkIntArray.
+  vtkSmartPointer<vtkDataArray> CellIds;
   vtkSmartPointer<vtkUnsignedShortArray> Gradient; ///< quantised, when the y axis is the gradient
   ArrayPool<vtkIntArray> RegionIdArrays;
+  ArrayPool<vtkShortArray> CompactRegionIdArrays;
   ArrayPool<vtkUnsignedCharArray> RegionColorArrays;
 
   std::unique_ptr<gve::Exploration> Explored; ///< the latest update's
@@ -123,9 +128,32 @@ gve::ValueRange secondRangeOf(const gve::Grid& g, const T* values, bool gradient
   return gradient ? gve::gradientMagnitudeRange(g, values) : gve::fieldRange(g, values);
 }
 
+/// The finished per-voxel cell ids (a malloc'ed int32 buffer) as the
+/// CellId array: shrunk in place to 16 bits when every id fits, so the
+/// array costs 2 bytes a voxel and the peak never holds two copies.
+vtkSmartPointer<vtkDataArray> adoptCellIds(std::int32_t* cells, std::size_t voxels, bool compact)
+{
+  const vtkIdType n = static_cast<vtkIdType>(voxels);
+  if (compact)
+  {
+    gve::compactLabels(cells, voxels);
+    void* shrunk = std::realloc(cells, std::max<std::size_t>(1, voxels) * 2);
+    auto* data = static_cast<short*>(shrunk ? shrunk : cells);
+    auto a = vtkSmartPointer<vtkShortArray>::New();
+    a->SetName("CellId");
+    a->SetArray(data, n, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+    return a;
+  }
+  auto a = vtkSmartPointer<vtkIntArray>::New();
+  a->SetName("CellId");
+  a->SetArray(cells, n, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+  return a;
+}
+
 /// Which cells (last entry: excluded voxels) occur in a piece; also writes
 /// each voxel's RGBA when out is given, in the same pass.
-std::vector<std::uint8_t> presentCells(const std::int32_t* cells, std::size_t voxels,
+template<typename Label>
+std::vector<std::uint8_t> presentCells(const Label* cells, std::size_t voxels,
   std::size_t cellCount, std::array<unsigned char, 4>* out,
   const std::vector<std::array<unsigned char, 4>>& rgbaOfCell)
 {
@@ -541,6 +569,9 @@ int vtkHistogramHierarchy::RequestData(
     !in.HasAnalysis || in.AnalysisChanged > in.AnalysisComputed || !(key == in.Key);
   if (stale)
   {
+    // The previous labels are about to be replaced: let them go first, so a
+    // re-analysis never holds the old arrays and the new ones at once.
+    volume->Initialize();
     if (!this->Analyze(inputVector, input, arrays))
     {
       return 0;
@@ -617,6 +648,14 @@ bool vtkHistogramHierarchy::Analyze(
                                        << "]; using " << clamped << ".");
     sigma = clamped;
   }
+  else if (sigma > 0.0 && sigma < MinimumSmoothingSigma)
+  {
+    // A kernel this narrow is the identity (1e-170 gave the unsmoothed
+    // cells); say so rather than pretend to smooth.
+    vtkWarningMacro("Smoothing Sigma " << sigma << " is below " << MinimumSmoothingSigma
+                                       << " bins and has no effect; using 0 (no smoothing).");
+    sigma = 0.0;
+  }
 
   int extent[6];
   input->GetExtent(extent);
@@ -685,10 +724,21 @@ bool vtkHistogramHierarchy::Analyze(
   }
   h.x = gve::AxisBinning::fromRange(xr.min, xr.max, gve::clampBins(requestedX), globalFlags[0] != 0);
   h.y = gve::AxisBinning::fromRange(yr.min, yr.max, gve::clampBins(requestedY), globalFlags[1] != 0);
-  in.CellIds = vtkSmartPointer<vtkIntArray>::New();
-  in.CellIds->SetName("CellId");
-  in.CellIds->SetNumberOfTuples(static_cast<vtkIdType>(grid.voxelCount()));
-  std::int32_t* bins = in.CellIds->GetPointer(0);
+  // The bin of every voxel, then (relabelled in place) its cell: owned here
+  // until it becomes the CellId array, so it can shrink to 16 bits in place.
+  in.HasAnalysis = false; // until this analysis completes (an abort leaves none)
+  in.CellIds = nullptr;
+  in.CompactRegionIdArrays.release();
+  in.RegionIdArrays.release();
+  const std::size_t voxelCount = grid.voxelCount();
+  std::unique_ptr<std::int32_t, void (*)(void*)> binBuffer(
+    static_cast<std::int32_t*>(std::malloc(std::max<std::size_t>(1, voxelCount) * 4)), std::free);
+  if (!binBuffer)
+  {
+    vtkErrorMacro("Not enough memory for the cell id of " << voxelCount << " voxels.");
+    return false;
+  }
+  std::int32_t* bins = binBuffer.get();
   gve::VoxelTally tally;
   switch (xArray->GetDataType())
   {
@@ -757,6 +807,13 @@ bool vtkHistogramHierarchy::Analyze(
   in.NearestCell = gve::nearestCellOfBins(in.Analysis.segmentation.cellOfBin, h.nx(), h.ny());
   this->UpdateProgress(0.9);
   gve::relabelInPlace(bins, grid.voxelCount(), in.Analysis.segmentation.cellOfBin);
+  in.CellIds = adoptCellIds(binBuffer.release(), voxelCount,
+    in.Analysis.hierarchy.cellCount <= gve::MaximumCompactLabel + 1);
+  if (!in.CellIds)
+  {
+    vtkErrorMacro("Not enough memory for the cell ids.");
+    return false;
+  }
 
   if (tally.nonFinite > 0)
   {
@@ -854,18 +911,39 @@ void vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* volum
   Internals& in = *this->Internal;
   const gve::Exploration& exploration = *in.Explored;
   const std::size_t voxels = static_cast<std::size_t>(in.CellIds->GetNumberOfTuples());
-  vtkIntArray* regionIds = in.RegionIdArrays.next("RegionId", 1, static_cast<vtkIdType>(voxels));
-  gve::relabel(
-    in.CellIds->GetPointer(0), voxels, exploration.regionOfCell(), regionIds->GetPointer(0));
+  // RegionId has the CellId's width: region ids are cell ids.
+  auto* compactCells = vtkShortArray::SafeDownCast(in.CellIds);
+  vtkDataArray* regionIds = nullptr;
+  if (compactCells)
+  {
+    auto* out = in.CompactRegionIdArrays.next("RegionId", 1, static_cast<vtkIdType>(voxels));
+    gve::relabel(compactCells->GetPointer(0), voxels, exploration.regionOfCell(), out->GetPointer(0));
+    regionIds = out;
+  }
+  else
+  {
+    auto* out = in.RegionIdArrays.next("RegionId", 1, static_cast<vtkIdType>(voxels));
+    gve::relabel(vtkIntArray::SafeDownCast(in.CellIds)->GetPointer(0), voxels,
+      exploration.regionOfCell(), out->GetPointer(0));
+    regionIds = out;
+  }
 
   const std::size_t cellCount = static_cast<std::size_t>(in.Analysis.hierarchy.cellCount);
   const auto rgbaOfCell = this->CellColors();
   vtkUnsignedCharArray* rgba = this->OutputRegionColors
     ? in.RegionColorArrays.next("RegionColor", 4, static_cast<vtkIdType>(voxels))
     : nullptr;
+  if (!rgba)
+  {
+    in.RegionColorArrays.release(); // 4 bytes a voxel back when flat rendering ends
+  }
   // Which cells (last entry: excluded voxels) occur in this piece, to know
   // the output arrays' ranges without another pass.
-  const auto present = presentCells(in.CellIds->GetPointer(0), voxels, cellCount,
+  const auto present = compactCells
+    ? presentCells(compactCells->GetPointer(0), voxels, cellCount,
+        rgba ? reinterpret_cast<std::array<unsigned char, 4>*>(rgba->GetPointer(0)) : nullptr,
+        rgbaOfCell)
+    : presentCells(vtkIntArray::SafeDownCast(in.CellIds)->GetPointer(0), voxels, cellCount,
     rgba ? reinterpret_cast<std::array<unsigned char, 4>*>(rgba->GetPointer(0)) : nullptr,
     rgbaOfCell);
   if (voxels > 0)

@@ -69,6 +69,7 @@ public:
   /// The documented domain of SmoothingSigma (in bins); values outside are
   /// clamped with a warning (state files and scripts bypass the GUI's check).
   static constexpr double MaximumSmoothingSigma = 10.0;
+  static constexpr double MinimumSmoothingSigma = 0.05;
   /// The Volume output's gradient magnitude array (16-bit: 0..65535 over the
   /// range held in the field array GradientMagnitudeRange).
   static constexpr const char* GradientArrayName = "GradientMagnitude";

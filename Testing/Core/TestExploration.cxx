@@ -279,3 +279,26 @@ TEST(Operation, NumbersAreReadWithoutTheLocale)
   EXPECT_FALSE(parseOperation("opacity 2 nan", error).has_value());
   EXPECT_FALSE(parseOperation("color 2 1 0 1e400", error).has_value());
 }
+
+TEST(Labeling, CompactLabelsKeepEveryValueInHalfTheBytes)
+{
+  std::vector<std::int32_t> labels = { -1, 0, 5, 32767, -1, 12, 7 };
+  const std::vector<std::int32_t> expected = labels;
+  compactLabels(labels.data(), labels.size());
+  const auto* compact = reinterpret_cast<const std::int16_t*>(labels.data());
+  for (std::size_t v = 0; v < expected.size(); ++v)
+  {
+    EXPECT_EQ(compact[v], expected[v]);
+  }
+  // 16-bit relabelling gives what the 32-bit one gives.
+  const std::vector<std::int32_t> table = { 3, 3, 3, 3, 3, 1, 3, 0, 3, 3, 3, 3, 2 };
+  std::vector<std::int32_t> small = { -1, 0, 5, 12, 7 };
+  std::vector<std::int32_t> out32(small.size());
+  relabel(small.data(), small.size(), table, out32.data());
+  std::vector<std::int16_t> in16(small.begin(), small.end()), out16(small.size());
+  relabel(in16.data(), in16.size(), table, out16.data());
+  for (std::size_t v = 0; v < small.size(); ++v)
+  {
+    EXPECT_EQ(out16[v], out32[v]);
+  }
+}

@@ -73,6 +73,8 @@ CASES = [
      ["Smoothing Sigma 1e+06 is outside [0, 10]; using 10"]),
     ("NaN smoothing", 'h.SmoothingSigma = float("nan")',
      ["Smoothing Sigma nan is outside [0, 10]; using 0"]),
+    ("vanishing smoothing", "h.SmoothingSigma = 1e-170",
+     ["Smoothing Sigma 1e-170 is below 0.05 bins and has no effect; using 0"]),
     ("k below 1", "h.NumberOfRegions = -1",
      ["Number Of Regions -1 is below 1; using 1"]),
     ("negative noise fraction", "h.NoiseFraction = -0.5",
