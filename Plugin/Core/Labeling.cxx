@@ -6,8 +6,10 @@
 namespace gve
 {
 
-void relabel(const std::int32_t* in, std::size_t count, const std::vector<std::int32_t>& table,
-  std::int32_t* out)
+namespace
+{
+template<typename Label>
+void relabelAny(const Label* in, std::size_t count, const std::vector<std::int32_t>& table, Label* out)
 {
   const std::int32_t* t = table.data();
   parallelFor(0, count,
@@ -15,25 +17,23 @@ void relabel(const std::int32_t* in, std::size_t count, const std::vector<std::i
     {
       for (std::size_t v = b; v < e; ++v)
       {
-        const std::int32_t l = in[v];
-        out[v] = l < 0 ? -1 : t[l];
+        const Label l = in[v];
+        out[v] = l < 0 ? Label(-1) : static_cast<Label>(t[l]);
       }
     });
+}
+} // namespace
+
+void relabel(const std::int32_t* in, std::size_t count, const std::vector<std::int32_t>& table,
+  std::int32_t* out)
+{
+  relabelAny(in, count, table, out);
 }
 
 void relabel(const std::int16_t* in, std::size_t count, const std::vector<std::int32_t>& table,
   std::int16_t* out)
 {
-  const std::int32_t* t = table.data();
-  parallelFor(0, count,
-    [&](std::size_t b, std::size_t e, unsigned)
-    {
-      for (std::size_t v = b; v < e; ++v)
-      {
-        const std::int16_t l = in[v];
-        out[v] = l < 0 ? std::int16_t(-1) : static_cast<std::int16_t>(t[l]);
-      }
-    });
+  relabelAny(in, count, table, out);
 }
 
 void compactLabels(std::int32_t* labels, std::size_t count)
