@@ -49,7 +49,16 @@ public:
     return this->Array;
   }
 
-  void release() { this->Array = nullptr; }
+  /// Frees the values even where downstream still holds the array object
+  /// (ParaView's post filter keeps the previous output until it re-runs).
+  void release()
+  {
+    if (this->Array)
+    {
+      this->Array->Initialize();
+    }
+    this->Array = nullptr;
+  }
 
 private:
   vtkSmartPointer<ArrayT> Array;

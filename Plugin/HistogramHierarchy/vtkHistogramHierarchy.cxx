@@ -727,6 +727,18 @@ bool vtkHistogramHierarchy::Analyze(
   // The bin of every voxel, then (relabelled in place) its cell: owned here
   // until it becomes the CellId array, so it can shrink to 16 bits in place.
   in.HasAnalysis = false; // until this analysis completes (an abort leaves none)
+  // Free the previous labels' values now, even though ParaView's post filter
+  // still holds their arrays until it re-runs: a re-analysis must not hold
+  // old and new labels at once.
+  for (vtkDataArray* old : { static_cast<vtkDataArray*>(in.CellIds.Get()),
+         static_cast<vtkDataArray*>(in.Gradient.Get()) })
+  {
+    if (old)
+    {
+      old->Initialize();
+    }
+  }
+  in.Gradient = nullptr;
   in.CellIds = nullptr;
   in.CompactRegionIdArrays.release();
   in.RegionIdArrays.release();

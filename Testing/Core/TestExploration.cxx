@@ -302,3 +302,60 @@ TEST(Labeling, CompactLabelsKeepEveryValueInHalfTheBytes)
     EXPECT_EQ(out16[v], out32[v]);
   }
 }
+
+// A hostile script or a damaged state file can put anything in Operations:
+// random tokens and random bytes, with a fixed seed, must each give either a
+// clean application or a per-line reason, and a bad line must change nothing.
+TEST(Operation, FuzzedLinesNeverCrashAndBadOnesChangeNothing)
+{
+  const Analysis a = sampleAnalysis(9);
+  std::mt19937 rng(20261213);
+  const char* verbs[] = { "split", "join", "delete", "restore", "color", "opacity", "SPLIT", "",
+    "#", "splitt" };
+  const char* numbers[] = { "0", "1", "2", "3", "5", "-1", "0.5", "1e400", "nan", "+0.25", "0,5",
+    "99999999999", "0x1", " ", "\t", "inf", "1.0000001", "007" };
+  Exploration e(a.hierarchy, 4);
+  int applied = 0, refused = 0;
+  for (int i = 0; i < 30000; ++i)
+  {
+    std::string line;
+    if (rng() % 4 == 0)
+    {
+      const int n = static_cast<int>(rng() % 40);
+      for (int c = 0; c < n; ++c)
+      {
+        line.push_back(static_cast<char>(rng() % 256));
+      }
+    }
+    else
+    {
+      line = verbs[rng() % 10];
+      const int args = static_cast<int>(rng() % 6);
+      for (int k = 0; k < args; ++k)
+      {
+        line += std::string(" ") + numbers[rng() % 18];
+      }
+    }
+    const Snapshot before = snapshot(e);
+    const auto errors = e.applyLines({ line });
+    if (errors.empty())
+    {
+      ++applied;
+    }
+    else
+    {
+      ++refused;
+      ASSERT_EQ(errors.size(), 1u);
+      EXPECT_EQ(errors[0].line, 1u);
+      EXPECT_FALSE(errors[0].reason.empty());
+      EXPECT_TRUE(snapshot(e) == before) << "a refused line changed the state: " << line;
+    }
+    // The partition invariant holds whatever was applied.
+    for (std::size_t c = 0; c < e.regionOfCell().size(); ++c)
+    {
+      ASSERT_TRUE(e.isRegion(e.regionOfCell()[c]));
+    }
+  }
+  EXPECT_GT(applied, 1000);
+  EXPECT_GT(refused, 1000);
+}
