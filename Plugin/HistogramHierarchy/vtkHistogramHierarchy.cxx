@@ -830,7 +830,10 @@ bool vtkHistogramHierarchy::Analyze(
   if (tally.nonFinite > 0)
   {
     vtkWarningMacro(<< tally.nonFinite
-                    << " voxels with NaN or infinite values were left out of the histogram.");
+                    << " voxels were left out of the histogram: their value"
+                    << (this->SecondAxis == GRADIENT_MAGNITUDE ? " or gradient magnitude" : "")
+                    << " is NaN or infinite (a gradient overflows next to values near the "
+                       "largest double).");
   }
   if (tally.binned == 0)
   {
