@@ -13,7 +13,7 @@ mkdir -p "$dir"
 cp "$here/CheckNativeBehaviour.py" "$dir/"
 export GVE_GUI_DIR="$dir" GVE_GUI_CHECKS="$dir/checks.txt"
 rm -f "$GVE_GUI_CHECKS"
-PARAVIEW_DATA_ROOT="$(dirname "$cranium")" xvfb-run -a -s "-screen 0 1280x1024x24" \
+PARAVIEW_DATA_ROOT="$(dirname "$cranium")" "$here/../run_with_xvfb.sh" \
   paraview --dr --test-script="$here/ExploreInDock.xml" --test-directory="$dir" --exit
 [ -f "$GVE_GUI_CHECKS" ] || { echo "CheckNativeBehaviour.py did not run"; exit 1; }
 cat "$GVE_GUI_CHECKS"

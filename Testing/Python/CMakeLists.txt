@@ -28,7 +28,8 @@ set(gve_env
   "OMPI_ALLOW_RUN_AS_ROOT=1"
   "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
   "OMPI_MCA_rmaps_base_oversubscribe=1")
-set(gve_xvfb ${GVE_XVFB_RUN} -a -s "-screen 0 1280x1024x24")
+# Under its own Xvfb, retried only when ParaView cannot connect to it.
+set(gve_xvfb ${PROJECT_SOURCE_DIR}/Testing/run_with_xvfb.sh)
 
 # Tests that render run under Xvfb (Debian's pvbatch aborts without X).
 function (gve_add_python_test name)
