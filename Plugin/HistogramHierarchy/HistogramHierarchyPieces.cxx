@@ -151,5 +151,21 @@ std::vector<std::uint8_t> hiddenVoxels(vtkDataArray* ghosts)
   return hidden;
 }
 
+void reduceCounts(
+  vtkMultiProcessController* controller, std::vector<std::uint64_t>& counts, VoxelTally& tally)
+{
+  std::vector<unsigned long long> local(counts.begin(), counts.end()), global(counts.size());
+  controller->AllReduce(
+    local.data(), global.data(), static_cast<vtkIdType>(local.size()), vtkCommunicator::SUM_OP);
+  std::copy(global.begin(), global.end(), counts.begin());
+  unsigned long long t[4] = { tally.binned, tally.nonFinite, tally.excluded, tally.outOfRange },
+                     gt[4];
+  controller->AllReduce(t, gt, 4, vtkCommunicator::SUM_OP);
+  tally.binned = gt[0];
+  tally.nonFinite = gt[1];
+  tally.excluded = gt[2];
+  tally.outOfRange = gt[3];
+}
+
 } // namespace vtkhelpers
 } // namespace gve

@@ -37,5 +37,9 @@ std::vector<std::uint8_t> uncountedVoxels(
 /// Voxels marked hidden in the ghost array (empty when none is given).
 std::vector<std::uint8_t> hiddenVoxels(vtkDataArray* ghosts);
 
+/// Sums the histogram counts and the voxel tally over all ranks.
+void reduceCounts(
+  vtkMultiProcessController* controller, std::vector<std::uint64_t>& counts, VoxelTally& tally);
+
 } // namespace vtkhelpers
 } // namespace gve

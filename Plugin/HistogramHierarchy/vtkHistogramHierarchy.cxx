@@ -128,6 +128,57 @@ gve::ValueRange secondRangeOf(const gve::Grid& g, const T* values, bool gradient
   return gradient ? gve::gradientMagnitudeRange(g, values) : gve::fieldRange(g, values);
 }
 
+/// The x and y ranges over this piece's counted voxels, reduced over all
+/// ranks (y: the gradient magnitude of x, or the second array).
+void analysisRanges(const gve::Grid& grid, vtkDataArray* xArray, vtkDataArray* yFrom, bool gradient,
+  vtkMultiProcessController* controller, gve::ValueRange& xr, gve::ValueRange& yr)
+{
+  switch (xArray->GetDataType())
+  {
+    vtkTemplateMacro(
+      xr = gve::fieldRange(grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0))));
+  }
+  switch (yFrom->GetDataType())
+  {
+    vtkTemplateMacro(
+      yr = secondRangeOf(grid, static_cast<const VTK_TT*>(yFrom->GetVoidPointer(0)), gradient));
+  }
+  xr = reduceRange(controller, xr);
+  yr = reduceRange(controller, yr);
+}
+
+/// The grid the core reads: the piece's dimensions and spacing, with the
+/// ghost voxels other ranks own marked uncounted and hidden ones excluded
+/// (the two masks live in the caller's vectors).
+gve::Grid analysisGrid(vtkImageData* input, vtkInformation* inInfo,
+  vtkMultiProcessController* controller, bool emptyPiece, std::vector<std::uint8_t>& uncounted,
+  std::vector<std::uint8_t>& hidden)
+{
+  int extent[6];
+  input->GetExtent(extent);
+  gve::Grid grid;
+  for (int a = 0; a < 3; ++a)
+  {
+    grid.dims[a] = extent[2 * a + 1] - extent[2 * a] + 1;
+    grid.spacing[a] = input->GetSpacing()[a];
+  }
+  if (emptyPiece)
+  {
+    grid.dims = { 0, 1, 1 };
+    return grid;
+  }
+  vtkDataArray* ghosts = input->GetPointGhostArray();
+  int whole[6];
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  const int piece = controller ? controller->GetLocalProcessId() : 0;
+  const int pieces = controller ? controller->GetNumberOfProcesses() : 1;
+  uncounted = uncountedVoxels(extent, whole, piece, pieces, ghosts);
+  hidden = hiddenVoxels(ghosts);
+  grid.uncounted = uncounted.empty() ? nullptr : uncounted.data();
+  grid.excluded = hidden.empty() ? nullptr : hidden.data();
+  return grid;
+}
+
 /// The finished per-voxel cell ids (a malloc'ed int32 buffer) as the
 /// CellId array: shrunk in place to 16 bits when every id fits, so the
 /// array costs 2 bytes a voxel and the peak never holds two copies.
@@ -614,15 +665,32 @@ int vtkHistogramHierarchy::RequestData(
 }
 
 //------------------------------------------------------------------------------
-/// Ranges, histogram, cells and hierarchy (and the gradient magnitude array
-/// the region transfer function renders with), reduced over all ranks.
-bool vtkHistogramHierarchy::Analyze(
-  vtkInformationVector** inputVector, vtkImageData* input, const Arrays& arrays)
+/// Frees the previous labels' values now, even though ParaView's post filter
+/// still holds their arrays until it re-runs: a re-analysis must not hold
+/// old and new labels at once.
+void vtkHistogramHierarchy::ReleaseLabels()
 {
   Internals& in = *this->Internal;
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  const bool distributed = controller && controller->GetNumberOfProcesses() > 1;
-  this->UpdateProgress(0.0);
+  for (vtkDataArray* old : { static_cast<vtkDataArray*>(in.CellIds.Get()),
+         static_cast<vtkDataArray*>(in.Gradient.Get()) })
+  {
+    if (old)
+    {
+      old->Initialize();
+    }
+  }
+  in.Gradient = nullptr;
+  in.CellIds = nullptr;
+  in.CompactRegionIdArrays.release();
+  in.RegionIdArrays.release();
+}
+
+//------------------------------------------------------------------------------
+/// Warns about analysis properties outside their documented domain (state
+/// files and scripts bypass the GUI's ranges); returns the smoothing sigma
+/// to use.
+double vtkHistogramHierarchy::CheckedAnalysisProperties(const Arrays& arrays)
+{
   const int requestedX = this->NumberOfBins[0], requestedY = this->NumberOfBins[1];
   if (requestedX != gve::clampBins(requestedX) || requestedY != gve::clampBins(requestedY))
   {
@@ -656,31 +724,27 @@ bool vtkHistogramHierarchy::Analyze(
                                        << " bins and has no effect; using 0 (no smoothing).");
     sigma = 0.0;
   }
+  return sigma;
 
-  int extent[6];
-  input->GetExtent(extent);
-  gve::Grid grid;
-  for (int a = 0; a < 3; ++a)
-  {
-    grid.dims[a] = extent[2 * a + 1] - extent[2 * a] + 1;
-    grid.spacing[a] = input->GetSpacing()[a];
-  }
-  if (arrays.EmptyPiece)
-  {
-    grid.dims = { 0, 1, 1 };
-  }
-  vtkDataArray* ghosts = input->GetPointGhostArray();
-  int whole[6];
-  vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-  const int piece = controller ? controller->GetLocalProcessId() : 0;
-  const int pieces = controller ? controller->GetNumberOfProcesses() : 1;
-  const auto uncounted = arrays.EmptyPiece
-                           ? std::vector<std::uint8_t>()
-                           : uncountedVoxels(extent, whole, piece, pieces, ghosts);
-  const auto hidden = arrays.EmptyPiece ? std::vector<std::uint8_t>() : hiddenVoxels(ghosts);
-  grid.uncounted = uncounted.empty() ? nullptr : uncounted.data();
-  grid.excluded = hidden.empty() ? nullptr : hidden.data();
+}
+
+//------------------------------------------------------------------------------
+/// Ranges, histogram, cells and hierarchy (and the gradient magnitude array
+/// the region transfer function renders with), reduced over all ranks.
+bool vtkHistogramHierarchy::Analyze(
+  vtkInformationVector** inputVector, vtkImageData* input, const Arrays& arrays)
+{
+  Internals& in = *this->Internal;
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const bool distributed = controller && controller->GetNumberOfProcesses() > 1;
+  this->UpdateProgress(0.0);
+  const int requestedX = this->NumberOfBins[0], requestedY = this->NumberOfBins[1];
+  vtkDataArray* scalars = arrays.Scalars;
+  const double sigma = this->CheckedAnalysisProperties(arrays);
+
+  std::vector<std::uint8_t> uncounted, hidden;
+  const gve::Grid grid = analysisGrid(input, inputVector[0]->GetInformationObject(0), controller,
+    arrays.EmptyPiece, uncounted, hidden);
 
   vtkSmartPointer<vtkDataArray> x = scalars ? singleComponent(scalars, this->ScalarsComponent) : nullptr;
   vtkSmartPointer<vtkDataArray> y = arrays.Second ? singleComponent(arrays.Second, 0) : nullptr;
@@ -692,19 +756,7 @@ bool vtkHistogramHierarchy::Analyze(
 
   // 1. Ranges, reduced over all ranks.
   gve::ValueRange xr, yr;
-  switch (xArray->GetDataType())
-  {
-    vtkTemplateMacro(
-      xr = gve::fieldRange(grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0))));
-  }
-  vtkDataArray* yFrom = gradient ? xArray : yArray;
-  switch (yFrom->GetDataType())
-  {
-    vtkTemplateMacro(
-      yr = secondRangeOf(grid, static_cast<const VTK_TT*>(yFrom->GetVoidPointer(0)), gradient));
-  }
-  xr = reduceRange(controller, xr);
-  yr = reduceRange(controller, yr);
+  analysisRanges(grid, xArray, gradient ? xArray : yArray, gradient, controller, xr, yr);
   this->UpdateProgress(0.2);
   if (this->GetAbortExecute())
   {
@@ -727,21 +779,7 @@ bool vtkHistogramHierarchy::Analyze(
   // The bin of every voxel, then (relabelled in place) its cell: owned here
   // until it becomes the CellId array, so it can shrink to 16 bits in place.
   in.HasAnalysis = false; // until this analysis completes (an abort leaves none)
-  // Free the previous labels' values now, even though ParaView's post filter
-  // still holds their arrays until it re-runs: a re-analysis must not hold
-  // old and new labels at once.
-  for (vtkDataArray* old : { static_cast<vtkDataArray*>(in.CellIds.Get()),
-         static_cast<vtkDataArray*>(in.Gradient.Get()) })
-  {
-    if (old)
-    {
-      old->Initialize();
-    }
-  }
-  in.Gradient = nullptr;
-  in.CellIds = nullptr;
-  in.CompactRegionIdArrays.release();
-  in.RegionIdArrays.release();
+  this->ReleaseLabels();
   const std::size_t voxelCount = grid.voxelCount();
   std::unique_ptr<std::int32_t, void (*)(void*)> binBuffer(
     static_cast<std::int32_t*>(std::malloc(std::max<std::size_t>(1, voxelCount) * 4)), std::free);
@@ -787,17 +825,7 @@ bool vtkHistogramHierarchy::Analyze(
   }
   if (distributed)
   {
-    std::vector<unsigned long long> local(h.counts.begin(), h.counts.end()), global(h.counts.size());
-    controller->AllReduce(
-      local.data(), global.data(), static_cast<vtkIdType>(local.size()), vtkCommunicator::SUM_OP);
-    std::copy(global.begin(), global.end(), h.counts.begin());
-    unsigned long long t[4] = { tally.binned, tally.nonFinite, tally.excluded, tally.outOfRange },
-                       gt[4];
-    controller->AllReduce(t, gt, 4, vtkCommunicator::SUM_OP);
-    tally.binned = gt[0];
-    tally.nonFinite = gt[1];
-    tally.excluded = gt[2];
-    tally.outOfRange = gt[3];
+    reduceCounts(controller, h.counts, tally);
   }
   in.Tally = tally;
   in.ScalarRange = xr;

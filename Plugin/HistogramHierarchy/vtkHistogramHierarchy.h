@@ -228,6 +228,8 @@ private:
   /// The stages of RequestData, in order.
   bool SelectArrays(vtkInformationVector** inputVector, vtkImageData* input, Arrays& arrays);
   bool Analyze(vtkInformationVector** inputVector, vtkImageData* input, const Arrays& arrays);
+  double CheckedAnalysisProperties(const Arrays& arrays);
+  void ReleaseLabels();
   void Explore(int rank);
   void WriteVolume(vtkImageData* input, vtkImageData* volume, vtkInformation* volumeInfo,
     bool analysed, bool distributed);
