@@ -11,6 +11,7 @@ add_library(GraphVolumeExplorerCore STATIC
   Labeling.cxx
   Operation.cxx
   Palette.cxx
+  Parallel.cxx
   Segmentation.cxx
   Suggestion.cxx
   TransferImage.cxx

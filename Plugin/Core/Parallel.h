@@ -9,13 +9,18 @@
 namespace gve
 {
 
+/// The threads this process may use: the hardware threads, fewer when
+/// VTK_SMP_MAX_THREADS says so or a cgroup CPU quota (cpu.max, as in
+/// containers) allows fewer; at most 16. Read once.
+unsigned systemWorkerCount();
+
+/// Caps the workers (0: no cap), e.g. to the process's share when several
+/// MPI ranks run on one machine; the filter sets it before each update.
+void setWorkerLimit(unsigned limit);
+
 /// Number of worker threads the core uses; Debian's VTK defaults to the
 /// sequential SMP backend, so the core schedules its own threads.
-inline unsigned workerCount()
-{
-  const unsigned hw = std::thread::hardware_concurrency();
-  return std::max(1u, std::min(hw == 0 ? 1u : hw, 16u));
-}
+unsigned workerCount();
 
 /// Splits [begin, end) into one contiguous chunk per worker and runs
 /// fn(chunkBegin, chunkEnd, workerIndex) on each; the calling thread takes

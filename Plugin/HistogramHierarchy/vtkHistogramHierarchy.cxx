@@ -597,6 +597,13 @@ int vtkHistogramHierarchy::RequestData(
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   const int rank = controller ? controller->GetLocalProcessId() : 0;
   const bool distributed = controller && controller->GetNumberOfProcesses() > 1;
+  // Ranks share the machine's cores: mpiexec -n 2 on two cores must not
+  // run four threads. (Assumes the ranks share one machine; on a cluster
+  // node with fewer ranks than cores this leaves cores idle.)
+  gve::setWorkerLimit(distributed ? std::max(1u, gve::systemWorkerCount() /
+                                                    static_cast<unsigned>(
+                                                      controller->GetNumberOfProcesses()))
+                                  : 0u);
 
   Arrays arrays;
   if (!distributed && input->GetNumberOfPoints() == 0)

@@ -296,3 +296,26 @@ TEST(CellGraph, RandomHistogramsGiveOneEdgePerAdjacentPair)
   // The fallback is exercised by these inputs, not just present in the code.
   EXPECT_GT(boundaryEdges, 0);
 }
+
+#include "Parallel.h"
+
+TEST(Parallel, WorkerLimitCapsTheThreadsAndTheWorkIsTheSame)
+{
+  const unsigned system = gve::systemWorkerCount();
+  EXPECT_GE(system, 1u);
+  EXPECT_EQ(gve::workerCount(), system);
+  gve::setWorkerLimit(1);
+  EXPECT_EQ(gve::workerCount(), 1u);
+  std::vector<int> seen;
+  gve::parallelFor(0, 100, [&](std::size_t b, std::size_t e, unsigned w)
+    {
+      EXPECT_EQ(w, 0u);
+      for (std::size_t i = b; i < e; ++i)
+      {
+        seen.push_back(static_cast<int>(i));
+      }
+    }, gve::workerCount());
+  EXPECT_EQ(seen.size(), 100u);
+  gve::setWorkerLimit(0);
+  EXPECT_EQ(gve::workerCount(), system);
+}
