@@ -81,17 +81,11 @@ def rendering_hints(tf):
 
 
 def scalars_name(hierarchy):
-    """The point array the filter's x axis is (what the shaded view colours by)."""
-    chosen = hierarchy.Scalars
-    name = chosen[1] if len(chosen) > 1 else ""
-    if name:
-        return name
-    info = hierarchy.GetDataInformation(VOLUME_PORT).GetPointDataInformation()
-    for i in range(info.GetNumberOfArrays()):
-        a = info.GetArrayInformation(i).GetName()
-        if a not in ("RegionId", "CellId", "GradientMagnitude", "RegionColor", "vtkGhostType"):
-            return a
-    return ""
+    """The point array the filter's x axis is (what the shaded view colours
+    by): the filter says which it read (the active scalars when Scalars
+    names none)."""
+    hierarchy.UpdatePropertyInformation()
+    return hierarchy.GetProperty("ScalarsUsed").GetElement(0) or ""
 
 
 def region_transfer_function(hierarchy):

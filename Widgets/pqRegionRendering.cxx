@@ -8,9 +8,7 @@
 
 #include "vtkDataObject.h"
 #include "vtkNew.h"
-#include "vtkPVArrayInformation.h"
 #include "vtkPVDataInformation.h"
-#include "vtkPVDataSetAttributesInformation.h"
 #include "vtkPVXMLElement.h"
 #include "vtkSMPVRepresentationProxy.h"
 #include "vtkSMParaViewPipelineControllerWithRendering.h"
@@ -63,27 +61,13 @@ void applyLighting(vtkSMProxy* repr, vtkSMProxy* tf, const char* prefix)
   }
 }
 
-/// The x-axis array the filter reads: the shaded view colours by it.
+/// The x-axis array the filter read (its ScalarsUsed: the active scalars
+/// when Scalars names none): the shaded view colours by it.
 std::string scalarsName(vtkSMSourceProxy* producer)
 {
-  vtkSMPropertyHelper scalars(producer, "Scalars");
-  const char* chosen = scalars.GetNumberOfElements() >= 5 ? scalars.GetAsString(4) : nullptr;
-  if (chosen && *chosen)
-  {
-    return chosen;
-  }
-  vtkPVDataSetAttributesInformation* info =
-    producer->GetDataInformation(0)->GetPointDataInformation();
-  for (int i = 0; i < info->GetNumberOfArrays(); ++i)
-  {
-    const std::string name = info->GetArrayInformation(i)->GetName();
-    if (name != "RegionId" && name != "CellId" && name != "GradientMagnitude" &&
-        name != "RegionColor" && name != "vtkGhostType")
-    {
-      return name;
-    }
-  }
-  return std::string();
+  producer->UpdatePropertyInformation();
+  const char* used = vtkSMPropertyHelper(producer, "ScalarsUsed").GetAsString();
+  return used ? used : "";
 }
 } // namespace
 

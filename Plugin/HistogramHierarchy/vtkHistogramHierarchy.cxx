@@ -501,8 +501,7 @@ std::string pointArrayNames(vtkImageData* input)
 /// Resolves the arrays the user chose (input arrays 0 and 1) and checks
 /// them before anything reads them: traces and state files can name any
 /// array of any association, not only what the GUI lists.
-bool vtkHistogramHierarchy::SelectArrays(
-  vtkInformationVector** inputVector, vtkImageData* input, Arrays& arrays)
+bool vtkHistogramHierarchy::SelectArrays(vtkImageData* input, Arrays& arrays)
 {
   arrays.EmptyPiece = input->GetNumberOfPoints() == 0;
   const bool needSecond = this->SecondAxis == POINT_ARRAY;
@@ -569,7 +568,6 @@ bool vtkHistogramHierarchy::SelectArrays(
     }
     (idx == 0 ? arrays.Scalars : arrays.Second) = array;
   }
-  (void)inputVector;
   arrays.ScalarsName =
     arrays.Scalars && arrays.Scalars->GetName() ? arrays.Scalars->GetName() : "";
   if (!arrays.EmptyPiece)
@@ -612,7 +610,7 @@ int vtkHistogramHierarchy::RequestData(
     in.HasAnalysis = false;
     return 0;
   }
-  if (!this->SelectArrays(inputVector, input, arrays))
+  if (!this->SelectArrays(input, arrays))
   {
     in.HasAnalysis = false;
     in.Source = gve::TransferSource();
@@ -639,8 +637,7 @@ int vtkHistogramHierarchy::RequestData(
 
   this->Explore(rank);
   this->UpdateProgress(0.92);
-  this->WriteVolume(input, volume, outputVector->GetInformationObject(VOLUME_PORT), stale,
-    distributed);
+  this->WriteVolume(input, volume, outputVector->GetInformationObject(VOLUME_PORT), stale);
   if (distributed && arrays.Scalars && in.Tally.binned > 0)
   {
     // Each rank's renderer maps the scalars over the array's range; give
@@ -803,7 +800,6 @@ bool vtkHistogramHierarchy::Analyze(
                        grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0)), h.x, bins));
   }
   this->UpdateProgress(0.4);
-  in.Gradient = nullptr;
   if (gradient)
   {
     // The y axis of the region transfer function: the same gradient as the
@@ -956,7 +952,7 @@ void vtkHistogramHierarchy::Explore(int rank)
 /// Port 0: the input with RegionId, CellId, the gradient magnitude and
 /// (optionally) RegionColor, cropped to the requested piece.
 void vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* volume,
-  vtkInformation* volumeInfo, bool analysed, bool distributed)
+  vtkInformation* volumeInfo, bool analysed)
 {
   Internals& in = *this->Internal;
   const gve::Exploration& exploration = *in.Explored;
@@ -1036,7 +1032,6 @@ void vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* volum
       }
     }
   }
-  (void)distributed;
 
   volume->ShallowCopy(input);
   volume->GetPointData()->AddArray(regionIds);

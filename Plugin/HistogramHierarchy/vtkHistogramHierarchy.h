@@ -226,13 +226,13 @@ private:
   struct Arrays;
 
   /// The stages of RequestData, in order.
-  bool SelectArrays(vtkInformationVector** inputVector, vtkImageData* input, Arrays& arrays);
+  bool SelectArrays(vtkImageData* input, Arrays& arrays);
   bool Analyze(vtkInformationVector** inputVector, vtkImageData* input, const Arrays& arrays);
   double CheckedAnalysisProperties(const Arrays& arrays);
   void ReleaseLabels();
   void Explore(int rank);
-  void WriteVolume(vtkImageData* input, vtkImageData* volume, vtkInformation* volumeInfo,
-    bool analysed, bool distributed);
+  void WriteVolume(
+    vtkImageData* input, vtkImageData* volume, vtkInformation* volumeInfo, bool analysed);
   void UpdateTransferSource();
 
   std::vector<std::array<unsigned char, 4>> CellColors() const;
