@@ -119,6 +119,14 @@ void pqRegionRendering::setUp(pqPipelineSource* hierarchy, pqView* view, Mode mo
   producer->UpdateVTKObjects();
   producer->UpdatePipeline();
   vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
+  vtkSMProxy* existing = viewProxy->FindRepresentation(producer, 0);
+  if (existing && vtkSMPropertyHelper(existing, "UseTransfer2D").GetAsInt() != (mode == Flat ? 0 : 1))
+  {
+    // VTK 9.2's GPU mapper keeps sampling the old kind of transfer function
+    // when a representation switches between 1D and 2D (as show_regions()
+    // in the Python module): a switch of mode gets a new representation.
+    controller->UnRegisterProxy(existing);
+  }
   vtkSMProxy* repr = controller->Show(producer, 0, viewProxy);
   if (!repr)
   {

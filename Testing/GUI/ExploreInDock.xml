@@ -53,6 +53,10 @@
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/RegionCountSpinBox" command="set_int" arguments="8" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="8 regions, 1 deleted; 0 operations; selected: 0 1" />
 
+  <!-- Flat regions and back: the check below finds the shaded rendering again, in one representation. -->
+  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/FlatRegionsCheckBox" command="set_boolean" arguments="true" />
+  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/FlatRegionsCheckBox" command="set_boolean" arguments="false" />
+
   <!-- Views, representations and the state file, checked in Python. -->
   <pqevent object="pqClientMainWindow/menubar/menu_View" command="activate" arguments="Python Shell" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/runScriptButton" command="activate" arguments="" />
