@@ -8,6 +8,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <limits>
 #include <type_traits>
 #include <vector>
 
@@ -213,59 +215,6 @@ ValueRange fieldRange(const Grid& g, const T* values)
   return all;
 }
 
-/// Range of the gradient magnitude over finite, non-excluded voxels.
-template<typename T>
-ValueRange gradientMagnitudeRange(const Grid& g, const T* values)
-{
-  const detail::GradientStencil<T> stencil(g, values);
-  std::vector<ValueRange> partial(workerCount());
-  std::vector<std::vector<double>> rows(workerCount());
-  detail::forEachRow(g,
-    [&](int j, int k, std::size_t first, unsigned w)
-    {
-      auto& m2 = rows[w];
-      m2.resize(static_cast<std::size_t>(g.dims[0]));
-      stencil.rowMagnitudesSquared(j, k, first, m2.data());
-      double lo = INFINITY, hi = -INFINITY;
-      const std::uint8_t* excluded = g.excluded;
-      const std::uint8_t* uncounted = g.uncounted;
-      if (!excluded && !uncounted && !std::is_floating_point_v<T>)
-      {
-        // The common case (a whole integer volume): a branch-free min/max.
-        for (int i = 0; i < g.dims[0]; ++i)
-        {
-          lo = std::min(lo, m2[i]);
-          hi = std::max(hi, m2[i]);
-        }
-      }
-      else
-      {
-        for (int i = 0; i < g.dims[0]; ++i)
-        {
-          const std::size_t v = first + i;
-          if ((excluded && excluded[v]) || (uncounted && uncounted[v]) ||
-              !detail::isFinite(values[v]))
-          {
-            continue;
-          }
-          lo = std::min(lo, m2[i]);
-          hi = std::max(hi, m2[i]);
-        }
-      }
-      if (hi >= lo)
-      {
-        partial[w].include(std::sqrt(lo));
-        partial[w].include(std::sqrt(hi));
-      }
-    });
-  ValueRange all;
-  for (const auto& r : partial)
-  {
-    all.include(r);
-  }
-  return all;
-}
-
 /// First pass: bins[v] = x bin of voxel v, or -1 when it takes no part.
 template<typename T>
 VoxelTally assignScalarBins(
@@ -310,23 +259,19 @@ VoxelTally assignScalarBins(
 namespace detail
 {
 
-/// Second pass shared by both kinds of second attribute: combines the x bin
-/// already in bins[v] with the y bin of the row's second values, and counts.
-/// rowValues(j, k, first, out) fills out[i] for the row's voxels.
-template<typename RowValues>
-VoxelTally addSecondAxis(const Grid& g, const AxisBinning& yBinning, int nx, std::int32_t* bins,
-  std::vector<std::uint64_t>& counts, RowValues&& rowValues)
+/// The counting scaffold of the binning passes: per-worker 32-bit partial
+/// counts (half the cache footprint of the scattered increments, flushed
+/// before they could overflow) merged into counts at the end.
+/// rowFn(j, k, first, partialCounts, tally, worker) handles one row.
+template<typename RowFn>
+VoxelTally countRows(const Grid& g, std::size_t binTotal, std::vector<std::uint64_t>& counts,
+  RowFn&& rowFn)
 {
-  const std::size_t binTotal = static_cast<std::size_t>(nx) * yBinning.bins;
   const unsigned workers = workerCount();
-  // 32-bit partial counts halve the cache footprint of the scattered
-  // increments; they are flushed before they could overflow.
   std::vector<std::vector<std::uint32_t>> partialCounts(workers);
   std::vector<std::vector<std::uint64_t>> flushed(workers);
-  std::vector<std::vector<double>> rowBuffers(workers);
   std::vector<std::uint64_t> sinceFlush(workers, 0);
   std::vector<VoxelTally> partial(workers);
-  const BinLookup yBin(yBinning);
   forEachRow(g,
     [&](int j, int k, std::size_t first, unsigned w)
     {
@@ -345,40 +290,7 @@ VoxelTally addSecondAxis(const Grid& g, const AxisBinning& yBinning, int nx, std
         }
         sinceFlush[w] = 0;
       }
-      auto& y = rowBuffers[w];
-      y.resize(static_cast<std::size_t>(g.dims[0]));
-      rowValues(j, k, first, y.data());
-      VoxelTally& t = partial[w];
-      for (int i = 0; i < g.dims[0]; ++i)
-      {
-        const std::size_t v = first + i;
-        const std::int32_t xb = bins[v];
-        if (xb < 0)
-        {
-          continue;
-        }
-        std::int32_t b = -1;
-        const bool counted = g.counts(v);
-        if (!std::isfinite(y[i]))
-        {
-          t.nonFinite += counted;
-        }
-        else
-        {
-          const int yb = yBin(y[i]);
-          if (yb < 0)
-          {
-            t.outOfRange += counted;
-          }
-          else
-          {
-            b = xb + nx * yb;
-            c[static_cast<std::size_t>(b)] += counted;
-            t.binned += counted;
-          }
-        }
-        bins[v] = b;
-      }
+      rowFn(j, k, first, c.data(), partial[w], w);
       sinceFlush[w] += static_cast<std::uint64_t>(g.dims[0]);
     });
   counts.assign(binTotal, 0);
@@ -397,6 +309,54 @@ VoxelTally addSecondAxis(const Grid& g, const AxisBinning& yBinning, int nx, std
   return all;
 }
 
+/// Adds the y bin of one voxel whose x bin is xb >= 0: returns the 2D bin,
+/// or -1 (tallied as non-finite or out of range).
+inline std::int32_t combineBins(std::int32_t xb, double y, const BinLookup& yBin, int nx,
+  bool counted, std::uint32_t* c, VoxelTally& t)
+{
+  if (!std::isfinite(y))
+  {
+    t.nonFinite += counted;
+    return -1;
+  }
+  const int yb = yBin(y);
+  if (yb < 0)
+  {
+    t.outOfRange += counted;
+    return -1;
+  }
+  const std::int32_t b = xb + nx * yb;
+  c[static_cast<std::size_t>(b)] += counted;
+  t.binned += counted;
+  return b;
+}
+
+/// Second pass for a per-voxel second attribute: combines the x bin
+/// already in bins[v] with the y bin of the row's second values, and counts.
+/// rowValues(j, k, first, out) fills out[i] for the row's voxels.
+template<typename RowValues>
+VoxelTally addSecondAxis(const Grid& g, const AxisBinning& yBinning, int nx, std::int32_t* bins,
+  std::vector<std::uint64_t>& counts, RowValues&& rowValues)
+{
+  std::vector<std::vector<double>> rowBuffers(workerCount());
+  const BinLookup yBin(yBinning);
+  return countRows(g, static_cast<std::size_t>(nx) * yBinning.bins, counts,
+    [&](int j, int k, std::size_t first, std::uint32_t* c, VoxelTally& t, unsigned w)
+    {
+      auto& y = rowBuffers[w];
+      y.resize(static_cast<std::size_t>(g.dims[0]));
+      rowValues(j, k, first, y.data());
+      for (int i = 0; i < g.dims[0]; ++i)
+      {
+        const std::size_t v = first + i;
+        if (bins[v] >= 0)
+        {
+          bins[v] = combineBins(bins[v], y[i], yBin, nx, g.counts(v), c, t);
+        }
+      }
+    });
+}
+
 } // namespace detail
 
 /// Where the gradient pass also stores each voxel's gradient magnitude,
@@ -409,29 +369,193 @@ struct QuantizedGradient
   double max = 0.0;
 };
 
-/// Second pass, gradient magnitude as the y axis.
-template<typename T>
-VoxelTally addGradientAxis(const Grid& g, const T* values, const AxisBinning& yBinning, int nx,
-  std::int32_t* bins, std::vector<std::uint64_t>& counts, QuantizedGradient quantized = {})
+/// The histogram of value against gradient magnitude evaluates the
+/// gradient stencil once (it is most of the cost), in two passes over the
+/// voxels that share the caller's bins buffer:
+///  1. measureGradient: the x and gradient ranges (as fieldRange and the
+///     two-pass gradientMagnitudeRange define them), and each voxel's
+///     magnitude as a float in bins[v];
+///  2. binWithGradient, once the (MPI-reduced) ranges gave the binnings:
+///     reads the float back, bins x and y, counts, and writes the 2D bin
+///     over it.
+/// The bins are exact, not float-rounded: a float within its rounding
+/// error (2^-24 relative) of a bin edge, or one that cannot carry the
+/// magnitude (NaN, below 1e-30 or above 1e30), is resolved from the
+/// stencil again in double, as the two-pass definition computes it.
+struct GradientRanges
 {
+  ValueRange x;
+  ValueRange y;
+};
+
+namespace detail
+{
+
+/// A magnitude as pass 1 stores it: NaN means "recompute in pass 2".
+inline float storedMagnitude(double g)
+{
+  return g == 0.0 || (g >= 1e-30 && g <= 1e30) ? static_cast<float>(g)
+                                               : std::numeric_limits<float>::quiet_NaN();
+}
+
+inline void storeFloat(std::int32_t* slot, float f)
+{
+  std::memcpy(slot, &f, sizeof f);
+}
+
+inline float loadFloat(const std::int32_t* slot)
+{
+  float f;
+  std::memcpy(&f, slot, sizeof f);
+  return f;
+}
+
+} // namespace detail
+
+template<typename T>
+GradientRanges measureGradient(const Grid& g, const T* values, std::int32_t* bins)
+{
+  static_assert(sizeof(float) == sizeof(std::int32_t), "bins hold a float in pass 1");
   const detail::GradientStencil<T> stencil(g, values);
-  const double q = quantized.max > quantized.min ? 65535.0 / (quantized.max - quantized.min) : 0.0;
-  return detail::addSecondAxis(g, yBinning, nx, bins, counts,
-    [&](int j, int k, std::size_t first, double* out)
+  struct Partial
+  {
+    ValueRange x, y;
+    std::vector<double> m2;
+  };
+  std::vector<Partial> partial(workerCount());
+  detail::forEachRow(g,
+    [&](int j, int k, std::size_t first, unsigned w)
     {
-      stencil.rowMagnitudesSquared(j, k, first, out);
-      for (int i = 0; i < g.dims[0]; ++i)
+      Partial& p = partial[w];
+      p.m2.resize(static_cast<std::size_t>(g.dims[0]));
+      double* m2 = p.m2.data();
+      stencil.rowMagnitudesSquared(j, k, first, m2);
+      double lo = INFINITY, hi = -INFINITY;
+      const std::uint8_t* excluded = g.excluded;
+      const std::uint8_t* uncounted = g.uncounted;
+      if (!excluded && !uncounted && !std::is_floating_point_v<T>)
       {
-        out[i] = std::sqrt(out[i]);
-      }
-      if (quantized.values)
-      {
-        std::uint16_t* row = quantized.values + first;
+        // The common case (a whole integer volume): branch-free.
+        if (g.dims[0] > 0)
+        {
+          const auto [xlo, xhi] = std::minmax_element(values + first, values + first + g.dims[0]);
+          p.x.include(static_cast<double>(*xlo));
+          p.x.include(static_cast<double>(*xhi));
+        }
         for (int i = 0; i < g.dims[0]; ++i)
         {
-          const double t = (out[i] - quantized.min) * q;
-          row[i] = std::isfinite(t) ? static_cast<std::uint16_t>(std::clamp(t, 0.0, 65535.0) + 0.5) : 0;
+          lo = std::min(lo, m2[i]);
+          hi = std::max(hi, m2[i]);
+          detail::storeFloat(bins + first + i, detail::storedMagnitude(std::sqrt(m2[i])));
         }
+      }
+      else
+      {
+        for (int i = 0; i < g.dims[0]; ++i)
+        {
+          const std::size_t v = first + i;
+          detail::storeFloat(bins + v, detail::storedMagnitude(std::sqrt(m2[i])));
+          if ((excluded && excluded[v]) || (uncounted && uncounted[v]) ||
+              !detail::isFinite(values[v]))
+          {
+            continue;
+          }
+          p.x.include(static_cast<double>(values[v]));
+          lo = std::min(lo, m2[i]);
+          hi = std::max(hi, m2[i]);
+        }
+      }
+      if (hi >= lo)
+      {
+        p.y.include(std::sqrt(lo));
+        p.y.include(std::sqrt(hi));
+      }
+    });
+  GradientRanges all;
+  for (const auto& p : partial)
+  {
+    all.x.include(p.x);
+    all.y.include(p.y);
+  }
+  return all;
+}
+
+template<typename T>
+VoxelTally binWithGradient(const Grid& g, const T* values, const AxisBinning& xBinning,
+  const AxisBinning& yBinning, std::int32_t* bins, std::vector<std::uint64_t>& counts,
+  QuantizedGradient quantized = {})
+{
+  const detail::GradientStencil<T> stencil(g, values);
+  const BinLookup xBin(xBinning), yBin(yBinning);
+  const int nx = xBinning.bins;
+  const double q = quantized.max > quantized.min ? 65535.0 / (quantized.max - quantized.min) : 0.0;
+  // A float f = fl(m) satisfies |f - m| <= 2^-24 m: [f(1-e), f(1+e)] holds m.
+  constexpr double e = 1.0 / (1 << 22);
+  std::vector<std::vector<double>> exactRows(workerCount());
+  return detail::countRows(g, static_cast<std::size_t>(nx) * yBinning.bins, counts,
+    [&](int j, int k, std::size_t first, std::uint32_t* c, VoxelTally& t, unsigned w)
+    {
+      auto& exact = exactRows[w];
+      exact.clear(); // the row's double magnitudes, computed only if needed
+      const auto exactMagnitude = [&](int i)
+      {
+        if (exact.empty())
+        {
+          exact.resize(static_cast<std::size_t>(g.dims[0]));
+          stencil.rowMagnitudesSquared(j, k, first, exact.data());
+          for (double& m : exact)
+          {
+            m = std::sqrt(m);
+          }
+        }
+        return exact[static_cast<std::size_t>(i)];
+      };
+      std::uint16_t* qrow = quantized.values ? quantized.values + first : nullptr;
+      for (int i = 0; i < g.dims[0]; ++i)
+      {
+        const std::size_t v = first + i;
+        const double f = detail::loadFloat(bins + v);
+        // The y bin when both ends of f's rounding interval agree, else
+        // (or for a NaN marker) the exact magnitude's.
+        double y = f;
+        int yb = yBin(f * (1.0 - e));
+        if (yb < 0 || yb != yBin(f * (1.0 + e)))
+        {
+          y = exactMagnitude(i);
+          yb = -2;
+        }
+        if (qrow)
+        {
+          const double tq = (y - quantized.min) * q;
+          qrow[i] = std::isfinite(tq) ? static_cast<std::uint16_t>(std::clamp(tq, 0.0, 65535.0) + 0.5) : 0;
+        }
+        std::int32_t b = -1;
+        VoxelTally ignored; // uncounted voxels are binned but not tallied
+        VoxelTally& tv = g.counts(v) ? t : ignored;
+        std::int32_t xb = -1;
+        if (g.excluded && g.excluded[v])
+        {
+          ++tv.excluded;
+        }
+        else if (!detail::isFinite(values[v]))
+        {
+          ++tv.nonFinite;
+        }
+        else if ((xb = xBin(static_cast<double>(values[v]))) < 0)
+        {
+          ++tv.outOfRange;
+        }
+        else if (yb >= 0)
+        {
+          b = xb + nx * yb;
+          c[static_cast<std::size_t>(b)] += g.counts(v);
+          t.binned += g.counts(v);
+        }
+        else
+        {
+          b = detail::combineBins(xb, y, yBin, nx, g.counts(v), c, t);
+        }
+        bins[v] = b;
       }
     });
 }
@@ -472,39 +596,51 @@ inline int clampBins(int requested)
   return requested < 1 ? 1 : (requested > MaximumBinsPerAxis ? MaximumBinsPerAxis : requested);
 }
 
-/// xValues of type TX; yValues == nullptr selects the gradient magnitude of xValues.
+namespace detail
+{
+
+inline ValueRange givenRange(const double range[2])
+{
+  ValueRange r;
+  r.include(range[0]);
+  r.include(range[1]);
+  return r;
+}
+
+} // namespace detail
+
+/// xValues of type TX; yValues == nullptr selects the gradient magnitude of
+/// xValues (one stencil evaluation: measureGradient + binWithGradient).
 template<typename TX, typename TY = TX>
 Histogram2D buildHistogram(const Grid& g, const TX* xValues, const TY* yValues,
   const HistogramOptions& options, std::int32_t* bins, VoxelTally& tally)
 {
   Histogram2D h;
-  ValueRange xr;
-  if (options.useXRange)
+  ValueRange xr, yr;
+  if (yValues)
   {
-    xr.include(options.xRange[0]);
-    xr.include(options.xRange[1]);
+    xr = options.useXRange ? detail::givenRange(options.xRange) : fieldRange(g, xValues);
+    yr = options.useYRange ? detail::givenRange(options.yRange) : fieldRange(g, yValues);
   }
   else
   {
-    xr = fieldRange(g, xValues);
-  }
-  ValueRange yr;
-  if (options.useYRange)
-  {
-    yr.include(options.yRange[0]);
-    yr.include(options.yRange[1]);
-  }
-  else
-  {
-    yr = yValues ? fieldRange(g, yValues) : gradientMagnitudeRange(g, xValues);
+    const GradientRanges measured = measureGradient(g, xValues, bins);
+    xr = options.useXRange ? detail::givenRange(options.xRange) : measured.x;
+    yr = options.useYRange ? detail::givenRange(options.yRange) : measured.y;
   }
   h.x =
     AxisBinning::fromRange(xr.min, xr.max, clampBins(options.binsX), detail::isIntegerValued<TX>());
   h.y = AxisBinning::fromRange(
     yr.min, yr.max, clampBins(options.binsY), yValues != nullptr && detail::isIntegerValued<TY>());
-  tally = assignScalarBins(g, xValues, h.x, bins);
-  tally += yValues ? addAttributeAxis(g, yValues, h.y, h.nx(), bins, h.counts)
-                   : addGradientAxis(g, xValues, h.y, h.nx(), bins, h.counts);
+  if (yValues)
+  {
+    tally = assignScalarBins(g, xValues, h.x, bins);
+    tally += addAttributeAxis(g, yValues, h.y, h.nx(), bins, h.counts);
+  }
+  else
+  {
+    tally = binWithGradient(g, xValues, h.x, h.y, bins, h.counts);
+  }
   return h;
 }
 

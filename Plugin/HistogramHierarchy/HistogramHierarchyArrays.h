@@ -2,6 +2,8 @@
 // Output-array helpers of vtkHistogramHierarchy (private to the module).
 #pragma once
 
+#include "LargeBuffer.h"
+
 #include "vtkAbstractArray.h"
 #include "vtkDataArray.h"
 #include "vtkInformation.h"
@@ -20,6 +22,26 @@ namespace gve
 {
 namespace vtkhelpers
 {
+
+/// A new array of tuples x components values in gve::allocateLarge memory
+/// (huge pages: the first write does not pay a fault per 4 KiB), owned by
+/// the array; nullptr when the memory is not available.
+template<typename ArrayT>
+vtkSmartPointer<ArrayT> newLargeArray(const char* name, int components, vtkIdType tuples)
+{
+  using Value = typename ArrayT::ValueType;
+  const vtkIdType values = tuples * components;
+  auto* data = static_cast<Value*>(allocateLarge(static_cast<std::size_t>(values) * sizeof(Value)));
+  if (!data)
+  {
+    return nullptr;
+  }
+  auto a = vtkSmartPointer<ArrayT>::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  a->SetArray(data, values, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+  return a;
+}
 
 /// One reusable output array of one kind, rewritten in place by every
 /// update that keeps its size. Fresh arrays of tens of MB come from mmap and
@@ -42,10 +64,7 @@ public:
       this->Array->Modified();
       return this->Array;
     }
-    this->Array = vtkSmartPointer<ArrayT>::New();
-    this->Array->SetName(name);
-    this->Array->SetNumberOfComponents(components);
-    this->Array->SetNumberOfTuples(tuples);
+    this->Array = newLargeArray<ArrayT>(name, components, tuples);
     return this->Array;
   }
 

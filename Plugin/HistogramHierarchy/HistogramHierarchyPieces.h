@@ -5,11 +5,14 @@
 
 #include "Volume.h"
 #include "vtkSmartPointer.h"
+#include "vtkType.h"
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
 class vtkDataArray;
+class vtkImageData;
 class vtkMultiProcessController;
 
 namespace gve
@@ -40,6 +43,28 @@ std::vector<std::uint8_t> hiddenVoxels(vtkDataArray* ghosts);
 /// Sums the histogram counts and the voxel tally over all ranks.
 void reduceCounts(
   vtkMultiProcessController* controller, std::vector<std::uint64_t>& counts, VoxelTally& tally);
+
+/// The cropped copies of the latest cropImage call: an update that only
+/// changed RegionId copies only RegionId again.
+struct CropCache
+{
+  struct Entry
+  {
+    const void* Source = nullptr;
+    vtkMTimeType SourceTime = 0;
+    std::array<int, 12> Extents{};
+    vtkSmartPointer<vtkDataArray> Copy;
+  };
+  std::vector<Entry> Entries;
+};
+
+/// Crops the image's point and cell arrays to extent (inside its own), copying rows with
+/// memcpy into huge-page buffers and keeping every array's cached ranges:
+/// vtkImageData::Crop copies tuple by tuple (1.9 s for the engine's piece in
+/// Debian's -O0 VTK, on every update under MPI) and drops the ranges the
+/// filter seeded. Arrays without a standard memory layout, and non-numeric
+/// ones, go through vtkImageData::Crop.
+void cropImage(vtkImageData* image, const int extent[6], CropCache& cache);
 
 } // namespace vtkhelpers
 } // namespace gve

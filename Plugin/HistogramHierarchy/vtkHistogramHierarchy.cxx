@@ -8,6 +8,7 @@
 #include "HistogramHierarchyPieces.h"
 #include "HistogramHierarchyTables.h"
 #include "Labeling.h"
+#include "LargeBuffer.h"
 #include "Suggestion.h"
 #include "TransferImage.h"
 
@@ -24,6 +25,7 @@
 #include "vtkInformationInformationVectorKey.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkLogger.h"
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -117,34 +119,21 @@ struct vtkHistogramHierarchy::Internals
   std::optional<std::vector<std::string>> ReportedOperations;
   gve::TransferSource Source;
   vtkTimeStamp SourceTime;
+  CropCache Crops; ///< under MPI: the output's cropped arrays
 };
 
 namespace
 {
 
-template<typename T>
-gve::ValueRange secondRangeOf(const gve::Grid& g, const T* values, bool gradient)
+/// The range of one array over this piece's counted voxels.
+gve::ValueRange arrayRange(const gve::Grid& grid, vtkDataArray* array)
 {
-  return gradient ? gve::gradientMagnitudeRange(g, values) : gve::fieldRange(g, values);
-}
-
-/// The x and y ranges over this piece's counted voxels, reduced over all
-/// ranks (y: the gradient magnitude of x, or the second array).
-void analysisRanges(const gve::Grid& grid, vtkDataArray* xArray, vtkDataArray* yFrom, bool gradient,
-  vtkMultiProcessController* controller, gve::ValueRange& xr, gve::ValueRange& yr)
-{
-  switch (xArray->GetDataType())
+  gve::ValueRange r;
+  switch (array->GetDataType())
   {
-    vtkTemplateMacro(
-      xr = gve::fieldRange(grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0))));
+    vtkTemplateMacro(r = gve::fieldRange(grid, static_cast<const VTK_TT*>(array->GetVoidPointer(0))));
   }
-  switch (yFrom->GetDataType())
-  {
-    vtkTemplateMacro(
-      yr = secondRangeOf(grid, static_cast<const VTK_TT*>(yFrom->GetVoidPointer(0)), gradient));
-  }
-  xr = reduceRange(controller, xr);
-  yr = reduceRange(controller, yr);
+  return r;
 }
 
 /// The grid the core reads: the piece's dimensions and spacing, with the
@@ -422,7 +411,12 @@ int vtkHistogramHierarchy::RequestInformation(
   // The histogram image always has the requested (clamped) bins.
   vtkInformation* histogramInfo = outputVector->GetInformationObject(HISTOGRAM_PORT);
   const int nx = gve::clampBins(this->NumberOfBins[0]), ny = gve::clampBins(this->NumberOfBins[1]);
-  const int histogramExtent[6] = { 0, nx - 1, 0, ny - 1, 0, 0 };
+  // Only rank 0 outputs ports 1-3. The other ranks announce an empty
+  // histogram, so that updating port 1 does not re-execute the filter there
+  // to fill an extent they leave empty (it did, on every update).
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const bool first = !controller || controller->GetLocalProcessId() == 0;
+  const int histogramExtent[6] = { 0, first ? nx - 1 : -1, 0, first ? ny - 1 : -1, 0, first ? 0 : -1 };
   histogramInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), histogramExtent, 6);
   histogramInfo->Remove(vtkDataObject::ORIGIN());
   histogramInfo->Remove(vtkDataObject::SPACING());
@@ -628,6 +622,9 @@ int vtkHistogramHierarchy::RequestData(
     // The previous labels are about to be replaced: let them go first, so a
     // re-analysis never holds the old arrays and the new ones at once.
     volume->Initialize();
+    // Stage timings: pvpython/pvbatch --verbosity=TRACE (or
+    // vtkLogger.SetStderrVerbosity) prints each scope's duration.
+    vtkLogScopeF(TRACE, "HistogramHierarchy: analysis");
     if (!this->Analyze(inputVector, input, arrays))
     {
       return 0;
@@ -635,18 +632,27 @@ int vtkHistogramHierarchy::RequestData(
     in.Key = key;
   }
 
+  vtkLogStartScope(TRACE, "HistogramHierarchy: explore");
   this->Explore(rank);
+  vtkLogEndScope("HistogramHierarchy: explore");
   this->UpdateProgress(0.92);
+  vtkLogStartScope(TRACE, "HistogramHierarchy: write volume");
   this->WriteVolume(input, volume, outputVector->GetInformationObject(VOLUME_PORT), stale);
-  if (distributed && arrays.Scalars && in.Tally.binned > 0)
+  vtkLogEndScope("HistogramHierarchy: write volume");
+  vtkDataArray* shownScalars = arrays.Scalars && !arrays.ScalarsName.empty()
+    ? volume->GetPointData()->GetArray(arrays.ScalarsName.c_str())
+    : nullptr;
+  if (distributed && shownScalars && in.Tally.binned > 0)
   {
     // Each rank's renderer maps the scalars over the array's range; give
-    // every rank the global one, so all ranks use the same transfer function.
+    // every rank the global one, so all ranks use the same transfer function
+    // (on the output's array: under MPI it is a cropped copy of the input's).
     const std::array<double, 2> xr{ { in.ScalarRange.min, in.ScalarRange.max } };
     std::vector<std::array<double, 2>> components(
-      static_cast<std::size_t>(arrays.Scalars->GetNumberOfComponents()), xr);
-    seedRanges(arrays.Scalars, components, xr);
+      static_cast<std::size_t>(shownScalars->GetNumberOfComponents()), xr);
+    seedRanges(shownScalars, components, xr);
   }
+  vtkLogStartScope(TRACE, "HistogramHierarchy: tables");
   this->UpdateTransferSource();
   fillSummaries(in, *in.Explored);
 
@@ -664,6 +670,7 @@ int vtkHistogramHierarchy::RequestData(
     fillHierarchy(joins, in.Analysis);
   }
   regions->GetFieldData()->AddArray(in.Errors);
+  vtkLogEndScope("HistogramHierarchy: tables");
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -758,16 +765,49 @@ bool vtkHistogramHierarchy::Analyze(
   vtkDataArray* yArray = y ? y.Get() : xArray;
   const bool gradient = this->SecondAxis == GRADIENT_MAGNITUDE;
 
-  // 1. Ranges, reduced over all ranks.
+  // The bin of every voxel (first, with the gradient, its magnitude), then
+  // (relabelled in place) its cell: owned here until it becomes the CellId
+  // array, so it can shrink to 16 bits in place.
+  in.HasAnalysis = false; // until this analysis completes (an abort leaves none)
+  this->ReleaseLabels();
+  const std::size_t voxelCount = grid.voxelCount();
+  std::unique_ptr<std::int32_t, void (*)(void*)> binBuffer(
+    static_cast<std::int32_t*>(gve::allocateLarge(voxelCount * 4)), std::free);
+  if (!binBuffer)
+  {
+    vtkErrorMacro("Not enough memory for the cell id of " << voxelCount << " voxels.");
+    return false;
+  }
+  std::int32_t* bins = binBuffer.get();
+
+  // 1. Ranges, reduced over all ranks (with the gradient: the pass that
+  // evaluates the stencil, once).
   gve::ValueRange xr, yr;
-  analysisRanges(grid, xArray, gradient ? xArray : yArray, gradient, controller, xr, yr);
+  vtkLogStartScope(TRACE, "ranges");
+  if (gradient)
+  {
+    gve::GradientRanges r;
+    switch (xArray->GetDataType())
+    {
+      vtkTemplateMacro(
+        r = gve::measureGradient(grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0)), bins));
+    }
+    xr = reduceRange(controller, r.x);
+    yr = reduceRange(controller, r.y);
+  }
+  else
+  {
+    xr = reduceRange(controller, arrayRange(grid, xArray));
+    yr = reduceRange(controller, arrayRange(grid, yArray));
+  }
+  vtkLogEndScope("ranges");
   this->UpdateProgress(0.2);
   if (this->GetAbortExecute())
   {
     return false;
   }
 
-  // 2. Bins of every voxel (in the future CellId array) and the counts.
+  // 2. Bins of every voxel and the counts.
   gve::Histogram2D& h = in.Histogram;
   const bool integerX = x ? isIntegerType(x->GetDataType()) : false;
   const bool integerY = !gradient && y ? isIntegerType(y->GetDataType()) : false;
@@ -780,45 +820,34 @@ bool vtkHistogramHierarchy::Analyze(
   }
   h.x = gve::AxisBinning::fromRange(xr.min, xr.max, gve::clampBins(requestedX), globalFlags[0] != 0);
   h.y = gve::AxisBinning::fromRange(yr.min, yr.max, gve::clampBins(requestedY), globalFlags[1] != 0);
-  // The bin of every voxel, then (relabelled in place) its cell: owned here
-  // until it becomes the CellId array, so it can shrink to 16 bits in place.
-  in.HasAnalysis = false; // until this analysis completes (an abort leaves none)
-  this->ReleaseLabels();
-  const std::size_t voxelCount = grid.voxelCount();
-  std::unique_ptr<std::int32_t, void (*)(void*)> binBuffer(
-    static_cast<std::int32_t*>(std::malloc(std::max<std::size_t>(1, voxelCount) * 4)), std::free);
-  if (!binBuffer)
-  {
-    vtkErrorMacro("Not enough memory for the cell id of " << voxelCount << " voxels.");
-    return false;
-  }
-  std::int32_t* bins = binBuffer.get();
   gve::VoxelTally tally;
-  switch (xArray->GetDataType())
-  {
-    vtkTemplateMacro(tally = gve::assignScalarBins(
-                       grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0)), h.x, bins));
-  }
-  this->UpdateProgress(0.4);
+  vtkLogStartScope(TRACE, "histogram");
   if (gradient)
   {
     // The y axis of the region transfer function: the same gradient as the
     // histogram's, stored in the same pass, 16 bits over the global range.
-    in.Gradient = vtkSmartPointer<vtkUnsignedShortArray>::New();
-    in.Gradient->SetName(GradientArrayName);
-    in.Gradient->SetNumberOfTuples(static_cast<vtkIdType>(grid.voxelCount()));
-    const gve::QuantizedGradient quantized{ grid.voxelCount() > 0 ? in.Gradient->GetPointer(0)
-                                                                  : nullptr,
-      yr.min, yr.max };
+    in.Gradient =
+      newLargeArray<vtkUnsignedShortArray>(GradientArrayName, 1, static_cast<vtkIdType>(voxelCount));
+    if (!in.Gradient)
+    {
+      vtkErrorMacro("Not enough memory for the gradient magnitude of " << voxelCount << " voxels.");
+      return false;
+    }
+    const gve::QuantizedGradient quantized{ in.Gradient->GetPointer(0), yr.min, yr.max };
     switch (xArray->GetDataType())
     {
-      vtkTemplateMacro(
-        tally += gve::addGradientAxis(grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0)),
-          h.y, h.nx(), bins, h.counts, quantized));
+      vtkTemplateMacro(tally = gve::binWithGradient(grid,
+                         static_cast<const VTK_TT*>(xArray->GetVoidPointer(0)), h.x, h.y, bins,
+                         h.counts, quantized));
     }
   }
   else
   {
+    switch (xArray->GetDataType())
+    {
+      vtkTemplateMacro(tally = gve::assignScalarBins(
+                         grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0)), h.x, bins));
+    }
     switch (yArray->GetDataType())
     {
       vtkTemplateMacro(
@@ -830,6 +859,7 @@ bool vtkHistogramHierarchy::Analyze(
   {
     reduceCounts(controller, h.counts, tally);
   }
+  vtkLogEndScope("histogram");
   in.Tally = tally;
   in.ScalarRange = xr;
   in.SecondRange = yr;
@@ -846,12 +876,16 @@ bool vtkHistogramHierarchy::Analyze(
   heightOptions.smoothingSigma = sigma;
   gve::WeightOptions weightOptions = this->HierarchyWeightOptions();
   in.Explored.reset();
+  vtkLogStartScope(TRACE, "cells and hierarchy");
   in.Analysis = gve::analyzeHistogram(h, heightOptions, weightOptions);
   in.NearestCell = gve::nearestCellOfBins(in.Analysis.segmentation.cellOfBin, h.nx(), h.ny());
+  vtkLogEndScope("cells and hierarchy");
   this->UpdateProgress(0.9);
+  vtkLogStartScope(TRACE, "cell ids");
   gve::relabelInPlace(bins, grid.voxelCount(), in.Analysis.segmentation.cellOfBin);
   in.CellIds = adoptCellIds(binBuffer.release(), voxelCount,
     in.Analysis.hierarchy.cellCount <= gve::MaximumCompactLabel + 1);
+  vtkLogEndScope("cell ids");
   if (!in.CellIds)
   {
     vtkErrorMacro("Not enough memory for the cell ids.");
@@ -1051,7 +1085,8 @@ void vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* volum
     volumeInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), updateExtent);
     if (!std::equal(updateExtent, updateExtent + 6, extent) && volume->GetNumberOfPoints() > 0)
     {
-      volume->Crop(updateExtent);
+      vtkLogScopeF(TRACE, "crop");
+      cropImage(volume, updateExtent, in.Crops);
     }
   }
   volume->GetFieldData()->AddArray(in.Errors);

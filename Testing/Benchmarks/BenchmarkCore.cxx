@@ -47,15 +47,17 @@ void benchmark(const std::string& name, const Grid& g, const T* values, int runs
     auto t = Clock::now();
     const auto total = Clock::now();
     Histogram2D h;
-    const auto xr = fieldRange(g, values);
-    const auto yr = gradientMagnitudeRange(g, values);
+    // The filter's one-pass gradient histogram: the stencil runs in the
+    // ranges pass, the histogram pass reads its stored magnitudes.
+    const auto ranges = measureGradient(g, values, cells.data());
+    const auto& xr = ranges.x;
+    const auto& yr = ranges.y;
     times["ranges"].push_back(millisecondsSince(t));
 
     t = Clock::now();
     h.x = AxisBinning::fromRange(xr.min, xr.max, 256, std::is_integral_v<T>);
     h.y = AxisBinning::fromRange(yr.min, yr.max, 256, false);
-    assignScalarBins(g, values, h.x, cells.data());
-    addGradientAxis(g, values, h.y, h.nx(), cells.data(), h.counts);
+    binWithGradient(g, values, h.x, h.y, cells.data(), h.counts);
     times["histogram"].push_back(millisecondsSince(t));
 
     t = Clock::now();

@@ -1,10 +1,20 @@
-"""Filter-level timings in ParaView (median of several runs):
+"""Filter-level timings in ParaView, medians of several runs, with numpy's
+gradient + 2D histogram timed in the same process as the peer:
 
-    xvfb-run -a scripts/gve-launch pvbatch Testing/Benchmarks/benchmark_filter.py [RUNS]
+    xvfb-run -a scripts/gve-launch pvbatch Testing/Benchmarks/benchmark_filter.py [RUNS] [SIZES]
 
-For each volume: the first update (histogram, cells, hierarchy, labels),
-an update after one more operation (relabel only), ParaView's data
-information after it, and the render of the changed volume."""
+SIZES is a comma list of synthetic cube edges (default 64,128,256,512).
+For each volume (synthetic uint8 cubes, then the real volumes found in
+GVE_DATA_DIR or ../shared/data, and Debian's Cranium):
+  first     the first UpdatePipeline (ranges, histogram, cells, hierarchy, labels)
+  op 1      the update after the first operation
+  op med    the median update over five further operations
+  render    a render after an operation (shaded region transfer function)
+  peak      peak resident memory the filter added beyond the loaded input,
+            in bytes per voxel (VmHWM, reset before each run)
+  numpy     np.gradient + np.histogram2d(256 x 256) on the same values
+  ratio     first / numpy
+Prints a Markdown table (the README's)."""
 import os
 import statistics
 import sys
@@ -18,64 +28,123 @@ LoadPlugin(os.environ["GVE_PLUGIN"], remote=False, ns=globals())
 import graph_volume_explorer as gve
 
 RUNS = int(sys.argv[1]) if len(sys.argv) > 1 else 5
+SIZES = [int(s) for s in sys.argv[2].split(",")] if len(sys.argv) > 2 else [64, 128, 256, 512]
 shared = os.environ.get("GVE_DATA_DIR", os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared", "data"))
 
 
-def synthetic(n):
+def synthetic(n, directory):
+    """Three nested noisy shells, uint8, written as NRRD + raw."""
     rng = numpy.random.default_rng(1)
-    z, y, x = numpy.ogrid[0:n, 0:n, 0:n]
+    v = numpy.empty((n, n, n), numpy.uint8)
     c = (n - 1) / 2.0
-    r = numpy.sqrt((x - c) ** 2 + (y - c) ** 2 + (z - c) ** 2) / n
-    v = numpy.where(r < 0.12, 200.0, numpy.where(r < 0.30, 60.0, numpy.where(r < 0.42, 90.0, 20.0)))
-    v = numpy.clip(v + rng.normal(0.0, 6.0, v.shape), 0, 255).astype(numpy.uint8)
-    d = tempfile.mkdtemp(prefix="gve-bench-")
-    v.tofile(os.path.join(d, "v.raw"))
-    with open(os.path.join(d, "v.nhdr"), "w") as f:
-        f.write("NRRD0004\ntype: uint8\ndimension: 3\nsizes: %d %d %d\nendian: little\nencoding: raw\ndata file: v.raw\n" % (n, n, n))
-    return os.path.join(d, "v.nhdr")
+    y, x = numpy.ogrid[0:n, 0:n]
+    for z in range(n):  # slice by slice: 512^3 in float64 at once is 1 GiB
+        r = numpy.sqrt((x - c) ** 2 + (y - c) ** 2 + (z - c) ** 2) / n
+        s = numpy.where(r < 0.12, 200.0, numpy.where(r < 0.30, 60.0, numpy.where(r < 0.42, 90.0, 20.0)))
+        v[z] = numpy.clip(s + rng.normal(0.0, 6.0, s.shape), 0, 255).astype(numpy.uint8)
+    path = os.path.join(directory, "cube%d.nhdr" % n)
+    v.tofile(path[:-5] + ".raw")
+    with open(path, "w") as f:
+        f.write("NRRD0004\ntype: uint8\ndimension: 3\nsizes: %d %d %d\nendian: little\n"
+                "encoding: raw\ndata file: cube%d.raw\n" % (n, n, n, n))
+    return path
 
 
-volumes = [("synthetic 256^3 uint8", synthetic(256))]
-for name in ("engine_ct.mha", "headsq_ct.mha", "walnut_ct.mha", "chris_t1_mr.mha"):
-    if os.path.exists(os.path.join(shared, name)):
-        volumes.append((name, os.path.join(shared, name)))
-cranium = "/usr/share/doc/invesalius-examples/examples/Cranium.inv3"
-if os.path.exists(cranium):
-    volumes.append(("Cranium.inv3 (int16)", cranium))
+def peak_kib():
+    for line in open("/proc/self/status"):
+        if line.startswith("VmHWM:"):
+            return int(line.split()[1])
+    return 0
 
-view = CreateView("RenderView")
-view.ViewSize = [800, 800]
-print("median of %d runs; pvbatch, Debian ParaView 5.11 (Debug build), plugin Release" % RUNS)
-print("%-24s %10s %10s %12s %10s %10s" % ("volume", "voxels", "first (s)", "op update", "data info", "render"))
-for label, path in volumes:
-    first, update, info, render = [], [], [], []
-    for run in range(RUNS):
+
+def reset_peak():
+    with open("/proc/self/clear_refs", "w") as f:
+        f.write("5")
+
+
+def current_kib():
+    for line in open("/proc/self/status"):
+        if line.startswith("VmRSS:"):
+            return int(line.split()[1])
+    return 0
+
+
+def numpy_peer(reader, name):
+    from paraview import servermanager as sm
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    data = sm.Fetch(reader)
+    dims = data.GetDimensions()
+    values = vtk_to_numpy(data.GetPointData().GetArray(name)).reshape(dims[2], dims[1], dims[0])
+    t = time.perf_counter()
+    f = values.astype(numpy.float32)
+    g = numpy.gradient(f)
+    m = numpy.sqrt(g[0] ** 2 + g[1] ** 2 + g[2] ** 2)
+    numpy.histogram2d(f.ravel(), m.ravel(), bins=256)
+    return time.perf_counter() - t
+
+
+def measure(label, path, view, runs):
+    first, op1, ops, render, peak, peer = [], [], [], [], [], []
+    voxels = 0
+    for run in range(runs):
         reader = OpenDataFile(path)
         reader.UpdatePipeline()
+        voxels = reader.GetDataInformation().GetNumberOfPoints()
+        reset_peak()
+        base = current_kib()
         h = HistogramHierarchy(Input=reader)
         t = time.perf_counter()
         h.UpdatePipeline()
         first.append(time.perf_counter() - t)
-        display = gve.show_regions(h, view)
-        view.ResetCamera()
-        Render(view)
         regions = [r["RegionId"] for r in gve.region_table(h)]
-        ops = []
-        for step in range(3):
-            ops = ops + ["delete %d" % regions[step % len(regions)]] if step % 2 == 0 else ops[:-1]
-            gve.set_operations(h, ops)
+        times = []
+        for step in range(6):
+            gve.set_operations(h, ["delete %d" % regions[step % len(regions)]] if step % 2 == 0 else [])
             t = time.perf_counter()
             h.UpdatePipeline()
-            update.append(time.perf_counter() - t)
-            t = time.perf_counter()
-            h.GetDataInformation(0).GetNumberOfPoints()
-            info.append(time.perf_counter() - t)
+            times.append(time.perf_counter() - t)
+        op1.append(times[0])
+        ops.append(statistics.median(times[1:]))
+        peak.append((peak_kib() - base) * 1024.0 / max(1, voxels))
+        if view is not None:
+            gve.show_regions(h, view)
+            view.ResetCamera()
+            Render(view)
+            gve.set_operations(h, ["delete %d" % regions[0]])
             t = time.perf_counter()
             Render(view)
             render.append(time.perf_counter() - t)
-        voxels = h.GetDataInformation(0).GetNumberOfPoints()
-        Hide(h, view)
+            Hide(h, view)
+        name = gve.scalars_name(h)
         Delete(h)
+        if run < min(runs, 3) and voxels <= 64 * 1024 * 1024:
+            peer.append(numpy_peer(reader, name))
         Delete(reader)
-    ms = lambda v: "%8.1f ms" % (1000 * statistics.median(v))
-    print("%-24s %10d %10.3f %12s %10s %10s" % (label, voxels, statistics.median(first), ms(update), ms(info), ms(render)))
+    med = statistics.median
+    row = "| %s | %d | %.3f s | %.1f ms | %.1f ms | %s | %.2f B | %s | %s |" % (
+        label, voxels, med(first), 1e3 * med(op1), 1e3 * med(ops),
+        "%.2f s" % med(render) if render else "-", med(peak),
+        "%.3f s" % med(peer) if peer else "-", "%.2f" % (med(first) / med(peer)) if peer else "-")
+    print(row, flush=True)
+
+
+def main():
+    view = None
+    if os.environ.get("DISPLAY"):
+        view = CreateView("RenderView")
+        view.ViewSize = [800, 800]
+    print("medians of %d runs (numpy: of up to 3); pvbatch, Debian ParaView 5.11 (-O0), plugin Release" % RUNS)
+    print("| volume | voxels | first update | first op | median op | render after op | peak beyond input | numpy peer | first / numpy |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    directory = tempfile.mkdtemp(prefix="gve-bench-")
+    for n in SIZES:
+        measure("cube %d^3 uint8" % n, synthetic(n, directory), view, RUNS if n < 512 else max(1, min(RUNS, 3)))
+    for name in ("engine_ct.nhdr", "headsq_ct.nhdr", "walnut_ct.mha", "chris_t1_mr.mha"):
+        if os.path.exists(os.path.join(shared, name)):
+            measure(name, os.path.join(shared, name), view, RUNS)
+    cranium = "/usr/share/doc/invesalius-examples/examples/Cranium.inv3"
+    if os.path.exists(cranium):
+        measure("Cranium.inv3 (int16)", cranium, view, RUNS)
+
+
+main()

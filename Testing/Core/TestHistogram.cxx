@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Histogram.h"
+#include "TwoPassGradient.h"
 
 #include <gtest/gtest.h>
 
@@ -34,7 +35,7 @@ TEST(Histogram, GradientOfLinearFieldIsExactEverywhereInPhysicalUnits)
   g.dims = { 7, 5, 4 };
   g.spacing = { 0.5, 2.0, 1.5 };
   const auto v = linearField<double>(g, 2.0, -3.0, 0.5);
-  const auto r = gradientMagnitudeRange(g, v.data());
+  const auto r = reference::gradientMagnitudeRange(g, v.data());
   const double expected = std::sqrt(4.0 + 9.0 + 0.25);
   EXPECT_NEAR(r.min, expected, 1e-12); // borders (one-sided) included
   EXPECT_NEAR(r.max, expected, 1e-12);
@@ -46,7 +47,7 @@ TEST(Histogram, GradientOfTwoDimensionalImageIgnoresFlatAxis)
   g.dims = { 6, 9, 1 };
   g.spacing = { 1.0, 0.25, 7.0 };
   const auto v = linearField<float>(g, 1.0, 4.0, 0.0);
-  const auto r = gradientMagnitudeRange(g, v.data());
+  const auto r = reference::gradientMagnitudeRange(g, v.data());
   EXPECT_NEAR(r.min, std::sqrt(17.0), 1e-5);
   EXPECT_NEAR(r.max, std::sqrt(17.0), 1e-5);
 }
@@ -60,8 +61,9 @@ TEST(Histogram, QuadraticGradientUsesCentralDifferences)
   Histogram2D h;
   h.x = AxisBinning::fromRange(0, 16, 4, false);
   h.y = AxisBinning::fromRange(0, 8, 8, false);
-  assignScalarBins(g, v.data(), h.x, bins.data());
-  addGradientAxis(g, v.data(), h.y, h.nx(), bins.data(), h.counts);
+  const GradientRanges measured = measureGradient(g, v.data(), bins.data());
+  EXPECT_EQ(measured.y.max, 7.0);
+  binWithGradient(g, v.data(), h.x, h.y, bins.data(), h.counts);
   // Gradients: one-sided 1 at x=0, central 2, 4, 6, one-sided 7 at x=4.
   const int expectedY[5] = { 1, 2, 4, 6, 7 };
   for (int i = 0; i < 5; ++i)
@@ -92,7 +94,7 @@ TEST(Histogram, NonFiniteAndExcludedVoxelsAreCountedNotBinned)
   EXPECT_EQ(bins[10], -1);
   EXPECT_EQ(bins[0], -1);
   // Neighbours of the NaN keep a finite, correct gradient (one-sided).
-  const auto r = gradientMagnitudeRange(g, v.data());
+  const auto r = reference::gradientMagnitudeRange(g, v.data());
   EXPECT_NEAR(r.max, std::sqrt(2.0), 1e-6);
 }
 
@@ -190,4 +192,97 @@ TEST(Histogram, UncountedVoxelsAreBinnedButNotCounted)
   EXPECT_EQ(h.nx(), 5);   // the ghost's 250 does not widen the range
   EXPECT_EQ(bins[5], -1); // outside the counted range: no bin
   EXPECT_GE(bins[4], 0);
+}
+
+namespace
+{
+
+/// The one-pass histogram against the two-pass definition: same ranges,
+/// same bin for every voxel, same counts and tally.
+template<typename T>
+void expectOnePassEqualsDefinition(const Grid& g, const std::vector<T>& v, int binsX, int binsY)
+{
+  std::vector<std::int32_t> expected(g.voxelCount()), actual(g.voxelCount());
+  VoxelTally te, ta;
+  const Histogram2D he = reference::gradientHistogram(g, v.data(), binsX, binsY, expected.data(), te);
+  HistogramOptions o;
+  o.binsX = binsX;
+  o.binsY = binsY;
+  const Histogram2D ha = buildHistogram<T>(g, v.data(), nullptr, o, actual.data(), ta);
+  EXPECT_EQ(ha.y.origin, he.y.origin);
+  EXPECT_EQ(ha.y.width, he.y.width);
+  EXPECT_EQ(ha.x.origin, he.x.origin);
+  EXPECT_EQ(ha.counts, he.counts);
+  EXPECT_EQ(ta.binned, te.binned);
+  EXPECT_EQ(ta.nonFinite, te.nonFinite);
+  EXPECT_EQ(ta.excluded, te.excluded);
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < expected.size(); ++i)
+  {
+    differing += expected[i] != actual[i];
+  }
+  EXPECT_EQ(differing, 0u);
+}
+
+std::uint64_t lcg(std::uint64_t& s)
+{
+  s = s * 6364136223846793005ULL + 1442695040888963407ULL;
+  return s >> 33;
+}
+
+} // namespace
+
+TEST(Histogram, OnePassGradientEqualsTheDefinitionOnNoisyIntegerVolumes)
+{
+  Grid g;
+  g.dims = { 23, 17, 11 };
+  std::uint64_t seed = 5;
+  std::vector<std::uint8_t> u8(g.voxelCount());
+  for (auto& x : u8)
+  {
+    x = static_cast<std::uint8_t>(lcg(seed) % 256);
+  }
+  expectOnePassEqualsDefinition(g, u8, 256, 256);
+  expectOnePassEqualsDefinition(g, u8, 64, 1000);
+  g.spacing = { 0.3, 1.7, 2.5 };
+  std::vector<std::int16_t> s16(g.voxelCount());
+  for (auto& x : s16)
+  {
+    x = static_cast<std::int16_t>(static_cast<int>(lcg(seed) % 4096) - 1024);
+  }
+  expectOnePassEqualsDefinition(g, s16, 256, 256);
+}
+
+TEST(Histogram, OnePassGradientResolvesMagnitudesOnBinEdgesExactly)
+{
+  // Gradients 0, 1, ..., 8 over 8 bins: every magnitude lies on an edge,
+  // where a float-rounded value could fall either side.
+  Grid g;
+  g.dims = { 10, 1, 1 };
+  std::vector<double> v(10);
+  for (int i = 0; i < 10; ++i)
+  {
+    v[i] = 0.5 * i * (i - 1); // central differences i - 0.5 ... one-sided ends
+  }
+  expectOnePassEqualsDefinition(g, v, 4, 8);
+  std::vector<std::uint8_t> steps = { 0, 0, 2, 4, 8, 12, 18, 24, 32, 40 };
+  expectOnePassEqualsDefinition(g, steps, 5, 7);
+  // Magnitudes that a float cannot carry: tiny, huge, NaN and masked.
+  std::vector<double> tiny(10), huge(10);
+  for (int i = 0; i < 10; ++i)
+  {
+    tiny[i] = 1e-40 * i * i;
+    huge[i] = 1e35 * i * i;
+  }
+  expectOnePassEqualsDefinition(g, tiny, 3, 5);
+  expectOnePassEqualsDefinition(g, huge, 3, 5);
+  Grid masked = g;
+  std::vector<std::uint8_t> excluded(10, 0), uncounted(10, 0);
+  excluded[3] = uncounted[7] = 1;
+  masked.excluded = excluded.data();
+  masked.uncounted = uncounted.data();
+  huge[5] = std::numeric_limits<double>::quiet_NaN();
+  expectOnePassEqualsDefinition(masked, huge, 3, 5);
+  std::vector<float> floats = { 1, 2, std::numeric_limits<float>::infinity(), 4, 5, 6, 7, 8, 9, 10 };
+  expectOnePassEqualsDefinition(masked, floats, 4, 4);
 }

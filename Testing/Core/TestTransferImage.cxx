@@ -140,8 +140,10 @@ TEST(TransferImage, QuantisedGradientSpansTheRange)
   std::int32_t bins[5] = { 0, 0, 0, 0, 0 };
   std::vector<std::uint64_t> counts;
   std::uint16_t q[5] = {};
-  const AxisBinning y = AxisBinning::fromRange(1.0, 4.0, 4, false);
-  addGradientAxis(g, values, y, 1, bins, counts, QuantizedGradient{ q, 1.0, 4.0 });
+  const GradientRanges r = measureGradient(g, values, bins);
+  const AxisBinning x = AxisBinning::fromRange(r.x.min, r.x.max, 1, false);
+  const AxisBinning y = AxisBinning::fromRange(r.y.min, r.y.max, 4, false);
+  binWithGradient(g, values, x, y, bins, counts, QuantizedGradient{ q, r.y.min, r.y.max });
   // central differences: 1, 1.5, 2.5, 3.5, 4 (one-sided at the ends)
   EXPECT_EQ(q[0], 0);
   EXPECT_EQ(q[4], 65535);
