@@ -21,8 +21,17 @@ def fetch(hierarchy, port):
     return servermanager.Fetch(hierarchy, 0, idx=port)
 
 
+#: The Regions table's statistics columns (filled on the rows of current
+#: regions): voxels x spacing cubed; the scalar's minimum, maximum, mean,
+#: standard deviation (population) and median; index and world bounds
+#: (xmin, xmax, ymin, ymax, zmin, zmax) and the world centroid.
+STATISTICS_COLUMNS = ("Volume", "Minimum", "Maximum", "Mean", "StandardDeviation", "Median",
+                      "IndexBounds", "Bounds", "Centroid")
+
+
 def region_table(hierarchy):
-    """The current regions as a list of dicts (active rows of the Regions table)."""
+    """The current regions as a list of dicts (active rows of the Regions
+    table), with their statistics (STATISTICS_COLUMNS)."""
     table = fetch(hierarchy, REGIONS_PORT)
     columns = {}
     for i in range(table.GetNumberOfColumns()):
@@ -39,6 +48,10 @@ def region_table(hierarchy):
             "VoxelCount": columns["VoxelCount"].GetValue(r),
             "MaxValue": tuple(columns["MaxValue"].GetTuple2(r)),
         })
+        for name in STATISTICS_COLUMNS:
+            column = columns[name]
+            n = column.GetNumberOfComponents()
+            rows[-1][name] = column.GetValue(r) if n == 1 else tuple(column.GetTuple(r))
     return rows
 
 

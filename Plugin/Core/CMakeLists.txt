@@ -13,6 +13,7 @@ add_library(GraphVolumeExplorerCore STATIC
   Operation.cxx
   Palette.cxx
   Parallel.cxx
+  RegionStatistics.cxx
   Segmentation.cxx
   Suggestion.cxx
   TransferImage.cxx

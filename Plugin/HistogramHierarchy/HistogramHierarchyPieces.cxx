@@ -176,6 +176,42 @@ void reduceCounts(
   tally.outOfRange = gt[3];
 }
 
+void reduceMoments(vtkMultiProcessController* controller, std::vector<CellMoments>& moments)
+{
+  const std::size_t n = moments.size();
+  std::vector<double> sums(6 * n), lows(4 * n), highs(4 * n);
+  for (std::size_t c = 0; c < n; ++c)
+  {
+    const CellMoments& m = moments[c];
+    const double s[6] = { m.count, m.sum, m.sumSquares, m.indexSum[0], m.indexSum[1], m.indexSum[2] };
+    const double lo[4] = { m.min, m.indexLow[0], m.indexLow[1], m.indexLow[2] };
+    const double hi[4] = { m.max, m.indexHigh[0], m.indexHigh[1], m.indexHigh[2] };
+    std::copy(s, s + 6, sums.begin() + 6 * c);
+    std::copy(lo, lo + 4, lows.begin() + 4 * c);
+    std::copy(hi, hi + 4, highs.begin() + 4 * c);
+  }
+  std::vector<double> sumsAll(sums.size()), lowsAll(lows.size()), highsAll(highs.size());
+  const vtkIdType ns = static_cast<vtkIdType>(sums.size()), nb = static_cast<vtkIdType>(lows.size());
+  controller->AllReduce(sums.data(), sumsAll.data(), ns, vtkCommunicator::SUM_OP);
+  controller->AllReduce(lows.data(), lowsAll.data(), nb, vtkCommunicator::MIN_OP);
+  controller->AllReduce(highs.data(), highsAll.data(), nb, vtkCommunicator::MAX_OP);
+  for (std::size_t c = 0; c < n; ++c)
+  {
+    CellMoments& m = moments[c];
+    m.count = sumsAll[6 * c];
+    m.sum = sumsAll[6 * c + 1];
+    m.sumSquares = sumsAll[6 * c + 2];
+    m.min = lowsAll[4 * c];
+    m.max = highsAll[4 * c];
+    for (int a = 0; a < 3; ++a)
+    {
+      m.indexSum[a] = sumsAll[6 * c + 3 + a];
+      m.indexLow[a] = lowsAll[4 * c + 1 + a];
+      m.indexHigh[a] = highsAll[4 * c + 1 + a];
+    }
+  }
+}
+
 namespace
 {
 

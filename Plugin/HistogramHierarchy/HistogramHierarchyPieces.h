@@ -3,6 +3,7 @@
 // (private to the module).
 #pragma once
 
+#include "RegionStatistics.h"
 #include "Volume.h"
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
@@ -39,6 +40,9 @@ std::vector<std::uint8_t> uncountedVoxels(
 
 /// Voxels marked hidden in the ghost array (empty when none is given).
 std::vector<std::uint8_t> hiddenVoxels(vtkDataArray* ghosts);
+
+/// Merges the per-cell moments of all ranks (sums add, bounds reduce).
+void reduceMoments(vtkMultiProcessController* controller, std::vector<CellMoments>& moments);
 
 /// Sums the histogram counts and the voxel tally over all ranks.
 void reduceCounts(

@@ -8,11 +8,13 @@
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
+#include "vtkMatrix3x3.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <initializer_list>
@@ -32,6 +34,76 @@ vtkSmartPointer<ArrayT> column(const char* name, vtkIdType rows, int components 
   a->SetNumberOfComponents(components);
   a->SetNumberOfTuples(rows);
   return a;
+}
+
+/// The statistics columns of fillRegions.
+void addStatisticsColumns(vtkTable* table, const gve::Histogram2D& h, const gve::Analysis& a,
+  const gve::Exploration& e, const StatisticsSource& source)
+{
+  const vtkIdType n = static_cast<vtkIdType>(a.segmentation.cells.size());
+  auto volume = column<vtkDoubleArray>("Volume", n);
+  auto minimum = column<vtkDoubleArray>("Minimum", n);
+  auto maximum = column<vtkDoubleArray>("Maximum", n);
+  auto mean = column<vtkDoubleArray>("Mean", n);
+  auto deviation = column<vtkDoubleArray>("StandardDeviation", n);
+  auto median = column<vtkDoubleArray>("Median", n);
+  auto indexBounds = column<vtkIntArray>("IndexBounds", n, 6);
+  auto bounds = column<vtkDoubleArray>("Bounds", n, 6);
+  auto centroid = column<vtkDoubleArray>("Centroid", n, 3);
+  for (vtkDoubleArray* col : { volume.Get(), minimum.Get(), maximum.Get(), mean.Get(),
+         deviation.Get(), median.Get(), bounds.Get(), centroid.Get() })
+  {
+    col->Fill(NAN);
+  }
+  indexBounds->Fill(0);
+  const auto& g = source.geometry;
+  const double voxelVolume = std::abs(g.spacing[0] * g.spacing[1] * g.spacing[2]);
+  const auto regions = e.regions();
+  const auto stats = currentRegionStatistics(h, a, e, source);
+  for (std::size_t i = 0; i < regions.size(); ++i)
+  {
+    const vtkIdType row = regions[i];
+    const RegionStatistics& s = stats[i];
+    volume->SetValue(row, static_cast<double>(s.voxels) * voxelVolume);
+    minimum->SetValue(row, s.min);
+    maximum->SetValue(row, s.max);
+    mean->SetValue(row, s.mean);
+    deviation->SetValue(row, s.standardDeviation);
+    median->SetValue(row, s.median);
+    if (s.voxels == 0)
+    {
+      continue;
+    }
+    for (int c = 0; c < 6; ++c)
+    {
+      indexBounds->SetTypedComponent(row, c, s.indexBounds[c]);
+    }
+    // World bounds: the box around the index box's eight corners.
+    std::array<double, 6> box{ { INFINITY, -INFINITY, INFINITY, -INFINITY, INFINITY, -INFINITY } };
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const std::array<double, 3> index{ { static_cast<double>(s.indexBounds[(corner & 1) ? 1 : 0]),
+        static_cast<double>(s.indexBounds[(corner & 2) ? 3 : 2]),
+        static_cast<double>(s.indexBounds[(corner & 4) ? 5 : 4]) } };
+      const auto p = g.point(index);
+      for (int d = 0; d < 3; ++d)
+      {
+        box[2 * d] = std::min(box[2 * d], p[d]);
+        box[2 * d + 1] = std::max(box[2 * d + 1], p[d]);
+      }
+    }
+    for (int c = 0; c < 6; ++c)
+    {
+      bounds->SetTypedComponent(row, c, box[c]);
+    }
+    const auto p = g.point(s.centroidIndex);
+    centroid->SetTuple3(row, p[0], p[1], p[2]);
+  }
+  for (vtkAbstractArray* col : std::initializer_list<vtkAbstractArray*>{ volume, minimum, maximum,
+         mean, deviation, median, indexBounds, bounds, centroid })
+  {
+    table->AddColumn(col);
+  }
 }
 
 } // namespace
@@ -99,8 +171,48 @@ void fillHistogram(vtkImageData* image, const int outputBins[2], const Histogram
   pd->SetActiveScalars("Height");
 }
 
+ImageGeometry ImageGeometry::Of(vtkImageData* image)
+{
+  ImageGeometry g;
+  image->GetOrigin(g.origin.data());
+  image->GetSpacing(g.spacing.data());
+  const double* d = image->GetDirectionMatrix()->GetData();
+  std::copy(d, d + 9, g.direction.begin());
+  return g;
+}
+
+std::array<double, 3> ImageGeometry::point(const std::array<double, 3>& index) const
+{
+  std::array<double, 3> p = origin;
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      p[r] += direction[3 * r + c] * index[c] * spacing[c];
+    }
+  }
+  return p;
+}
+
+std::vector<RegionStatistics> currentRegionStatistics(
+  const Histogram2D& h, const Analysis& a, const Exploration& e, const StatisticsSource& source)
+{
+  std::vector<RegionStatistics> out;
+  const std::size_t cells = a.segmentation.cells.size();
+  std::vector<std::uint8_t> inRegion(cells, 0);
+  for (const std::int32_t r : e.regions())
+  {
+    for (std::size_t c = 0; c < cells; ++c)
+    {
+      inRegion[c] = e.regionOfCell()[c] == r;
+    }
+    out.push_back(regionStatistics(source.moments, inRegion, source.shift, h, a.segmentation.cellOfBin));
+  }
+  return out;
+}
+
 void fillRegions(vtkTable* table, const gve::Histogram2D& h, const gve::Analysis& a,
-  const gve::Exploration& e, const gve::VoxelTally& tally)
+  const gve::Exploration& e, const gve::VoxelTally& tally, const StatisticsSource& statistics)
 {
   const auto& cells = a.segmentation.cells;
   const vtkIdType n = static_cast<vtkIdType>(cells.size());
@@ -144,6 +256,7 @@ void fillRegions(vtkTable* table, const gve::Histogram2D& h, const gve::Analysis
   {
     table->AddColumn(col);
   }
+  addStatisticsColumns(table, h, a, e, statistics);
   vtkNew<vtkIdTypeArray> counts;
   counts->SetName("VoxelTally");
   counts->SetNumberOfComponents(4);

@@ -5,6 +5,10 @@
 #include "Analysis.h"
 #include "Exploration.h"
 #include "Histogram.h"
+#include "RegionStatistics.h"
+
+#include <array>
+#include <vector>
 
 class vtkImageData;
 class vtkTable;
@@ -20,9 +24,38 @@ namespace vtkhelpers
 void fillHistogram(vtkImageData* image, const int outputBins[2], const Histogram2D& h,
   const Analysis& a, const Exploration& e);
 
-/// One row per cell: its region, visibility, colour, opacity, voxels, peak.
+/// Where the voxels are in space: index (i, j, k) lies at
+/// origin + direction * (index * spacing), as vtkImageData places it.
+struct ImageGeometry
+{
+  std::array<double, 3> origin{ { 0, 0, 0 } };
+  std::array<double, 3> spacing{ { 1, 1, 1 } };
+  std::array<double, 9> direction{ { 1, 0, 0, 0, 1, 0, 0, 0, 1 } };
+
+  static ImageGeometry Of(vtkImageData* image);
+  std::array<double, 3> point(const std::array<double, 3>& index) const;
+};
+
+/// What fillRegions needs for the statistics columns: the cells' moments
+/// (reduced over ranks) and the image's geometry.
+struct StatisticsSource
+{
+  std::vector<CellMoments> moments;
+  double shift = 0.0;
+  ImageGeometry geometry;
+};
+
+/// One row per cell: its region, visibility, colour, opacity, voxels, peak;
+/// on the rows of current regions (Active) also the region's statistics:
+/// Volume (voxels x spacing cubed), Minimum, Maximum, Mean,
+/// StandardDeviation, Median of the scalar, IndexBounds, Bounds (world),
+/// Centroid (world). Other rows hold NaN there.
 void fillRegions(vtkTable* table, const Histogram2D& h, const Analysis& a, const Exploration& e,
-  const VoxelTally& tally);
+  const VoxelTally& tally, const StatisticsSource& statistics);
+
+/// The statistics of every current region (rank 0's tables and the dock).
+std::vector<RegionStatistics> currentRegionStatistics(
+  const Histogram2D& h, const Analysis& a, const Exploration& e, const StatisticsSource& source);
 
 /// The joins in order, with their weights.
 void fillHierarchy(vtkTable* table, const Analysis& a);

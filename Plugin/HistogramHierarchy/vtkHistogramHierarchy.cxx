@@ -120,6 +120,7 @@ struct vtkHistogramHierarchy::Internals
   gve::TransferSource Source;
   vtkTimeStamp SourceTime;
   CropCache Crops; ///< under MPI: the output's cropped arrays
+  StatisticsSource Statistics; ///< per cell, reduced over ranks
 };
 
 namespace
@@ -666,7 +667,7 @@ int vtkHistogramHierarchy::RequestData(
     const int outputBins[2] = { gve::clampBins(this->NumberOfBins[0]),
       gve::clampBins(this->NumberOfBins[1]) };
     fillHistogram(histogram, outputBins, in.Histogram, in.Analysis, *in.Explored);
-    fillRegions(regions, in.Histogram, in.Analysis, *in.Explored, in.Tally);
+    fillRegions(regions, in.Histogram, in.Analysis, *in.Explored, in.Tally, in.Statistics);
     fillHierarchy(joins, in.Analysis);
   }
   regions->GetFieldData()->AddArray(in.Errors);
@@ -886,6 +887,9 @@ bool vtkHistogramHierarchy::Analyze(
   in.CellIds = adoptCellIds(binBuffer.release(), voxelCount,
     in.Analysis.hierarchy.cellCount <= gve::MaximumCompactLabel + 1);
   vtkLogEndScope("cell ids");
+  vtkLogStartScope(TRACE, "cell statistics");
+  this->MeasureCells(input, grid, xArray);
+  vtkLogEndScope("cell statistics");
   if (!in.CellIds)
   {
     vtkErrorMacro("Not enough memory for the cell ids.");
@@ -909,6 +913,43 @@ bool vtkHistogramHierarchy::Analyze(
   in.AnalysisComputed.Modified();
   in.ReportedOperations.reset();
   return true;
+}
+
+//------------------------------------------------------------------------------
+/// The sums behind the region statistics, per cell, over this piece's
+/// counted voxels, then reduced over all ranks: regions merge their cells'
+/// at every update without another pass over the voxels.
+void vtkHistogramHierarchy::MeasureCells(
+  vtkImageData* input, const gve::Grid& grid, vtkDataArray* values)
+{
+  Internals& in = *this->Internal;
+  StatisticsSource& st = in.Statistics;
+  const std::size_t cellCount = static_cast<std::size_t>(in.Analysis.hierarchy.cellCount);
+  st.shift = in.ScalarRange.valid ? 0.5 * (in.ScalarRange.min + in.ScalarRange.max) : 0.0;
+  st.geometry = ImageGeometry::Of(input);
+  int extent[6];
+  input->GetExtent(extent);
+  const std::array<int, 3> origin{ { extent[0], extent[2], extent[4] } };
+  const bool empty = grid.voxelCount() == 0 || values->GetNumberOfTuples() == 0;
+  st.moments.assign(cellCount, gve::CellMoments());
+  if (!empty)
+  {
+    auto* shortCells = vtkShortArray::SafeDownCast(in.CellIds);
+    auto* intCells = vtkIntArray::SafeDownCast(in.CellIds);
+    switch (values->GetDataType())
+    {
+      vtkTemplateMacro(
+        const auto* v = static_cast<const VTK_TT*>(values->GetVoidPointer(0));
+        st.moments = shortCells
+          ? gve::cellMoments(grid, v, shortCells->GetPointer(0), cellCount, origin, st.shift)
+          : gve::cellMoments(grid, v, intCells->GetPointer(0), cellCount, origin, st.shift));
+    }
+  }
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (controller && controller->GetNumberOfProcesses() > 1)
+  {
+    reduceMoments(controller, st.moments);
+  }
 }
 
 //------------------------------------------------------------------------------

@@ -32,6 +32,7 @@
 namespace gve
 {
 class Exploration;
+struct Grid;
 struct TransferSource;
 struct WeightOptions;
 }
@@ -231,6 +232,7 @@ private:
   double CheckedAnalysisProperties(const Arrays& arrays);
   void ReleaseLabels();
   void Explore(int rank);
+  void MeasureCells(vtkImageData* input, const gve::Grid& grid, vtkDataArray* values);
   void WriteVolume(
     vtkImageData* input, vtkImageData* volume, vtkInformation* volumeInfo, bool analysed);
   void UpdateTransferSource();

@@ -96,7 +96,8 @@ def measure(label, path, view, runs):
         t = time.perf_counter()
         h.UpdatePipeline()
         first.append(time.perf_counter() - t)
-        regions = [r["RegionId"] for r in gve.region_table(h)]
+        table = gve.region_table(h)
+        regions = [r["RegionId"] for r in table if r["Visible"]] or [r["RegionId"] for r in table]
         times = []
         for step in range(6):
             gve.set_operations(h, ["delete %d" % regions[step % len(regions)]] if step % 2 == 0 else [])

@@ -5,6 +5,7 @@ find_package(GTest REQUIRED)
 add_executable(GraphVolumeExplorerCoreTests
   TestBinning.cxx
   TestHistogram.cxx
+  TestRegionStatistics.cxx
   TestSegmentation.cxx
   TestHierarchy.cxx
   TestExploration.cxx

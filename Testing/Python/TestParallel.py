@@ -41,13 +41,18 @@ for volume in volumes:
     h.UpdatePipeline()
     counts = t.array(gve.fetch(h, gve.HISTOGRAM_PORT), "Count")
     absorbed = t.array(gve.fetch(h, gve.HIERARCHY_PORT), "Absorbed", "row")
-    voxel_total = sum(r["VoxelCount"] for r in gve.region_table(h))
+    table = gve.region_table(h)
+    voxel_total = sum(r["VoxelCount"] for r in table)
+    # Region statistics, reduced over ranks: one row per region.
+    statistics = numpy.array([[r["RegionId"], r["VoxelCount"], r["Minimum"], r["Maximum"], r["Mean"],
+                               r["StandardDeviation"], r["Median"], r["Volume"]] + list(r["IndexBounds"])
+                              + list(r["Bounds"]) + list(r["Centroid"]) for r in table])
     path = os.path.join(directory, name + ".npz")
 
     if mode == "reference":
         whole = gve.fetch(h, gve.VOLUME_PORT)
         labels = t.array(whole, "RegionId").reshape(whole.GetDimensions()[::-1])
-        numpy.savez(path, labels=labels, counts=counts, absorbed=absorbed)
+        numpy.savez(path, labels=labels, counts=counts, absorbed=absorbed, statistics=statistics)
         t.check_equal(voxel_total, labels.size, "%s: serial voxel counts" % name)
         continue
 
@@ -57,6 +62,12 @@ for volume in volumes:
     t.check(numpy.array_equal(counts, reference["counts"]), "%s: reduced histogram equals the serial one" % name)
     t.check(numpy.array_equal(absorbed, reference["absorbed"]), "%s: same hierarchy" % name)
     t.check_equal(voxel_total, expected.size, "%s: voxel counts sum to the voxels, once each" % name)
+    serial = reference["statistics"]
+    t.check_equal(statistics.shape, serial.shape, "%s: statistics of as many regions" % name)
+    if statistics.shape == serial.shape:
+        t.check(numpy.allclose(statistics, serial, rtol=1e-9, atol=1e-9, equal_nan=True),
+                "%s: region statistics equal the serial ones (largest difference %g)"
+                % (name, numpy.nanmax(numpy.abs(statistics - serial))))
 
     # Each rank's piece, placed by its extent: pieces share their border
     # planes, and every copy must agree with the serial run.
