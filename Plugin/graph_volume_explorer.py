@@ -261,3 +261,114 @@ def save_histogram_png(hierarchy, path, scale=2):
     writer.SetFileName(path)
     writer.SetInputData(image)
     writer.Write()
+
+
+def export_segmentation(hierarchy, path):
+    """Writes the visible regions as a label map with ParaView's SaveData
+    (so it runs where the data is, also on a pvserver): ``.seg.nrrd`` for 3D
+    Slicer (File > Add Data), ``.nrrd`` or ``.mha`` with a ``.regions.json``
+    beside it. Label n is the n-th visible region of region_table(); 0 is
+    deleted or background. Raises ValueError when nothing is visible or the
+    extension is not one of those."""
+    lower = path.lower()
+    if not (lower.endswith(".nrrd") or lower.endswith(".mha")):
+        raise ValueError("export_segmentation writes .seg.nrrd, .nrrd or .mha, not %r" % path)
+    hierarchy.UpdatePipeline()
+    if not any(r["Visible"] for r in region_table(hierarchy)):
+        raise ValueError("no region is visible: there is nothing to export")
+    writer = simple.CreateWriter(path, proxy=simple.OutputPort(hierarchy, VOLUME_PORT))
+    if writer is None or writer.GetXMLName() != "RegionLabelMapWriter":
+        raise RuntimeError("ParaView picked no Region Label Map writer for %r (is the plugin loaded on the server?)" % path)
+    try:
+        writer.UpdatePipeline()
+    finally:
+        simple.Delete(writer)
+
+
+def save_statistics(hierarchy, path):
+    """The Regions table, statistics included, as CSV through ParaView's own
+    writer (one row per histogram cell; the rows with Active = 1 are the
+    current regions)."""
+    simple.SaveData(path, proxy=simple.OutputPort(hierarchy, REGIONS_PORT), FieldAssociation="Row Data")
+
+
+EXPLORATION_FORMAT = "graph-volume-explorer-exploration"
+#: What an exploration file records besides the operations: every property
+#: the analysis or the start depends on.
+EXPLORATION_PROPERTIES = ("Scalars", "ScalarsComponent", "SecondAxis", "SecondArray", "NumberOfBins",
+                          "HeightScale", "SmoothingSigma", "NumberOfRegions", "InitialOpacities",
+                          "HierarchyRules", "RepresentativeSaddle", "NoiseFraction", "NoisePeakCount",
+                          "UseHeightFactor", "UseAreaFactor", "UseDistanceFactor")
+
+
+def _property_value(hierarchy, name):
+    if name in ("Scalars", "SecondArray"):
+        chosen = list(hierarchy.GetPropertyValue(name) or [])
+        return ["POINTS", chosen[-1]] if chosen and chosen[-1] else None
+    prop = hierarchy.GetProperty(name)
+    value = prop.GetData() if hasattr(prop, "GetData") else prop
+    if isinstance(value, (list, tuple)) or hasattr(value, "__iter__") and not isinstance(value, str):
+        return [v for v in value]
+    return value
+
+
+def save_exploration(hierarchy, path):
+    """Writes the exploration (the operations, k and every analysis
+    property, and what the volume looked like) as a small JSON file that
+    load_exploration replays on the same volume."""
+    import json
+    hierarchy.UpdatePipeline()
+    info = hierarchy.GetDataInformation(VOLUME_PORT)
+    record = {
+        "format": EXPLORATION_FORMAT,
+        "version": 1,
+        "volume": {"extent": list(info.GetExtent()), "voxels": info.GetNumberOfPoints(),
+                   "scalars": scalars_name(hierarchy)},
+        "properties": {name: _property_value(hierarchy, name) for name in EXPLORATION_PROPERTIES},
+        "operations": list(hierarchy.Operations),
+    }
+    with open(path, "w") as f:
+        json.dump(record, f, indent=2)
+        f.write("\n")
+
+
+def load_exploration(hierarchy, path):
+    """Replays an exploration file on this filter: sets its properties and
+    operations and updates. Returns the messages about what no longer
+    applies (a different volume, operation lines the new hierarchy refuses);
+    raises ValueError for a file that is not an exploration, leaving the
+    filter as it was."""
+    import json
+    try:
+        with open(path) as f:
+            record = json.load(f)
+    except (OSError, ValueError) as e:
+        raise ValueError("%s is not a readable exploration file: %s" % (path, e))
+    if not isinstance(record, dict) or record.get("format") != EXPLORATION_FORMAT:
+        raise ValueError("%s is not a Graph Volume Explorer exploration (no \"format\": \"%s\")"
+                         % (path, EXPLORATION_FORMAT))
+    if record.get("version") != 1:
+        raise ValueError("%s has exploration version %r; this plugin reads version 1" % (path, record.get("version")))
+    properties = record.get("properties", {})
+    operations = record.get("operations", [])
+    if not isinstance(properties, dict) or not isinstance(operations, list) or \
+            not all(isinstance(line, str) for line in operations):
+        raise ValueError("%s: \"properties\" must be an object and \"operations\" a list of strings" % path)
+    unknown = sorted(set(properties) - set(EXPLORATION_PROPERTIES))
+    if unknown:
+        raise ValueError("%s: unknown properties %s" % (path, ", ".join(unknown)))
+    messages = []
+    for name, value in properties.items():
+        if value is None:
+            continue  # an array left unchosen: keep the filter's choice
+        setattr(hierarchy, name, value)
+    set_operations(hierarchy, operations)
+    hierarchy.UpdatePipeline()
+    volume = record.get("volume", {})
+    info = hierarchy.GetDataInformation(VOLUME_PORT)
+    if volume.get("extent") and list(info.GetExtent()) != list(volume["extent"]):
+        messages.append("recorded on a volume of extent %s; this one is %s"
+                        % (volume["extent"], list(info.GetExtent())))
+    if volume.get("scalars") and volume["scalars"] != scalars_name(hierarchy):
+        messages.append("recorded with scalars %r; this filter uses %r" % (volume["scalars"], scalars_name(hierarchy)))
+    return messages + operation_errors(hierarchy)

@@ -8,6 +8,7 @@ add_library(GraphVolumeExplorerCore STATIC
   Heights.cxx
   HistogramShading.cxx
   Hierarchy.cxx
+  LabelMapFile.cxx
   LargeBuffer.cxx
   Labeling.cxx
   Operation.cxx

@@ -1,5 +1,6 @@
 set(classes
-  vtkHistogramHierarchy)
+  vtkHistogramHierarchy
+  vtkRegionLabelMapWriter)
 
 vtk_module_add_module(GraphVolumeExplorer::HistogramHierarchy
   FORCE_STATIC # built into the plugin library, as ParaView's examples do

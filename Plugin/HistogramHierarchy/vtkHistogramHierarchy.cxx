@@ -152,17 +152,35 @@ gve::Grid analysisGrid(vtkImageData* input, vtkInformation* inInfo,
     grid.dims[a] = extent[2 * a + 1] - extent[2 * a] + 1;
     grid.spacing[a] = input->GetSpacing()[a];
   }
+  int whole[6];
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  const int piece = controller ? controller->GetLocalProcessId() : 0;
+  const int pieces = controller ? controller->GetNumberOfProcesses() : 1;
+  // Ranks that hold the whole image (a serial reader's rank 0, or every
+  // rank when a consumer asked each for everything) would count it more
+  // than once: the first of them counts it, the others count nothing.
+  // (A collective call: every rank makes it, empty or not.)
+  const bool holdsWhole = !emptyPiece && std::equal(extent, extent + 6, whole);
+  int firstWhole = holdsWhole ? piece : pieces;
+  if (pieces > 1)
+  {
+    const int mine = firstWhole;
+    controller->AllReduce(&mine, &firstWhole, 1, vtkCommunicator::MIN_OP);
+  }
   if (emptyPiece)
   {
     grid.dims = { 0, 1, 1 };
     return grid;
   }
   vtkDataArray* ghosts = input->GetPointGhostArray();
-  int whole[6];
-  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-  const int piece = controller ? controller->GetLocalProcessId() : 0;
-  const int pieces = controller ? controller->GetNumberOfProcesses() : 1;
-  uncounted = uncountedVoxels(extent, whole, piece, pieces, ghosts);
+  if (firstWhole < pieces && piece != firstWhole)
+  {
+    uncounted.assign(grid.voxelCount(), 1);
+  }
+  else
+  {
+    uncounted = uncountedVoxels(extent, whole, piece, pieces, ghosts);
+  }
   hidden = hiddenVoxels(ghosts);
   grid.uncounted = uncounted.empty() ? nullptr : uncounted.data();
   grid.excluded = hidden.empty() ? nullptr : hidden.data();
@@ -1131,6 +1149,23 @@ void vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* volum
     }
   }
   volume->GetFieldData()->AddArray(in.Errors);
+  // The visible regions and their colours, in order: what a label-map
+  // export (vtkRegionLabelMapWriter) numbers 1..n.
+  vtkNew<vtkIntArray> labelIds;
+  labelIds->SetName("RegionLabelIds");
+  vtkNew<vtkDoubleArray> labelColors;
+  labelColors->SetName("RegionLabelColors");
+  labelColors->SetNumberOfComponents(3);
+  for (const std::int32_t r : exploration.regions())
+  {
+    if (exploration.isVisible(r))
+    {
+      labelIds->InsertNextValue(r);
+      labelColors->InsertNextTuple(exploration.color(r).data());
+    }
+  }
+  volume->GetFieldData()->AddArray(labelIds);
+  volume->GetFieldData()->AddArray(labelColors);
   if (in.Gradient)
   {
     vtkNew<vtkDoubleArray> gradientRange;

@@ -6,6 +6,7 @@ add_executable(GraphVolumeExplorerCoreTests
   TestBinning.cxx
   TestHistogram.cxx
   TestRegionStatistics.cxx
+  TestLabelMapFile.cxx
   TestSegmentation.cxx
   TestHierarchy.cxx
   TestExploration.cxx

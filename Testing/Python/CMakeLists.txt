@@ -46,6 +46,10 @@ gve_add_python_test(HistogramHierarchy
   COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestHistogramHierarchy.py)
 gve_add_python_test(Statistics
   COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestStatistics.py)
+gve_add_python_test(Export
+  COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestExport.py)
+gve_add_python_test(ExportClientServerMPI
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_client_server.sh 2 ${CMAKE_CURRENT_SOURCE_DIR}/TestExport.py)
 
 set(gve_parallel_dir "${CMAKE_BINARY_DIR}/Testing/Temporary/Parallel")
 file(MAKE_DIRECTORY "${gve_parallel_dir}")

@@ -1,0 +1,259 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkRegionLabelMapWriter.h"
+
+#include "LabelMapFile.h"
+
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMetaImageWriter.h"
+#include "vtkMultiProcessController.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkShortArray.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <algorithm>
+#include <map>
+
+vtkStandardNewMacro(vtkRegionLabelMapWriter);
+
+namespace
+{
+
+constexpr int PieceTag = 48213;
+
+bool endsWith(const std::string& s, const std::string& tail)
+{
+  return s.size() >= tail.size() &&
+    std::equal(tail.rbegin(), tail.rend(), s.rbegin(),
+      [](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) == b; });
+}
+
+/// This piece's labels (0 where no visible region), over its extent.
+bool pieceLabels(vtkImageData* image, const std::map<int, int>& labelOfRegion,
+  vtkShortArray* out, std::string& error)
+{
+  vtkDataArray* regions = image->GetPointData()->GetArray("RegionId");
+  if (image->GetNumberOfPoints() > 0 && !regions)
+  {
+    error = "the input has no RegionId point array: write the output of Histogram Hierarchy";
+    return false;
+  }
+  const vtkIdType n = image->GetNumberOfPoints();
+  out->SetNumberOfValues(n);
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    const auto it = labelOfRegion.find(static_cast<int>(regions->GetTuple1(v)));
+    out->SetValue(v, static_cast<short>(it == labelOfRegion.end() ? 0 : it->second));
+  }
+  return true;
+}
+
+/// Copies a piece (labels over extent e) into the whole map.
+void place(gve::LabelMap& map, const int whole[6], const int e[6], const short* labels)
+{
+  std::size_t v = 0;
+  for (int k = e[4]; k <= e[5]; ++k)
+  {
+    for (int j = e[2]; j <= e[3]; ++j)
+    {
+      for (int i = e[0]; i <= e[1]; ++i, ++v)
+      {
+        const std::size_t w = static_cast<std::size_t>(i - whole[0]) +
+          static_cast<std::size_t>(map.dims[0]) *
+            (static_cast<std::size_t>(j - whole[2]) +
+              static_cast<std::size_t>(map.dims[1]) * static_cast<std::size_t>(k - whole[4]));
+        map.labels[w] = labels[v];
+      }
+    }
+  }
+}
+
+} // namespace
+
+vtkRegionLabelMapWriter::vtkRegionLabelMapWriter() = default;
+vtkRegionLabelMapWriter::~vtkRegionLabelMapWriter() = default;
+
+vtkTypeBool vtkRegionLabelMapWriter::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (request->Has(vtkStreamingDemandDrivenPipeline::REQUEST_UPDATE_EXTENT()))
+  {
+    // Each rank asks for its own piece, as the views do: vtkWriter would ask
+    // every rank for the whole volume, and the filter would re-analyse it
+    // on every rank just to export.
+    vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+    vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(),
+      controller ? controller->GetLocalProcessId() : 0);
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(),
+      controller ? controller->GetNumberOfProcesses() : 1);
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+    return 1;
+  }
+  return this->Superclass::ProcessRequest(request, inputVector, outputVector);
+}
+
+int vtkRegionLabelMapWriter::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+void vtkRegionLabelMapWriter::WriteData()
+{
+  this->LastError.clear();
+  vtkImageData* image = vtkImageData::SafeDownCast(this->GetInput());
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const int rank = controller ? controller->GetLocalProcessId() : 0;
+  const int ranks = controller ? controller->GetNumberOfProcesses() : 1;
+  std::string error;
+  const std::string& path = this->FileName;
+  const bool slicer = endsWith(path, ".seg.nrrd");
+  const bool nrrd = endsWith(path, ".nrrd");
+  const bool mha = endsWith(path, ".mha");
+  if (path.empty() || !(nrrd || mha))
+  {
+    error = "the file name must end in .seg.nrrd, .nrrd or .mha (got '" + path + "')";
+  }
+
+  // The visible regions, in the filter's order, become labels 1..n.
+  std::vector<gve::Segment> segments;
+  std::map<int, int> labelOfRegion;
+  vtkDataArray* ids = image ? image->GetFieldData()->GetArray("RegionLabelIds") : nullptr;
+  vtkDataArray* colors = image ? image->GetFieldData()->GetArray("RegionLabelColors") : nullptr;
+  if (error.empty() && (!ids || !colors || colors->GetNumberOfComponents() != 3 ||
+                         colors->GetNumberOfTuples() != ids->GetNumberOfTuples()))
+  {
+    error = "the input does not list its regions (field arrays RegionLabelIds and "
+            "RegionLabelColors): write the output of Histogram Hierarchy";
+  }
+  if (error.empty() && ids->GetNumberOfTuples() == 0)
+  {
+    error = "no region is visible: there is nothing to export";
+  }
+  if (error.empty() && ids->GetNumberOfTuples() > 32767)
+  {
+    error = "more than 32767 visible regions do not fit a 16-bit label map";
+  }
+  for (vtkIdType r = 0; error.empty() && r < ids->GetNumberOfTuples(); ++r)
+  {
+    gve::Segment s;
+    s.label = static_cast<int>(r + 1);
+    const int region = static_cast<int>(ids->GetTuple1(r));
+    s.name = "Region " + std::to_string(region);
+    colors->GetTuple(r, s.color.data());
+    labelOfRegion[region] = s.label;
+    segments.push_back(s);
+  }
+  vtkNew<vtkShortArray> labels;
+  if (error.empty())
+  {
+    pieceLabels(image, labelOfRegion, labels, error);
+  }
+
+  // Every rank must take part in the gather, whatever it found: a rank
+  // that stopped alone would leave rank 0 waiting.
+  int failed = error.empty() ? 0 : 1;
+  if (ranks > 1)
+  {
+    int any = 0;
+    controller->AllReduce(&failed, &any, 1, vtkCommunicator::MAX_OP);
+    failed = any;
+  }
+  if (failed)
+  {
+    this->LastError = error.empty() ? "another rank could not export its piece" : error;
+    vtkErrorMacro("Region label map not written: " << this->LastError << ".");
+    return;
+  }
+  int whole[6];
+  this->GetInputInformation()->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  int extent[6];
+  image->GetExtent(extent);
+  if (rank != 0)
+  {
+    controller->Send(extent, 6, 0, PieceTag);
+    controller->Send(labels.Get(), 0, PieceTag + 1);
+    return;
+  }
+  gve::LabelMap map;
+  for (int a = 0; a < 3; ++a)
+  {
+    map.dims[a] = whole[2 * a + 1] - whole[2 * a] + 1;
+  }
+  map.labels.assign(static_cast<std::size_t>(map.dims[0]) * map.dims[1] * map.dims[2], 0);
+  image->GetSpacing(map.spacing.data());
+  const double* d = image->GetDirectionMatrix()->GetData();
+  std::copy(d, d + 9, map.direction.begin());
+  // NRRD's origin is the first voxel's position.
+  image->TransformContinuousIndexToPhysicalPoint(
+    whole[0], whole[2], whole[4], map.origin.data());
+  if (image->GetNumberOfPoints() > 0)
+  {
+    place(map, whole, extent, labels->GetPointer(0));
+  }
+  for (int from = 1; from < ranks; ++from)
+  {
+    int e[6];
+    vtkNew<vtkShortArray> piece;
+    controller->Receive(e, 6, from, PieceTag);
+    controller->Receive(piece.Get(), from, PieceTag + 1);
+    if (piece->GetNumberOfValues() > 0)
+    {
+      place(map, whole, e, piece->GetPointer(0));
+    }
+  }
+  const auto boxes = gve::labelExtents(map, static_cast<int>(segments.size()));
+  for (auto& s : segments)
+  {
+    s.extent = boxes[static_cast<std::size_t>(s.label)];
+  }
+
+  if (mha)
+  {
+    vtkNew<vtkImageData> out;
+    out->SetDimensions(map.dims.data());
+    out->SetSpacing(map.spacing.data());
+    out->SetOrigin(map.origin.data());
+    vtkNew<vtkShortArray> values;
+    values->SetName("Labels");
+    values->SetNumberOfValues(static_cast<vtkIdType>(map.labels.size()));
+    std::copy(map.labels.begin(), map.labels.end(), values->GetPointer(0));
+    out->GetPointData()->SetScalars(values);
+    vtkNew<vtkMetaImageWriter> writer;
+    writer->SetFileName(path.c_str());
+    writer->SetCompression(false);
+    writer->SetInputData(out);
+    writer->Write();
+    if (writer->GetErrorCode() != 0)
+    {
+      error = "cannot write '" + path + "'";
+    }
+  }
+  else
+  {
+    error = gve::writeNrrdLabelMap(path, map, segments, slicer);
+  }
+  if (error.empty() && !slicer)
+  {
+    const std::string stem = path.substr(0, path.size() - (mha ? 4 : 5));
+    error = gve::writeSegmentsJson(stem + ".regions.json", segments);
+  }
+  if (!error.empty())
+  {
+    this->LastError = error;
+    vtkErrorMacro("Region label map not written: " << error << ".");
+  }
+}
+
+void vtkRegionLabelMapWriter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << this->FileName << "\n";
+}

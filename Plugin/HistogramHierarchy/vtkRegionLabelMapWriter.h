@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkRegionLabelMapWriter
+ * @brief   Writes Histogram Hierarchy's visible regions as a label map.
+ *
+ * Input: port 0 of vtkHistogramHierarchy (RegionId per voxel, and the
+ * field arrays RegionLabelIds / RegionLabelColors listing the visible
+ * regions). Each visible region gets a label 1..n in that order; deleted
+ * regions and excluded voxels get 0. By the file name:
+ *  - `.seg.nrrd`: a 3D Slicer segmentation (one label layer, Segment<N>_*
+ *    fields), opened with File > Add Data;
+ *  - `.nrrd`: a plain NRRD label map, with `<name>.regions.json` beside it
+ *    (labels, names, colours);
+ *  - `.mha`: MetaImage through VTK's writer, with the same JSON sidecar.
+ * Under MPI every rank sends its piece to rank 0, which writes the file.
+ */
+#ifndef vtkRegionLabelMapWriter_h
+#define vtkRegionLabelMapWriter_h
+
+#include "vtkHistogramHierarchyModule.h" // for export macro
+#include "vtkWriter.h"
+
+#include <string> // for std::string
+
+class VTKHISTOGRAMHIERARCHY_EXPORT vtkRegionLabelMapWriter : public vtkWriter
+{
+public:
+  static vtkRegionLabelMapWriter* New();
+  vtkTypeMacro(vtkRegionLabelMapWriter, vtkWriter);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  vtkSetStdStringFromCharMacro(FileName);
+  vtkGetCharFromStdStringMacro(FileName);
+
+  /// What the last write reported ("" when it succeeded).
+  vtkGetCharFromStdStringMacro(LastError);
+
+protected:
+  vtkRegionLabelMapWriter();
+  ~vtkRegionLabelMapWriter() override;
+
+  vtkTypeBool ProcessRequest(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  void WriteData() override;
+
+private:
+  vtkRegionLabelMapWriter(const vtkRegionLabelMapWriter&) = delete;
+  void operator=(const vtkRegionLabelMapWriter&) = delete;
+
+  std::string FileName;
+  std::string LastError;
+};
+
+#endif

@@ -1,0 +1,35 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="writers">
+    <WriterProxy name="RegionLabelMapWriter"
+                 class="vtkRegionLabelMapWriter"
+                 label="Region Label Map"
+                 supports_parallel="1">
+      <Documentation
+        short_help="Write Histogram Hierarchy's visible regions as a label map (.seg.nrrd, .nrrd, .mha).">
+        One label per visible region (1, 2, ... in the Regions table's order), 0 for deleted
+        regions and background. A name ending in .seg.nrrd writes a 3D Slicer segmentation
+        (File > Add Data in Slicer; the segments keep the regions' colours); .nrrd and .mha write
+        a plain label map with a .regions.json file beside it naming the labels and colours.
+        Under MPI the pieces are gathered on the first rank.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" panel_visibility="never">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+      </InputProperty>
+      <StringVectorProperty name="FileName"
+                            command="SetFileName"
+                            number_of_elements="1"
+                            panel_visibility="never">
+        <Documentation>The file to write (.seg.nrrd, .nrrd or .mha).</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <WriterFactory extensions="seg.nrrd nrrd mha" file_description="Region Label Map"/>
+      </Hints>
+    </WriterProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
