@@ -7,6 +7,8 @@ Importable in pvpython and pvbatch once the plugin is loaded::
     import graph_volume_explorer as gve
 """
 
+import os
+
 from paraview import simple, servermanager
 
 VOLUME_PORT, HISTOGRAM_PORT, REGIONS_PORT, HIERARCHY_PORT = 0, 1, 2, 3
@@ -293,12 +295,17 @@ def save_statistics(hierarchy, path):
 
 
 EXPLORATION_FORMAT = "graph-volume-explorer-exploration"
-#: What an exploration file records besides the operations: every property
-#: the analysis or the start depends on.
-EXPLORATION_PROPERTIES = ("Scalars", "ScalarsComponent", "SecondAxis", "SecondArray", "NumberOfBins",
-                          "HeightScale", "SmoothingSigma", "NumberOfRegions", "InitialOpacities",
-                          "HierarchyRules", "RepresentativeSaddle", "NoiseFraction", "NoisePeakCount",
-                          "UseHeightFactor", "UseAreaFactor", "UseDistanceFactor")
+
+
+def exploration_properties(hierarchy):
+    """What an exploration file records besides the operations: every
+    property the analysis or the start depends on (the filter's XML hint
+    ExplorationFile, which the dock reads too)."""
+    hints = hierarchy.SMProxy.GetHints()
+    element = hints.FindNestedElementByName("ExplorationFile") if hints else None
+    if element is None:
+        raise RuntimeError("the HistogramHierarchy proxy has no ExplorationFile hint")
+    return tuple(element.GetAttribute("properties").split())
 
 
 def _property_value(hierarchy, name):
@@ -324,7 +331,7 @@ def save_exploration(hierarchy, path):
         "version": 1,
         "volume": {"extent": list(info.GetExtent()), "voxels": info.GetNumberOfPoints(),
                    "scalars": scalars_name(hierarchy)},
-        "properties": {name: _property_value(hierarchy, name) for name in EXPLORATION_PROPERTIES},
+        "properties": {name: _property_value(hierarchy, name) for name in exploration_properties(hierarchy)},
         "operations": list(hierarchy.Operations),
     }
     with open(path, "w") as f:
@@ -354,7 +361,7 @@ def load_exploration(hierarchy, path):
     if not isinstance(properties, dict) or not isinstance(operations, list) or \
             not all(isinstance(line, str) for line in operations):
         raise ValueError("%s: \"properties\" must be an object and \"operations\" a list of strings" % path)
-    unknown = sorted(set(properties) - set(EXPLORATION_PROPERTIES))
+    unknown = sorted(set(properties) - set(exploration_properties(hierarchy)))
     if unknown:
         raise ValueError("%s: unknown properties %s" % (path, ", ".join(unknown)))
     messages = []
@@ -372,3 +379,38 @@ def load_exploration(hierarchy, path):
     if volume.get("scalars") and volume["scalars"] != scalars_name(hierarchy):
         messages.append("recorded with scalars %r; this filter uses %r" % (volume["scalars"], scalars_name(hierarchy)))
     return messages + operation_errors(hierarchy)
+
+
+def export_transfer_function(hierarchy, path):
+    """The regions as a 2D transfer function: an RGBA float image over
+    (scalar value, gradient magnitude) at the histogram's bins, in data units
+    (origin and spacing are the first bin's centre and the bin widths),
+    written as .vti or .mha on this machine. Colours are the regions', alpha
+    the shown opacity per voxel, 0 for deleted regions; empty bins take
+    their nearest cell's region, as the shaded rendering does. Any VTK
+    program can map it (vtkVolumeProperty::SetTransferFunction2D after
+    normalising the axes); ParaView's own representation already renders
+    with it when shown through show_regions()."""
+    lower = path.lower()
+    if not (lower.endswith(".vti") or lower.endswith(".mha")):
+        raise ValueError("export_transfer_function writes .vti or .mha, not %r" % path)
+    histogram = fetch(hierarchy, HISTOGRAM_PORT)
+    rgba = histogram.GetPointData().GetArray("TransferFunction")
+    if rgba is None or histogram.GetNumberOfPoints() == 0:
+        raise ValueError("the filter has no histogram yet (update it first, with a valid input)")
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    image = vtkImageData()
+    image.CopyStructure(histogram)
+    image.GetPointData().SetScalars(rgba)
+    if lower.endswith(".vti"):
+        from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
+        writer = vtkXMLImageDataWriter()
+    else:
+        from vtkmodules.vtkIOImage import vtkMetaImageWriter
+        writer = vtkMetaImageWriter()
+        writer.SetCompression(False)
+    writer.SetFileName(path)
+    writer.SetInputData(image)
+    writer.Write()  # returns nothing for the MetaImage writer: check the error code
+    if writer.GetErrorCode() != 0 or not os.path.exists(path):
+        raise OSError("could not write %s" % path)

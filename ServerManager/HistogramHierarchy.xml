@@ -250,7 +250,7 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="RegionSummary" command="GetRegionSummary" information_only="1">
         <DoubleArrayInformationHelper/>
-        <Documentation>Per current region: id, visible, r, g, b, opacity, voxel count, can split, can join.</Documentation>
+        <Documentation>Per current region: id, visible, r, g, b, opacity, voxel count, can split, can join, volume, minimum, maximum, mean, standard deviation, median.</Documentation>
       </DoubleVectorProperty>
 
       <StringVectorProperty name="ScalarsUsed"
@@ -274,6 +274,11 @@
 
       <Hints>
         <ShowInMenu category="Graph Volume Explorer"/>
+        <!-- What an exploration file (docs/exploration-file.md) records
+             besides the operations: the dock's Save / Load Exploration and
+             the Python module's save_exploration / load_exploration both
+             read this list. -->
+        <ExplorationFile properties="Scalars ScalarsComponent SecondAxis SecondArray NumberOfBins HeightScale SmoothingSigma NumberOfRegions InitialOpacities HierarchyRules RepresentativeSaddle NoiseFraction NoisePeakCount UseHeightFactor UseAreaFactor UseDistanceFactor"/>
         <!-- Apply shows the labelled volume as a volume; the histogram image
              and the two tables are read by the Histogram Explorer dock and
              the Python module, so they open no view of their own (a user

@@ -6,6 +6,8 @@ paraview_plugin_add_dock_window(
   SOURCES dock_sources)
 
 set(widget_sources
+  "${CMAKE_CURRENT_SOURCE_DIR}/pqExplorationFiles.cxx"
+  "${CMAKE_CURRENT_SOURCE_DIR}/pqExplorationFiles.h"
   "${CMAKE_CURRENT_SOURCE_DIR}/pqHistogramCellsView.cxx"
   "${CMAKE_CURRENT_SOURCE_DIR}/pqHistogramCellsView.h"
   "${CMAKE_CURRENT_SOURCE_DIR}/pqHistogramExplorerDock.cxx"

@@ -2,12 +2,15 @@
 #include "pqHistogramExplorerDock.h"
 
 #include "pqHistogramCellsView.h"
+#include "pqExplorationFiles.h"
 #include "pqHistogramHierarchySnapshot.h"
 #include "pqRegionRendering.h"
 
 #include "pqActiveObjects.h"
 #include "pqApplicationCore.h"
+#include "pqFileDialog.h"
 #include "pqPipelineSource.h"
+#include "pqServer.h"
 #include "pqServerManagerModel.h"
 #include "pqUndoStack.h"
 #include "pqView.h"
@@ -23,6 +26,8 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QMenu>
+#include <QMessageBox>
 #include <QPushButton>
 #include <QSlider>
 #include <QSpinBox>
@@ -45,6 +50,11 @@ enum Columns
   OpacityColumn,
   VoxelsColumn,
   ShareColumn,
+  VolumeColumn,
+  MeanColumn,
+  DeviationColumn,
+  MedianColumn,
+  RangeColumn,
   ColumnCount
 };
 
@@ -97,7 +107,19 @@ void pqHistogramExplorerDock::build()
   this->RegionTable = new QTableWidget(0, ColumnCount, splitter);
   this->RegionTable->setObjectName("RegionTable");
   this->RegionTable->setHorizontalHeaderLabels(
-    { tr("Colour"), tr("Region"), tr("Visible"), tr("Opacity"), tr("Voxels"), tr("Share") });
+    { tr("Colour"), tr("Region"), tr("Visible"), tr("Opacity"), tr("Voxels"), tr("Share"),
+      tr("Volume"), tr("Mean"), tr("Std dev"), tr("Median"), tr("Min - max") });
+  const QStringList headerTips = { tr("The region's colour, here and in the volume"), tr("Region id"),
+    tr("Shown in the volume"), tr("Opacity per voxel"), tr("Voxels in the region"),
+    tr("Share of the counted voxels"), tr("Voxels times the spacing cubed (e.g. mm^3)"),
+    tr("Mean of the scalar over the region"),
+    tr("Standard deviation of the scalar (population)"),
+    tr("Median of the scalar, interpolated within its histogram bin"),
+    tr("Smallest and largest scalar value in the region") };
+  for (int c = 0; c < headerTips.size(); ++c)
+  {
+    this->RegionTable->horizontalHeaderItem(c)->setToolTip(headerTips[c]);
+  }
   this->RegionTable->verticalHeader()->hide();
   this->RegionTable->setSelectionBehavior(QAbstractItemView::SelectRows);
   this->RegionTable->setSelectionMode(QAbstractItemView::ExtendedSelection);
@@ -158,6 +180,38 @@ void pqHistogramExplorerDock::build()
   this->RegionCount->setToolTip(tr("Changing k restarts the exploration from the new k regions"));
   kRow->addWidget(this->RegionCount);
   kRow->addStretch(1);
+  // The results that leave the plugin, in one menu (a row of buttons would
+  // shrink the histogram).
+  auto* files = new QToolButton(body);
+  files->setObjectName("ExplorationFilesButton");
+  files->setText(tr("Files"));
+  files->setToolTip(tr("Export the regions as a label map; save or load the exploration"));
+  files->setPopupMode(QToolButton::InstantPopup);
+  auto* menu = new QMenu(files);
+  menu->setObjectName("ExplorationFilesMenu");
+  auto addAction = [&](const QString& name, const QString& text, const QString& tip,
+                     void (pqHistogramExplorerDock::*slot)())
+  {
+    QAction* a = menu->addAction(text);
+    a->setObjectName(name);
+    a->setToolTip(tip);
+    a->setStatusTip(tip);
+    QObject::connect(a, &QAction::triggered, this, slot);
+    return a;
+  };
+  this->ExportAction = addAction("ExportAction", tr("Export Regions..."),
+    tr("Write the visible regions as a label map: .seg.nrrd opens in 3D Slicer (File > Add "
+       "Data), .nrrd and .mha come with a .regions.json naming labels and colours"),
+    &pqHistogramExplorerDock::exportRegions);
+  this->SaveExplorationAction = addAction("SaveExplorationAction", tr("Save Exploration..."),
+    tr("Save the operations, k and every analysis property as a small JSON file a colleague can "
+       "replay on the same volume"),
+    &pqHistogramExplorerDock::saveExploration);
+  this->LoadExplorationAction = addAction("LoadExplorationAction", tr("Load Exploration..."),
+    tr("Replay a saved exploration on this filter (Edit > Undo takes it back)"),
+    &pqHistogramExplorerDock::loadExploration);
+  files->setMenu(menu);
+  kRow->addWidget(files);
   this->FlatButton = new QCheckBox(tr("Flat regions"), body);
   this->FlatButton->setObjectName("FlatRegionsCheckBox");
   this->FlatButton->setToolTip(
@@ -365,6 +419,13 @@ void pqHistogramExplorerDock::rebuildRegionTable()
       snapshot.TotalVoxels > 0 ? 100.0 * r.VoxelCount / snapshot.TotalVoxels : 0.0;
     table->setItem(row, ShareColumn,
       new QTableWidgetItem(QString::number(share, 'f', share < 1 ? 2 : 1) + " %"));
+    const auto value = [](double v) { return std::isfinite(v) ? QString::number(v, 'g', 5) : QString("-"); };
+    table->setItem(row, VolumeColumn, new QTableWidgetItem(value(r.Volume)));
+    table->setItem(row, MeanColumn, new QTableWidgetItem(value(r.Mean)));
+    table->setItem(row, DeviationColumn, new QTableWidgetItem(value(r.StandardDeviation)));
+    table->setItem(row, MedianColumn, new QTableWidgetItem(value(r.Median)));
+    table->setItem(row, RangeColumn,
+      new QTableWidgetItem(value(r.Minimum) + QString::fromUtf8(" \u2013 ") + value(r.Maximum)));
     if (this->Selection.contains(r.Id))
     {
       table->selectRow(row);
@@ -404,6 +465,11 @@ void pqHistogramExplorerDock::updateStatus()
   this->JoinButton->setEnabled(!this->applicable("join").isEmpty());
   this->DeleteButton->setEnabled(!this->applicable("delete").isEmpty());
   this->RestoreButton->setEnabled(!this->applicable("restore").isEmpty());
+  const bool anyVisible = std::any_of(this->Snapshot.RegionList.begin(),
+    this->Snapshot.RegionList.end(), [](const auto& r) { return r.Visible; });
+  this->ExportAction->setEnabled(this->Hierarchy && anyVisible);
+  this->SaveExplorationAction->setEnabled(this->Hierarchy != nullptr);
+  this->LoadExplorationAction->setEnabled(this->Hierarchy != nullptr);
   this->HighlightButton->setEnabled(this->HighlightButton->isChecked() || !this->Selection.isEmpty());
 }
 
@@ -685,4 +751,84 @@ void pqHistogramExplorerDock::pushHighlight()
   this->Hierarchy->updatePipeline();
   this->Hierarchy->setModifiedState(pqProxy::UNMODIFIED);
   pqApplicationCore::instance()->render();
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+/// One file from a ParaView file dialog (on the server's file system when
+/// server is given), or "" when the user cancelled.
+QString askForFile(QWidget* parent, pqServer* server, const QString& title, const QString& filter,
+  const char* name, pqFileDialog::FileMode mode)
+{
+  pqFileDialog dialog(server, parent, title, QString(), filter);
+  dialog.setObjectName(name);
+  dialog.setFileMode(mode);
+  return dialog.exec() == QDialog::Accepted && !dialog.getSelectedFiles().isEmpty()
+    ? dialog.getSelectedFiles()[0]
+    : QString();
+}
+} // namespace
+
+void pqHistogramExplorerDock::exportRegions()
+{
+  if (!this->Hierarchy)
+  {
+    return;
+  }
+  // On the server's file system, where the writer runs (as File > Save Data).
+  const QString path = askForFile(this, this->Hierarchy->getServer(), tr("Export Regions"),
+    tr("3D Slicer segmentation (*.seg.nrrd);;NRRD label map (*.nrrd);;MetaImage label map (*.mha)"),
+    "ExportRegionsDialog", pqFileDialog::AnyFile);
+  const QString error = path.isEmpty() ? QString() : pqExplorationFiles::exportRegions(this->Hierarchy, path);
+  if (!error.isEmpty())
+  {
+    QMessageBox::warning(this, tr("Export Regions"), error);
+  }
+}
+
+void pqHistogramExplorerDock::saveExploration()
+{
+  if (!this->Hierarchy)
+  {
+    return;
+  }
+  const QString path = askForFile(this, nullptr, tr("Save Exploration"),
+    tr("Graph Volume Explorer exploration (*.json)"), "SaveExplorationDialog", pqFileDialog::AnyFile);
+  const QString error = path.isEmpty() ? QString() : pqExplorationFiles::saveExploration(this->Hierarchy, path);
+  if (!error.isEmpty())
+  {
+    QMessageBox::warning(this, tr("Save Exploration"), error);
+  }
+}
+
+void pqHistogramExplorerDock::loadExploration()
+{
+  if (!this->Hierarchy)
+  {
+    return;
+  }
+  const QString path = askForFile(this, nullptr, tr("Load Exploration"),
+    tr("Graph Volume Explorer exploration (*.json)"), "LoadExplorationDialog",
+    pqFileDialog::ExistingFile);
+  if (path.isEmpty())
+  {
+    return;
+  }
+  QString error;
+  QStringList notes;
+  if (!pqExplorationFiles::loadExploration(this->Hierarchy, path, &error, &notes))
+  {
+    QMessageBox::warning(this, tr("Load Exploration"), error);
+    return;
+  }
+  this->RedoLines.clear();
+  this->refresh();
+  if (!notes.isEmpty())
+  {
+    // Said in the status line, not a popup: a replay on another volume is
+    // expected to leave some lines behind.
+    this->Status->setToolTip(notes.join("\n"));
+    this->Status->setText(this->Status->text() + tr("; loaded, %n note(s) (see tooltip)", "", notes.size()));
+  }
 }

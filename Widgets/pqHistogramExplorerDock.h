@@ -11,6 +11,7 @@
 
 class pqHistogramCellsView;
 class pqPipelineSource;
+class QAction;
 class QCheckBox;
 class QLabel;
 class QPushButton;
@@ -49,6 +50,12 @@ public Q_SLOTS:
   void redo();
   void reset();
   void setHighlight(bool on);
+  /// File > Save Data for the regions: a label map (.seg.nrrd for 3D
+  /// Slicer, .nrrd, .mha), asked for with a file dialog on the server.
+  void exportRegions();
+  /// The exploration as a file on this machine, and back.
+  void saveExploration();
+  void loadExploration();
 
 private Q_SLOTS:
   void onActiveSourceChanged(pqPipelineSource* source);
@@ -96,5 +103,8 @@ private:
   QPushButton* JoinButton = nullptr;
   QPushButton* DeleteButton = nullptr;
   QPushButton* RestoreButton = nullptr;
+  QAction* ExportAction = nullptr;
+  QAction* SaveExplorationAction = nullptr;
+  QAction* LoadExplorationAction = nullptr;
   QCheckBox* FlatButton = nullptr;
 };

@@ -120,9 +120,10 @@ pqHistogramHierarchySnapshot pqHistogramHierarchySnapshot::fromProxy(vtkSMProxy*
   }
   const std::vector<double> summary =
     vtkSMPropertyHelper(proxy, "RegionSummary").GetArray<double>();
-  // Per region: id, visible, r, g, b, opacity, voxels, can split, can join
+  // Per region: id, visible, r, g, b, opacity, voxels, can split, can join,
+  // volume, min, max, mean, std, median
   // (vtkHistogramHierarchy::RegionSummaryWidth).
-  constexpr std::size_t width = 9;
+  constexpr std::size_t width = 15;
   for (std::size_t i = 0; i + width <= summary.size(); i += width)
   {
     Region r;
@@ -133,6 +134,12 @@ pqHistogramHierarchySnapshot pqHistogramHierarchySnapshot::fromProxy(vtkSMProxy*
     r.VoxelCount = summary[i + 6];
     r.CanSplit = summary[i + 7] != 0.0;
     r.CanJoin = summary[i + 8] != 0.0;
+    r.Volume = summary[i + 9];
+    r.Minimum = summary[i + 10];
+    r.Maximum = summary[i + 11];
+    r.Mean = summary[i + 12];
+    r.StandardDeviation = summary[i + 13];
+    r.Median = summary[i + 14];
     s.RegionList.push_back(r);
   }
   return s;

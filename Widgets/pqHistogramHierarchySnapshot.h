@@ -21,6 +21,13 @@ struct pqHistogramHierarchySnapshot
     double VoxelCount = 0.0;
     bool CanSplit = false;
     bool CanJoin = false;
+    // Statistics of the scalar over the region's voxels (the filter's).
+    double Volume = 0.0;
+    double Minimum = 0.0;
+    double Maximum = 0.0;
+    double Mean = 0.0;
+    double StandardDeviation = 0.0;
+    double Median = 0.0;
   };
 
   int NX = 0;

@@ -3,8 +3,10 @@
     scripts/gve-launch pvbatch scripts/demo_batch.py VOLUME OUTPUT_DIR
 
 Writes, for each step, OUTPUT_DIR/NN-step-volume.png and -histogram.png,
-then regions.csv, and prints the time of every stage."""
-import csv
+then what leaves the plugin: regions.csv (statistics, through ParaView's
+CSV writer), regions.seg.nrrd (3D Slicer), regions-tf.vti (the regions as a
+2D transfer function), exploration.json (replay with load_exploration) and
+operations.txt; and prints the time of every stage."""
 import os
 import sys
 import time
@@ -99,14 +101,15 @@ for index, (name, lines) in enumerate(steps):
     gve.save_histogram_png(hierarchy, stem + "-histogram.png")
     print("step %d %-17s operations: %s" % (index + 1, name, "; ".join(lines) or "(none)"))
 
-with open(os.path.join(out, "regions.csv"), "w", newline="") as f:
-    writer = csv.writer(f)
-    writer.writerow(["RegionId", "Visible", "Red", "Green", "Blue", "Opacity", "VoxelCount",
-                     "PeakScalar", "PeakSecond"])
-    for r in gve.region_table(hierarchy):
-        writer.writerow([r["RegionId"], int(r["Visible"])] + ["%.3f" % c for c in r["Color"]] +
-                        ["%.3f" % r["Opacity"], r["VoxelCount"],
-                         "%.6g" % r["MaxValue"][0], "%.6g" % r["MaxValue"][1]])
+timed("statistics CSV", lambda: gve.save_statistics(hierarchy, os.path.join(out, "regions.csv")))
+timed("label map for 3D Slicer", lambda: gve.export_segmentation(hierarchy, os.path.join(out, "regions.seg.nrrd")))
+timed("2D transfer function", lambda: gve.export_transfer_function(hierarchy, os.path.join(out, "regions-tf.vti")))
+gve.save_exploration(hierarchy, os.path.join(out, "exploration.json"))
+print("\nregions (statistics of the scalar):")
+print("  %6s %7s %10s %12s %10s %10s %10s" % ("region", "visible", "voxels", "volume", "mean", "std", "median"))
+for r in gve.region_table(hierarchy):
+    print("  %6d %7s %10d %12.6g %10.5g %10.5g %10.5g" % (r["RegionId"], "yes" if r["Visible"] else "no",
+          r["VoxelCount"], r["Volume"], r["Mean"], r["StandardDeviation"], r["Median"]))
 with open(os.path.join(out, "operations.txt"), "w") as f:
     f.write("\n".join(operations) + "\n")
 

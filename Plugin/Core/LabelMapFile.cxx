@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -11,10 +12,19 @@ namespace gve
 namespace
 {
 
-std::string number(double v, int digits = 17)
+/// The shortest of %.15g..%.17g that reads back as v (0.9570312, not
+/// 0.95703119999999997), or the given digits.
+std::string number(double v, int digits = 0)
 {
   char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
+  for (int d = digits > 0 ? digits : 15; d <= 17; ++d)
+  {
+    std::snprintf(buffer, sizeof buffer, "%.*g", d, v);
+    if (digits > 0 || std::strtod(buffer, nullptr) == v)
+    {
+      break;
+    }
+  }
   return buffer;
 }
 

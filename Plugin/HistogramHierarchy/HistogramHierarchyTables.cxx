@@ -5,6 +5,7 @@
 
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
@@ -113,7 +114,7 @@ void addStatisticsColumns(vtkTable* table, const gve::Histogram2D& h, const gve:
 /// the data does not reach (integer data with fewer values than bins) are
 /// empty: Count 0, CellId and RegionId -1.
 void fillHistogram(vtkImageData* image, const int outputBins[2], const Histogram2D& h,
-  const Analysis& a, const Exploration& e)
+  const Analysis& a, const Exploration& e, const std::vector<float>& binRgba)
 {
   const int nx = outputBins[0], ny = outputBins[1];
   image->SetExtent(0, nx - 1, 0, ny - 1, 0, 0);
@@ -128,6 +129,10 @@ void fillHistogram(vtkImageData* image, const int outputBins[2], const Histogram
   auto color = column<vtkUnsignedCharArray>("RegionColor", n, 4);
   // What the Histogram Explorer and the Python module's PNG draw.
   auto display = column<vtkUnsignedCharArray>("Display", n, 3);
+  // The regions as a 2D transfer function at bin resolution (what the
+  // region transfer function upsamples and smooths): export_transfer_function.
+  auto transfer = column<vtkFloatArray>("TransferFunction", n, 4);
+  const bool hasTransfer = binRgba.size() == 4 * h.counts.size();
   const auto shading = HistogramShading::forCounts(h.counts);
   const auto& seg = a.segmentation;
   for (vtkIdType out = 0; out < n; ++out)
@@ -159,6 +164,8 @@ void fillHistogram(vtkImageData* image, const int outputBins[2], const Histogram
     }
     display->SetTypedTuple(out, shown.data());
     color->SetTypedTuple(out, rgba);
+    const float none[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+    transfer->SetTypedTuple(out, inData && hasTransfer ? binRgba.data() + 4 * b : none);
   }
   auto* pd = image->GetPointData();
   pd->AddArray(count);
@@ -168,6 +175,7 @@ void fillHistogram(vtkImageData* image, const int outputBins[2], const Histogram
   pd->AddArray(visible);
   pd->AddArray(color);
   pd->AddArray(display);
+  pd->AddArray(transfer);
   pd->SetActiveScalars("Height");
 }
 

@@ -21,8 +21,9 @@ namespace vtkhelpers
 /// The histogram as an image of exactly outputBins bins (announced in
 /// RequestInformation before the data is read); bins the data does not
 /// reach (integer data with fewer values than bins) are empty.
+/// TransferFunction: binRgba (gve::TransferSource) per bin, RGBA floats.
 void fillHistogram(vtkImageData* image, const int outputBins[2], const Histogram2D& h,
-  const Analysis& a, const Exploration& e);
+  const Analysis& a, const Exploration& e, const std::vector<float>& binRgba);
 
 /// Where the voxels are in space: index (i, j, k) lies at
 /// origin + direction * (index * spacing), as vtkImageData places it.

@@ -258,14 +258,21 @@ void vtkHistogramHierarchy::fillSummaries(Internals& in, const gve::Exploration&
   }
   const auto voxels = gve::regionVoxelCounts(seg.cells, e);
   const auto regions = e.regions();
+  const auto stats = currentRegionStatistics(in.Histogram, in.Analysis, e, in.Statistics);
+  const auto& sp = in.Statistics.geometry.spacing;
+  const double voxelVolume = std::abs(sp[0] * sp[1] * sp[2]);
   in.RegionSummary->SetNumberOfValues(static_cast<vtkIdType>(regions.size() * RegionSummaryWidth));
   vtkIdType k = 0;
-  for (const std::int32_t r : regions)
+  for (std::size_t i = 0; i < regions.size(); ++i)
   {
+    const std::int32_t r = regions[i];
     const auto& col = e.color(r);
+    const gve::RegionStatistics& st = stats[i];
     const double row[RegionSummaryWidth] = { static_cast<double>(r), e.isVisible(r) ? 1.0 : 0.0,
       col[0], col[1], col[2], e.opacity(r), static_cast<double>(voxels[r]),
-      e.canSplit(r) ? 1.0 : 0.0, e.canJoin(r) ? 1.0 : 0.0 };
+      e.canSplit(r) ? 1.0 : 0.0, e.canJoin(r) ? 1.0 : 0.0,
+      static_cast<double>(st.voxels) * voxelVolume, st.min, st.max, st.mean, st.standardDeviation,
+      st.median };
     for (double v : row)
     {
       in.RegionSummary->SetValue(k++, v);
@@ -684,7 +691,7 @@ int vtkHistogramHierarchy::RequestData(
   {
     const int outputBins[2] = { gve::clampBins(this->NumberOfBins[0]),
       gve::clampBins(this->NumberOfBins[1]) };
-    fillHistogram(histogram, outputBins, in.Histogram, in.Analysis, *in.Explored);
+    fillHistogram(histogram, outputBins, in.Histogram, in.Analysis, *in.Explored, in.Source.binRgba);
     fillRegions(regions, in.Histogram, in.Analysis, *in.Explored, in.Tally, in.Statistics);
     fillHierarchy(joins, in.Analysis);
   }

@@ -75,7 +75,7 @@ public:
   /// range held in the field array GradientMagnitudeRange).
   static constexpr const char* GradientArrayName = "GradientMagnitude";
   static constexpr const char* GradientRangeArrayName = "GradientMagnitudeRange";
-  static constexpr int RegionSummaryWidth = 9;
+  static constexpr int RegionSummaryWidth = 15;
 
   ///@{
   /// What the histogram is built from; changing these recomputes everything.
@@ -166,7 +166,8 @@ public:
   /// HistogramAxes: nx, ny, x origin, x bin width, y origin, y bin width,
   /// counted voxels. RegionSummary: per current region, in id order, the
   /// RegionSummaryWidth values id, visible, r, g, b, opacity, voxel count,
-  /// can split, can join.
+  /// can split, can join, volume, minimum, maximum, mean, standard
+  /// deviation, median (the Regions table's statistics).
   vtkDoubleArray* GetHistogramAxes();
   vtkDoubleArray* GetRegionSummary();
   ///@}

@@ -49,5 +49,35 @@ for kind, limit in (("HistogramHierarchy", 20000), ("RegionTransferFunction2D", 
         problems.append("no %s in the state file" % kind)
     elif len(m.group(0)) >= limit:
         problems.append("%s takes %d bytes of the state file (limit %d)" % (kind, len(m.group(0)), limit))
+# The dock's Save Exploration and Export wrote files the Python module and
+# 3D Slicer read: the replay gives the same labels.
+directory = os.environ.get("GVE_GUI_DIR", ".")
+exploration = os.path.join(directory, "exploration.json")
+segmentation = os.path.join(directory, "regions.seg.nrrd")
+if not os.path.exists(exploration):
+    problems.append("the dock's Save Exploration wrote no %s" % exploration)
+elif h is not None:
+    import json
+    import graph_volume_explorer as gve
+    record = json.load(open(exploration))
+    if record.get("operations") != ["restore 0"] or record.get("properties", {}).get("NumberOfRegions") != 7:
+        problems.append("saved exploration: %r" % record)
+    replay = HistogramHierarchy(registrationName="Replay", Input=h.Input)
+    notes = gve.load_exploration(replay, exploration)
+    if notes:
+        problems.append("replaying the dock's exploration in Python: %r" % notes)
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    a = vtk_to_numpy(gve.fetch(h, 0).GetPointData().GetArray("RegionId"))
+    b = vtk_to_numpy(gve.fetch(replay, 0).GetPointData().GetArray("RegionId"))
+    if a.shape != b.shape or (a != b).any():
+        problems.append("the Python replay of the dock's exploration gives other RegionIds")
+    Delete(replay)
+if not os.path.exists(segmentation):
+    problems.append("the dock's Export wrote no %s" % segmentation)
+else:
+    header = open(segmentation, "rb").read(4096).split(b"\n\n")[0].decode()
+    for field in ("Segment0_LabelValue:=1", "Segment0_Layer:=0", "space: left-posterior-superior"):
+        if field not in header:
+            problems.append("%s lacks %s" % (segmentation, field))
 with open(os.environ["GVE_GUI_CHECKS"], "w") as f:
     f.write("ok\n" if not problems else "\n".join(problems) + "\n")

@@ -57,6 +57,17 @@
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/FlatRegionsCheckBox" command="set_boolean" arguments="true" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/FlatRegionsCheckBox" command="set_boolean" arguments="false" />
 
+  <!-- A colleague's exploration file (written as Python writes them): k 7, the air restored. -->
+  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/ExplorationFilesButton/ExplorationFilesMenu" command="activate" arguments="LoadExplorationAction" />
+  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/LoadExplorationDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/colleague.json" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/RegionCountSpinBox" property="value" arguments="7" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="7 regions, 0 deleted; 1 operations; selected: 0 1" />
+  <!-- Save it again and export the regions for 3D Slicer; the Python check reads both. -->
+  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/ExplorationFilesButton/ExplorationFilesMenu" command="activate" arguments="SaveExplorationAction" />
+  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/SaveExplorationDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/exploration.json" />
+  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/ExplorationFilesButton/ExplorationFilesMenu" command="activate" arguments="ExportAction" />
+  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/ExportRegionsDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/regions.seg.nrrd" />
+
   <!-- Views, representations and the state file, checked in Python. -->
   <pqevent object="pqClientMainWindow/menubar/menu_View" command="activate" arguments="Python Shell" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/runScriptButton" command="activate" arguments="" />

@@ -11,6 +11,19 @@ cranium="${GVE_CRANIUM:-/usr/share/doc/invesalius-examples/examples/Cranium.inv3
 [ -f "$cranium" ] || { echo "missing $cranium: install the Debian package invesalius-examples"; exit 1; }
 mkdir -p "$dir"
 cp "$here/CheckNativeBehaviour.py" "$dir/"
+# A colleague's exploration, as the Python module's save_exploration writes
+# it (enumerations by name), for the dock's Load Exploration.
+cat > "$dir/colleague.json" <<'JSON'
+{
+  "format": "graph-volume-explorer-exploration",
+  "version": 1,
+  "volume": {"extent": [0, 255, 0, 255, 0, 107], "voxels": 7077888, "scalars": "HU"},
+  "properties": {"NumberOfRegions": 7, "HeightScale": "Log", "NumberOfBins": [256, 256],
+                 "SmoothingSigma": 1.0, "Scalars": null},
+  "operations": ["restore 0"]
+}
+JSON
+rm -f "$dir/exploration.json" "$dir/regions.seg.nrrd"
 export GVE_GUI_DIR="$dir" GVE_GUI_CHECKS="$dir/checks.txt"
 rm -f "$GVE_GUI_CHECKS"
 PARAVIEW_DATA_ROOT="$(dirname "$cranium")" "$here/../run_with_xvfb.sh" \

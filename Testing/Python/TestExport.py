@@ -75,7 +75,7 @@ seg = os.path.join(out, "regions.seg.nrrd")
 gve.export_segmentation(h, seg)
 fields, voxels = read_nrrd(seg)
 t.check_equal(fields["space"], "left-posterior-superior", "seg.nrrd space")
-t.check_equal(fields["space directions"], "(0.80000000000000004,0,0) (0,0.59999999999999998,0) (0,0,1.5)",
+t.check_equal(fields["space directions"], "(0.8,0,0) (0,0.6,0) (0,0,1.5)",
               "seg.nrrd space directions carry the spacing")
 t.check_equal(fields["space origin"], "(0,0,0)", "seg.nrrd origin")
 t.check_equal(fields["Segmentation_MasterRepresentation"], "Binary labelmap", "Slicer master representation")
@@ -114,6 +114,35 @@ for name in ("labels.nrrd", "labels.mha"):
         sidecar = json.load(f)
     t.check_equal([s["label"] for s in sidecar["segments"]], list(range(1, len(visible) + 1)), "%s sidecar labels" % name)
     t.check_equal([s["name"] for s in sidecar["segments"]], ["Region %d" % r["RegionId"] for r in visible], "sidecar names")
+
+# The regions as a 2D transfer function over (value, gradient magnitude).
+from vtkmodules.vtkIOImage import vtkMetaImageReader
+tf_path = os.path.join(out, "regions-tf.mha")
+gve.export_transfer_function(h, tf_path)
+gve.export_transfer_function(h, os.path.join(out, "regions-tf.vti"))
+t.check(os.path.getsize(os.path.join(out, "regions-tf.vti")) > 0, "the .vti transfer function is written")
+reader = vtkMetaImageReader()
+reader.SetFileName(tf_path)
+reader.Update()
+tf = reader.GetOutput()
+histogram = gve.fetch(h, gve.HISTOGRAM_PORT)
+t.check_equal(tf.GetDimensions(), histogram.GetDimensions(), "transfer function at the histogram's bins")
+t.check(numpy.allclose(tf.GetOrigin()[:2], histogram.GetOrigin()[:2]) and
+        numpy.allclose(tf.GetSpacing()[:2], histogram.GetSpacing()[:2]), "axes in data units")
+rgba = t.array(tf, tf.GetPointData().GetArrayName(0))
+bin_region = t.array(histogram, "RegionId")
+counts = t.array(histogram, "Count")
+t.check_equal(rgba.shape[1], 4, "RGBA")
+for r in regions:
+    bins = (bin_region == r["RegionId"]) & (counts > 0)
+    if not bins.any():
+        continue
+    alpha = rgba[bins, 3]
+    if r["Visible"]:
+        t.check(numpy.allclose(alpha, r["Opacity"], atol=1e-6), "region %d: alpha is its opacity" % r["RegionId"])
+        t.check(numpy.allclose(rgba[bins, :3], r["Color"], atol=1e-6), "region %d: its colour" % r["RegionId"])
+    else:
+        t.check(numpy.all(alpha == 0), "deleted region %d is transparent" % r["RegionId"])
 
 # The exploration as a file: replayed on a fresh filter, identical labels.
 exploration = os.path.join(out, "exploration.json")

@@ -1,0 +1,30 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include <QString>
+#include <QStringList>
+
+class pqPipelineSource;
+
+/// The dock's file actions on a Histogram Hierarchy filter. The exploration
+/// file's format (docs/exploration-file.md) is the Python module's
+/// save_exploration / load_exploration format; the properties it records
+/// come from the filter's XML hint ExplorationFile, which both read.
+namespace pqExplorationFiles
+{
+
+/// Writes the visible regions with the Region Label Map writer (on the
+/// server, like File > Save Data). Returns "" or the reason it failed.
+QString exportRegions(pqPipelineSource* hierarchy, const QString& path);
+
+/// Writes the exploration as JSON on this machine. Returns "" or an error.
+QString saveExploration(pqPipelineSource* hierarchy, const QString& path);
+
+/// Reads an exploration file and sets the filter's properties and
+/// operations (one undo step). Returns false with *error set, changing
+/// nothing, when the file is not an exploration; else true, with *notes
+/// saying what no longer applies (another volume, refused lines).
+bool loadExploration(
+  pqPipelineSource* hierarchy, const QString& path, QString* error, QStringList* notes);
+
+} // namespace pqExplorationFiles
