@@ -283,8 +283,12 @@ def export_segmentation(hierarchy, path):
         raise RuntimeError("ParaView picked no Region Label Map writer for %r (is the plugin loaded on the server?)" % path)
     try:
         writer.UpdatePipeline()
+        writer.UpdatePropertyInformation()
+        error = writer.GetProperty("LastError").GetData()
     finally:
         simple.Delete(writer)
+    if error:
+        raise OSError("%s not written: %s" % (path, error))
 
 
 def save_statistics(hierarchy, path):

@@ -27,6 +27,12 @@
                             panel_visibility="never">
         <Documentation>The file to write (.seg.nrrd, .nrrd or .mha).</Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="LastError"
+                            command="GetLastError"
+                            information_only="1">
+        <SimpleStringInformationHelper/>
+        <Documentation>Why the last write failed ("" when it succeeded); the first rank's.</Documentation>
+      </StringVectorProperty>
       <Hints>
         <WriterFactory extensions="seg.nrrd nrrd mha" file_description="Region Label Map"/>
       </Hints>

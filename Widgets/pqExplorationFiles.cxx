@@ -153,7 +153,8 @@ QString exportRegions(pqPipelineSource* hierarchy, const QString& path)
   vtkSMPropertyHelper(writer, "FileName").Set(path.toUtf8().data());
   writer->UpdateVTKObjects();
   vtkSMSourceProxy::SafeDownCast(writer)->UpdatePipeline();
-  return QString();
+  writer->UpdatePropertyInformation();
+  return QString::fromUtf8(vtkSMPropertyHelper(writer, "LastError").GetAsString());
 }
 
 QString saveExploration(pqPipelineSource* hierarchy, const QString& path)

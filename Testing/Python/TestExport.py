@@ -183,6 +183,11 @@ try:
     t.check(False, "an unknown extension is refused")
 except ValueError as e:
     t.check(".seg.nrrd" in str(e), "the message lists the formats: %s" % e)
+try:
+    gve.export_segmentation(h, os.path.join(out, "no-such-folder", "x.seg.nrrd"))
+    t.check(False, "an unwritable path is refused")
+except OSError as e:
+    t.check("cannot open" in str(e), "the message names the path problem: %s" % e)
 h.Operations = ["delete %d" % r["RegionId"] for r in gve.region_table(h)]
 h.UpdatePipeline()
 try:
