@@ -648,7 +648,7 @@ int vtkHistogramHierarchy::RequestData(
     // The previous labels are about to be replaced: let them go first, so a
     // re-analysis never holds the old arrays and the new ones at once.
     volume->Initialize();
-    // Stage timings: pvpython/pvbatch --verbosity=TRACE (or
+    // Stage timings: pvpython/pvbatch --verbosity=9 (TRACE; or
     // vtkLogger.SetStderrVerbosity) prints each scope's duration.
     vtkLogScopeF(TRACE, "HistogramHierarchy: analysis");
     if (!this->Analyze(inputVector, input, arrays))

@@ -11,7 +11,8 @@ GVE_DATA_DIR or ../shared/data, and Debian's Cranium):
   op med    the median update over five further operations
   render    a render after an operation (shaded region transfer function)
   peak      peak resident memory the filter added beyond the loaded input,
-            in bytes per voxel (VmHWM, reset before each run)
+            in bytes per voxel (VmHWM, reset before each run; the largest
+            over the runs: later runs reuse memory earlier ones freed)
   numpy     np.gradient + np.histogram2d(256 x 256) on the same values
   ratio     first / numpy
 Prints a Markdown table (the README's)."""
@@ -124,7 +125,7 @@ def measure(label, path, view, runs):
     med = statistics.median
     row = "| %s | %d | %.3f s | %.1f ms | %.1f ms | %s | %.2f B | %s | %s |" % (
         label, voxels, med(first), 1e3 * med(op1), 1e3 * med(ops),
-        "%.2f s" % med(render) if render else "-", med(peak),
+        "%.2f s" % med(render) if render else "-", max(peak),
         "%.3f s" % med(peer) if peer else "-", "%.2f" % (med(first) / med(peer)) if peer else "-")
     print(row, flush=True)
 
