@@ -209,38 +209,20 @@ vtkSmartPointer<vtkDataArray> adoptCellIds(std::int32_t* cells, std::size_t voxe
   return a;
 }
 
-/// Which cells (last entry: excluded voxels) occur in a piece; also writes
-/// each voxel's RGBA when out is given, in the same pass.
+/// Each voxel's RGBA from its cell's (last entry: excluded voxels), for
+/// the flat rendering.
 template<typename Label>
-std::vector<std::uint8_t> presentCells(const Label* cells, std::size_t voxels,
-  std::size_t cellCount, std::array<unsigned char, 4>* out,
-  const std::vector<std::array<unsigned char, 4>>& rgbaOfCell)
+void writeCellColors(const Label* cells, std::size_t voxels, std::size_t cellCount,
+  std::array<unsigned char, 4>* out, const std::vector<std::array<unsigned char, 4>>& rgbaOfCell)
 {
-  std::vector<std::uint8_t> present(cellCount + 1, 0);
-  std::vector<std::vector<std::uint8_t>> seen(gve::workerCount());
   gve::parallelFor(0, voxels,
-    [&](std::size_t b, std::size_t e, unsigned w)
+    [&](std::size_t b, std::size_t e, unsigned)
     {
-      auto& mine = seen[w];
-      mine.assign(cellCount + 1, 0);
       for (std::size_t v = b; v < e; ++v)
       {
-        const std::size_t c = cells[v] < 0 ? cellCount : static_cast<std::size_t>(cells[v]);
-        if (out)
-        {
-          out[v] = rgbaOfCell[c];
-        }
-        mine[c] = 1;
+        out[v] = rgbaOfCell[cells[v] < 0 ? cellCount : static_cast<std::size_t>(cells[v])];
       }
     });
-  for (const auto& mine : seen)
-  {
-    for (std::size_t c = 0; c < mine.size(); ++c)
-    {
-      present[c] |= mine[c];
-    }
-  }
-  return present;
 }
 
 } // namespace
@@ -663,8 +645,14 @@ int vtkHistogramHierarchy::RequestData(
   vtkLogEndScope("HistogramHierarchy: explore");
   this->UpdateProgress(0.92);
   vtkLogStartScope(TRACE, "HistogramHierarchy: write volume");
-  this->WriteVolume(input, volume, outputVector->GetInformationObject(VOLUME_PORT), stale);
+  const bool written =
+    this->WriteVolume(input, volume, outputVector->GetInformationObject(VOLUME_PORT), stale);
   vtkLogEndScope("HistogramHierarchy: write volume");
+  if (!written)
+  {
+    volume->Initialize();
+    return 0;
+  }
   vtkDataArray* shownScalars = arrays.Scalars && !arrays.ScalarsName.empty()
     ? volume->GetPointData()->GetArray(arrays.ScalarsName.c_str())
     : nullptr;
@@ -1051,29 +1039,16 @@ void vtkHistogramHierarchy::Explore(int rank)
 //------------------------------------------------------------------------------
 /// Port 0: the input with RegionId, CellId, the gradient magnitude and
 /// (optionally) RegionColor, cropped to the requested piece.
-void vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* volume,
+bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* volume,
   vtkInformation* volumeInfo, bool analysed)
 {
   Internals& in = *this->Internal;
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   const gve::Exploration& exploration = *in.Explored;
   const std::size_t voxels = static_cast<std::size_t>(in.CellIds->GetNumberOfTuples());
   // RegionId has the CellId's width: region ids are cell ids.
   auto* compactCells = vtkShortArray::SafeDownCast(in.CellIds);
-  vtkDataArray* regionIds = nullptr;
-  if (compactCells)
-  {
-    auto* out = in.CompactRegionIdArrays.next("RegionId", 1, static_cast<vtkIdType>(voxels));
-    gve::relabel(compactCells->GetPointer(0), voxels, exploration.regionOfCell(), out->GetPointer(0));
-    regionIds = out;
-  }
-  else
-  {
-    auto* out = in.RegionIdArrays.next("RegionId", 1, static_cast<vtkIdType>(voxels));
-    gve::relabel(vtkIntArray::SafeDownCast(in.CellIds)->GetPointer(0), voxels,
-      exploration.regionOfCell(), out->GetPointer(0));
-    regionIds = out;
-  }
-
+  auto* wideCells = vtkIntArray::SafeDownCast(in.CellIds);
   const std::size_t cellCount = static_cast<std::size_t>(in.Analysis.hierarchy.cellCount);
   const auto rgbaOfCell = this->CellColors();
   vtkUnsignedCharArray* rgba = this->OutputRegionColors
@@ -1083,15 +1058,42 @@ void vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* volum
   {
     in.RegionColorArrays.release(); // 4 bytes a voxel back when flat rendering ends
   }
-  // Which cells (last entry: excluded voxels) occur in this piece, to know
-  // the output arrays' ranges without another pass.
-  const auto present = compactCells
-    ? presentCells(compactCells->GetPointer(0), voxels, cellCount,
-        rgba ? reinterpret_cast<std::array<unsigned char, 4>*>(rgba->GetPointer(0)) : nullptr,
-        rgbaOfCell)
-    : presentCells(vtkIntArray::SafeDownCast(in.CellIds)->GetPointer(0), voxels, cellCount,
-    rgba ? reinterpret_cast<std::array<unsigned char, 4>*>(rgba->GetPointer(0)) : nullptr,
-    rgbaOfCell);
+  vtkDataArray* regionIds = compactCells
+    ? static_cast<vtkDataArray*>(
+        in.CompactRegionIdArrays.next("RegionId", 1, static_cast<vtkIdType>(voxels)))
+    : static_cast<vtkDataArray*>(in.RegionIdArrays.next("RegionId", 1, static_cast<vtkIdType>(voxels)));
+  if (!regionIds || (this->OutputRegionColors && !rgba))
+  {
+    vtkErrorMacro("Not enough memory for the region labels of " << voxels << " voxels.");
+    return false;
+  }
+  const auto& table = exploration.regionOfCell();
+  if (compactCells)
+  {
+    gve::relabel(compactCells->GetPointer(0), voxels, table,
+      vtkShortArray::SafeDownCast(regionIds)->GetPointer(0));
+  }
+  else
+  {
+    gve::relabel(wideCells->GetPointer(0), voxels, table, vtkIntArray::SafeDownCast(regionIds)->GetPointer(0));
+  }
+  // The output arrays' ranges, from the cells that hold voxels anywhere
+  // (last entry: -1, for voxels without a cell): a superset of this piece's,
+  // the same on every rank, and no second pass over the voxels to find them.
+  std::vector<std::uint8_t> present(cellCount + 1, 0);
+  for (std::size_t c = 0; c < cellCount; ++c)
+  {
+    present[c] = in.Analysis.segmentation.cells[c].voxelCount > 0;
+  }
+  const gve::VoxelTally& tally = in.Tally;
+  present[cellCount] = tally.excluded + tally.nonFinite + tally.outOfRange > 0 ||
+    (controller && controller->GetNumberOfProcesses() > 1);
+  if (rgba)
+  {
+    auto* out = reinterpret_cast<std::array<unsigned char, 4>*>(rgba->GetPointer(0));
+    compactCells ? writeCellColors(compactCells->GetPointer(0), voxels, cellCount, out, rgbaOfCell)
+                 : writeCellColors(wideCells->GetPointer(0), voxels, cellCount, out, rgbaOfCell);
+  }
   if (voxels > 0)
   {
     std::vector<double> cellValue(cellCount + 1), regionValue(cellCount + 1), norm(cellCount + 1);
@@ -1181,6 +1183,7 @@ void vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* volum
     gradientRange->InsertNextValue(in.SecondRange.max);
     volume->GetFieldData()->AddArray(gradientRange);
   }
+  return true;
 }
 
 //------------------------------------------------------------------------------

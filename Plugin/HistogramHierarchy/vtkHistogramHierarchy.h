@@ -234,7 +234,7 @@ private:
   void ReleaseLabels();
   void Explore(int rank);
   void MeasureCells(vtkImageData* input, const gve::Grid& grid, vtkDataArray* values);
-  void WriteVolume(
+  bool WriteVolume(
     vtkImageData* input, vtkImageData* volume, vtkInformation* volumeInfo, bool analysed);
   void UpdateTransferSource();
 
