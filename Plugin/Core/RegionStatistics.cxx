@@ -29,18 +29,49 @@ std::vector<CellMoments> cellMoments(const Grid& g, const T* values, const Label
   std::size_t cellCount, const std::array<int, 3>& indexOrigin, double shift)
 {
   const unsigned workers = workerCount();
-  std::vector<std::vector<CellMoments>> partial(workers);
+  struct Partial
+  {
+    std::vector<CellMoments> moments;
+    std::vector<double> inRow;         ///< voxels of each cell in the current row
+    std::vector<std::size_t> touched;  ///< the cells the current row holds
+  };
+  std::vector<Partial> partial(workers);
   const std::size_t rows = static_cast<std::size_t>(g.dims[1]) * static_cast<std::size_t>(g.dims[2]);
   parallelFor(0, rows,
     [&](std::size_t rb, std::size_t re, unsigned w)
     {
-      auto& mine = partial[w];
-      mine.resize(cellCount);
+      Partial& p = partial[w];
+      p.moments.resize(cellCount);
+      p.inRow.assign(cellCount, 0.0);
       for (std::size_t r = rb; r < re; ++r)
       {
-        const double j = static_cast<double>(r % static_cast<std::size_t>(g.dims[1]) + indexOrigin[1]);
-        const double k = static_cast<double>(r / static_cast<std::size_t>(g.dims[1]) + indexOrigin[2]);
         const std::size_t first = r * static_cast<std::size_t>(g.dims[0]);
+        // Runs of voxels of one cell (long in real volumes: air, tissue)
+        // add up in registers and reach the cell's moments once per run;
+        // j and k (constant on a row) once per cell the row touched.
+        std::size_t runCell = 0;
+        double n = 0.0, sum = 0.0, squares = 0.0, lo = 0.0, hi = 0.0, iLo = 0.0, iHi = 0.0, iSum = 0.0;
+        const auto flush = [&]()
+        {
+          if (n == 0.0)
+          {
+            return;
+          }
+          CellMoments& m = p.moments[runCell];
+          m.sum += sum;
+          m.sumSquares += squares;
+          m.min = std::min(m.min, lo);
+          m.max = std::max(m.max, hi);
+          m.indexLow[0] = std::min(m.indexLow[0], iLo);
+          m.indexHigh[0] = std::max(m.indexHigh[0], iHi);
+          m.indexSum[0] += iSum;
+          if (p.inRow[runCell] == 0.0)
+          {
+            p.touched.push_back(runCell);
+          }
+          p.inRow[runCell] += n;
+          n = 0.0;
+        };
         for (int i = 0; i < g.dims[0]; ++i)
         {
           const std::size_t v = first + static_cast<std::size_t>(i);
@@ -49,31 +80,51 @@ std::vector<CellMoments> cellMoments(const Grid& g, const T* values, const Label
           {
             continue;
           }
-          CellMoments& m = mine[static_cast<std::size_t>(c)];
+          const auto cell = static_cast<std::size_t>(c);
           const double x = static_cast<double>(values[v]);
           const double d = x - shift;
           const double ii = static_cast<double>(i + indexOrigin[0]);
-          m.count += 1.0;
-          m.sum += d;
-          m.sumSquares += d * d;
-          m.min = std::min(m.min, x);
-          m.max = std::max(m.max, x);
-          m.indexLow = { { std::min(m.indexLow[0], ii), std::min(m.indexLow[1], j),
-            std::min(m.indexLow[2], k) } };
-          m.indexHigh = { { std::max(m.indexHigh[0], ii), std::max(m.indexHigh[1], j),
-            std::max(m.indexHigh[2], k) } };
-          m.indexSum[0] += ii;
-          m.indexSum[1] += j;
-          m.indexSum[2] += k;
+          if (cell != runCell || n == 0.0)
+          {
+            flush();
+            runCell = cell;
+            sum = squares = iSum = 0.0;
+            lo = hi = x;
+            iLo = ii;
+          }
+          n += 1.0;
+          sum += d;
+          squares += d * d;
+          lo = x < lo ? x : lo;
+          hi = x > hi ? x : hi;
+          iHi = ii;
+          iSum += ii;
         }
+        flush();
+        const double j = static_cast<double>(r % static_cast<std::size_t>(g.dims[1]) + indexOrigin[1]);
+        const double k = static_cast<double>(r / static_cast<std::size_t>(g.dims[1]) + indexOrigin[2]);
+        for (const std::size_t cell : p.touched)
+        {
+          CellMoments& m = p.moments[cell];
+          const double n = p.inRow[cell];
+          m.count += n;
+          m.indexLow[1] = std::min(m.indexLow[1], j);
+          m.indexHigh[1] = std::max(m.indexHigh[1], j);
+          m.indexLow[2] = std::min(m.indexLow[2], k);
+          m.indexHigh[2] = std::max(m.indexHigh[2], k);
+          m.indexSum[1] += n * j;
+          m.indexSum[2] += n * k;
+          p.inRow[cell] = 0.0;
+        }
+        p.touched.clear();
       }
     });
   std::vector<CellMoments> all(cellCount);
-  for (const auto& mine : partial)
+  for (const auto& p : partial)
   {
-    for (std::size_t c = 0; c < mine.size(); ++c)
+    for (std::size_t c = 0; c < p.moments.size(); ++c)
     {
-      all[c].merge(mine[c]);
+      all[c].merge(p.moments[c]);
     }
   }
   return all;
