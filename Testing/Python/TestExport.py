@@ -93,6 +93,16 @@ for n, r in enumerate(visible):
     box = "%d %d %d %d %d %d" % (i.min(), i.max(), j.min(), j.max(), k.min(), k.max())
     t.check_equal(fields[p + "Extent"], box, p + "Extent")
 t.check("Segment%d_Name" % len(visible) not in fields, "one segment per visible region")
+# An independent reader (VTK's NRRD reader, not this test's parser) sees the
+# same voxels and geometry.
+from vtkmodules.vtkIOImage import vtkNrrdReader
+nrrd_reader = vtkNrrdReader()
+nrrd_reader.SetFileName(seg)
+nrrd_reader.Update()
+read_back = nrrd_reader.GetOutput()
+t.check(numpy.allclose(read_back.GetSpacing(), SPACING), "VTK's NRRD reader: spacing %r" % (read_back.GetSpacing(),))
+t.check(numpy.array_equal(t.array(read_back, read_back.GetPointData().GetArrayName(0)).reshape(values.shape), expected),
+        "VTK's NRRD reader: the same labels")
 
 # Plain NRRD and MetaImage with their sidecar.
 for name in ("labels.nrrd", "labels.mha"):
