@@ -137,6 +137,28 @@ gve::ValueRange arrayRange(const gve::Grid& grid, vtkDataArray* array)
   return r;
 }
 
+/// The x and y ranges over this piece's counted voxels, reduced over all
+/// ranks (y: the gradient magnitude, whose pass also stores each voxel's
+/// magnitude in bins for the binning pass; or the second array).
+void measureRanges(const gve::Grid& grid, vtkDataArray* xArray, vtkDataArray* yArray, bool gradient,
+  std::int32_t* bins, vtkMultiProcessController* controller, gve::ValueRange& xr, gve::ValueRange& yr)
+{
+  if (gradient)
+  {
+    gve::GradientRanges r;
+    switch (xArray->GetDataType())
+    {
+      vtkTemplateMacro(
+        r = gve::measureGradient(grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0)), bins));
+    }
+    xr = reduceRange(controller, r.x);
+    yr = reduceRange(controller, r.y);
+    return;
+  }
+  xr = reduceRange(controller, arrayRange(grid, xArray));
+  yr = reduceRange(controller, arrayRange(grid, yArray));
+}
+
 /// The grid the core reads: the piece's dimensions and spacing, with the
 /// ghost voxels other ranks own marked uncounted and hidden ones excluded
 /// (the two masks live in the caller's vectors).
@@ -761,9 +783,7 @@ bool vtkHistogramHierarchy::Analyze(
 {
   Internals& in = *this->Internal;
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  const bool distributed = controller && controller->GetNumberOfProcesses() > 1;
   this->UpdateProgress(0.0);
-  const int requestedX = this->NumberOfBins[0], requestedY = this->NumberOfBins[1];
   vtkDataArray* scalars = arrays.Scalars;
   const double sigma = this->CheckedAnalysisProperties(arrays);
 
@@ -792,28 +812,12 @@ bool vtkHistogramHierarchy::Analyze(
     vtkErrorMacro("Not enough memory for the cell id of " << voxelCount << " voxels.");
     return false;
   }
-  std::int32_t* bins = binBuffer.get();
 
   // 1. Ranges, reduced over all ranks (with the gradient: the pass that
   // evaluates the stencil, once).
-  gve::ValueRange xr, yr;
   vtkLogStartScope(TRACE, "ranges");
-  if (gradient)
-  {
-    gve::GradientRanges r;
-    switch (xArray->GetDataType())
-    {
-      vtkTemplateMacro(
-        r = gve::measureGradient(grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0)), bins));
-    }
-    xr = reduceRange(controller, r.x);
-    yr = reduceRange(controller, r.y);
-  }
-  else
-  {
-    xr = reduceRange(controller, arrayRange(grid, xArray));
-    yr = reduceRange(controller, arrayRange(grid, yArray));
-  }
+  gve::ValueRange xr, yr;
+  measureRanges(grid, xArray, yArray, gradient, binBuffer.get(), controller, xr, yr);
   vtkLogEndScope("ranges");
   this->UpdateProgress(0.2);
   if (this->GetAbortExecute())
@@ -821,21 +825,59 @@ bool vtkHistogramHierarchy::Analyze(
     return false;
   }
 
-  // 2. Bins of every voxel and the counts.
-  gve::Histogram2D& h = in.Histogram;
-  const bool integerX = x ? isIntegerType(x->GetDataType()) : false;
-  const bool integerY = !gradient && y ? isIntegerType(y->GetDataType()) : false;
-  // Reduce the integer flag too, so empty ranks bin like the others.
-  int globalFlags[2] = { integerX, integerY };
+  // 2. Bins of every voxel and the counts, reduced over all ranks.
+  const bool integer[2] = { x && isIntegerType(x->GetDataType()),
+    !gradient && y && isIntegerType(y->GetDataType()) };
+  vtkLogStartScope(TRACE, "histogram");
+  const bool binned =
+    this->BinVoxels(grid, xArray, yArray, xr, yr, integer, arrays.EmptyPiece, binBuffer.get());
+  vtkLogEndScope("histogram");
+  this->UpdateProgress(0.7);
+  if (!binned || this->GetAbortExecute())
+  {
+    return false;
+  }
+
+  // 3. Cells, graph and hierarchy (identical on every rank), then each
+  // voxel's cell and the cells' statistics.
+  if (!this->BuildCells(input, grid, xArray, sigma, binBuffer.release()))
+  {
+    return false;
+  }
+  this->ReportTally(arrays);
+  in.HasAnalysis = true;
+  ++this->AnalysisCount;
+  in.AnalysisComputed.Modified();
+  in.ReportedOperations.reset();
+  return true;
+}
+
+//------------------------------------------------------------------------------
+/// Stage 2 of Analyze: the binnings from the global ranges, the binning
+/// pass (with the gradient: the stored magnitudes become the 2D bins and the
+/// quantised GradientMagnitude array), the counts reduced over all ranks.
+bool vtkHistogramHierarchy::BinVoxels(const gve::Grid& grid, vtkDataArray* xArray,
+  vtkDataArray* yArray, const gve::ValueRange& xr, const gve::ValueRange& yr,
+  const bool integer[2], bool emptyPiece, std::int32_t* bins)
+{
+  Internals& in = *this->Internal;
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const bool distributed = controller && controller->GetNumberOfProcesses() > 1;
+  const bool gradient = this->SecondAxis == GRADIENT_MAGNITUDE;
+  // Reduce the integer flags too, so empty ranks bin like the others.
+  int globalFlags[2] = { integer[0], integer[1] };
   if (distributed)
   {
-    int local[2] = { arrays.EmptyPiece ? 1 : integerX, arrays.EmptyPiece ? 1 : integerY };
+    int local[2] = { emptyPiece ? 1 : integer[0], emptyPiece ? 1 : integer[1] };
     controller->AllReduce(local, globalFlags, 2, vtkCommunicator::LOGICAL_AND_OP);
   }
-  h.x = gve::AxisBinning::fromRange(xr.min, xr.max, gve::clampBins(requestedX), globalFlags[0] != 0);
-  h.y = gve::AxisBinning::fromRange(yr.min, yr.max, gve::clampBins(requestedY), globalFlags[1] != 0);
+  gve::Histogram2D& h = in.Histogram;
+  h.x = gve::AxisBinning::fromRange(
+    xr.min, xr.max, gve::clampBins(this->NumberOfBins[0]), globalFlags[0] != 0);
+  h.y = gve::AxisBinning::fromRange(
+    yr.min, yr.max, gve::clampBins(this->NumberOfBins[1]), globalFlags[1] != 0);
+  const std::size_t voxelCount = grid.voxelCount();
   gve::VoxelTally tally;
-  vtkLogStartScope(TRACE, "histogram");
   if (gradient)
   {
     // The y axis of the region transfer function: the same gradient as the
@@ -873,42 +915,52 @@ bool vtkHistogramHierarchy::Analyze(
   {
     reduceCounts(controller, h.counts, tally);
   }
-  vtkLogEndScope("histogram");
   in.Tally = tally;
   in.ScalarRange = xr;
   in.SecondRange = yr;
-  this->UpdateProgress(0.7);
-  if (this->GetAbortExecute())
-  {
-    return false;
-  }
+  return true;
+}
 
-  // 3. Cells, graph and hierarchy: identical on every rank.
+//------------------------------------------------------------------------------
+/// Stage 3 of Analyze: cells and hierarchy from the histogram, then the
+/// bins buffer (ownership taken) relabelled into the CellId array, and the
+/// cells' statistics.
+bool vtkHistogramHierarchy::BuildCells(
+  vtkImageData* input, const gve::Grid& grid, vtkDataArray* xArray, double sigma, std::int32_t* bins)
+{
+  Internals& in = *this->Internal;
   gve::HeightOptions heightOptions;
   heightOptions.scale =
     this->HeightScale == LINEAR ? gve::HeightScale::Linear : gve::HeightScale::Log;
   heightOptions.smoothingSigma = sigma;
-  gve::WeightOptions weightOptions = this->HierarchyWeightOptions();
+  const gve::WeightOptions weightOptions = this->HierarchyWeightOptions();
   in.Explored.reset();
   vtkLogStartScope(TRACE, "cells and hierarchy");
-  in.Analysis = gve::analyzeHistogram(h, heightOptions, weightOptions);
-  in.NearestCell = gve::nearestCellOfBins(in.Analysis.segmentation.cellOfBin, h.nx(), h.ny());
+  in.Analysis = gve::analyzeHistogram(in.Histogram, heightOptions, weightOptions);
+  in.NearestCell = gve::nearestCellOfBins(
+    in.Analysis.segmentation.cellOfBin, in.Histogram.nx(), in.Histogram.ny());
   vtkLogEndScope("cells and hierarchy");
   this->UpdateProgress(0.9);
   vtkLogStartScope(TRACE, "cell ids");
   gve::relabelInPlace(bins, grid.voxelCount(), in.Analysis.segmentation.cellOfBin);
-  in.CellIds = adoptCellIds(binBuffer.release(), voxelCount,
+  in.CellIds = adoptCellIds(bins, grid.voxelCount(),
     in.Analysis.hierarchy.cellCount <= gve::MaximumCompactLabel + 1);
   vtkLogEndScope("cell ids");
-  vtkLogStartScope(TRACE, "cell statistics");
-  this->MeasureCells(input, grid, xArray);
-  vtkLogEndScope("cell statistics");
   if (!in.CellIds)
   {
     vtkErrorMacro("Not enough memory for the cell ids.");
     return false;
   }
+  vtkLogStartScope(TRACE, "cell statistics");
+  this->MeasureCells(input, grid, xArray);
+  vtkLogEndScope("cell statistics");
+  return true;
+}
 
+/// Warns about the voxels an analysis left out.
+void vtkHistogramHierarchy::ReportTally(const Arrays& arrays)
+{
+  const gve::VoxelTally& tally = this->Internal->Tally;
   if (tally.nonFinite > 0)
   {
     vtkWarningMacro(<< tally.nonFinite
@@ -921,11 +973,6 @@ bool vtkHistogramHierarchy::Analyze(
   {
     vtkWarningMacro("No voxel of '" << arrays.ScalarsName << "' has a finite value: there are no regions.");
   }
-  in.HasAnalysis = true;
-  ++this->AnalysisCount;
-  in.AnalysisComputed.Modified();
-  in.ReportedOperations.reset();
-  return true;
 }
 
 //------------------------------------------------------------------------------

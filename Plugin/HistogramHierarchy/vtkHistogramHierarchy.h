@@ -25,6 +25,7 @@
 #include "vtkImageAlgorithm.h"
 
 #include <array>  // for std::array
+#include <cstdint> // for std::int32_t
 #include <memory> // for std::unique_ptr
 #include <string> // for std::string
 #include <vector> // for std::vector
@@ -33,6 +34,7 @@ namespace gve
 {
 class Exploration;
 struct Grid;
+struct ValueRange;
 struct TransferSource;
 struct WeightOptions;
 }
@@ -233,6 +235,12 @@ private:
   double CheckedAnalysisProperties(const Arrays& arrays);
   void ReleaseLabels();
   void Explore(int rank);
+  bool BinVoxels(const gve::Grid& grid, vtkDataArray* xArray, vtkDataArray* yArray,
+    const gve::ValueRange& xr, const gve::ValueRange& yr, const bool integer[2], bool emptyPiece,
+    std::int32_t* bins);
+  bool BuildCells(
+    vtkImageData* input, const gve::Grid& grid, vtkDataArray* xArray, double sigma, std::int32_t* bins);
+  void ReportTally(const Arrays& arrays);
   void MeasureCells(vtkImageData* input, const gve::Grid& grid, vtkDataArray* values);
   bool WriteVolume(
     vtkImageData* input, vtkImageData* volume, vtkInformation* volumeInfo, bool analysed);
