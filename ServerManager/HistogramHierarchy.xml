@@ -250,7 +250,7 @@
       </DoubleVectorProperty>
       <DoubleVectorProperty name="RegionSummary" command="GetRegionSummary" information_only="1">
         <DoubleArrayInformationHelper/>
-        <Documentation>Per current region: id, visible, r, g, b, opacity, voxel count, can split, can join, volume, minimum, maximum, mean, standard deviation, median.</Documentation>
+        <Documentation>Per current region: id, visible, r, g, b, opacity, voxel count, can split, can join, volume, minimum, maximum, mean, standard deviation, median, index box (6), world bounds (6), world centroid (3).</Documentation>
       </DoubleVectorProperty>
 
       <StringVectorProperty name="ScalarsUsed"

@@ -55,6 +55,7 @@ enum Columns
   DeviationColumn,
   MedianColumn,
   RangeColumn,
+  CentroidColumn,
   ColumnCount
 };
 
@@ -108,14 +109,15 @@ void pqHistogramExplorerDock::build()
   this->RegionTable->setObjectName("RegionTable");
   this->RegionTable->setHorizontalHeaderLabels(
     { tr("Colour"), tr("Region"), tr("Visible"), tr("Opacity"), tr("Voxels"), tr("Share"),
-      tr("Volume"), tr("Mean"), tr("Std dev"), tr("Median"), tr("Min - max") });
+      tr("Volume"), tr("Mean"), tr("Std dev"), tr("Median"), tr("Min - max"), tr("Centroid") });
   const QStringList headerTips = { tr("The region's colour, here and in the volume"), tr("Region id"),
     tr("Shown in the volume"), tr("Opacity per voxel"), tr("Voxels in the region"),
     tr("Share of the counted voxels"), tr("Voxels times the spacing cubed (e.g. mm^3)"),
     tr("Mean of the scalar over the region"),
     tr("Standard deviation of the scalar (population)"),
     tr("Median of the scalar, interpolated within its histogram bin"),
-    tr("Smallest and largest scalar value in the region") };
+    tr("Smallest and largest scalar value in the region"),
+    tr("Centre of the region's voxels in world coordinates (the tooltip gives its bounding box)") };
   for (int c = 0; c < headerTips.size(); ++c)
   {
     this->RegionTable->horizontalHeaderItem(c)->setToolTip(headerTips[c]);
@@ -426,6 +428,19 @@ void pqHistogramExplorerDock::rebuildRegionTable()
     table->setItem(row, MedianColumn, new QTableWidgetItem(value(r.Median)));
     table->setItem(row, RangeColumn,
       new QTableWidgetItem(value(r.Minimum) + QString::fromUtf8(" \u2013 ") + value(r.Maximum)));
+    auto* centroid = new QTableWidgetItem(r.VoxelCount > 0
+        ? QString("%1, %2, %3").arg(value(r.Centroid[0]), value(r.Centroid[1]), value(r.Centroid[2]))
+        : QString("-"));
+    if (r.VoxelCount > 0)
+    {
+      centroid->setToolTip(tr("Bounding box: index i %1-%2, j %3-%4, k %5-%6; world x %7 to %8, "
+                              "y %9 to %10, z %11 to %12")
+                             .arg(r.IndexBox[0]).arg(r.IndexBox[1]).arg(r.IndexBox[2])
+                             .arg(r.IndexBox[3]).arg(r.IndexBox[4]).arg(r.IndexBox[5])
+                             .arg(value(r.Bounds[0]), value(r.Bounds[1]), value(r.Bounds[2]),
+                               value(r.Bounds[3]), value(r.Bounds[4]), value(r.Bounds[5])));
+    }
+    table->setItem(row, CentroidColumn, centroid);
     if (this->Selection.contains(r.Id))
     {
       table->selectRow(row);

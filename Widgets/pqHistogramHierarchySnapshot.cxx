@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pqHistogramHierarchySnapshot.h"
 
+#include <algorithm>
+
 #include "pqUndoStack.h"
 
 #include "vtkAlgorithm.h"
@@ -121,9 +123,9 @@ pqHistogramHierarchySnapshot pqHistogramHierarchySnapshot::fromProxy(vtkSMProxy*
   const std::vector<double> summary =
     vtkSMPropertyHelper(proxy, "RegionSummary").GetArray<double>();
   // Per region: id, visible, r, g, b, opacity, voxels, can split, can join,
-  // volume, min, max, mean, std, median
-  // (vtkHistogramHierarchy::RegionSummaryWidth).
-  constexpr std::size_t width = 15;
+  // volume, min, max, mean, std, median, index box (6), world bounds (6),
+  // centroid (3) (vtkHistogramHierarchy::RegionSummaryWidth).
+  constexpr std::size_t width = 30;
   for (std::size_t i = 0; i + width <= summary.size(); i += width)
   {
     Region r;
@@ -140,6 +142,9 @@ pqHistogramHierarchySnapshot pqHistogramHierarchySnapshot::fromProxy(vtkSMProxy*
     r.Mean = summary[i + 12];
     r.StandardDeviation = summary[i + 13];
     r.Median = summary[i + 14];
+    std::copy(summary.begin() + i + 15, summary.begin() + i + 21, r.IndexBox);
+    std::copy(summary.begin() + i + 21, summary.begin() + i + 27, r.Bounds);
+    std::copy(summary.begin() + i + 27, summary.begin() + i + 30, r.Centroid);
     s.RegionList.push_back(r);
   }
   return s;

@@ -28,6 +28,9 @@ struct pqHistogramHierarchySnapshot
     double Mean = 0.0;
     double StandardDeviation = 0.0;
     double Median = 0.0;
+    double IndexBox[6] = { 0, -1, 0, -1, 0, -1 }; ///< imin, imax, jmin, ...
+    double Bounds[6] = { 0, -1, 0, -1, 0, -1 };   ///< world xmin, xmax, ...
+    double Centroid[3] = { 0, 0, 0 };             ///< world
   };
 
   int NX = 0;

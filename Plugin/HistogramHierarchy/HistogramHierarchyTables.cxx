@@ -79,20 +79,7 @@ void addStatisticsColumns(vtkTable* table, const gve::Histogram2D& h, const gve:
     {
       indexBounds->SetTypedComponent(row, c, s.indexBounds[c]);
     }
-    // World bounds: the box around the index box's eight corners.
-    std::array<double, 6> box{ { INFINITY, -INFINITY, INFINITY, -INFINITY, INFINITY, -INFINITY } };
-    for (int corner = 0; corner < 8; ++corner)
-    {
-      const std::array<double, 3> index{ { static_cast<double>(s.indexBounds[(corner & 1) ? 1 : 0]),
-        static_cast<double>(s.indexBounds[(corner & 2) ? 3 : 2]),
-        static_cast<double>(s.indexBounds[(corner & 4) ? 5 : 4]) } };
-      const auto p = g.point(index);
-      for (int d = 0; d < 3; ++d)
-      {
-        box[2 * d] = std::min(box[2 * d], p[d]);
-        box[2 * d + 1] = std::max(box[2 * d + 1], p[d]);
-      }
-    }
+    const auto box = g.worldBounds(s.indexBounds);
     for (int c = 0; c < 6; ++c)
     {
       bounds->SetTypedComponent(row, c, box[c]);
@@ -200,6 +187,26 @@ std::array<double, 3> ImageGeometry::point(const std::array<double, 3>& index) c
     }
   }
   return p;
+}
+
+std::array<double, 6> ImageGeometry::worldBounds(const std::array<int, 6>& indexBox) const
+{
+  // The box around the index box's eight corners (the direction matrix may
+  // rotate it).
+  std::array<double, 6> box{ { INFINITY, -INFINITY, INFINITY, -INFINITY, INFINITY, -INFINITY } };
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const std::array<double, 3> index{ { static_cast<double>(indexBox[(corner & 1) ? 1 : 0]),
+      static_cast<double>(indexBox[(corner & 2) ? 3 : 2]),
+      static_cast<double>(indexBox[(corner & 4) ? 5 : 4]) } };
+    const auto p = this->point(index);
+    for (int d = 0; d < 3; ++d)
+    {
+      box[2 * d] = std::min(box[2 * d], p[d]);
+      box[2 * d + 1] = std::max(box[2 * d + 1], p[d]);
+    }
+  }
+  return box;
 }
 
 std::vector<RegionStatistics> currentRegionStatistics(

@@ -35,6 +35,8 @@ struct ImageGeometry
 
   static ImageGeometry Of(vtkImageData* image);
   std::array<double, 3> point(const std::array<double, 3>& index) const;
+  /// World bounds (xmin, xmax, ...) of an index box (imin, imax, ...).
+  std::array<double, 6> worldBounds(const std::array<int, 6>& indexBox) const;
 };
 
 /// What fillRegions needs for the statistics columns: the cells' moments

@@ -272,11 +272,16 @@ void vtkHistogramHierarchy::fillSummaries(Internals& in, const gve::Exploration&
     const std::int32_t r = regions[i];
     const auto& col = e.color(r);
     const gve::RegionStatistics& st = stats[i];
+    const auto box = in.Statistics.geometry.worldBounds(st.indexBounds);
+    const auto centre = in.Statistics.geometry.point(st.centroidIndex);
+    const auto& ib = st.indexBounds;
     const double row[RegionSummaryWidth] = { static_cast<double>(r), e.isVisible(r) ? 1.0 : 0.0,
       col[0], col[1], col[2], e.opacity(r), static_cast<double>(voxels[r]),
       e.canSplit(r) ? 1.0 : 0.0, e.canJoin(r) ? 1.0 : 0.0,
       static_cast<double>(st.voxels) * voxelVolume, st.min, st.max, st.mean, st.standardDeviation,
-      st.median };
+      st.median, static_cast<double>(ib[0]), static_cast<double>(ib[1]), static_cast<double>(ib[2]),
+      static_cast<double>(ib[3]), static_cast<double>(ib[4]), static_cast<double>(ib[5]), box[0],
+      box[1], box[2], box[3], box[4], box[5], centre[0], centre[1], centre[2] };
     for (double v : row)
     {
       in.RegionSummary->SetValue(k++, v);

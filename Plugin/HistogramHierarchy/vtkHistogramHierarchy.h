@@ -77,7 +77,7 @@ public:
   /// range held in the field array GradientMagnitudeRange).
   static constexpr const char* GradientArrayName = "GradientMagnitude";
   static constexpr const char* GradientRangeArrayName = "GradientMagnitudeRange";
-  static constexpr int RegionSummaryWidth = 15;
+  static constexpr int RegionSummaryWidth = 30;
 
   ///@{
   /// What the histogram is built from; changing these recomputes everything.
@@ -169,7 +169,8 @@ public:
   /// counted voxels. RegionSummary: per current region, in id order, the
   /// RegionSummaryWidth values id, visible, r, g, b, opacity, voxel count,
   /// can split, can join, volume, minimum, maximum, mean, standard
-  /// deviation, median (the Regions table's statistics).
+  /// deviation, median, index box (6), world bounds (6), world centroid (3)
+  /// (the Regions table's statistics).
   vtkDoubleArray* GetHistogramAxes();
   vtkDoubleArray* GetRegionSummary();
   ///@}
