@@ -318,9 +318,7 @@ def _property_value(hierarchy, name):
         return ["POINTS", chosen[-1]] if chosen and chosen[-1] else None
     prop = hierarchy.GetProperty(name)
     value = prop.GetData() if hasattr(prop, "GetData") else prop
-    if isinstance(value, (list, tuple)) or hasattr(value, "__iter__") and not isinstance(value, str):
-        return [v for v in value]
-    return value
+    return list(value) if hasattr(value, "__iter__") and not isinstance(value, str) else value
 
 
 def save_exploration(hierarchy, path):

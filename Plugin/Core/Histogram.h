@@ -215,6 +215,38 @@ ValueRange fieldRange(const Grid& g, const T* values)
   return all;
 }
 
+namespace detail
+{
+
+/// The x bin of voxel v, or -1 (tallied as excluded, non-finite or out of
+/// range; uncounted voxels are binned but left out of every tally): the one
+/// rule both binning passes apply.
+template<typename T>
+inline std::int32_t scalarBin(
+  const Grid& g, std::size_t v, T value, const BinLookup& xBin, VoxelTally& t)
+{
+  VoxelTally ignored;
+  VoxelTally& tv = g.counts(v) ? t : ignored;
+  if (g.excluded && g.excluded[v])
+  {
+    ++tv.excluded;
+    return -1;
+  }
+  if (!isFinite(value))
+  {
+    ++tv.nonFinite;
+    return -1;
+  }
+  const std::int32_t b = xBin(static_cast<double>(value));
+  if (b < 0)
+  {
+    ++tv.outOfRange;
+  }
+  return b;
+}
+
+} // namespace detail
+
 /// First pass: bins[v] = x bin of voxel v, or -1 when it takes no part.
 template<typename T>
 VoxelTally assignScalarBins(
@@ -229,23 +261,7 @@ VoxelTally assignScalarBins(
       for (int i = 0; i < g.dims[0]; ++i)
       {
         const std::size_t v = first + i;
-        std::int32_t b = -1;
-        // Uncounted voxels are binned but left out of every tally.
-        VoxelTally ignored;
-        VoxelTally& tv = g.counts(v) ? t : ignored;
-        if (g.excluded && g.excluded[v])
-        {
-          ++tv.excluded;
-        }
-        else if (!detail::isFinite(values[v]))
-        {
-          ++tv.nonFinite;
-        }
-        else if ((b = xBin(static_cast<double>(values[v]))) < 0)
-        {
-          ++tv.outOfRange;
-        }
-        bins[v] = b;
+        bins[v] = detail::scalarBin(g, v, values[v], xBin, t);
       }
     });
   VoxelTally all;
@@ -529,29 +545,16 @@ VoxelTally binWithGradient(const Grid& g, const T* values, const AxisBinning& xB
           const double tq = (y - quantized.min) * q;
           qrow[i] = std::isfinite(tq) ? static_cast<std::uint16_t>(std::clamp(tq, 0.0, 65535.0) + 0.5) : 0;
         }
+        // scalarBin tallies the voxels that get no x bin.
+        const std::int32_t xb = detail::scalarBin(g, v, values[v], xBin, t);
         std::int32_t b = -1;
-        VoxelTally ignored; // uncounted voxels are binned but not tallied
-        VoxelTally& tv = g.counts(v) ? t : ignored;
-        std::int32_t xb = -1;
-        if (g.excluded && g.excluded[v])
-        {
-          ++tv.excluded;
-        }
-        else if (!detail::isFinite(values[v]))
-        {
-          ++tv.nonFinite;
-        }
-        else if ((xb = xBin(static_cast<double>(values[v]))) < 0)
-        {
-          ++tv.outOfRange;
-        }
-        else if (yb >= 0)
+        if (xb >= 0 && yb >= 0)
         {
           b = xb + nx * yb;
           c[static_cast<std::size_t>(b)] += g.counts(v);
           t.binned += g.counts(v);
         }
-        else
+        else if (xb >= 0)
         {
           b = detail::combineBins(xb, y, yBin, nx, g.counts(v), c, t);
         }

@@ -38,8 +38,8 @@ vtkSmartPointer<ArrayT> column(const char* name, vtkIdType rows, int components 
 }
 
 /// The statistics columns of fillRegions.
-void addStatisticsColumns(vtkTable* table, const gve::Histogram2D& h, const gve::Analysis& a,
-  const gve::Exploration& e, const StatisticsSource& source)
+void addStatisticsColumns(vtkTable* table, const gve::Analysis& a, const gve::Exploration& e,
+  const ImageGeometry& g, const std::vector<RegionStatistics>& stats)
 {
   const vtkIdType n = static_cast<vtkIdType>(a.segmentation.cells.size());
   auto volume = column<vtkDoubleArray>("Volume", n);
@@ -57,10 +57,8 @@ void addStatisticsColumns(vtkTable* table, const gve::Histogram2D& h, const gve:
     col->Fill(NAN);
   }
   indexBounds->Fill(0);
-  const auto& g = source.geometry;
   const double voxelVolume = std::abs(g.spacing[0] * g.spacing[1] * g.spacing[2]);
   const auto regions = e.regions();
-  const auto stats = currentRegionStatistics(h, a, e, source);
   for (std::size_t i = 0; i < regions.size(); ++i)
   {
     const vtkIdType row = regions[i];
@@ -227,7 +225,8 @@ std::vector<RegionStatistics> currentRegionStatistics(
 }
 
 void fillRegions(vtkTable* table, const gve::Histogram2D& h, const gve::Analysis& a,
-  const gve::Exploration& e, const gve::VoxelTally& tally, const StatisticsSource& statistics)
+  const gve::Exploration& e, const gve::VoxelTally& tally, const ImageGeometry& geometry,
+  const std::vector<RegionStatistics>& statistics)
 {
   const auto& cells = a.segmentation.cells;
   const vtkIdType n = static_cast<vtkIdType>(cells.size());
@@ -271,7 +270,7 @@ void fillRegions(vtkTable* table, const gve::Histogram2D& h, const gve::Analysis
   {
     table->AddColumn(col);
   }
-  addStatisticsColumns(table, h, a, e, statistics);
+  addStatisticsColumns(table, a, e, geometry, statistics);
   vtkNew<vtkIdTypeArray> counts;
   counts->SetName("VoxelTally");
   counts->SetNumberOfComponents(4);

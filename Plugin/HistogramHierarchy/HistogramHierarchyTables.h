@@ -52,11 +52,14 @@ struct StatisticsSource
 /// on the rows of current regions (Active) also the region's statistics:
 /// Volume (voxels x spacing cubed), Minimum, Maximum, Mean,
 /// StandardDeviation, Median of the scalar, IndexBounds, Bounds (world),
-/// Centroid (world). Other rows hold NaN there.
+/// Centroid (world). Other rows hold NaN there. statistics: one per
+/// e.regions() entry (currentRegionStatistics).
 void fillRegions(vtkTable* table, const Histogram2D& h, const Analysis& a, const Exploration& e,
-  const VoxelTally& tally, const StatisticsSource& statistics);
+  const VoxelTally& tally, const ImageGeometry& geometry,
+  const std::vector<RegionStatistics>& statistics);
 
-/// The statistics of every current region (rank 0's tables and the dock).
+/// The statistics of every current region, in e.regions() order: computed
+/// once per update for the dock's summary and the Regions table.
 std::vector<RegionStatistics> currentRegionStatistics(
   const Histogram2D& h, const Analysis& a, const Exploration& e, const StatisticsSource& source);
 

@@ -249,7 +249,8 @@ void writeCellColors(const Label* cells, std::size_t voxels, std::size_t cellCou
 
 } // namespace
 
-void vtkHistogramHierarchy::fillSummaries(Internals& in, const gve::Exploration& e)
+void vtkHistogramHierarchy::fillSummaries(
+  Internals& in, const gve::Exploration& e, const std::vector<gve::RegionStatistics>& stats)
 {
   const gve::Histogram2D& h = in.Histogram;
   const auto& seg = in.Analysis.segmentation;
@@ -262,7 +263,6 @@ void vtkHistogramHierarchy::fillSummaries(Internals& in, const gve::Exploration&
   }
   const auto voxels = gve::regionVoxelCounts(seg.cells, e);
   const auto regions = e.regions();
-  const auto stats = currentRegionStatistics(in.Histogram, in.Analysis, e, in.Statistics);
   const auto& sp = in.Statistics.geometry.spacing;
   const double voxelVolume = std::abs(sp[0] * sp[1] * sp[2]);
   in.RegionSummary->SetNumberOfValues(static_cast<vtkIdType>(regions.size() * RegionSummaryWidth));
@@ -695,7 +695,9 @@ int vtkHistogramHierarchy::RequestData(
   }
   vtkLogStartScope(TRACE, "HistogramHierarchy: tables");
   this->UpdateTransferSource();
-  fillSummaries(in, *in.Explored);
+  const auto statistics =
+    currentRegionStatistics(in.Histogram, in.Analysis, *in.Explored, in.Statistics);
+  fillSummaries(in, *in.Explored, statistics);
 
   // Ports 1-3 hold the same data on every rank; only rank 0 outputs them so
   // parallel displays and fetches see one copy.
@@ -707,7 +709,8 @@ int vtkHistogramHierarchy::RequestData(
     const int outputBins[2] = { gve::clampBins(this->NumberOfBins[0]),
       gve::clampBins(this->NumberOfBins[1]) };
     fillHistogram(histogram, outputBins, in.Histogram, in.Analysis, *in.Explored, in.Source.binRgba);
-    fillRegions(regions, in.Histogram, in.Analysis, *in.Explored, in.Tally, in.Statistics);
+    fillRegions(regions, in.Histogram, in.Analysis, *in.Explored, in.Tally,
+      in.Statistics.geometry, statistics);
     fillHierarchy(joins, in.Analysis);
   }
   regions->GetFieldData()->AddArray(in.Errors);

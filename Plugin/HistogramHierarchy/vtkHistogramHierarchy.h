@@ -34,6 +34,7 @@ namespace gve
 {
 class Exploration;
 struct Grid;
+struct RegionStatistics;
 struct ValueRange;
 struct TransferSource;
 struct WeightOptions;
@@ -250,6 +251,7 @@ private:
   std::vector<std::array<unsigned char, 4>> CellColors() const;
   gve::WeightOptions HierarchyWeightOptions();
   double ShownOpacity(int region) const;
-  static void fillSummaries(Internals& in, const gve::Exploration& exploration);
+  static void fillSummaries(Internals& in, const gve::Exploration& exploration,
+    const std::vector<gve::RegionStatistics>& statistics);
   std::unique_ptr<Internals> Internal;
 };

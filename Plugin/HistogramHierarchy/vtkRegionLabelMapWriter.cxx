@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <map>
+#include <vector>
 
 vtkStandardNewMacro(vtkRegionLabelMapWriter);
 
@@ -34,22 +35,52 @@ bool endsWith(const std::string& s, const std::string& tail)
       [](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) == b; });
 }
 
+/// out[v] = the label of region ids[v] (0 where none: deleted, excluded).
+template<typename Id>
+void labelsOf(const Id* ids, vtkIdType n, const std::map<int, int>& labelOfRegion, short* out)
+{
+  // Region ids are cell ids (small, non-negative): a table beats a map
+  // lookup per voxel.
+  const int largest = labelOfRegion.empty() ? 0 : labelOfRegion.rbegin()->first;
+  std::vector<short> table(static_cast<std::size_t>(std::max(0, largest)) + 1, 0);
+  for (const auto& [region, label] : labelOfRegion)
+  {
+    if (region >= 0)
+    {
+      table[static_cast<std::size_t>(region)] = static_cast<short>(label);
+    }
+  }
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    const Id id = ids[v];
+    out[v] = id >= 0 && static_cast<std::size_t>(id) < table.size()
+      ? table[static_cast<std::size_t>(id)]
+      : short(0);
+  }
+}
+
 /// This piece's labels (0 where no visible region), over its extent.
 bool pieceLabels(vtkImageData* image, const std::map<int, int>& labelOfRegion,
   vtkShortArray* out, std::string& error)
 {
   vtkDataArray* regions = image->GetPointData()->GetArray("RegionId");
-  if (image->GetNumberOfPoints() > 0 && !regions)
+  const vtkIdType n = image->GetNumberOfPoints();
+  if (n > 0 && (!regions || regions->GetNumberOfComponents() != 1 ||
+                 regions->GetNumberOfTuples() != n || !regions->HasStandardMemoryLayout()))
   {
-    error = "the input has no RegionId point array: write the output of Histogram Hierarchy";
+    error = "the input has no RegionId point array (one value per voxel): write the output of "
+            "Histogram Hierarchy";
     return false;
   }
-  const vtkIdType n = image->GetNumberOfPoints();
   out->SetNumberOfValues(n);
-  for (vtkIdType v = 0; v < n; ++v)
+  if (n == 0)
   {
-    const auto it = labelOfRegion.find(static_cast<int>(regions->GetTuple1(v)));
-    out->SetValue(v, static_cast<short>(it == labelOfRegion.end() ? 0 : it->second));
+    return true;
+  }
+  switch (regions->GetDataType())
+  {
+    vtkTemplateMacro(labelsOf(static_cast<const VTK_TT*>(regions->GetVoidPointer(0)), n,
+      labelOfRegion, out->GetPointer(0)));
   }
   return true;
 }
