@@ -49,6 +49,10 @@ def region_table(hierarchy):
             "Opacity": columns["Opacity"].GetValue(r),
             "VoxelCount": columns["VoxelCount"].GetValue(r),
             "MaxValue": tuple(columns["MaxValue"].GetTuple2(r)),
+            # "histogram" (a union of histogram cells), or "components" /
+            # "refine" (a region of voxels made from region Parent).
+            "Origin": columns["Origin"].GetValue(r),
+            "Parent": columns["Parent"].GetValue(r),
         })
         for name in STATISTICS_COLUMNS:
             column = columns[name]
@@ -217,6 +221,24 @@ def apply_operations(hierarchy, *lines):
     hierarchy.UpdatePipeline()
     # Each message starts "line N (...)", N counting from 1 over the whole list.
     return [e for e in operation_errors(hierarchy) if int(e.split()[1]) >= first_new]
+
+
+def components(hierarchy, region, n=1):
+    """Splits `region` into its 3D connected pieces (6-neighbours): the `n`
+    largest become regions of their own (ids after every histogram cell, in
+    order of size), the rest stays `region`. Appends ``components R N`` to
+    the operations and updates; returns the errors of that line (empty when
+    it applied). A region of voxels can only be deleted, restored,
+    recoloured, made translucent, or split again by components or refine."""
+    return apply_operations(hierarchy, "components %d %d" % (region, n))
+
+
+def refine(hierarchy, region, k=2):
+    """Re-segments `region` with a 2D histogram of its own voxels (finer
+    bins over its own ranges, the filter's rules) cut into `k` regions; the
+    largest keeps the id, the others become new regions. Returns the errors
+    of the ``refine R K`` line (empty when it applied)."""
+    return apply_operations(hierarchy, "refine %d %d" % (region, k))
 
 
 def histogram_rgb(hierarchy):

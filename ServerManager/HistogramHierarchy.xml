@@ -223,7 +223,7 @@
                             repeat_command="1"
                             number_of_elements_per_command="1"
                             number_of_elements="0">
-        <Documentation>The exploration, one operation a line, applied in order from the initial k regions: "split R", "join R", "delete R", "restore R", "color R r g b", "opacity R a" (R a region id, colour and opacity in [0, 1]). A line that cannot be applied is reported with its number and skipped; the others still apply.</Documentation>
+        <Documentation>The exploration, one operation a line, applied in order from the initial k regions: "split R", "join R", "delete R", "restore R", "color R r g b", "opacity R a" (R a region id, colour and opacity in [0, 1]), and beyond the histogram "components R [N]" (the N largest 3D connected pieces of R become regions of their own, default 1) and "refine R [K]" (R's own histogram cut into K regions, default 2; the largest keeps R). A line that cannot be applied is reported with its number and skipped; the others still apply.</Documentation>
       </StringVectorProperty>
 
       <StringVectorProperty name="OperationErrors"

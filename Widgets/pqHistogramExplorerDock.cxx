@@ -170,6 +170,31 @@ void pqHistogramExplorerDock::build()
   buttons->addWidget(this->HighlightButton, 1, 3);
   QObject::connect(
     this->HighlightButton, &QPushButton::toggled, this, &pqHistogramExplorerDock::setHighlight);
+  // What no 2D histogram separates: connectivity, and a region's own
+  // histogram. Each with its count beside it.
+  auto addCountedButton = [&](const QString& name, const QString& text, const QString& tip,
+                            int column, int least, int initial, const QString& countTip,
+                            void (pqHistogramExplorerDock::*slot)(), QSpinBox*& count)
+  {
+    QPushButton* b = addButton(name, text, tip, 2, column, slot);
+    count = new QSpinBox(body);
+    count->setObjectName(name + "Count");
+    count->setRange(least, 30);
+    count->setValue(initial);
+    count->setToolTip(countTip);
+    buttons->addWidget(count, 2, column + 1);
+    return b;
+  };
+  this->ComponentsButton = addCountedButton("ComponentsButton", tr("Pieces"),
+    tr("Split the selected region into its 3D connected pieces: the N largest become regions "
+       "of their own, the rest stays (e.g. a skull apart from the scanner's headrest)"),
+    0, 1, 1, tr("N: how many of the largest pieces become regions"),
+    &pqHistogramExplorerDock::componentsOfSelected, this->ComponentsCount);
+  this->RefineButton = addCountedButton("RefineButton", tr("Refine"),
+    tr("Re-segment the selected region with a histogram of its own voxels (finer bins over its "
+       "range) cut into K regions; the largest keeps the region's id"),
+    2, 2, 2, tr("K: how many regions the region's own histogram is cut into"),
+    &pqHistogramExplorerDock::refineSelected, this->RefineCount);
   layout->addLayout(buttons);
 
   auto* kRow = new QHBoxLayout();
@@ -394,6 +419,19 @@ void pqHistogramExplorerDock::rebuildRegionTable()
 
     auto* idItem = new QTableWidgetItem(QString::number(r.Id));
     idItem->setData(Qt::UserRole, r.Id);
+    if (r.Origin != 0)
+    {
+      // Regions made of voxels: say where they came from.
+      idItem->setText(QString("%1 (%2)").arg(r.Id).arg(r.Origin == 1 ? tr("piece") : tr("refined")));
+      idItem->setToolTip(r.Origin == 1
+          ? tr("A 3D connected piece of region %1 (components): not part of the hierarchy, so "
+               "it cannot be split or joined; it shares histogram cells with region %1, drawn "
+               "in stripes")
+              .arg(r.Parent)
+          : tr("Part of region %1's own histogram (refine): not part of the hierarchy; its "
+               "histogram cells are shared with region %1, drawn in stripes")
+              .arg(r.Parent));
+    }
     table->setItem(row, RegionColumn, idItem);
     auto* visible = new QTableWidgetItem();
     visible->setFlags(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable | Qt::ItemIsSelectable);
@@ -480,6 +518,10 @@ void pqHistogramExplorerDock::updateStatus()
   this->JoinButton->setEnabled(!this->applicable("join").isEmpty());
   this->DeleteButton->setEnabled(!this->applicable("delete").isEmpty());
   this->RestoreButton->setEnabled(!this->applicable("restore").isEmpty());
+  // Whether a region has several pieces or several peaks is only known by
+  // trying: enabled with any selection (a refusal is taken back).
+  this->ComponentsButton->setEnabled(!this->Selection.isEmpty());
+  this->RefineButton->setEnabled(!this->Selection.isEmpty());
   const bool anyVisible = std::any_of(this->Snapshot.RegionList.begin(),
     this->Snapshot.RegionList.end(), [](const auto& r) { return r.Visible; });
   this->ExportAction->setEnabled(this->Hierarchy && anyVisible);
@@ -645,6 +687,75 @@ void pqHistogramExplorerDock::applyToSelection(const QString& verb, const QStrin
   }
   this->RedoLines.clear();
   this->commit(ops, undoLabel);
+}
+
+void pqHistogramExplorerDock::setOperationsQuietly(const QStringList& operations)
+{
+  vtkSMProxy* proxy = this->Hierarchy->getProxy();
+  vtkSMPropertyHelper helper(proxy, "Operations");
+  helper.SetNumberOfElements(static_cast<unsigned int>(operations.size()));
+  for (int i = 0; i < operations.size(); ++i)
+  {
+    helper.Set(static_cast<unsigned int>(i), operations[i].toStdString().c_str());
+  }
+  proxy->UpdateVTKObjects();
+  this->Hierarchy->updatePipeline();
+}
+
+void pqHistogramExplorerDock::applyVoxelOperation(
+  const QString& verb, int count, const QString& undoLabel)
+{
+  if (!this->Hierarchy || this->Selection.isEmpty())
+  {
+    this->Status->setText(
+      tr("Select a region first: click a cell in the histogram or a row in the table."));
+    return;
+  }
+  QList<int> regions = this->Selection.values();
+  std::sort(regions.begin(), regions.end());
+  const QStringList before = this->operations();
+  QStringList after = before;
+  for (int r : regions)
+  {
+    after << QString("%1 %2 %3").arg(verb).arg(r).arg(count);
+  }
+  // Try first: whether a region has several pieces (or peaks) is only known
+  // once the filter has looked at its voxels.
+  this->setOperationsQuietly(after);
+  vtkSMProxy* proxy = this->Hierarchy->getProxy();
+  proxy->UpdatePropertyInformation();
+  QStringList refused;
+  vtkSMPropertyHelper errors(proxy, "OperationErrors");
+  for (unsigned int i = 0; i < errors.GetNumberOfElements(); ++i)
+  {
+    const QString e = QString::fromStdString(errors.GetAsString(i));
+    // "line N ('...'): reason", N counting from 1.
+    const int line = e.section(' ', 1, 1).toInt();
+    if (line > before.size())
+    {
+      refused << e;
+    }
+  }
+  this->setOperationsQuietly(before);
+  if (!refused.isEmpty())
+  {
+    this->Hierarchy->setModifiedState(pqProxy::UNMODIFIED);
+    this->refresh();
+    this->Status->setText(tr("Not applied: %1").arg(refused.join("; ")));
+    return;
+  }
+  this->RedoLines.clear();
+  this->commit(after, undoLabel);
+}
+
+void pqHistogramExplorerDock::componentsOfSelected()
+{
+  this->applyVoxelOperation("components", this->ComponentsCount->value(), tr("Split Into Pieces"));
+}
+
+void pqHistogramExplorerDock::refineSelected()
+{
+  this->applyVoxelOperation("refine", this->RefineCount->value(), tr("Refine Region"));
 }
 
 void pqHistogramExplorerDock::splitSelected()

@@ -46,6 +46,12 @@ public Q_SLOTS:
   void joinSelected();
   void deleteSelected();
   void restoreSelected();
+  /// Beyond the histogram: the selected region's N largest 3D connected
+  /// pieces become regions (components R N), or its own histogram is cut
+  /// into K regions (refine R K). A line the filter refuses is taken back
+  /// and its reason shown, leaving no undo entry.
+  void componentsOfSelected();
+  void refineSelected();
   void undo();
   void redo();
   void reset();
@@ -72,6 +78,9 @@ private:
   /// then updates the filter and the views.
   void commit(const QStringList& operations, const QString& undoLabel, int numberOfRegions = -1);
   void applyToSelection(const QString& verb, const QString& undoLabel);
+  void applyVoxelOperation(const QString& verb, int count, const QString& undoLabel);
+  /// Sets Operations and updates, outside any undo set.
+  void setOperationsQuietly(const QStringList& operations);
   void pushHighlight();
   void rebuildRegionTable();
   void updateStatus();
@@ -103,6 +112,10 @@ private:
   QPushButton* JoinButton = nullptr;
   QPushButton* DeleteButton = nullptr;
   QPushButton* RestoreButton = nullptr;
+  QPushButton* ComponentsButton = nullptr;
+  QSpinBox* ComponentsCount = nullptr;
+  QPushButton* RefineButton = nullptr;
+  QSpinBox* RefineCount = nullptr;
   QAction* ExportAction = nullptr;
   QAction* SaveExplorationAction = nullptr;
   QAction* LoadExplorationAction = nullptr;

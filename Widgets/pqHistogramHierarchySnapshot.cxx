@@ -103,7 +103,9 @@ pqHistogramHierarchySnapshot pqHistogramHierarchySnapshot::fromProxy(vtkSMProxy*
   int dims[3];
   image->GetDimensions(dims);
   auto* counts = vtkDataArray::SafeDownCast(image->GetPointData()->GetArray("Count"));
-  auto* regions = vtkDataArray::SafeDownCast(image->GetPointData()->GetArray("RegionId"));
+  // The region each bin is drawn in: a cell divided by components or
+  // refine shows stripes of every region holding its voxels.
+  auto* regions = vtkDataArray::SafeDownCast(image->GetPointData()->GetArray("ShownRegionId"));
   const vtkIdType bins = static_cast<vtkIdType>(dims[0]) * dims[1];
   if (!counts || !regions || counts->GetNumberOfTuples() != bins ||
       regions->GetNumberOfTuples() != bins || bins == 0)
@@ -124,8 +126,8 @@ pqHistogramHierarchySnapshot pqHistogramHierarchySnapshot::fromProxy(vtkSMProxy*
     vtkSMPropertyHelper(proxy, "RegionSummary").GetArray<double>();
   // Per region: id, visible, r, g, b, opacity, voxels, can split, can join,
   // volume, min, max, mean, std, median, index box (6), world bounds (6),
-  // centroid (3) (vtkHistogramHierarchy::RegionSummaryWidth).
-  constexpr std::size_t width = 30;
+  // centroid (3), parent, origin (vtkHistogramHierarchy::RegionSummaryWidth).
+  constexpr std::size_t width = 32;
   for (std::size_t i = 0; i + width <= summary.size(); i += width)
   {
     Region r;
@@ -145,6 +147,8 @@ pqHistogramHierarchySnapshot pqHistogramHierarchySnapshot::fromProxy(vtkSMProxy*
     std::copy(summary.begin() + i + 15, summary.begin() + i + 21, r.IndexBox);
     std::copy(summary.begin() + i + 21, summary.begin() + i + 27, r.Bounds);
     std::copy(summary.begin() + i + 27, summary.begin() + i + 30, r.Centroid);
+    r.Parent = static_cast<int>(summary[i + 30]);
+    r.Origin = static_cast<int>(summary[i + 31]);
     s.RegionList.push_back(r);
   }
   return s;

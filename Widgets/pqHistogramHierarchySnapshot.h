@@ -31,6 +31,10 @@ struct pqHistogramHierarchySnapshot
     double IndexBox[6] = { 0, -1, 0, -1, 0, -1 }; ///< imin, imax, jmin, ...
     double Bounds[6] = { 0, -1, 0, -1, 0, -1 };   ///< world xmin, xmax, ...
     double Centroid[3] = { 0, 0, 0 };             ///< world
+    /// Made by components (1) or refine (2) from Parent; 0: a histogram
+    /// region (a union of cells, Parent -1).
+    int Origin = 0;
+    int Parent = -1;
   };
 
   int NX = 0;
@@ -41,7 +45,7 @@ struct pqHistogramHierarchySnapshot
   double YWidth = 1.0;
   double TotalVoxels = 0.0;
   QVector<double> Counts; ///< per bin, x fastest
-  QVector<int> Regions;   ///< per bin, -1 empty
+  QVector<int> Regions;   ///< per bin, the region it is drawn in; -1 empty
   QVector<Region> RegionList;
 
   bool isEmpty() const { return NX == 0 || NY == 0; }

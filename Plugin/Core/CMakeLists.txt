@@ -4,6 +4,7 @@ add_library(GraphVolumeExplorerCore STATIC
   Evaluation.cxx
   Binning.cxx
   CellGraph.cxx
+  Connectivity.cxx
   Exploration.cxx
   Heights.cxx
   HistogramShading.cxx
@@ -18,6 +19,7 @@ add_library(GraphVolumeExplorerCore STATIC
   Segmentation.cxx
   Suggestion.cxx
   TransferImage.cxx
+  VoxelRegions.cxx
   Weights.cxx)
 add_library(GraphVolumeExplorer::Core ALIAS GraphVolumeExplorerCore)
 target_compile_features(GraphVolumeExplorerCore PUBLIC cxx_std_17)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Evaluation.h"
 
+#include "Exploration.h"
+
 #include <algorithm>
 
 namespace gve
@@ -226,6 +228,135 @@ std::vector<double> reachableF1(std::int32_t cellCount, const std::int32_t* cell
       taken += cellTotal[c];
       const double f1 = 2.0 * double(tp) / double(taken + size[s]);
       best[static_cast<std::size_t>(s - 1)] = std::max(best[static_cast<std::size_t>(s - 1)], f1);
+    }
+  }
+  return best;
+}
+
+RegionMatch matchStructure(const std::vector<std::int32_t>& regionOfVoxel,
+  const std::uint8_t* truth, const std::uint8_t* scored, int structure)
+{
+  std::int32_t top = -1;
+  for (const std::int32_t r : regionOfVoxel)
+  {
+    top = std::max(top, r);
+  }
+  RegionMatch m;
+  if (top < 0)
+  {
+    return m;
+  }
+  std::vector<std::uint64_t> size(static_cast<std::size_t>(top) + 1, 0), hit(size.size(), 0);
+  std::uint64_t truthCount = 0;
+  for (std::size_t v = 0; v < regionOfVoxel.size(); ++v)
+  {
+    const std::int32_t r = regionOfVoxel[v];
+    if (r < 0 || (scored && !scored[v]))
+    {
+      continue;
+    }
+    const bool in = truth[v] == structure;
+    ++size[static_cast<std::size_t>(r)];
+    hit[static_cast<std::size_t>(r)] += in;
+    truthCount += in;
+  }
+  std::uint64_t most = 0;
+  for (std::size_t r = 0; r < size.size(); ++r)
+  {
+    const double f1 = size[r] + truthCount > 0 ? 2.0 * hit[r] / static_cast<double>(size[r] + truthCount) : 0.0;
+    if (f1 > m.f1)
+    {
+      m.f1 = f1;
+      m.region = static_cast<std::int32_t>(r);
+    }
+    if (hit[r] > most)
+    {
+      most = hit[r];
+      m.holder = static_cast<std::int32_t>(r);
+    }
+  }
+  return m;
+}
+
+OperationScore scoreOperations(const Hierarchy& hierarchy, std::int32_t k, const VoxelAccess& access,
+  const std::uint8_t* truth, const std::uint8_t* scored, int structure, int maxOperations,
+  double threshold)
+{
+  struct Candidate
+  {
+    std::vector<std::string> lines;
+    RegionMatch match;
+  };
+  auto evaluate = [&](const std::vector<std::string>& lines, bool& valid)
+  {
+    Exploration e(hierarchy, k);
+    e.setVoxelAccess(&access);
+    valid = e.applyLines(lines).empty();
+    return matchStructure(regionsOfVoxels(e, access), truth, scored, structure);
+  };
+  bool valid = true;
+  std::vector<Candidate> beam{ Candidate{ {}, evaluate({}, valid) } };
+  OperationScore best;
+  best.f1 = beam[0].match.f1;
+  if (beam[0].match.f1 >= threshold)
+  {
+    best.operations = 0;
+    return best;
+  }
+  constexpr std::size_t Width = 4;
+  for (int depth = 1; depth <= maxOperations; ++depth)
+  {
+    std::vector<Candidate> next;
+    for (const Candidate& c : beam)
+    {
+      std::vector<std::int32_t> targets{ c.match.holder };
+      if (c.match.region != c.match.holder)
+      {
+        targets.push_back(c.match.region);
+      }
+      for (const std::int32_t r : targets)
+      {
+        if (r < 0)
+        {
+          continue;
+        }
+        const std::string id = std::to_string(r);
+        for (const std::string& op : { "split " + id, "components " + id + " 1",
+               "components " + id + " 2", "refine " + id + " 2", "refine " + id + " 3" })
+        {
+          Candidate n{ c.lines, {} };
+          n.lines.push_back(op);
+          n.match = evaluate(n.lines, valid);
+          if (!valid)
+          {
+            continue; // the operation does not apply here
+          }
+          if (n.match.f1 > best.f1)
+          {
+            best.f1 = n.match.f1;
+            best.lines = n.lines;
+          }
+          if (n.match.f1 >= threshold)
+          {
+            best.operations = depth;
+            best.f1 = n.match.f1;
+            best.lines = n.lines;
+            return best;
+          }
+          next.push_back(std::move(n));
+        }
+      }
+    }
+    std::stable_sort(next.begin(), next.end(),
+      [](const Candidate& a, const Candidate& b) { return a.match.f1 > b.match.f1; });
+    if (next.size() > Width)
+    {
+      next.resize(Width);
+    }
+    beam.swap(next);
+    if (beam.empty())
+    {
+      break;
     }
   }
   return best;

@@ -2,8 +2,10 @@
 #pragma once
 
 #include "Hierarchy.h"
+#include "VoxelRegions.h"
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace gve
@@ -51,5 +53,35 @@ struct HierarchyShape
 };
 
 HierarchyShape hierarchyShape(const Hierarchy& hierarchy);
+
+/// The best region of an exploration state for one structure.
+struct RegionMatch
+{
+  std::int32_t region = -1; ///< best F1
+  double f1 = 0.0;
+  std::int32_t holder = -1; ///< the region holding most of the structure
+};
+
+/// F1 of every region against structure s (scored voxels only; labels -1
+/// are not scored), the best one and the one holding most of s.
+RegionMatch matchStructure(const std::vector<std::int32_t>& regionOfVoxel,
+  const std::uint8_t* truth, const std::uint8_t* scored, int structure);
+
+/// How few operations of any kind reach a structure.
+struct OperationScore
+{
+  int operations = -1;            ///< -1: not within the search depth
+  double f1 = 0.0;                ///< of the best region at the end
+  std::vector<std::string> lines; ///< the sequence found
+};
+
+/// Fewest operations from the k-cut (split, components R 1 or 2, refine R
+/// 2 or 3, each on the region holding most of the structure or on the best
+/// match) until one region matches structure s with F1 >= threshold: a beam
+/// search (width 4) up to maxOperations deep. Operation lines go through
+/// gve::Exploration, exactly as the filter applies them.
+OperationScore scoreOperations(const Hierarchy& hierarchy, std::int32_t k, const VoxelAccess& access,
+  const std::uint8_t* truth, const std::uint8_t* scored, int structure, int maxOperations = 3,
+  double threshold = 0.9);
 
 } // namespace gve

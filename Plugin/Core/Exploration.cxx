@@ -2,6 +2,7 @@
 #include "Exploration.h"
 
 #include <algorithm>
+#include <iterator>
 
 namespace gve
 {
@@ -86,18 +87,39 @@ std::vector<std::int32_t> Exploration::regions() const
       r.push_back(static_cast<std::int32_t>(c));
     }
   }
+  for (std::size_t i = 0; i < Current.VoxelRegions.size(); ++i)
+  {
+    r.push_back(cellCount() + static_cast<std::int32_t>(i));
+  }
   return r;
 }
 
 bool Exploration::isRegion(std::int32_t r) const
 {
-  return r >= 0 && r < static_cast<std::int32_t>(Current.RegionOfCell.size()) &&
-         Current.RegionOfCell[r] == r;
+  return (r >= 0 && r < static_cast<std::int32_t>(Current.RegionOfCell.size()) &&
+           Current.RegionOfCell[r] == r) ||
+         isVoxelRegion(r);
+}
+
+std::vector<std::uint64_t> Exploration::takenFromCells() const
+{
+  std::vector<std::uint64_t> taken(AbsorbedAt.size(), 0);
+  for (const VoxelRegion& v : Current.VoxelRegions)
+  {
+    for (const auto& [cell, count] : v.cellVoxels)
+    {
+      if (cell >= 0 && static_cast<std::size_t>(cell) < taken.size())
+      {
+        taken[static_cast<std::size_t>(cell)] += count;
+      }
+    }
+  }
+  return taken;
 }
 
 bool Exploration::canSplit(std::int32_t r) const
 {
-  if (!isRegion(r))
+  if (!isRegion(r) || isVoxelRegion(r))
   {
     return false;
   }
@@ -108,7 +130,7 @@ bool Exploration::canSplit(std::int32_t r) const
 
 bool Exploration::canJoin(std::int32_t r) const
 {
-  if (!isRegion(r))
+  if (!isRegion(r) || isVoxelRegion(r))
   {
     return false;
   }
@@ -119,15 +141,52 @@ bool Exploration::canJoin(std::int32_t r) const
 
 std::optional<std::string> Exploration::applyTo(State& s, const Operation& op) const
 {
+  auto error = applyOperation(s, op);
+  if (!error && op.kind != Operation::Kind::None)
+  {
+    s.Key += op.toString() + "\n";
+  }
+  return error;
+}
+
+std::optional<std::string> Exploration::applyOperation(State& s, const Operation& op) const
+{
   using Kind = Operation::Kind;
   if (op.kind == Kind::None)
   {
     return std::nullopt;
   }
   const std::int32_t r = op.region;
-  if (r < 0 || r >= static_cast<std::int32_t>(s.RegionOfCell.size()) || s.RegionOfCell[r] != r)
+  const bool isCellRegion =
+    r >= 0 && r < static_cast<std::int32_t>(s.RegionOfCell.size()) && s.RegionOfCell[r] == r;
+  const bool isVoxel =
+    r >= cellCount() && r - cellCount() < static_cast<std::int32_t>(s.VoxelRegions.size());
+  if (!isCellRegion && !isVoxel)
   {
     return "region " + std::to_string(r) + " is not a current region";
+  }
+  if (isVoxel && (op.kind == Kind::Split || op.kind == Kind::Join))
+  {
+    const VoxelRegion& v = s.VoxelRegions[static_cast<std::size_t>(r - cellCount())];
+    return "region " + std::to_string(r) + " came from '" +
+           (v.origin == Kind::Refine ? "refine " : "components ") + std::to_string(v.parent) +
+           "' and is not part of the histogram's hierarchy: use components or refine on it, or "
+           "undo that operation";
+  }
+  if (op.readsVoxels())
+  {
+    if (auto error = applyVoxelOperation(s, op))
+    {
+      return error;
+    }
+    s.MembershipKey += op.toString() + "\n";
+    return std::nullopt;
+  }
+  if (op.kind == Kind::Split || op.kind == Kind::Join)
+  {
+    // Appended before the split or join changes s: an error below returns
+    // before s is kept (apply works on a copy).
+    s.MembershipKey += op.toString() + "\n";
   }
   switch (op.kind)
   {
@@ -183,9 +242,171 @@ std::optional<std::string> Exploration::applyTo(State& s, const Operation& op) c
       s.Opacity[r] = op.opacity;
       return std::nullopt;
     case Kind::None:
+    case Kind::Components:
+    case Kind::Refine:
       break;
   }
   return std::nullopt;
+}
+
+std::optional<std::string> Exploration::voxelsOfRegion(
+  const State& s, std::int32_t r, std::vector<VoxelRun>& runs) const
+{
+  const int nx = Voxels->dims[0];
+  if (r >= cellCount())
+  {
+    runs = runsOfVoxels(*s.VoxelRegions[static_cast<std::size_t>(r - cellCount())].voxels, nx);
+    return std::nullopt;
+  }
+  std::vector<std::uint8_t> inCell(AbsorbedAt.size(), 0);
+  for (std::size_t c = 0; c < inCell.size(); ++c)
+  {
+    inCell[c] = s.RegionOfCell[c] == r;
+  }
+  // The voxels other voxel regions took are no longer r's.
+  std::vector<std::uint64_t> taken;
+  if (!s.VoxelRegions.empty())
+  {
+    taken.assign((Voxels->voxelCount() + 63) / 64, 0);
+    for (const VoxelRegion& v : s.VoxelRegions)
+    {
+      for (const std::uint32_t i : *v.voxels)
+      {
+        taken[i >> 6] |= std::uint64_t(1) << (i & 63);
+      }
+    }
+  }
+  runs = cellRuns(*Voxels, inCell, taken);
+  return std::nullopt;
+}
+
+std::optional<std::string> Exploration::applyVoxelOperation(State& s, const Operation& op) const
+{
+  const bool components = op.kind == Operation::Kind::Components;
+  const std::string what = components ? "components" : "refine";
+  const std::string region = "region " + std::to_string(op.region);
+  if (!Voxels || !Voxels->unavailable.empty() || (!Voxels->cells16 && !Voxels->cells32))
+  {
+    return what + " needs the voxels, " +
+           (Voxels && !Voxels->unavailable.empty() ? Voxels->unavailable
+                                                    : std::string("which this exploration has not got"));
+  }
+  const std::string key = s.Key + op.toString();
+  std::vector<VoxelList> lists;
+  if (const auto* cached = Voxels->cache ? Voxels->cache->find(key) : nullptr)
+  {
+    lists = *cached;
+  }
+  else
+  {
+    std::vector<VoxelRun> runs;
+    voxelsOfRegion(s, op.region, runs);
+    if (runs.empty())
+    {
+      return region + " holds no voxels";
+    }
+    if (components)
+    {
+      const Components parts = connectedComponents(runs, Voxels->dims);
+      const std::size_t pieces = parts.voxels.size();
+      if (pieces < 2)
+      {
+        return region + " is one connected piece (6-neighbours): nothing to separate";
+      }
+      if (static_cast<std::size_t>(op.count) >= pieces)
+      {
+        return region + " has " + std::to_string(pieces) + " connected pieces: components can move " +
+               "at most " + std::to_string(pieces - 1) + " of them (the rest stays region " +
+               std::to_string(op.region) + ")";
+      }
+      std::vector<std::vector<std::uint32_t>> out(static_cast<std::size_t>(op.count));
+      for (std::size_t i = 0; i < runs.size(); ++i)
+      {
+        const std::uint32_t c = parts.componentOfRun[i];
+        if (c < out.size())
+        {
+          appendVoxelsOfRun(runs[i], Voxels->dims[0], out[c]);
+        }
+      }
+      for (auto& v : out)
+      {
+        lists.push_back(std::make_shared<const std::vector<std::uint32_t>>(std::move(v)));
+      }
+    }
+    else
+    {
+      if (!Voxels->sample)
+      {
+        return "refine needs the voxels' values, which this exploration has not got";
+      }
+      std::vector<std::uint32_t> voxels;
+      for (const VoxelRun& run : runs)
+      {
+        appendVoxelsOfRun(run, Voxels->dims[0], voxels);
+      }
+      std::vector<double> x, y;
+      Voxels->sample(voxels, x, y);
+      auto groups = refineVoxels(voxels, x, y, Voxels->refine, op.count);
+      if (groups.size() < 2)
+      {
+        return region + "'s own histogram has a single peak: nothing to refine";
+      }
+      // The largest group stays the region.
+      for (std::size_t g = 1; g < groups.size(); ++g)
+      {
+        lists.push_back(std::make_shared<const std::vector<std::uint32_t>>(std::move(groups[g])));
+      }
+    }
+    if (Voxels->cache)
+    {
+      Voxels->cache->store(key, lists);
+    }
+  }
+  if (s.VoxelRegions.size() + lists.size() > static_cast<std::size_t>(MaxVoxelRegions))
+  {
+    return what + " would make " + std::to_string(s.VoxelRegions.size() + lists.size()) +
+           " regions from voxels; at most " + std::to_string(MaxVoxelRegions) +
+           " can be shown (each needs a band of the transfer function): undo some or ask for fewer";
+  }
+  addVoxelRegions(s, op, lists);
+  return std::nullopt;
+}
+
+void Exploration::addVoxelRegions(State& s, const Operation& op, const std::vector<VoxelList>& lists) const
+{
+  const std::int32_t r = op.region;
+  if (r >= cellCount())
+  {
+    // A voxel region's voxels move out of it; the rest stays.
+    VoxelRegion& parent = s.VoxelRegions[static_cast<std::size_t>(r - cellCount())];
+    std::vector<std::uint32_t> moved;
+    for (const VoxelList& l : lists)
+    {
+      std::vector<std::uint32_t> merged;
+      std::merge(moved.begin(), moved.end(), l->begin(), l->end(), std::back_inserter(merged));
+      moved.swap(merged);
+    }
+    std::vector<std::uint32_t> rest;
+    std::set_difference(parent.voxels->begin(), parent.voxels->end(), moved.begin(), moved.end(),
+      std::back_inserter(rest));
+    parent.voxels = std::make_shared<const std::vector<std::uint32_t>>(std::move(rest));
+    parent.cellVoxels = cellsOfVoxels(*Voxels, *parent.voxels);
+  }
+  for (const VoxelList& l : lists)
+  {
+    VoxelRegion v;
+    v.parent = r;
+    v.origin = op.kind;
+    v.voxels = l;
+    v.cellVoxels = cellsOfVoxels(*Voxels, *l);
+    s.VoxelRegions.push_back(std::move(v));
+    // A new region starts as its parent looked, in a colour of its own.
+    s.Deleted.push_back(s.Deleted[static_cast<std::size_t>(r)]);
+    s.Opacity.push_back(s.Opacity[static_cast<std::size_t>(r)]);
+    s.Colors.push_back(Color{ { 0.5, 0.5, 0.5 } });
+    s.HasColor.push_back(0);
+    giveColor(s, static_cast<std::int32_t>(s.Colors.size() - 1));
+  }
 }
 
 std::optional<std::string> Exploration::apply(const Operation& op)
@@ -257,12 +478,66 @@ bool Exploration::redo()
 
 std::vector<std::uint64_t> regionVoxelCounts(const std::vector<Cell>& cells, const Exploration& e)
 {
-  std::vector<std::uint64_t> voxels(cells.size(), 0);
+  std::vector<std::uint64_t> voxels(cells.size() + e.voxelRegions().size(), 0);
+  const auto taken = e.takenFromCells();
   for (std::size_t c = 0; c < cells.size(); ++c)
   {
-    voxels[e.regionOfCell()[c]] += cells[c].voxelCount;
+    voxels[e.regionOfCell()[c]] += cells[c].voxelCount - std::min(cells[c].voxelCount, taken[c]);
+  }
+  for (std::size_t i = 0; i < e.voxelRegions().size(); ++i)
+  {
+    voxels[cells.size() + i] = e.voxelRegions()[i].voxelCount();
   }
   return voxels;
+}
+
+std::vector<std::vector<std::int32_t>> regionsOfCells(const std::vector<Cell>& cells, const Exploration& e)
+{
+  std::vector<std::vector<std::int32_t>> out(cells.size());
+  const auto taken = e.takenFromCells();
+  for (std::size_t c = 0; c < cells.size(); ++c)
+  {
+    // A cell with no voxels at all (another rank's) still draws its region.
+    if (taken[c] == 0 || taken[c] < cells[c].voxelCount)
+    {
+      out[c].push_back(e.regionOfCell()[c]);
+    }
+  }
+  for (std::size_t i = 0; i < e.voxelRegions().size(); ++i)
+  {
+    for (const auto& [cell, count] : e.voxelRegions()[i].cellVoxels)
+    {
+      if (cell >= 0 && static_cast<std::size_t>(cell) < out.size() && count > 0)
+      {
+        out[static_cast<std::size_t>(cell)].push_back(e.cellCount() + static_cast<std::int32_t>(i));
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<std::int32_t> regionsOfVoxels(const Exploration& e, const VoxelAccess& access)
+{
+  const std::size_t n = access.voxelCount();
+  std::vector<std::int32_t> out(n, -1);
+  if (!access.cells16 && !access.cells32)
+  {
+    return out;
+  }
+  const auto& table = e.regionOfCell();
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    const std::int32_t c = access.cellOf(static_cast<std::uint32_t>(v));
+    out[v] = c >= 0 && static_cast<std::size_t>(c) < table.size() ? table[static_cast<std::size_t>(c)] : -1;
+  }
+  for (std::size_t i = 0; i < e.voxelRegions().size(); ++i)
+  {
+    for (const std::uint32_t v : *e.voxelRegions()[i].voxels)
+    {
+      out[v] = e.cellCount() + static_cast<std::int32_t>(i);
+    }
+  }
+  return out;
 }
 
 } // namespace gve

@@ -4,6 +4,7 @@
 #include "Hierarchy.h"
 #include "Operation.h"
 #include "Palette.h"
+#include "VoxelRegions.h"
 
 #include <cstdint>
 #include <optional>
@@ -35,8 +36,13 @@ struct StartAppearance
 
 /// The user's view of the hierarchy (paper Sec. 5): which joins are in
 /// effect, which regions are deleted, and each region's colour and opacity.
-/// It is a pure function of (hierarchy, k, operations): undo and redo
-/// replay the operation list from the k-cut.
+/// It is a pure function of (hierarchy, k, operations) and, once components
+/// or refine are used, of the voxels (setVoxelAccess): undo and redo replay
+/// the operation list from the k-cut.
+///
+/// Region ids: a histogram region is the id of its cell with the highest
+/// maximum (0 .. cellCount - 1); the regions components and refine make are
+/// numbered cellCount, cellCount + 1, ... in the order they were made.
 class Exploration
 {
 public:
@@ -47,6 +53,9 @@ public:
 
   /// Applies op, or returns why it cannot be applied and changes nothing.
   std::optional<std::string> apply(const Operation& op);
+  /// The voxels components and refine read (nullptr: they are refused).
+  /// Must outlive the exploration's use of it.
+  void setVoxelAccess(const VoxelAccess* access) { Voxels = access; }
   /// Parses and applies each line; bad lines are reported and skipped.
   std::vector<OperationError> applyLines(const std::vector<std::string>& lines);
 
@@ -56,8 +65,27 @@ public:
   bool canRedo() const { return !RedoStack.empty(); }
   const std::vector<Operation>& history() const { return History; }
 
-  /// Region of each cell: the id of the region's cell with the highest maximum.
+  /// Histogram region of each cell: the id of the region's cell with the
+  /// highest maximum. A voxel of the cell is in that region unless a voxel
+  /// region (components, refine) has taken it.
   const std::vector<std::int32_t>& regionOfCell() const { return Current.RegionOfCell; }
+  std::int32_t cellCount() const { return static_cast<std::int32_t>(AbsorbedAt.size()); }
+  /// Regions made by components and refine, id cellCount() + index.
+  const std::vector<VoxelRegion>& voxelRegions() const { return Current.VoxelRegions; }
+  bool isVoxelRegion(std::int32_t r) const
+  {
+    return r >= cellCount() && r - cellCount() < static_cast<std::int32_t>(Current.VoxelRegions.size());
+  }
+  const VoxelRegion& voxelRegion(std::int32_t r) const
+  {
+    return Current.VoxelRegions.at(static_cast<std::size_t>(r - cellCount()));
+  }
+  /// Per cell, the voxels voxel regions have taken from it.
+  std::vector<std::uint64_t> takenFromCells() const;
+  /// The operations so far that decided which voxel is in which region
+  /// (split, join, components, refine), one per line: equal keys, equal
+  /// regions.
+  const std::string& membershipKey() const { return Current.MembershipKey; }
   /// Current regions, ascending.
   std::vector<std::int32_t> regions() const;
   bool isRegion(std::int32_t r) const;
@@ -80,11 +108,19 @@ private:
     std::vector<Color> Colors;          ///< per cell
     std::vector<double> Opacity;        ///< per cell
     std::size_t NextColor = 0;
+    std::vector<VoxelRegion> VoxelRegions;
+    std::string Key;           ///< the operations applied, one per line
+    std::string MembershipKey; ///< those that moved voxels between regions
   };
 
   std::optional<std::string> applyTo(State& s, const Operation& op) const;
+  std::optional<std::string> applyOperation(State& s, const Operation& op) const;
   void updateRegions(State& s) const;
   void giveColor(State& s, std::int32_t cell) const;
+  std::optional<std::string> applyVoxelOperation(State& s, const Operation& op) const;
+  std::optional<std::string> voxelsOfRegion(
+    const State& s, std::int32_t r, std::vector<VoxelRun>& runs) const;
+  void addVoxelRegions(State& s, const Operation& op, const std::vector<VoxelList>& lists) const;
 
   const Hierarchy* Tree;
   std::int32_t K;
@@ -95,10 +131,21 @@ private:
   State Current;
   std::vector<Operation> History;
   std::vector<Operation> RedoStack;
+  const VoxelAccess* Voxels = nullptr;
 };
 
-/// Voxels of each current region (indexed by region id; 0 for ids that are
-/// not current regions), from the voxel counts of the cells.
+/// Voxels of each current region (indexed by region id, voxel regions
+/// included; 0 for ids that are not current regions), from the voxel counts
+/// of the cells less what voxel regions took.
 std::vector<std::uint64_t> regionVoxelCounts(const std::vector<Cell>& cells, const Exploration& e);
+
+/// Per cell, the regions holding its voxels: its histogram region (unless
+/// voxel regions took them all) and then the voxel regions that took some,
+/// in id order. One entry for every cell no voxel region touched.
+std::vector<std::vector<std::int32_t>> regionsOfCells(const std::vector<Cell>& cells, const Exploration& e);
+
+/// The region of every voxel of access's grid (-1: no cell): the histogram
+/// region of its cell, unless a voxel region holds it.
+std::vector<std::int32_t> regionsOfVoxels(const Exploration& e, const VoxelAccess& access);
 
 } // namespace gve

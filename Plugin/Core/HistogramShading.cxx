@@ -62,4 +62,14 @@ std::array<std::uint8_t, 3> HistogramShading::shade(
   return rgb;
 }
 
+std::int32_t HistogramShading::stripedRegion(int i, int j, const std::vector<std::int32_t>& regions)
+{
+  if (regions.empty())
+  {
+    return -1;
+  }
+  const int stripe = ((i + j) / 2) % static_cast<int>(regions.size());
+  return regions[static_cast<std::size_t>(stripe < 0 ? -stripe : stripe)];
+}
+
 } // namespace gve

@@ -30,6 +30,12 @@ struct HistogramShading
 
   /// The grey a deleted region of this colour is drawn in (0..1).
   static double deletedGrey(const Color& color);
+
+  /// Which of the regions holding voxels of one histogram cell draws bin
+  /// (i, j): diagonal stripes two bins wide cycling through them, so a cell
+  /// that components or refine divided shows every region it feeds (-1
+  /// when there are none).
+  static std::int32_t stripedRegion(int i, int j, const std::vector<std::int32_t>& regions);
 };
 
 } // namespace gve

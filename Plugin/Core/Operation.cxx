@@ -89,6 +89,10 @@ std::string Operation::toString() const
              formatNumber(color[2]);
     case Kind::SetOpacity:
       return "opacity " + r + " " + formatNumber(opacity);
+    case Kind::Components:
+      return "components " + r + " " + std::to_string(count);
+    case Kind::Refine:
+      return "refine " + r + " " + std::to_string(count);
     case Kind::None:
       break;
   }
@@ -145,10 +149,23 @@ std::optional<Operation> parseOperation(const std::string& line, std::string& er
     op.kind = Operation::Kind::SetOpacity;
     expected = 3;
   }
+  else if (verb == "components" || verb == "refine")
+  {
+    // The count is optional: "components 12" takes the largest piece.
+    op.kind = verb == "components" ? Operation::Kind::Components : Operation::Kind::Refine;
+    op.count = op.kind == Operation::Kind::Components ? 1 : 2;
+    expected = words.size() == 3 ? 3 : 2;
+  }
   else
   {
-    error =
-      "unknown operation '" + verb + "' (expected split, join, delete, restore, color or opacity)";
+    error = "unknown operation '" + verb +
+            "' (expected split, join, delete, restore, color, opacity, components or refine)";
+    return std::nullopt;
+  }
+  if (op.readsVoxels() && (words.size() < 2 || words.size() > 3))
+  {
+    error = "'" + verb + "' takes a region and an optional count, got " +
+            std::to_string(words.size() - 1) + " argument" + (words.size() == 2 ? "" : "s");
     return std::nullopt;
   }
   if (words.size() != expected)
@@ -172,6 +189,20 @@ std::optional<Operation> parseOperation(const std::string& line, std::string& er
         return std::nullopt;
       }
     }
+  }
+  if (op.readsVoxels() && words.size() == 3)
+  {
+    const std::int32_t least = op.kind == Operation::Kind::Components ? 1 : 2;
+    std::int32_t n = 0;
+    if (!parseRegion(words[2], n) || n < least || n > MaxOperationCount)
+    {
+      error = std::string(op.kind == Operation::Kind::Components ? "the number of pieces"
+                                                                 : "the number of regions") +
+              " '" + words[2] + "' is not a whole number from " + std::to_string(least) + " to " +
+              std::to_string(MaxOperationCount);
+      return std::nullopt;
+    }
+    op.count = n;
   }
   if (op.kind == Operation::Kind::SetOpacity && !parseUnit(words[2], op.opacity))
   {

@@ -178,18 +178,24 @@ double medianOfBins(const std::vector<double>& perBin, double total, const AxisB
 
 } // namespace
 
-RegionStatistics regionStatistics(const std::vector<CellMoments>& moments,
-  const std::vector<std::uint8_t>& inRegion, double shift, const Histogram2D& h,
-  const std::vector<std::int32_t>& cellOfBin)
+std::vector<double> valueBinsOfCells(
+  const Histogram2D& h, const std::vector<std::int32_t>& cellOfBin, const std::vector<std::uint8_t>& inRegion)
 {
-  CellMoments m;
-  for (std::size_t c = 0; c < moments.size() && c < inRegion.size(); ++c)
+  std::vector<double> perBin(static_cast<std::size_t>(std::max(0, h.nx())), 0.0);
+  for (std::size_t b = 0; b < h.counts.size() && b < cellOfBin.size(); ++b)
   {
-    if (inRegion[c])
+    const std::int32_t c = cellOfBin[b];
+    if (c >= 0 && static_cast<std::size_t>(c) < inRegion.size() && inRegion[c] && h.counts[b] > 0)
     {
-      m.merge(moments[c]);
+      perBin[b % static_cast<std::size_t>(h.nx())] += static_cast<double>(h.counts[b]);
     }
   }
+  return perBin;
+}
+
+RegionStatistics statisticsOf(
+  const CellMoments& m, double shift, const std::vector<double>& perValueBin, const AxisBinning& x)
+{
   RegionStatistics s;
   s.voxels = static_cast<std::uint64_t>(m.count);
   if (m.count <= 0.0)
@@ -208,19 +214,28 @@ RegionStatistics regionStatistics(const std::vector<CellMoments>& moments,
     s.indexBounds[2 * a + 1] = static_cast<int>(m.indexHigh[a]);
     s.centroidIndex[a] = m.indexSum[a] / m.count;
   }
-  std::vector<double> perBin(static_cast<std::size_t>(std::max(0, h.nx())), 0.0);
   double total = 0.0;
-  for (std::size_t b = 0; b < h.counts.size() && b < cellOfBin.size(); ++b)
+  for (const double c : perValueBin)
   {
-    const std::int32_t c = cellOfBin[b];
-    if (c >= 0 && static_cast<std::size_t>(c) < inRegion.size() && inRegion[c] && h.counts[b] > 0)
+    total += c;
+  }
+  s.median = medianOfBins(perValueBin, total, x);
+  return s;
+}
+
+RegionStatistics regionStatistics(const std::vector<CellMoments>& moments,
+  const std::vector<std::uint8_t>& inRegion, double shift, const Histogram2D& h,
+  const std::vector<std::int32_t>& cellOfBin)
+{
+  CellMoments m;
+  for (std::size_t c = 0; c < moments.size() && c < inRegion.size(); ++c)
+  {
+    if (inRegion[c])
     {
-      perBin[b % static_cast<std::size_t>(h.nx())] += static_cast<double>(h.counts[b]);
-      total += static_cast<double>(h.counts[b]);
+      m.merge(moments[c]);
     }
   }
-  s.median = medianOfBins(perBin, total, h.x);
-  return s;
+  return statisticsOf(m, shift, valueBinsOfCells(h, cellOfBin, inRegion), h.x);
 }
 
 } // namespace gve

@@ -57,4 +57,15 @@ RegionStatistics regionStatistics(const std::vector<CellMoments>& moments,
   const std::vector<std::uint8_t>& inRegion, double shift, const Histogram2D& h,
   const std::vector<std::int32_t>& cellOfBin);
 
+/// The voxels of the cells flagged in inRegion per value (x) bin: the
+/// histogram summed over the second axis.
+std::vector<double> valueBinsOfCells(
+  const Histogram2D& h, const std::vector<std::int32_t>& cellOfBin, const std::vector<std::uint8_t>& inRegion);
+
+/// The statistics of one set of voxels from its merged moments and its
+/// voxels per value bin (for the median): what regionStatistics computes
+/// for a union of cells, and the filter for a region made of voxels.
+RegionStatistics statisticsOf(
+  const CellMoments& m, double shift, const std::vector<double>& perValueBin, const AxisBinning& x);
+
 } // namespace gve

@@ -69,6 +69,21 @@ std::vector<std::int32_t> nearestCellOfBins(const std::vector<std::int32_t>& cel
   return nearest;
 }
 
+int bandOfValue(double q, int bands, double* position)
+{
+  const double offset = q - (RealGradientTop + 1 + BandGap);
+  if (!(offset >= 0.0))
+  {
+    return -1;
+  }
+  const int slot = static_cast<int>(offset / BandWidth);
+  if (position)
+  {
+    *position = offset / BandWidth - slot;
+  }
+  return slot < bands ? slot : -1;
+}
+
 namespace
 {
 
@@ -151,8 +166,42 @@ std::vector<float> buildTransferImage(const TransferSource& source, const Transf
     // In bins, with bin centres at integers.
     return (v - axis.origin) / axis.width - 0.5;
   };
+  // The bands' rows (see RealGradientTop): transparent in the lower half
+  // of a band, the region's colour and opacity in the upper half; the
+  // texture's linear filtering makes the ramp between the two.
+  for (int j = 0; source.reservesBands && j < h; ++j)
+  {
+    const double q = (j + 0.5) / h * 65535.0;
+    if (q <= RealGradientTop)
+    {
+      continue;
+    }
+    double position = 0.0;
+    const int slot = bandOfValue(q, BandCount, &position);
+    const TransferBand* band = nullptr;
+    for (const auto& b : source.bands)
+    {
+      band = slot >= 0 && b.slot == slot ? &b : band;
+    }
+    const bool top = band && position >= 0.5;
+    for (int i = 0; i < w; ++i)
+    {
+      float* out = &image[4 * (static_cast<std::size_t>(j) * w + i)];
+      for (int c = 0; c < 3; ++c)
+      {
+        out[c] = band ? band->rgba[c] : 0.0f;
+      }
+      out[3] = top
+        ? static_cast<float>(1.0 - std::pow(1.0 - std::clamp<double>(band->rgba[3], 0.0, 1.0), ratio))
+        : 0.0f;
+    }
+  }
   for (int j = 0; j < h; ++j)
   {
+    if (source.reservesBands && (j + 0.5) / h * 65535.0 > RealGradientTop)
+    {
+      continue;
+    }
     const double by = std::clamp(binCoordinate(source.y, source.yData, j, h), 0.0, ny - 1.0);
     for (int i = 0; i < w; ++i)
     {

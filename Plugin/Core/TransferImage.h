@@ -17,6 +17,56 @@ namespace gve
 /// the lower cell id, so the result is deterministic.
 std::vector<std::int32_t> nearestCellOfBins(const std::vector<std::int32_t>& cellOfBin, int nx, int ny);
 
+/// The y axis of the shaded rendering is the filter's 16-bit
+/// GradientMagnitude array. A 2D transfer function cannot tell apart two
+/// voxels with the same value and gradient, but components and refine put
+/// voxels of one histogram cell into different regions; so real gradients
+/// are quantised to 0..RealGradientTop and the top 1/16 of the axis holds
+/// one band per voxel region. The filter writes the band's top value into
+/// the region's voxels and its bottom value into the voxels around them
+/// (26-neighbours in no voxel region); the band's rows ramp from
+/// transparent at the bottom to the region's colour and opacity at the top.
+/// A ray sample between the region and its surroundings then gets the
+/// opacity of the region's share of the interpolation, a smooth surface
+/// (a hard band would render only samples wholly inside, eroded and
+/// aliased); shading comes from the scalars' own gradient. The price: the
+/// one-voxel layer around the region renders transparent whatever region
+/// it belongs to.
+constexpr std::uint16_t RealGradientTop = 61439;
+/// Bands: after a gap of 256 values (4 of 1024 rows), 128 values (2 rows)
+/// each, 30 of them.
+constexpr int BandGap = 256;
+constexpr int BandWidth = 128;
+constexpr int BandCount = 30;
+/// The value whose texel row centre (1024 rows over 0..65535) is row j.
+inline std::uint16_t rowCentreValue(int j)
+{
+  return static_cast<std::uint16_t>((j + 0.5) * 65535.0 / 1024.0 + 0.5);
+}
+/// The GradientMagnitude value of the voxels of the region in band slot,
+/// and of the voxels around them (on the centres of the band's two rows).
+inline std::uint16_t bandValue(int slot)
+{
+  return rowCentreValue((RealGradientTop + 1 + BandGap) / 64 + 2 * slot + 1);
+}
+inline std::uint16_t bandShellValue(int slot)
+{
+  return rowCentreValue((RealGradientTop + 1 + BandGap) / 64 + 2 * slot);
+}
+/// The band a 16-bit axis value lies in (-1 for none: real gradients, the
+/// gap, past the last band) and where in it, 0 at the bottom, 1 at the top.
+int bandOfValue(double q, int bands, double* position = nullptr);
+/// The factor that stretches a gradient range so its maximum quantises to
+/// RealGradientTop.
+constexpr double GradientRangeStretch = 65535.0 / RealGradientTop;
+
+/// One voxel region's band: its colour and shown opacity.
+struct TransferBand
+{
+  int slot = 0;
+  std::array<float, 4> rgba{ { 0, 0, 0, 0 } }; ///< straight colour, shown opacity
+};
+
 /// What a region transfer function is built from, per analysis and
 /// exploration state. Colours are straight (not premultiplied) RGBA in
 /// [0, 1]; alpha is the region's opacity per OpacityUnitDistance.
@@ -26,6 +76,10 @@ struct TransferSource
   std::array<double, 2> xData{};   ///< the range the renderer maps x over
   std::array<double, 2> yData{};   ///< likewise for the y-axis array
   std::vector<float> binRgba;      ///< nx * ny * 4, every bin filled
+  /// yData is the stretched gradient range (GradientRangeStretch): rows
+  /// above RealGradientTop are transparent except for the bands.
+  bool reservesBands = false;
+  std::vector<TransferBand> bands;
   bool valid() const { return !binRgba.empty() && x.bins > 0 && y.bins > 0; }
 };
 

@@ -12,6 +12,7 @@
 #include "vtkMatrix3x3.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
 
@@ -41,7 +42,8 @@ vtkSmartPointer<ArrayT> column(const char* name, vtkIdType rows, int components 
 void addStatisticsColumns(vtkTable* table, const gve::Analysis& a, const gve::Exploration& e,
   const ImageGeometry& g, const std::vector<RegionStatistics>& stats)
 {
-  const vtkIdType n = static_cast<vtkIdType>(a.segmentation.cells.size());
+  // Rows are region ids: the cells, then the regions made of voxels.
+  const vtkIdType n = static_cast<vtkIdType>(a.segmentation.cells.size() + e.voxelRegions().size());
   auto volume = column<vtkDoubleArray>("Volume", n);
   auto minimum = column<vtkDoubleArray>("Minimum", n);
   auto maximum = column<vtkDoubleArray>("Maximum", n);
@@ -118,6 +120,13 @@ void fillHistogram(vtkImageData* image, const int outputBins[2], const Histogram
   // region transfer function upsamples and smooths): export_transfer_function.
   auto transfer = column<vtkFloatArray>("TransferFunction", n, 4);
   const bool hasTransfer = binRgba.size() == 4 * h.counts.size();
+  // A cell components or refine divided is drawn in stripes of every
+  // region holding its voxels; ShownRegionId says which a bin shows (what
+  // the dock draws and clicks).
+  auto shownRegion = column<vtkIntArray>("ShownRegionId", n);
+  const auto holders = e.voxelRegions().empty()
+    ? std::vector<std::vector<std::int32_t>>()
+    : regionsOfCells(a.segmentation.cells, e);
   const auto shading = HistogramShading::forCounts(h.counts);
   const auto& seg = a.segmentation;
   for (vtkIdType out = 0; out < n; ++out)
@@ -126,11 +135,14 @@ void fillHistogram(vtkImageData* image, const int outputBins[2], const Histogram
     const bool inData = i < h.nx() && j < h.ny() && !seg.cellOfBin.empty();
     const vtkIdType b = static_cast<vtkIdType>(j) * h.nx() + i;
     const std::int32_t c = inData ? seg.cellOfBin[b] : -1;
-    const std::int32_t r = c >= 0 ? e.regionOfCell()[c] : -1;
+    const std::int32_t base = c >= 0 ? e.regionOfCell()[c] : -1;
+    const std::int32_t r =
+      c >= 0 && !holders.empty() ? HistogramShading::stripedRegion(i, j, holders[c]) : base;
+    shownRegion->SetValue(out, r);
     count->SetValue(out, inData ? static_cast<vtkIdType>(h.counts[b]) : 0);
     height->SetValue(out, inData ? seg.heights[b] : 0.0);
     cellId->SetValue(out, c);
-    regionId->SetValue(out, r);
+    regionId->SetValue(out, base);
     visible->SetValue(out, r >= 0 && e.isVisible(r));
     unsigned char rgba[4] = { 0, 0, 0, 0 };
     std::array<std::uint8_t, 3> shown{ { 255, 255, 255 } };
@@ -157,6 +169,7 @@ void fillHistogram(vtkImageData* image, const int outputBins[2], const Histogram
   pd->AddArray(height);
   pd->AddArray(cellId);
   pd->AddArray(regionId);
+  pd->AddArray(shownRegion);
   pd->AddArray(visible);
   pd->AddArray(color);
   pd->AddArray(display);
@@ -265,8 +278,48 @@ void fillRegions(vtkTable* table, const gve::Histogram2D& h, const gve::Analysis
     maxHeight->SetValue(c, cells[c].maximumHeight);
     area->SetValue(c, static_cast<vtkIdType>(cells[c].area));
   }
+  // Regions made by components and refine: one row each after the cells
+  // (row = region id), with no cell and no peak of their own.
+  const vtkIdType rows = n + static_cast<vtkIdType>(e.voxelRegions().size());
   for (vtkAbstractArray* col : std::initializer_list<vtkAbstractArray*>{ cellId, regionId, active,
          visible, color, opacity, voxelCount, cellVoxels, maxBin, maxValue, maxHeight, area })
+  {
+    col->Resize(rows);
+    col->SetNumberOfTuples(rows);
+  }
+  auto origin = vtkSmartPointer<vtkStringArray>::New();
+  origin->SetName("Origin");
+  origin->SetNumberOfValues(rows);
+  auto parent = column<vtkIntArray>("Parent", rows);
+  for (vtkIdType c = 0; c < n; ++c)
+  {
+    origin->SetValue(c, "histogram");
+    parent->SetValue(c, -1);
+  }
+  for (vtkIdType row = n; row < rows; ++row)
+  {
+    const std::int32_t r = static_cast<std::int32_t>(row);
+    const VoxelRegion& v = e.voxelRegion(r);
+    cellId->SetValue(row, -1);
+    regionId->SetValue(row, r);
+    active->SetValue(row, 1);
+    visible->SetValue(row, e.isVisible(r));
+    const auto& col = e.color(r);
+    color->SetTuple3(row, col[0], col[1], col[2]);
+    opacity->SetValue(row, e.opacity(r));
+    voxelCount->SetValue(row, static_cast<vtkIdType>(v.voxelCount()));
+    cellVoxels->SetValue(row, 0);
+    maxBin->SetTypedComponent(row, 0, -1);
+    maxBin->SetTypedComponent(row, 1, -1);
+    maxValue->SetTuple2(row, NAN, NAN);
+    maxHeight->SetValue(row, NAN);
+    area->SetValue(row, 0);
+    origin->SetValue(row, v.origin == Operation::Kind::Refine ? "refine" : "components");
+    parent->SetValue(row, v.parent);
+  }
+  for (vtkAbstractArray* col : std::initializer_list<vtkAbstractArray*>{ cellId, regionId, active,
+         visible, color, opacity, voxelCount, cellVoxels, maxBin, maxValue, maxHeight, area, origin,
+         parent })
   {
     table->AddColumn(col);
   }

@@ -7,6 +7,7 @@
 #include "HistogramHierarchyArrays.h"
 #include "HistogramHierarchyPieces.h"
 #include "HistogramHierarchyTables.h"
+#include "HistogramHierarchyVoxelRegions.h"
 #include "Labeling.h"
 #include "LargeBuffer.h"
 #include "Suggestion.h"
@@ -121,6 +122,13 @@ struct vtkHistogramHierarchy::Internals
   vtkTimeStamp SourceTime;
   CropCache Crops; ///< under MPI: the output's cropped arrays
   StatisticsSource Statistics; ///< per cell, reduced over ranks
+  // Regions made of voxels (components, refine).
+  gve::HeightOptions Heights; ///< what the analysis ran with
+  gve::WeightOptions Weights;
+  gve::VoxelOperationCache VoxelCache;
+  gve::VoxelAccess Access;
+  GradientBands Bands;
+  VoxelRegionStatistics VoxelStatistics;
 };
 
 namespace
@@ -281,7 +289,11 @@ void vtkHistogramHierarchy::fillSummaries(
       static_cast<double>(st.voxels) * voxelVolume, st.min, st.max, st.mean, st.standardDeviation,
       st.median, static_cast<double>(ib[0]), static_cast<double>(ib[1]), static_cast<double>(ib[2]),
       static_cast<double>(ib[3]), static_cast<double>(ib[4]), static_cast<double>(ib[5]), box[0],
-      box[1], box[2], box[3], box[4], box[5], centre[0], centre[1], centre[2] };
+      box[1], box[2], box[3], box[4], box[5], centre[0], centre[1], centre[2],
+      e.isVoxelRegion(r) ? static_cast<double>(e.voxelRegion(r).parent) : -1.0,
+      e.isVoxelRegion(r)
+        ? (e.voxelRegion(r).origin == gve::Operation::Kind::Refine ? 2.0 : 1.0)
+        : 0.0 };
     for (double v : row)
     {
       in.RegionSummary->SetValue(k++, v);
@@ -668,7 +680,7 @@ int vtkHistogramHierarchy::RequestData(
   }
 
   vtkLogStartScope(TRACE, "HistogramHierarchy: explore");
-  this->Explore(rank);
+  this->Explore(rank, input, arrays);
   vtkLogEndScope("HistogramHierarchy: explore");
   this->UpdateProgress(0.92);
   vtkLogStartScope(TRACE, "HistogramHierarchy: write volume");
@@ -694,9 +706,8 @@ int vtkHistogramHierarchy::RequestData(
     seedRanges(shownScalars, components, xr);
   }
   vtkLogStartScope(TRACE, "HistogramHierarchy: tables");
-  this->UpdateTransferSource();
-  const auto statistics =
-    currentRegionStatistics(in.Histogram, in.Analysis, *in.Explored, in.Statistics);
+  const auto statistics = this->CurrentStatistics(input, volume, arrays);
+  this->UpdateTransferSource(statistics);
   fillSummaries(in, *in.Explored, statistics);
 
   // Ports 1-3 hold the same data on every rank; only rank 0 outputs them so
@@ -726,6 +737,15 @@ int vtkHistogramHierarchy::RequestData(
 void vtkHistogramHierarchy::ReleaseLabels()
 {
   Internals& in = *this->Internal;
+  // Voxel regions and their bands belong to the old labels.
+  in.Bands.forget();
+  in.VoxelCache.clear();
+  in.VoxelStatistics.forget();
+  in.Access = gve::VoxelAccess();
+  if (in.Explored)
+  {
+    in.Explored->setVoxelAccess(nullptr);
+  }
   for (vtkDataArray* old : { static_cast<vtkDataArray*>(in.CellIds.Get()),
          static_cast<vtkDataArray*>(in.Gradient.Get()) })
   {
@@ -897,7 +917,10 @@ bool vtkHistogramHierarchy::BinVoxels(const gve::Grid& grid, vtkDataArray* xArra
       vtkErrorMacro("Not enough memory for the gradient magnitude of " << voxelCount << " voxels.");
       return false;
     }
-    const gve::QuantizedGradient quantized{ in.Gradient->GetPointer(0), yr.min, yr.max };
+    // Real gradients fill 0..RealGradientTop; the values above are the
+    // bands of regions made of voxels (TransferImage.h).
+    const gve::QuantizedGradient quantized{ in.Gradient->GetPointer(0), yr.min,
+      yr.min + (yr.max - yr.min) * gve::GradientRangeStretch };
     switch (xArray->GetDataType())
     {
       vtkTemplateMacro(tally = gve::binWithGradient(grid,
@@ -942,6 +965,8 @@ bool vtkHistogramHierarchy::BuildCells(
     this->HeightScale == LINEAR ? gve::HeightScale::Linear : gve::HeightScale::Log;
   heightOptions.smoothingSigma = sigma;
   const gve::WeightOptions weightOptions = this->HierarchyWeightOptions();
+  in.Heights = heightOptions;
+  in.Weights = weightOptions;
   in.Explored.reset();
   vtkLogStartScope(TRACE, "cells and hierarchy");
   in.Analysis = gve::analyzeHistogram(in.Histogram, heightOptions, weightOptions);
@@ -1058,9 +1083,11 @@ gve::WeightOptions vtkHistogramHierarchy::HierarchyWeightOptions()
 //------------------------------------------------------------------------------
 /// The exploration state from the k-cut, the start appearance and the
 /// operations: cheap, redone on every update.
-void vtkHistogramHierarchy::Explore(int rank)
+void vtkHistogramHierarchy::Explore(int rank, vtkImageData* input, const Arrays& arrays)
 {
   Internals& in = *this->Internal;
+  // The true gradients back before anything reads them (refine samples them).
+  in.Bands.restore(in.Gradient);
   const auto& seg = in.Analysis.segmentation;
   const int k = std::max(1, this->NumberOfRegions);
   if (k != this->NumberOfRegions && rank == 0)
@@ -1070,6 +1097,8 @@ void vtkHistogramHierarchy::Explore(int rank)
   const auto start = gve::suggestStart(in.Analysis.hierarchy, seg.cells, in.Histogram.nx(), k,
     this->InitialOpacities == SUGGESTED ? gve::StartMode::Suggested : gve::StartMode::Opaque);
   in.Explored = std::make_unique<gve::Exploration>(in.Analysis.hierarchy, k, start);
+  this->PrepareVoxelAccess(input, arrays);
+  in.Explored->setVoxelAccess(&in.Access);
   const auto errors = in.Explored->applyLines(in.Operations);
   in.Errors->Reset();
   for (const auto& e : errors)
@@ -1089,6 +1118,48 @@ void vtkHistogramHierarchy::Explore(int rank)
     vtkErrorMacro("Operation" << (errors.size() > 1 ? "s" : "") << " not applied:" << all);
   }
   in.ReportedOperations = in.Operations;
+}
+
+//------------------------------------------------------------------------------
+/// What components and refine read: the cell ids and the axis values of
+/// this process's voxels, or why they cannot run here.
+void vtkHistogramHierarchy::PrepareVoxelAccess(vtkImageData* input, const Arrays& arrays)
+{
+  Internals& in = *this->Internal;
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const int ranks = controller ? controller->GetNumberOfProcesses() : 1;
+  std::string unavailable;
+  if (ranks > 1)
+  {
+    // Pieces would have to merge their components across ranks.
+    unavailable = "which are split over " + std::to_string(ranks) +
+      " MPI ranks here; components and refine run in serial (pvpython, pvbatch without "
+      "mpiexec, or a pvserver with one rank) for now";
+  }
+  else if (this->SecondAxis != GRADIENT_MAGNITUDE)
+  {
+    unavailable = "and need Second Axis = Gradient Magnitude (the shaded rendering tells their "
+                  "regions apart through the filter's own GradientMagnitude array)";
+  }
+  else if (vtkShortArray::SafeDownCast(in.CellIds) &&
+    in.Analysis.hierarchy.cellCount + gve::MaxVoxelRegions > gve::MaximumCompactLabel + 1)
+  {
+    unavailable = "and this histogram has too many cells to give them 16-bit region ids";
+  }
+  int extent[6];
+  input->GetExtent(extent);
+  in.Access = voxelAccess(in.CellIds, extent, arrays.Scalars, this->ScalarsComponent, in.Gradient,
+    in.SecondRange, unavailable);
+  in.Access.cache = &in.VoxelCache;
+  gve::RefineSettings& r = in.Access.refine;
+  r.binsX = gve::clampBins(this->NumberOfBins[0]);
+  r.binsY = gve::clampBins(this->NumberOfBins[1]);
+  r.integerX = arrays.Scalars && isIntegerType(arrays.Scalars->GetDataType()) &&
+    arrays.Scalars->GetNumberOfComponents() == 1;
+  // The rules the analysis ran with: a region's own histogram is read the
+  // same way as the whole one.
+  r.heights = in.Heights;
+  r.weights = in.Weights;
 }
 
 //------------------------------------------------------------------------------
@@ -1149,6 +1220,20 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* volum
     compactCells ? writeCellColors(compactCells->GetPointer(0), voxels, cellCount, out, rgbaOfCell)
                  : writeCellColors(wideCells->GetPointer(0), voxels, cellCount, out, rgbaOfCell);
   }
+  // Regions made of voxels: their ids and colours over the cells', and
+  // their bands in the gradient the shaded rendering reads.
+  const auto& voxelRegions = exploration.voxelRegions();
+  std::vector<std::array<unsigned char, 4>> rgbaOfRegion(cellCount + voxelRegions.size());
+  for (std::size_t i = 0; i < voxelRegions.size(); ++i)
+  {
+    rgbaOfRegion[cellCount + i] = this->RegionRgba(static_cast<int>(cellCount + i));
+  }
+  writeVoxelRegions(regionIds, rgba, exploration, rgbaOfRegion);
+  const bool banded = in.Gradient && !voxelRegions.empty();
+  if (banded)
+  {
+    in.Bands.apply(in.Gradient, exploration, in.Access.dims);
+  }
   if (voxels > 0)
   {
     std::vector<double> cellValue(cellCount + 1), regionValue(cellCount + 1), norm(cellCount + 1);
@@ -1165,7 +1250,11 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* volum
       }
       norm[c] = std::sqrt(n2);
     }
-    const auto regionRange = rangeOver(present, regionValue);
+    auto regionRange = rangeOver(present, regionValue);
+    if (!voxelRegions.empty())
+    {
+      regionRange[1] = static_cast<double>(cellCount + voxelRegions.size() - 1);
+    }
     seedRanges(regionIds, { regionRange }, regionRange);
     if (rgba)
     {
@@ -1174,7 +1263,27 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* volum
       {
         channelRanges.push_back(rangeOver(present, channel[k]));
       }
-      seedRanges(rgba, channelRanges, rangeOver(present, norm));
+      auto normRange = rangeOver(present, norm);
+      for (std::size_t i = 0; i < voxelRegions.size(); ++i)
+      {
+        double n2 = 0.0;
+        for (int k = 0; k < 4; ++k)
+        {
+          const double c = rgbaOfRegion[cellCount + i][k];
+          channelRanges[k] = { { std::min(channelRanges[k][0], c), std::max(channelRanges[k][1], c) } };
+          n2 += c * c;
+        }
+        normRange = { { std::min(normRange[0], std::sqrt(n2)), std::max(normRange[1], std::sqrt(n2)) } };
+      }
+      seedRanges(rgba, channelRanges, normRange);
+    }
+    if (in.Gradient)
+    {
+      // Writing or clearing bands modifies the array, which drops the
+      // seeded range: seed it again (the renderer normalises the y axis
+      // over it).
+      const std::array<double, 2> full{ { 0.0, 65535.0 } };
+      seedRanges(in.Gradient, { full }, full);
     }
     if (analysed)
     {
@@ -1234,8 +1343,11 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* volum
   {
     vtkNew<vtkDoubleArray> gradientRange;
     gradientRange->SetName(GradientRangeArrayName);
+    // What 0 and 65535 stand for (values above RealGradientTop are the
+    // bands of regions made of voxels).
     gradientRange->InsertNextValue(in.SecondRange.min);
-    gradientRange->InsertNextValue(in.SecondRange.max);
+    gradientRange->InsertNextValue(
+      in.SecondRange.min + (in.SecondRange.max - in.SecondRange.min) * gve::GradientRangeStretch);
     volume->GetFieldData()->AddArray(gradientRange);
   }
   return true;
@@ -1253,16 +1365,21 @@ std::vector<std::array<unsigned char, 4>> vtkHistogramHierarchy::CellColors() co
   std::vector<std::array<unsigned char, 4>> rgbaOfCell(cellCount + 1, { { 0, 0, 0, 0 } });
   for (std::size_t c = 0; c < cellCount; ++c)
   {
-    const std::int32_t r = exploration.regionOfCell()[c];
-    const auto& color = exploration.color(r);
-    const double alpha = this->ShownOpacity(r);
-    for (int i = 0; i < 3; ++i)
-    {
-      rgbaOfCell[c][i] = static_cast<unsigned char>(std::lround(255.0 * color[i]));
-    }
-    rgbaOfCell[c][3] = static_cast<unsigned char>(std::lround(255.0 * alpha));
+    rgbaOfCell[c] = this->RegionRgba(exploration.regionOfCell()[c]);
   }
   return rgbaOfCell;
+}
+
+std::array<unsigned char, 4> vtkHistogramHierarchy::RegionRgba(int region) const
+{
+  const auto& color = this->Internal->Explored->color(region);
+  std::array<unsigned char, 4> rgba;
+  for (int i = 0; i < 3; ++i)
+  {
+    rgba[i] = static_cast<unsigned char>(std::lround(255.0 * color[i]));
+  }
+  rgba[3] = static_cast<unsigned char>(std::lround(255.0 * this->ShownOpacity(region)));
+  return rgba;
 }
 
 double vtkHistogramHierarchy::ShownOpacity(int region) const
@@ -1280,9 +1397,28 @@ double vtkHistogramHierarchy::ShownOpacity(int region) const
 }
 
 //------------------------------------------------------------------------------
+/// The statistics of every current region: merged from the cells' moments
+/// while every region is a union of cells, from the labels once components
+/// or refine made regions of voxels.
+std::vector<gve::RegionStatistics> vtkHistogramHierarchy::CurrentStatistics(
+  vtkImageData* input, vtkImageData* volume, const Arrays& arrays)
+{
+  Internals& in = *this->Internal;
+  const gve::Exploration& e = *in.Explored;
+  if (e.voxelRegions().empty())
+  {
+    return currentRegionStatistics(in.Histogram, in.Analysis, e, in.Statistics);
+  }
+  vtkLogScopeF(TRACE, "voxel region statistics");
+  in.VoxelStatistics.update(e, volume->GetPointData()->GetArray("RegionId"), in.CellIds, input,
+    arrays.Scalars, this->ScalarsComponent, in.Histogram, in.Statistics.shift);
+  return in.VoxelStatistics.statistics(e, in.Histogram, in.Analysis, in.Statistics.shift);
+}
+
+//------------------------------------------------------------------------------
 /// The colour of every bin for the region transfer function: empty bins
 /// take their nearest cell's region, deleted regions are transparent.
-void vtkHistogramHierarchy::UpdateTransferSource()
+void vtkHistogramHierarchy::UpdateTransferSource(const std::vector<gve::RegionStatistics>& statistics)
 {
   Internals& in = *this->Internal;
   gve::TransferSource& s = in.Source;
@@ -1290,6 +1426,29 @@ void vtkHistogramHierarchy::UpdateTransferSource()
   s.y = in.Histogram.y;
   s.xData = { { in.ScalarRange.min, in.ScalarRange.max } };
   s.yData = { { in.SecondRange.min, in.SecondRange.max } };
+  s.reservesBands = in.Gradient != nullptr;
+  s.bands.clear();
+  if (s.reservesBands)
+  {
+    // The gradient's 16 bits span the stretched range (real gradients
+    // below RealGradientTop, bands above).
+    s.yData[1] = in.SecondRange.min + (in.SecondRange.max - in.SecondRange.min) * gve::GradientRangeStretch;
+    const auto regions = in.Explored->regions();
+    for (std::size_t i = 0; i < regions.size() && i < statistics.size(); ++i)
+    {
+      const int r = regions[i];
+      if (!in.Explored->isVoxelRegion(r))
+      {
+        continue;
+      }
+      gve::TransferBand band;
+      band.slot = r - in.Explored->cellCount();
+      const auto& color = in.Explored->color(r);
+      band.rgba = { { static_cast<float>(color[0]), static_cast<float>(color[1]),
+        static_cast<float>(color[2]), static_cast<float>(this->ShownOpacity(r)) } };
+      s.bands.push_back(band);
+    }
+  }
   const std::size_t bins = in.NearestCell.size();
   s.binRgba.assign(4 * bins, 0.0f);
   if (in.Tally.binned == 0)

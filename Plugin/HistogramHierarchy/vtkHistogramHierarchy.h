@@ -75,10 +75,12 @@ public:
   static constexpr double MaximumSmoothingSigma = 10.0;
   static constexpr double MinimumSmoothingSigma = 0.05;
   /// The Volume output's gradient magnitude array (16-bit: 0..65535 over the
-  /// range held in the field array GradientMagnitudeRange).
+  /// range held in the field array GradientMagnitudeRange; real gradients
+  /// stay below gve::RealGradientTop, the values above mark the voxels of
+  /// regions made by components and refine, see TransferImage.h).
   static constexpr const char* GradientArrayName = "GradientMagnitude";
   static constexpr const char* GradientRangeArrayName = "GradientMagnitudeRange";
-  static constexpr int RegionSummaryWidth = 30;
+  static constexpr int RegionSummaryWidth = 32;
 
   ///@{
   /// What the histogram is built from; changing these recomputes everything.
@@ -171,7 +173,8 @@ public:
   /// RegionSummaryWidth values id, visible, r, g, b, opacity, voxel count,
   /// can split, can join, volume, minimum, maximum, mean, standard
   /// deviation, median, index box (6), world bounds (6), world centroid (3)
-  /// (the Regions table's statistics).
+  /// (the Regions table's statistics), parent region (-1 for histogram
+  /// regions), origin (0 histogram, 1 components, 2 refine).
   vtkDoubleArray* GetHistogramAxes();
   vtkDoubleArray* GetRegionSummary();
   ///@}
@@ -236,7 +239,8 @@ private:
   bool Analyze(vtkInformationVector** inputVector, vtkImageData* input, const Arrays& arrays);
   double CheckedAnalysisProperties(const Arrays& arrays);
   void ReleaseLabels();
-  void Explore(int rank);
+  void Explore(int rank, vtkImageData* input, const Arrays& arrays);
+  void PrepareVoxelAccess(vtkImageData* input, const Arrays& arrays);
   bool BinVoxels(const gve::Grid& grid, vtkDataArray* xArray, vtkDataArray* yArray,
     const gve::ValueRange& xr, const gve::ValueRange& yr, const bool integer[2], bool emptyPiece,
     std::int32_t* bins);
@@ -246,9 +250,12 @@ private:
   void MeasureCells(vtkImageData* input, const gve::Grid& grid, vtkDataArray* values);
   bool WriteVolume(
     vtkImageData* input, vtkImageData* volume, vtkInformation* volumeInfo, bool analysed);
-  void UpdateTransferSource();
+  std::vector<gve::RegionStatistics> CurrentStatistics(
+    vtkImageData* input, vtkImageData* volume, const Arrays& arrays);
+  void UpdateTransferSource(const std::vector<gve::RegionStatistics>& statistics);
 
   std::vector<std::array<unsigned char, 4>> CellColors() const;
+  std::array<unsigned char, 4> RegionRgba(int region) const;
   gve::WeightOptions HierarchyWeightOptions();
   double ShownOpacity(int region) const;
   static void fillSummaries(Internals& in, const gve::Exploration& exploration,

@@ -148,6 +148,46 @@ int main(int argc, char** argv)
     }
     std::printf("\n");
   }
+  // Operations of any kind (split, components, refine): what a user can
+  // reach with the whole grammar, not only the hierarchy.
+  std::printf("\nWith every operation (split, components R 1-2, refine R 2-3; beam search, at most 3):\n\n");
+  std::printf("| configuration | found (of %d) | within one operation | total operations |",
+    static_cast<int>(phantoms.size()) * Phantom::StructureCount);
+  for (int s = 1; s <= Phantom::StructureCount; ++s)
+  {
+    std::printf(" %s |", Phantom::structureName(s));
+  }
+  std::printf("\n|---|---|---|---|");
+  for (int s = 1; s <= Phantom::StructureCount; ++s)
+  {
+    std::printf("---|");
+  }
+  std::printf("\n");
+  const auto configs = standardConfigurations();
+  for (const auto* config : { &configs[0], &configs[1] })
+  {
+    int found = 0, withinOne = 0, operations = 0;
+    std::vector<std::string> perStructure(Phantom::StructureCount);
+    for (const auto& p : phantoms)
+    {
+      const auto scores = evaluatePhantomOperations(p, *config);
+      for (int s = 0; s < Phantom::StructureCount; ++s)
+      {
+        const auto& sc = scores[s];
+        found += sc.operations >= 0;
+        withinOne += sc.operations >= 0 && sc.operations <= 1;
+        operations += std::max(0, sc.operations);
+        perStructure[s] += (perStructure[s].empty() ? "" : " ") +
+          (sc.operations >= 0 ? std::to_string(sc.operations) : std::string("-"));
+      }
+    }
+    std::printf("| %s | %d | %d | %d |", config->name.c_str(), found, withinOne, operations);
+    for (const auto& s : perStructure)
+    {
+      std::printf(" %s |", s.c_str());
+    }
+    std::printf("\n");
+  }
   if (argc > 1)
   {
     std::printf("\n| volume | configuration | cells | tree height (splits) | mean splits to a cell | "
@@ -180,7 +220,6 @@ int main(int argc, char** argv)
     const std::string path = argv[i];
     // The filter's default and the paper's configuration, at the filter's
     // heights (log, sigma 1).
-    const auto configs = standardConfigurations();
     for (const auto* config : { &configs[0], &configs[1] })
     {
       const auto a = gve::analyzeHistogram(h, config->heights, config->weights);

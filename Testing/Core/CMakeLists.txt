@@ -12,16 +12,19 @@ add_executable(GraphVolumeExplorerCoreTests
   TestExploration.cxx
   TestSuggestion.cxx
   TestTransferImage.cxx
+  TestVoxelRegions.cxx
   TestQuality.cxx
   EvaluationSupport.cxx
   Phantom.cxx
   TestSupport.cxx)
 # What the default setting achieves on the 12 phantoms today (gve-evaluate,
-# docs/exploration-quality.md; 42 of their 60 structures are reachable by
-# any union of cells): structures found, and found within one split; and
-# what the paper's rules find.
+# docs/exploration-quality.md; 38 of their 84 structures are reachable by
+# any union of cells, the twin objects by none): structures found, and found
+# within one split; what the paper's rules find; and, with components and
+# refine too, what every operation finds on the four smallest phantoms.
 target_compile_definitions(GraphVolumeExplorerCoreTests PRIVATE
-  GVE_QUALITY_MIN_FOUND=38 GVE_QUALITY_MIN_WITHIN_ONE=36 GVE_QUALITY_PAPER_FOUND=19)
+  GVE_QUALITY_MIN_FOUND=33 GVE_QUALITY_MIN_WITHIN_ONE=31 GVE_QUALITY_PAPER_FOUND=19
+  GVE_QUALITY_OPERATIONS_FOUND=23 GVE_QUALITY_OPERATIONS_WITHIN_ONE=19)
 target_link_libraries(GraphVolumeExplorerCoreTests PRIVATE GraphVolumeExplorer::Core GTest::gtest GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(GraphVolumeExplorerCoreTests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)

@@ -4,6 +4,10 @@
 #include "Analysis.h"
 #include "Evaluation.h"
 #include "Labeling.h"
+#include "Histogram.h"
+#include "VoxelRegions.h"
+
+#include <cmath>
 
 namespace gve::testing
 {
@@ -57,8 +61,41 @@ std::vector<PhantomCase> phantomFamily()
     { 160, 4.0, 17 }, { 160, 10.0, 18 } };
 }
 
+namespace
+{
+
+/// The phantom's analysis under c and the cell of every voxel.
+Analysis analysePhantom(const Phantom& p, const Configuration& c, std::vector<std::int32_t>& cells)
+{
+  Grid g;
+  g.dims = { p.n, p.n, p.n };
+  cells.resize(p.values.size());
+  VoxelTally tally;
+  const auto h = buildHistogram<std::uint8_t>(
+    g, p.values.data(), nullptr, HistogramOptions{}, cells.data(), tally);
+  Analysis a = analyzeHistogram(h, c.heights, c.weights);
+  relabelInPlace(cells.data(), cells.size(), a.segmentation.cellOfBin);
+  return a;
+}
+
+} // namespace
+
 std::vector<StructureScore> evaluatePhantom(
   const Phantom& p, const Configuration& c, int k, std::vector<double>* reachable)
+{
+  std::vector<std::int32_t> cells;
+  const Analysis a = analysePhantom(p, c, cells);
+  if (reachable)
+  {
+    *reachable = reachableF1(a.hierarchy.cellCount, cells.data(), p.truth.data(), p.scored.data(),
+      cells.size(), Phantom::StructureCount);
+  }
+  return scoreHierarchy(a.hierarchy, k, cells.data(), p.truth.data(), p.scored.data(), cells.size(),
+    Phantom::StructureCount);
+}
+
+std::vector<OperationScore> evaluatePhantomOperations(
+  const Phantom& p, const Configuration& c, int k, int maxOperations)
 {
   Grid g;
   g.dims = { p.n, p.n, p.n };
@@ -68,13 +105,50 @@ std::vector<StructureScore> evaluatePhantom(
     g, p.values.data(), nullptr, HistogramOptions{}, cells.data(), tally);
   const auto a = analyzeHistogram(h, c.heights, c.weights);
   relabelInPlace(cells.data(), cells.size(), a.segmentation.cellOfBin);
-  if (reachable)
+  // The voxels as the filter gives them to the core: cell ids, and the
+  // value and gradient magnitude (the histogram's stencil) of listed voxels.
+  VoxelOperationCache cache;
+  VoxelAccess access;
+  access.dims = g.dims;
+  access.cells32 = cells.data();
+  access.cache = &cache;
+  access.refine.integerX = true;
+  access.refine.heights = c.heights;
+  access.refine.weights = c.weights;
+  const detail::GradientStencil<std::uint8_t> stencil(g, p.values.data());
+  access.sample = [&](const std::vector<std::uint32_t>& voxels, std::vector<double>& x, std::vector<double>& y)
   {
-    *reachable = reachableF1(a.hierarchy.cellCount, cells.data(), p.truth.data(), p.scored.data(),
-      cells.size(), Phantom::StructureCount);
+    x.resize(voxels.size());
+    y.resize(voxels.size());
+    const std::size_t n = static_cast<std::size_t>(p.n);
+    for (std::size_t i = 0; i < voxels.size(); ++i)
+    {
+      const std::size_t v = voxels[i];
+      const int ijk[3] = { static_cast<int>(v % n), static_cast<int>(v / n % n), static_cast<int>(v / (n * n)) };
+      x[i] = p.values[v];
+      y[i] = std::sqrt(stencil.magnitudeSquared(v, ijk));
+    }
+  };
+  // A structure the hierarchy reaches within one split needs no search
+  // (no sequence is shorter); the others are searched from the k-cut.
+  const auto bySplits = scoreHierarchy(a.hierarchy, k, cells.data(), p.truth.data(),
+    p.scored.data(), cells.size(), Phantom::StructureCount);
+  std::vector<OperationScore> scores;
+  for (int s = 1; s <= Phantom::StructureCount; ++s)
+  {
+    const StructureScore& split = bySplits[static_cast<std::size_t>(s - 1)];
+    if (split.splits >= 0 && split.splits <= 1)
+    {
+      OperationScore known;
+      known.operations = split.splits;
+      known.f1 = split.f1;
+      scores.push_back(known);
+      continue;
+    }
+    scores.push_back(scoreOperations(
+      a.hierarchy, k, access, p.truth.data(), p.scored.data(), s, maxOperations));
   }
-  return scoreHierarchy(a.hierarchy, k, cells.data(), p.truth.data(), p.scored.data(), cells.size(),
-    Phantom::StructureCount);
+  return scores;
 }
 
 } // namespace gve::testing

@@ -27,6 +27,11 @@ std::vector<Configuration> standardConfigurations();
 std::vector<StructureScore> evaluatePhantom(
   const Phantom& p, const Configuration& c, int k = 6, std::vector<double>* reachable = nullptr);
 
+/// Fewest operations of any kind (split, components, refine; see
+/// gve::scoreOperations) per structure of one phantom, from the k = 6 cut.
+std::vector<OperationScore> evaluatePhantomOperations(
+  const Phantom& p, const Configuration& c, int k = 6, int maxOperations = 3);
+
 /// The phantom family of docs/exploration-quality.md: 12 volumes, 64^3 to
 /// 160^3, noise 3 to 12, several seeds.
 struct PhantomCase

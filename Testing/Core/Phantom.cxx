@@ -11,7 +11,7 @@ namespace gve::testing
 const char* Phantom::structureName(int s)
 {
   static const char* names[] = { "air", "shell", "interior", "dense core", "thin plate",
-    "side object" };
+    "side object", "twin object", "shoulder" };
   return s >= 0 && s <= StructureCount ? names[s] : "?";
 }
 
@@ -52,7 +52,7 @@ Phantom makePhantom(int n, double noise, unsigned seed)
   const std::size_t count = static_cast<std::size_t>(n) * n * n;
   p.truth.assign(count, 0);
   std::vector<double> ideal(count, 20.0);
-  const double levels[] = { 20.0, 95.0, 55.0, 215.0, 160.0, 125.0 };
+  const double levels[] = { 20.0, 95.0, 55.0, 215.0, 160.0, 125.0, 125.0, 72.0 };
   const double c = 0.5 * (n - 1);
   for (int k = 0; k < n; ++k)
     for (int j = 0; j < n; ++j)
@@ -73,6 +73,16 @@ Phantom makePhantom(int n, double noise, unsigned seed)
         const double sx = x + 0.36, sy = y + 0.36, sz = z - 0.3;
         if (std::sqrt(sx * sx + sy * sy + sz * sz) < 0.09)
           label = 5;
+        // The side object's twin: the same material elsewhere, apart from
+        // it (only connectivity tells the two apart).
+        const double tx = x - 0.36, ty = y + 0.36, tz = z - 0.3;
+        if (std::sqrt(tx * tx + ty * ty + tz * tz) < 0.07)
+          label = 6;
+        // A blob a little denser than the interior it sits in: with noise
+        // its values are a shoulder on the interior's peak, not a peak.
+        const double bx = x + 0.1, by = y - 0.08, bz = z + 0.1;
+        if (std::sqrt(bx * bx + by * by + bz * bz) < 0.08)
+          label = 7;
         const std::size_t at = (static_cast<std::size_t>(k) * n + j) * n + i;
         p.truth[at] = label;
         ideal[at] = levels[label];

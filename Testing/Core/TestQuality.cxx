@@ -68,6 +68,31 @@ TEST(Quality, ThePapersRulesFindFewer)
   EXPECT_LE(paper.found, GVE_QUALITY_PAPER_FOUND);
 }
 
+// With components and refine as well: the structures no union of cells
+// separates (the twin objects) must stay reachable, in the operations
+// docs/exploration-quality.md reports. The four smallest phantoms keep the
+// test fast (the search replays operation lists through gve::Exploration).
+TEST(Quality, EveryOperationReachesWhatTheHistogramCannot)
+{
+  int found = 0, withinOne = 0, twins = 0;
+  const auto family = phantomFamily();
+  for (std::size_t i = 0; i < 4; ++i)
+  {
+    const auto& c = family[i];
+    const auto scores =
+      evaluatePhantomOperations(makePhantom(c.n, c.noise, c.seed), standardConfigurations().front());
+    for (std::size_t s = 0; s < scores.size(); ++s)
+    {
+      found += scores[s].operations >= 0;
+      withinOne += scores[s].operations >= 0 && scores[s].operations <= 1;
+      twins += s + 1 == 6 && scores[s].operations >= 0;
+    }
+  }
+  EXPECT_GE(found, GVE_QUALITY_OPERATIONS_FOUND);
+  EXPECT_GE(withinOne, GVE_QUALITY_OPERATIONS_WITHIN_ONE);
+  EXPECT_EQ(twins, 4) << "components separates the twin from the side object";
+}
+
 TEST(Evaluation, HierarchyShapeOfAChainAndOfABalancedTree)
 {
   Hierarchy chain; // 0 absorbs 3, then 2, then 1: a chain of depth 3

@@ -46,6 +46,8 @@ gve_add_python_test(HistogramHierarchy
   COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestHistogramHierarchy.py)
 gve_add_python_test(Statistics
   COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestStatistics.py)
+gve_add_python_test(VoxelRegions
+  COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestVoxelRegions.py)
 gve_add_python_test(Export
   COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestExport.py)
 gve_add_python_test(ExportClientServerMPI

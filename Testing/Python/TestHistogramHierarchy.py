@@ -34,7 +34,9 @@ grange = v0.GetFieldData().GetArray("GradientMagnitudeRange")
 t.check(grange is not None and grange.GetNumberOfTuples() == 2, "GradientMagnitudeRange field array")
 if g is not None:
     q = t.array(v0, "GradientMagnitude")
-    t.check_equal((int(q.min()), int(q.max())), (0, 65535), "quantised over the whole range")
+    # Real gradients fill 0..61439 (gve::RealGradientTop); the values above
+    # are kept for the bands of regions components and refine make.
+    t.check_equal((int(q.min()), int(q.max())), (0, 61439), "quantised over the real range")
 
 # The rest of this test checks the per-voxel colours, from the paper's start.
 h.InitialOpacities = "Opaque"

@@ -85,5 +85,11 @@ for volume in volumes:
         covered[window] = True
     t.check(bool(covered.all()), "%s: pieces cover the volume" % name)
     t.check_equal(mismatches, 0, "%s: voxels whose RegionId differs from serial" % name)
+    # components and refine run in serial only for now: refused with the
+    # reason, the other operations still applied.
+    for line in ("components 0", "refine 0"):
+        errors = gve.apply_operations(h, line)
+        t.check(len(errors) == 1 and "MPI ranks" in errors[0], "%s: '%s' refused under MPI: %r" % (name, line, errors))
+        h.Operations = OPERATIONS
 
 t.finish()

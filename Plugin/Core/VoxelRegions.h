@@ -1,0 +1,111 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include "Connectivity.h"
+#include "Heights.h"
+#include "Operation.h"
+#include "Weights.h"
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <list>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace gve
+{
+
+/// At most this many regions come from components and refine: each one
+/// renders through a band of rows of its own at the top of the region
+/// transfer function (TransferImage.h's BandCount), and the bands share
+/// 1/16 of it.
+constexpr std::int32_t MaxVoxelRegions = 30;
+
+using VoxelList = std::shared_ptr<const std::vector<std::uint32_t>>;
+
+/// A region that is a set of voxels rather than a union of histogram cells:
+/// what components and refine make. Its voxels leave their histogram
+/// region for good (a later split or join of that region does not touch
+/// them), so two regions can share a histogram cell.
+struct VoxelRegion
+{
+  std::int32_t parent = -1; ///< the region its voxels came from
+  Operation::Kind origin = Operation::Kind::Components;
+  VoxelList voxels;         ///< ascending linear indices
+  /// The histogram cells its voxels lie in, ascending, with their counts.
+  std::vector<std::pair<std::int32_t, std::uint64_t>> cellVoxels;
+
+  std::uint64_t voxelCount() const { return voxels ? voxels->size() : 0; }
+};
+
+/// What refine needs to build a region's own histogram: the analysis's
+/// bins and rules.
+struct RefineSettings
+{
+  int binsX = 256;
+  int binsY = 256;
+  bool integerX = false; ///< integer scalars: bins of whole values
+  HeightOptions heights;
+  WeightOptions weights;
+};
+
+/// The last results of voxel operations, keyed by the exploration state
+/// they ran in (the operations before them), so replaying the list at every
+/// update, undo and redo do not label the voxels again.
+class VoxelOperationCache
+{
+public:
+  const std::vector<VoxelList>* find(const std::string& key);
+  void store(const std::string& key, std::vector<VoxelList> result);
+  void clear() { Entries.clear(); }
+
+  static constexpr std::size_t Capacity = 16;
+
+private:
+  std::list<std::pair<std::string, std::vector<VoxelList>>> Entries; ///< newest first
+};
+
+/// The voxels behind a hierarchy: the cell of every voxel of the analysed
+/// grid (-1: none) and, for refine, the two axis values of listed voxels.
+struct VoxelAccess
+{
+  std::array<int, 3> dims{ { 0, 0, 0 } };
+  const std::int16_t* cells16 = nullptr; ///< one of the two
+  const std::int32_t* cells32 = nullptr;
+  /// x (value) and y (second axis) of each listed voxel, in list order.
+  std::function<void(const std::vector<std::uint32_t>&, std::vector<double>&, std::vector<double>&)>
+    sample;
+  RefineSettings refine;
+  /// Why voxel operations cannot run here (empty: they can).
+  std::string unavailable;
+  VoxelOperationCache* cache = nullptr;
+
+  std::size_t voxelCount() const
+  {
+    return static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) *
+           static_cast<std::size_t>(dims[2]);
+  }
+  std::int32_t cellOf(std::uint32_t v) const { return cells16 ? cells16[v] : cells32[v]; }
+};
+
+/// Runs of the voxels whose cell is flagged in inCell (ascending voxel
+/// order), leaving out the voxels set in the bit mask `taken` (may be empty).
+std::vector<VoxelRun> cellRuns(
+  const VoxelAccess& access, const std::vector<std::uint8_t>& inCell, const std::vector<std::uint64_t>& taken);
+
+/// The histogram cells of listed voxels, with counts.
+std::vector<std::pair<std::int32_t, std::uint64_t>> cellsOfVoxels(
+  const VoxelAccess& access, const std::vector<std::uint32_t>& voxels);
+
+/// Refine (paper Sec. 8): the voxels' own 2D histogram over their own
+/// ranges, analysed with the same rules and cut into k regions. Groups of
+/// voxels (ascending indices), largest first; fewer than two groups when
+/// their histogram has a single peak.
+std::vector<std::vector<std::uint32_t>> refineVoxels(const std::vector<std::uint32_t>& voxels,
+  const std::vector<double>& x, const std::vector<double>& y, const RefineSettings& settings, int k);
+
+} // namespace gve

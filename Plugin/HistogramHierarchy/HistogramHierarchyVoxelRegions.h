@@ -1,0 +1,86 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// What vtkHistogramHierarchy adds for the regions components and refine
+// make (private to the module): the voxels the core reads, the per-voxel
+// overrides of the outputs, and the statistics such regions need.
+#pragma once
+
+#include "Analysis.h"
+#include "Exploration.h"
+#include "RegionStatistics.h"
+#include "VoxelRegions.h"
+#include "vtkSmartPointer.h"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+class vtkDataArray;
+class vtkImageData;
+class vtkUnsignedCharArray;
+class vtkUnsignedShortArray;
+
+namespace gve
+{
+namespace vtkhelpers
+{
+
+/// The voxels behind the exploration for gve::Exploration::setVoxelAccess:
+/// the cell ids, and a sampler reading the scalars (component or magnitude,
+/// as the histogram) and the quantised gradient back in data units.
+/// `unavailable` says why voxel operations cannot run (then nothing else
+/// is read).
+VoxelAccess voxelAccess(vtkDataArray* cellIds, const int extent[6], vtkDataArray* scalars,
+  int component, vtkUnsignedShortArray* gradient, const ValueRange& gradientRange,
+  const std::string& unavailable);
+
+/// The rendering bands (gve::bandValue, gve::bandShellValue) written into
+/// the GradientMagnitude array for the voxels of voxel regions and the
+/// voxels around them, with the values they replaced, so the next update
+/// (or the sampler) sees the true gradients again.
+class GradientBands
+{
+public:
+  /// Puts the saved gradients back.
+  void restore(vtkUnsignedShortArray* gradient);
+  /// Writes the band of every voxel region into its voxels and their
+  /// 26-neighbours that are in no voxel region (the first region to reach
+  /// a neighbour takes it).
+  void apply(vtkUnsignedShortArray* gradient, const Exploration& e, const std::array<int, 3>& dims);
+  void forget();
+
+private:
+  std::vector<std::uint32_t> Voxels;
+  std::vector<std::uint16_t> Saved;
+};
+
+/// Writes the voxel regions' ids into RegionId (over the histogram regions
+/// relabel wrote) and, when given, their colours into RegionColor.
+void writeVoxelRegions(vtkDataArray* regionIds, vtkUnsignedCharArray* rgba, const Exploration& e,
+  const std::vector<std::array<unsigned char, 4>>& rgbaOfRegion);
+
+/// Statistics once voxel regions exist: a region is no longer a union of
+/// cells, so its moments come from one pass over the RegionId output, and
+/// the value bins (for the median) from the histogram less what the voxel
+/// regions took. Kept until the membership of the voxels changes.
+class VoxelRegionStatistics
+{
+public:
+  /// Recomputes when e's membership differs from the last call's.
+  void update(const Exploration& e, vtkDataArray* regionIds, vtkDataArray* cellIds,
+    vtkImageData* input, vtkDataArray* scalars, int component, const Histogram2D& h, double shift);
+  void forget() { Key.clear(); }
+
+  /// One per e.regions() entry.
+  std::vector<RegionStatistics> statistics(
+    const Exploration& e, const Histogram2D& h, const Analysis& a, double shift) const;
+
+private:
+  std::string Key;
+  std::vector<CellMoments> Moments;             ///< per region id
+  std::vector<std::vector<double>> OwnBins;     ///< per voxel region: voxels per value bin
+  std::vector<std::vector<double>> TakenBins;   ///< per cell: value bins voxel regions took
+};
+
+} // namespace vtkhelpers
+} // namespace gve

@@ -1,0 +1,364 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// components and refine: connected pieces, a region's own histogram, and
+// how regions made of voxels live in the exploration (undo, replay, errors).
+#include "Analysis.h"
+#include "Connectivity.h"
+#include "Exploration.h"
+#include "VoxelRegions.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+#include <random>
+
+using namespace gve;
+
+namespace
+{
+
+/// Flood fill with 6-neighbours: the definition the run labelling must match.
+std::vector<int> floodComponents(const std::vector<std::uint8_t>& mask, const std::array<int, 3>& d)
+{
+  std::vector<int> label(mask.size(), -1);
+  int next = 0;
+  for (std::size_t s = 0; s < mask.size(); ++s)
+  {
+    if (!mask[s] || label[s] >= 0)
+    {
+      continue;
+    }
+    std::vector<std::size_t> stack{ s };
+    label[s] = next;
+    while (!stack.empty())
+    {
+      const std::size_t v = stack.back();
+      stack.pop_back();
+      const int x = static_cast<int>(v % d[0]), y = static_cast<int>(v / d[0] % d[1]),
+                z = static_cast<int>(v / (static_cast<std::size_t>(d[0]) * d[1]));
+      const int n[6][3] = { { x - 1, y, z }, { x + 1, y, z }, { x, y - 1, z }, { x, y + 1, z },
+        { x, y, z - 1 }, { x, y, z + 1 } };
+      for (const auto& p : n)
+      {
+        if (p[0] < 0 || p[1] < 0 || p[2] < 0 || p[0] >= d[0] || p[1] >= d[1] || p[2] >= d[2])
+        {
+          continue;
+        }
+        const std::size_t w = p[0] + static_cast<std::size_t>(d[0]) * (p[1] + static_cast<std::size_t>(d[1]) * p[2]);
+        if (mask[w] && label[w] < 0)
+        {
+          label[w] = next;
+          stack.push_back(w);
+        }
+      }
+    }
+    ++next;
+  }
+  return label;
+}
+
+TEST(Connectivity, MatchesFloodFillOnRandomMasks)
+{
+  std::mt19937 rng(3);
+  for (int trial = 0; trial < 20; ++trial)
+  {
+    const std::array<int, 3> d{ { 5 + trial % 7, 4 + trial % 5, 3 + trial % 4 } };
+    const std::size_t n = static_cast<std::size_t>(d[0]) * d[1] * d[2];
+    std::vector<std::uint8_t> mask(n);
+    std::bernoulli_distribution fill(0.3 + 0.02 * trial);
+    std::vector<std::uint32_t> voxels;
+    for (std::size_t v = 0; v < n; ++v)
+    {
+      mask[v] = fill(rng);
+      if (mask[v])
+      {
+        voxels.push_back(static_cast<std::uint32_t>(v));
+      }
+    }
+    const auto runs = runsOfVoxels(voxels, d[0]);
+    const Components c = connectedComponents(runs, d);
+    const auto flood = floodComponents(mask, d);
+    const int pieces = flood.empty() ? 0 : *std::max_element(flood.begin(), flood.end()) + 1;
+    ASSERT_EQ(c.voxels.size(), static_cast<std::size_t>(pieces)) << "trial " << trial;
+    // Same partition: a run's voxels share a flood label, and flood labels
+    // map one to one onto components.
+    std::vector<int> componentOfFlood(pieces, -1);
+    for (std::size_t i = 0; i < runs.size(); ++i)
+    {
+      std::vector<std::uint32_t> vs;
+      appendVoxelsOfRun(runs[i], d[0], vs);
+      for (const auto v : vs)
+      {
+        int& m = componentOfFlood[flood[v]];
+        if (m < 0)
+        {
+          m = static_cast<int>(c.componentOfRun[i]);
+        }
+        ASSERT_EQ(m, static_cast<int>(c.componentOfRun[i]));
+      }
+    }
+    for (std::size_t k = 1; k < c.voxels.size(); ++k)
+    {
+      EXPECT_GE(c.voxels[k - 1], c.voxels[k]) << "largest first";
+    }
+    EXPECT_EQ(std::accumulate(c.voxels.begin(), c.voxels.end(), std::uint64_t(0)), voxels.size());
+  }
+}
+
+TEST(Connectivity, DiagonalNeighboursAreApart)
+{
+  // Two voxels touching at an edge only: two pieces with 6-neighbours.
+  const std::array<int, 3> d{ { 2, 2, 1 } };
+  const auto c = connectedComponents(runsOfVoxels({ 0, 3 }, 2), d);
+  EXPECT_EQ(c.voxels.size(), 2u);
+  // Rows that wrap (x = nx-1, then x = 0 of the next row) are not one run.
+  EXPECT_EQ(runsOfVoxels({ 1, 2 }, 2).size(), 2u);
+}
+
+/// A histogram with two peaks (cells 0 and 1) and a volume in which cell 0
+/// is two blobs (a big one and a small one) and cell 1 is the background.
+struct TwoBlobs
+{
+  std::array<int, 3> dims{ { 16, 12, 10 } };
+  Analysis analysis;
+  std::vector<std::int32_t> cells;
+  VoxelAccess access;
+  VoxelOperationCache cache;
+  std::int32_t blobCell = -1, backgroundCell = -1;
+  std::size_t bigBlob = 0, smallBlob = 0;
+
+  TwoBlobs()
+  {
+    Histogram2D h;
+    h.x = AxisBinning{ 16, 0.0, 1.0 };
+    h.y = AxisBinning{ 8, 0.0, 1.0 };
+    h.counts.assign(static_cast<std::size_t>(h.nx()) * static_cast<std::size_t>(h.ny()), 0);
+    for (int j = 0; j < 8; ++j)
+    {
+      for (int i = 0; i < 16; ++i)
+      {
+        const double a = 900.0 * std::exp(-0.5 * ((i - 3) * (i - 3) + (j - 2) * (j - 2)) / 2.0);
+        const double b = 400.0 * std::exp(-0.5 * ((i - 12) * (i - 12) + (j - 5) * (j - 5)) / 2.0);
+        h.counts[j * 16 + i] = static_cast<std::uint64_t>(1 + a + b);
+      }
+    }
+    analysis = analyzeHistogram(h, HeightOptions{ HeightScale::Linear, 0.0 }, WeightOptions{});
+    // Cell ids follow decreasing maxima: the 900 peak is cell 0.
+    backgroundCell = 0;
+    blobCell = 1;
+    const std::size_t n = static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
+    cells.assign(n, backgroundCell);
+    for (int z = 0; z < dims[2]; ++z)
+      for (int y = 0; y < dims[1]; ++y)
+        for (int x = 0; x < dims[0]; ++x)
+        {
+          const std::size_t v = x + dims[0] * (y + static_cast<std::size_t>(dims[1]) * z);
+          if (x >= 1 && x < 7 && y >= 1 && y < 7 && z >= 1 && z < 7)
+          {
+            cells[v] = blobCell;
+            ++bigBlob;
+          }
+          else if (x >= 10 && x < 13 && y >= 2 && y < 5 && z >= 2 && z < 5)
+          {
+            cells[v] = blobCell;
+            ++smallBlob;
+          }
+        }
+    cells[0] = -1; // a voxel without a cell (e.g. NaN)
+    access.dims = dims;
+    access.cells32 = cells.data();
+    access.cache = &cache;
+    // Values: the blob's voxels in two clusters along x (a left and a right
+    // half), so its own histogram has two peaks.
+    access.sample = [this](const std::vector<std::uint32_t>& vs, std::vector<double>& x, std::vector<double>& y)
+    {
+      x.clear();
+      y.clear();
+      for (const auto v : vs)
+      {
+        const int vx = static_cast<int>(v % dims[0]);
+        x.push_back(vx < 4 || vx >= 10 ? 100.0 + (v % 3) : 200.0 + (v % 3));
+        y.push_back(static_cast<double>(v % 5));
+      }
+    };
+    access.refine.binsX = 64;
+    access.refine.binsY = 16;
+    access.refine.heights = HeightOptions{ HeightScale::Linear, 0.0 };
+  }
+};
+
+TEST(VoxelRegions, ComponentsMovesTheLargestPiece)
+{
+  TwoBlobs t;
+  ASSERT_EQ(t.analysis.hierarchy.cellCount, 2);
+  Exploration e(t.analysis.hierarchy, 2);
+  e.setVoxelAccess(&t.access);
+  const std::int32_t cells = e.cellCount();
+  ASSERT_FALSE(e.apply(Operation{ Operation::Kind::Components, t.blobCell }));
+  ASSERT_EQ(e.voxelRegions().size(), 1u);
+  const std::int32_t piece = cells;
+  EXPECT_TRUE(e.isRegion(piece));
+  EXPECT_TRUE(e.isVoxelRegion(piece));
+  EXPECT_EQ(e.voxelRegion(piece).voxelCount(), t.bigBlob);
+  EXPECT_EQ(e.voxelRegion(piece).parent, t.blobCell);
+  ASSERT_EQ(e.voxelRegion(piece).cellVoxels.size(), 1u);
+  EXPECT_EQ(e.voxelRegion(piece).cellVoxels[0].first, t.blobCell);
+  EXPECT_EQ(e.regions(), (std::vector<std::int32_t>{ 0, 1, piece }));
+  EXPECT_NE(e.color(piece), e.color(t.blobCell)) << "a colour of its own";
+  // The histogram region keeps the small blob.
+  EXPECT_EQ(e.takenFromCells()[t.blobCell], t.bigBlob);
+  // It is not part of the hierarchy.
+  EXPECT_FALSE(e.canSplit(piece));
+  const auto error = e.apply(Operation{ Operation::Kind::Split, piece });
+  ASSERT_TRUE(error);
+  EXPECT_NE(error->find("came from 'components 1'"), std::string::npos) << *error;
+  // Appearance operations work on it.
+  EXPECT_FALSE(e.apply(Operation{ Operation::Kind::Delete, piece }));
+  EXPECT_FALSE(e.isVisible(piece));
+}
+
+TEST(VoxelRegions, ComponentsRefusesWhatItCannotDo)
+{
+  TwoBlobs t;
+  Exploration e(t.analysis.hierarchy, 2);
+  // No voxels: refused, nothing changed.
+  auto error = e.apply(Operation{ Operation::Kind::Components, t.blobCell });
+  ASSERT_TRUE(error);
+  EXPECT_NE(error->find("needs the voxels"), std::string::npos) << *error;
+  t.access.unavailable = "which are split over 2 MPI ranks";
+  e.setVoxelAccess(&t.access);
+  error = e.apply(Operation{ Operation::Kind::Components, t.blobCell });
+  ASSERT_TRUE(error);
+  EXPECT_NE(error->find("2 MPI ranks"), std::string::npos) << *error;
+  t.access.unavailable.clear();
+  // The background is one piece.
+  error = e.apply(Operation{ Operation::Kind::Components, t.backgroundCell });
+  ASSERT_TRUE(error);
+  EXPECT_NE(error->find("one connected piece"), std::string::npos) << *error;
+  // Two pieces: at most one can move.
+  Operation two{ Operation::Kind::Components, t.blobCell };
+  two.count = 2;
+  error = e.apply(two);
+  ASSERT_TRUE(error);
+  EXPECT_NE(error->find("at most 1"), std::string::npos) << *error;
+  EXPECT_TRUE(e.voxelRegions().empty());
+  EXPECT_TRUE(e.history().empty());
+  // Bad lines are refused by the parser with the reason.
+  std::string reason;
+  EXPECT_FALSE(parseOperation("components 1 0", reason));
+  EXPECT_NE(reason.find("from 1 to 30"), std::string::npos) << reason;
+  EXPECT_FALSE(parseOperation("refine 1 1", reason));
+  EXPECT_NE(reason.find("from 2 to 30"), std::string::npos) << reason;
+  EXPECT_FALSE(parseOperation("components 1 2 3", reason));
+  EXPECT_FALSE(parseOperation("components", reason));
+  const auto parsed = parseOperation("components 7", reason);
+  ASSERT_TRUE(parsed);
+  EXPECT_EQ(parsed->toString(), "components 7 1");
+  EXPECT_EQ(parseOperation("refine 7", reason)->toString(), "refine 7 2");
+}
+
+TEST(VoxelRegions, UndoRedoAndReplayAreExact)
+{
+  TwoBlobs t;
+  const std::vector<std::string> lines{ "components 1", "color 2 0.25 0.5 1", "refine 1",
+    "opacity 3 0.5", "delete 0" };
+  Exploration live(t.analysis.hierarchy, 2);
+  live.setVoxelAccess(&t.access);
+  ASSERT_TRUE(live.applyLines(lines).empty());
+  ASSERT_EQ(live.voxelRegions().size(), 2u);
+  // Replaying without the cache labels the voxels again: same regions.
+  VoxelAccess fresh = t.access;
+  fresh.cache = nullptr;
+  Exploration replay(t.analysis.hierarchy, 2);
+  replay.setVoxelAccess(&fresh);
+  ASSERT_TRUE(replay.applyLines(lines).empty());
+  ASSERT_EQ(replay.voxelRegions().size(), live.voxelRegions().size());
+  for (std::size_t i = 0; i < live.voxelRegions().size(); ++i)
+  {
+    EXPECT_EQ(*replay.voxelRegions()[i].voxels, *live.voxelRegions()[i].voxels);
+  }
+  EXPECT_EQ(replay.regions(), live.regions());
+  EXPECT_EQ(replay.color(2), live.color(2));
+  EXPECT_EQ(replay.opacity(3), 0.5);
+  EXPECT_EQ(replay.membershipKey(), "components 1 1\nrefine 1 2\n");
+  // The cached replay reuses the voxel lists themselves.
+  Exploration cached(t.analysis.hierarchy, 2);
+  cached.setVoxelAccess(&t.access);
+  cached.applyLines(lines);
+  EXPECT_EQ(cached.voxelRegions()[0].voxels.get(), live.voxelRegions()[0].voxels.get());
+  // Undo back past refine and components, then redo: same state.
+  const auto regionsBefore = live.regions();
+  ASSERT_TRUE(live.undo());
+  ASSERT_TRUE(live.undo());
+  ASSERT_TRUE(live.undo());
+  EXPECT_EQ(live.voxelRegions().size(), 1u);
+  ASSERT_TRUE(live.undo());
+  ASSERT_TRUE(live.undo());
+  EXPECT_TRUE(live.voxelRegions().empty());
+  EXPECT_EQ(live.regions(), (std::vector<std::int32_t>{ 0, 1 }));
+  while (live.redo())
+  {
+  }
+  EXPECT_EQ(live.regions(), regionsBefore);
+  EXPECT_EQ(*live.voxelRegions()[1].voxels, *replay.voxelRegions()[1].voxels);
+}
+
+TEST(VoxelRegions, RefineCutsTheRegionsOwnHistogram)
+{
+  TwoBlobs t;
+  Exploration e(t.analysis.hierarchy, 2);
+  e.setVoxelAccess(&t.access);
+  ASSERT_FALSE(e.apply(Operation{ Operation::Kind::Refine, t.blobCell, {}, 1.0, 2 }));
+  ASSERT_EQ(e.voxelRegions().size(), 1u);
+  const VoxelRegion& made = e.voxelRegions()[0];
+  EXPECT_EQ(made.origin, Operation::Kind::Refine);
+  // The two value clusters: x < 4 or >= 10 (100..102) vs 4..9 (200..202).
+  std::size_t low = 0;
+  for (const auto v : *made.voxels)
+  {
+    const int x = static_cast<int>(v % t.dims[0]);
+    low += x < 4 || x >= 10;
+  }
+  EXPECT_TRUE(low == 0 || low == made.voxelCount()) << "one cluster, whole";
+  EXPECT_EQ(e.takenFromCells()[t.blobCell], made.voxelCount());
+  EXPECT_LE(2 * made.voxelCount(), t.bigBlob + t.smallBlob) << "the largest group stays the region";
+  // Voxels that all share one value have a single peak: nothing to refine.
+  t.access.sample = [](const std::vector<std::uint32_t>& vs, std::vector<double>& x, std::vector<double>& y)
+  {
+    x.assign(vs.size(), 5.0);
+    y.assign(vs.size(), 1.0);
+  };
+  t.cache.clear();
+  const auto error = e.apply(Operation{ Operation::Kind::Refine, t.blobCell, {}, 1.0, 2 });
+  ASSERT_TRUE(error);
+  EXPECT_NE(error->find("single peak"), std::string::npos) << *error;
+  EXPECT_EQ(e.voxelRegions().size(), 1u);
+}
+
+TEST(VoxelRegions, PiecesOfAVoxelRegionLeaveIt)
+{
+  TwoBlobs t;
+  // Refine first (both blobs hold both clusters), then split a refined
+  // region into its pieces: the parent keeps the rest, nothing overlaps.
+  Exploration e(t.analysis.hierarchy, 2);
+  e.setVoxelAccess(&t.access);
+  ASSERT_FALSE(e.apply(Operation{ Operation::Kind::Refine, t.blobCell, {}, 1.0, 2 }));
+  const std::int32_t refined = e.cellCount();
+  const std::uint64_t before = e.voxelRegion(refined).voxelCount();
+  const auto error = e.apply(Operation{ Operation::Kind::Components, refined });
+  if (error)
+  {
+    EXPECT_NE(error->find("one connected piece"), std::string::npos) << *error;
+    return;
+  }
+  const VoxelRegion& parent = e.voxelRegion(refined);
+  const VoxelRegion& piece = e.voxelRegion(refined + 1);
+  EXPECT_EQ(parent.voxelCount() + piece.voxelCount(), before);
+  std::vector<std::uint32_t> both;
+  std::set_intersection(parent.voxels->begin(), parent.voxels->end(), piece.voxels->begin(),
+    piece.voxels->end(), std::back_inserter(both));
+  EXPECT_TRUE(both.empty());
+  EXPECT_EQ(piece.parent, refined);
+}
+
+} // namespace
