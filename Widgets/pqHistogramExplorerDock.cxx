@@ -171,7 +171,8 @@ void pqHistogramExplorerDock::build()
   QObject::connect(
     this->HighlightButton, &QPushButton::toggled, this, &pqHistogramExplorerDock::setHighlight);
   // What no 2D histogram separates: connectivity, and a region's own
-  // histogram. Each with its count beside it.
+  // histogram; each with its count beside it (a third row of the grid, so
+  // the dock keeps its width).
   auto addCountedButton = [&](const QString& name, const QString& text, const QString& tip,
                             int column, int least, int initial, const QString& countTip,
                             void (pqHistogramExplorerDock::*slot)(), QSpinBox*& count)

@@ -7,16 +7,16 @@
 namespace gve
 {
 
-std::vector<VoxelRun> runsOfVoxels(const std::vector<std::uint32_t>& voxels, int nx)
+std::vector<VoxelRun> runsOfVoxels(const std::uint32_t* voxels, std::size_t count, int nx)
 {
   std::vector<VoxelRun> runs;
   const std::uint32_t w = static_cast<std::uint32_t>(std::max(1, nx));
-  for (std::size_t i = 0; i < voxels.size();)
+  for (std::size_t i = 0; i < count;)
   {
     const std::uint32_t row = voxels[i] / w, x0 = voxels[i] % w;
     std::size_t j = i + 1;
     // Consecutive indices on the same row continue the run.
-    while (j < voxels.size() && voxels[j] == voxels[j - 1] + 1 && voxels[j] / w == row)
+    while (j < count && voxels[j] == voxels[j - 1] + 1 && voxels[j] / w == row)
     {
       ++j;
     }
@@ -24,15 +24,6 @@ std::vector<VoxelRun> runsOfVoxels(const std::vector<std::uint32_t>& voxels, int
     i = j;
   }
   return runs;
-}
-
-void appendVoxelsOfRun(const VoxelRun& run, int nx, std::vector<std::uint32_t>& out)
-{
-  const std::uint32_t base = run.row * static_cast<std::uint32_t>(nx);
-  for (std::uint32_t x = run.x0; x < run.x1; ++x)
-  {
-    out.push_back(base + x);
-  }
 }
 
 namespace

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include "LargeBuffer.h"
+
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -19,11 +21,28 @@ struct VoxelRun
   std::uint32_t x1 = 0;
 };
 
-/// Runs of a sorted list of linear voxel indices (x fastest), in scan order.
-std::vector<VoxelRun> runsOfVoxels(const std::vector<std::uint32_t>& voxels, int nx);
+/// Ascending linear voxel indices (x fastest): a region made of voxels.
+using VoxelIndices = LargeVector<std::uint32_t>;
 
-/// The voxel indices of runs, ascending when the runs are in scan order.
-void appendVoxelsOfRun(const VoxelRun& run, int nx, std::vector<std::uint32_t>& out);
+/// Runs of a sorted list of linear voxel indices, in scan order.
+std::vector<VoxelRun> runsOfVoxels(const std::uint32_t* voxels, std::size_t count, int nx);
+template<typename Container>
+std::vector<VoxelRun> runsOfVoxels(const Container& voxels, int nx)
+{
+  return runsOfVoxels(voxels.data(), voxels.size(), nx);
+}
+
+/// Appends the voxel indices of a run (ascending when the runs are in
+/// scan order).
+template<typename Container>
+void appendVoxelsOfRun(const VoxelRun& run, int nx, Container& out)
+{
+  const std::uint32_t base = run.row * static_cast<std::uint32_t>(nx);
+  for (std::uint32_t x = run.x0; x < run.x1; ++x)
+  {
+    out.push_back(base + x);
+  }
+}
 
 /// The 6-connected components of a set of runs given in scan order: per
 /// run its component, components numbered by voxel count, largest first

@@ -52,6 +52,8 @@ Exploration::Exploration(
       giveColor(s, static_cast<std::int32_t>(c));
     }
   }
+  // The cut decides which cells form which region: part of every key.
+  s.Key = s.MembershipKey = "k " + std::to_string(K) + "\n";
   Current = Initial;
 }
 
@@ -264,7 +266,7 @@ std::optional<std::string> Exploration::voxelsOfRegion(
     inCell[c] = s.RegionOfCell[c] == r;
   }
   // The voxels other voxel regions took are no longer r's.
-  std::vector<std::uint64_t> taken;
+  LargeVector<std::uint64_t> taken;
   if (!s.VoxelRegions.empty())
   {
     taken.assign((Voxels->voxelCount() + 63) / 64, 0);
@@ -319,7 +321,11 @@ std::optional<std::string> Exploration::applyVoxelOperation(State& s, const Oper
                "at most " + std::to_string(pieces - 1) + " of them (the rest stays region " +
                std::to_string(op.region) + ")";
       }
-      std::vector<std::vector<std::uint32_t>> out(static_cast<std::size_t>(op.count));
+      std::vector<VoxelIndices> out(static_cast<std::size_t>(op.count));
+      for (std::size_t c = 0; c < out.size(); ++c)
+      {
+        out[c].reserve(parts.voxels[c]);
+      }
       for (std::size_t i = 0; i < runs.size(); ++i)
       {
         const std::uint32_t c = parts.componentOfRun[i];
@@ -330,7 +336,7 @@ std::optional<std::string> Exploration::applyVoxelOperation(State& s, const Oper
       }
       for (auto& v : out)
       {
-        lists.push_back(std::make_shared<const std::vector<std::uint32_t>>(std::move(v)));
+        lists.push_back(std::make_shared<const VoxelIndices>(std::move(v)));
       }
     }
     else
@@ -339,12 +345,18 @@ std::optional<std::string> Exploration::applyVoxelOperation(State& s, const Oper
       {
         return "refine needs the voxels' values, which this exploration has not got";
       }
-      std::vector<std::uint32_t> voxels;
+      VoxelIndices voxels;
+      std::size_t total = 0;
+      for (const VoxelRun& run : runs)
+      {
+        total += run.x1 - run.x0;
+      }
+      voxels.reserve(total);
       for (const VoxelRun& run : runs)
       {
         appendVoxelsOfRun(run, Voxels->dims[0], voxels);
       }
-      std::vector<double> x, y;
+      VoxelSamples x, y;
       Voxels->sample(voxels, x, y);
       auto groups = refineVoxels(voxels, x, y, Voxels->refine, op.count);
       if (groups.size() < 2)
@@ -354,7 +366,7 @@ std::optional<std::string> Exploration::applyVoxelOperation(State& s, const Oper
       // The largest group stays the region.
       for (std::size_t g = 1; g < groups.size(); ++g)
       {
-        lists.push_back(std::make_shared<const std::vector<std::uint32_t>>(std::move(groups[g])));
+        lists.push_back(std::make_shared<const VoxelIndices>(std::move(groups[g])));
       }
     }
     if (Voxels->cache)
@@ -379,17 +391,17 @@ void Exploration::addVoxelRegions(State& s, const Operation& op, const std::vect
   {
     // A voxel region's voxels move out of it; the rest stays.
     VoxelRegion& parent = s.VoxelRegions[static_cast<std::size_t>(r - cellCount())];
-    std::vector<std::uint32_t> moved;
+    VoxelIndices moved;
     for (const VoxelList& l : lists)
     {
-      std::vector<std::uint32_t> merged;
+      VoxelIndices merged;
       std::merge(moved.begin(), moved.end(), l->begin(), l->end(), std::back_inserter(merged));
       moved.swap(merged);
     }
-    std::vector<std::uint32_t> rest;
+    VoxelIndices rest;
     std::set_difference(parent.voxels->begin(), parent.voxels->end(), moved.begin(), moved.end(),
       std::back_inserter(rest));
-    parent.voxels = std::make_shared<const std::vector<std::uint32_t>>(std::move(rest));
+    parent.voxels = std::make_shared<const VoxelIndices>(std::move(rest));
     parent.cellVoxels = cellsOfVoxels(*Voxels, *parent.voxels);
   }
   for (const VoxelList& l : lists)

@@ -82,9 +82,9 @@ public:
   }
   /// Per cell, the voxels voxel regions have taken from it.
   std::vector<std::uint64_t> takenFromCells() const;
-  /// The operations so far that decided which voxel is in which region
-  /// (split, join, components, refine), one per line: equal keys, equal
-  /// regions.
+  /// k and the operations so far that decided which voxel is in which
+  /// region (split, join, components, refine), one per line: equal keys,
+  /// equal regions.
   const std::string& membershipKey() const { return Current.MembershipKey; }
   /// Current regions, ascending.
   std::vector<std::int32_t> regions() const;

@@ -2,6 +2,10 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdlib>
+#include <new>
+#include <utility>
+#include <vector>
 
 namespace gve
 {
@@ -17,5 +21,54 @@ namespace gve
 /// request). A 256^3 analysis writes 128 MiB of such buffers.
 /// Returns nullptr when the memory is not available.
 void* allocateLarge(std::size_t bytes);
+
+/// A std allocator on allocateLarge, for per-voxel temporaries that are
+/// std::vectors (voxel lists, samples): the same page-fault saving.
+template<typename T>
+struct LargeAllocator
+{
+  using value_type = T;
+  LargeAllocator() = default;
+  template<typename U>
+  LargeAllocator(const LargeAllocator<U>&) noexcept
+  {
+  }
+  T* allocate(std::size_t n)
+  {
+    void* p = allocateLarge(n * sizeof(T));
+    if (!p)
+    {
+      throw std::bad_alloc();
+    }
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, std::size_t) noexcept { std::free(p); }
+  /// resize() default-initialises (no zero fill): every per-voxel
+  /// temporary is written before it is read, and zeroing 100 MB costs
+  /// more than the pass that fills it. Explicit values still apply.
+  template<typename U>
+  void construct(U* p) noexcept
+  {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template<typename U, typename... Args>
+  void construct(U* p, Args&&... args)
+  {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+  template<typename U>
+  bool operator==(const LargeAllocator<U>&) const noexcept
+  {
+    return true;
+  }
+  template<typename U>
+  bool operator!=(const LargeAllocator<U>&) const noexcept
+  {
+    return false;
+  }
+};
+
+template<typename T>
+using LargeVector = std::vector<T, LargeAllocator<T>>;
 
 } // namespace gve

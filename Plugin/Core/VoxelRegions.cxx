@@ -41,7 +41,7 @@ namespace
 
 template<typename Label>
 void rowRuns(const Label* cells, std::size_t rowBegin, std::size_t rowEnd, int nx,
-  const std::vector<std::uint8_t>& inCell, const std::vector<std::uint64_t>& taken,
+  const std::vector<std::uint8_t>& inCell, const LargeVector<std::uint64_t>& taken,
   std::vector<VoxelRun>& out)
 {
   const std::size_t cellCount = inCell.size();
@@ -85,7 +85,7 @@ void rowRuns(const Label* cells, std::size_t rowBegin, std::size_t rowEnd, int n
 } // namespace
 
 std::vector<VoxelRun> cellRuns(
-  const VoxelAccess& access, const std::vector<std::uint8_t>& inCell, const std::vector<std::uint64_t>& taken)
+  const VoxelAccess& access, const std::vector<std::uint8_t>& inCell, const LargeVector<std::uint64_t>& taken)
 {
   const int nx = access.dims[0];
   const std::size_t rows = static_cast<std::size_t>(access.dims[1]) * static_cast<std::size_t>(access.dims[2]);
@@ -120,36 +120,82 @@ std::vector<VoxelRun> cellRuns(
 }
 
 std::vector<std::pair<std::int32_t, std::uint64_t>> cellsOfVoxels(
-  const VoxelAccess& access, const std::vector<std::uint32_t>& voxels)
+  const VoxelAccess& access, const VoxelIndices& voxels)
 {
-  std::map<std::int32_t, std::uint64_t> counts;
+  // Dense counts (a std::map per voxel cost 100 ms for 3 M voxels).
+  std::vector<std::uint64_t> counts;
+  std::uint64_t none = 0;
   for (const std::uint32_t v : voxels)
   {
-    ++counts[access.cellOf(v)];
+    const std::int32_t c = access.cellOf(v);
+    if (c < 0)
+    {
+      ++none;
+      continue;
+    }
+    if (static_cast<std::size_t>(c) >= counts.size())
+    {
+      counts.resize(static_cast<std::size_t>(c) + 1, 0);
+    }
+    ++counts[static_cast<std::size_t>(c)];
   }
-  return { counts.begin(), counts.end() };
+  std::vector<std::pair<std::int32_t, std::uint64_t>> out;
+  if (none > 0)
+  {
+    out.emplace_back(-1, none);
+  }
+  for (std::size_t c = 0; c < counts.size(); ++c)
+  {
+    if (counts[c] > 0)
+    {
+      out.emplace_back(static_cast<std::int32_t>(c), counts[c]);
+    }
+  }
+  return out;
 }
 
-std::vector<std::vector<std::uint32_t>> refineVoxels(const std::vector<std::uint32_t>& voxels,
-  const std::vector<double>& x, const std::vector<double>& y, const RefineSettings& settings, int k)
+std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSamples& x,
+  const VoxelSamples& y, const RefineSettings& settings, int k)
 {
-  std::vector<std::vector<std::uint32_t>> groups;
-  if (voxels.empty() || x.size() != voxels.size() || y.size() != voxels.size())
+  std::vector<VoxelIndices> groups;
+  const std::size_t n = voxels.size();
+  if (n == 0 || x.size() != n || y.size() != n)
   {
     return groups;
   }
-  double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
-  for (std::size_t i = 0; i < voxels.size(); ++i)
+  // Passes over the samples run on every worker, merged in order.
+  const unsigned workers = workerCount();
+  struct Range
   {
-    if (std::isfinite(x[i]) && std::isfinite(y[i]))
+    double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+  };
+  std::vector<Range> ranges(workers);
+  parallelFor(0, n,
+    [&](std::size_t b, std::size_t e, unsigned w)
     {
-      xmin = std::min(xmin, x[i]);
-      xmax = std::max(xmax, x[i]);
-      ymin = std::min(ymin, y[i]);
-      ymax = std::max(ymax, y[i]);
-    }
+      Range r;
+      for (std::size_t i = b; i < e; ++i)
+      {
+        if (std::isfinite(x[i]) && std::isfinite(y[i]))
+        {
+          r.xmin = std::min<double>(r.xmin, x[i]);
+          r.xmax = std::max<double>(r.xmax, x[i]);
+          r.ymin = std::min<double>(r.ymin, y[i]);
+          r.ymax = std::max<double>(r.ymax, y[i]);
+        }
+      }
+      ranges[w] = r;
+    },
+    workers);
+  Range all;
+  for (const Range& r : ranges)
+  {
+    all.xmin = std::min(all.xmin, r.xmin);
+    all.xmax = std::max(all.xmax, r.xmax);
+    all.ymin = std::min(all.ymin, r.ymin);
+    all.ymax = std::max(all.ymax, r.ymax);
   }
-  if (!(xmin <= xmax))
+  if (!(all.xmin <= all.xmax))
   {
     return groups;
   }
@@ -157,18 +203,35 @@ std::vector<std::vector<std::uint32_t>> refineVoxels(const std::vector<std::uint
   // where the region lies, which is what lets a shoulder of the whole
   // histogram become a peak of its own.
   Histogram2D h;
-  h.x = AxisBinning::fromRange(xmin, xmax, settings.binsX, settings.integerX);
-  h.y = AxisBinning::fromRange(ymin, ymax, settings.binsY, false);
-  h.counts.assign(static_cast<std::size_t>(h.nx()) * static_cast<std::size_t>(h.ny()), 0);
+  h.x = AxisBinning::fromRange(all.xmin, all.xmax, settings.binsX, settings.integerX);
+  h.y = AxisBinning::fromRange(all.ymin, all.ymax, settings.binsY, false);
+  const std::size_t bins = static_cast<std::size_t>(h.nx()) * static_cast<std::size_t>(h.ny());
   const BinLookup bx(h.x), by(h.y);
-  std::vector<std::int32_t> binOfVoxel(voxels.size(), -1);
-  for (std::size_t i = 0; i < voxels.size(); ++i)
-  {
-    const int i0 = bx(x[i]), j0 = by(y[i]);
-    if (i0 >= 0 && j0 >= 0)
+  LargeVector<std::int32_t> binOfVoxel(n);
+  std::vector<std::vector<std::uint64_t>> counts(workers);
+  parallelFor(0, n,
+    [&](std::size_t b, std::size_t e, unsigned w)
     {
-      binOfVoxel[i] = j0 * h.nx() + i0;
-      ++h.counts[static_cast<std::size_t>(binOfVoxel[i])];
+      auto& c = counts[w];
+      c.assign(bins, 0);
+      for (std::size_t i = b; i < e; ++i)
+      {
+        const int i0 = bx(x[i]), j0 = by(y[i]);
+        const std::int32_t bin = i0 >= 0 && j0 >= 0 ? j0 * h.nx() + i0 : -1;
+        binOfVoxel[i] = bin;
+        if (bin >= 0)
+        {
+          ++c[static_cast<std::size_t>(bin)];
+        }
+      }
+    },
+    workers);
+  h.counts.assign(bins, 0);
+  for (const auto& c : counts)
+  {
+    for (std::size_t b = 0; b < c.size(); ++b)
+    {
+      h.counts[b] += c[b];
     }
   }
   const Analysis a = analyzeHistogram(h, settings.heights, settings.weights);
@@ -183,15 +246,28 @@ std::vector<std::vector<std::uint32_t>> refineVoxels(const std::vector<std::uint
   {
     groupOfRegion[static_cast<std::size_t>(regions[g])] = static_cast<std::int32_t>(g);
   }
-  groups.resize(regions.size());
-  std::vector<std::uint32_t> unbinned;
-  for (std::size_t i = 0; i < voxels.size(); ++i)
+  // The group of every bin, and each group's size from the counts: one
+  // pass over the voxels fills the groups, each allocated once.
+  std::vector<std::int32_t> groupOfBin(bins, -1);
+  std::vector<std::size_t> sizes(regions.size(), 0);
+  for (std::size_t b = 0; b < bins; ++b)
   {
-    const std::int32_t cell =
-      binOfVoxel[i] >= 0 ? a.segmentation.cellOfBin[static_cast<std::size_t>(binOfVoxel[i])] : -1;
-    const std::int32_t g = cell >= 0
-      ? groupOfRegion[static_cast<std::size_t>(cut.regionOfCell()[static_cast<std::size_t>(cell)])]
-      : -1;
+    const std::int32_t cell = a.segmentation.cellOfBin[b];
+    if (cell >= 0)
+    {
+      groupOfBin[b] = groupOfRegion[static_cast<std::size_t>(cut.regionOfCell()[static_cast<std::size_t>(cell)])];
+      sizes[static_cast<std::size_t>(groupOfBin[b])] += h.counts[b];
+    }
+  }
+  groups.resize(regions.size());
+  for (std::size_t g = 0; g < groups.size(); ++g)
+  {
+    groups[g].reserve(sizes[g]);
+  }
+  VoxelIndices unbinned;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    const std::int32_t g = binOfVoxel[i] >= 0 ? groupOfBin[static_cast<std::size_t>(binOfVoxel[i])] : -1;
     (g >= 0 ? groups[static_cast<std::size_t>(g)] : unbinned).push_back(voxels[i]);
   }
   groups.erase(std::remove_if(groups.begin(), groups.end(), [](const auto& g) { return g.empty(); }),
@@ -201,7 +277,8 @@ std::vector<std::vector<std::uint32_t>> refineVoxels(const std::vector<std::uint
   if (!groups.empty() && !unbinned.empty())
   {
     // Voxels without a bin (non-finite values) stay with the largest group.
-    std::vector<std::uint32_t> merged;
+    VoxelIndices merged;
+    merged.reserve(groups[0].size() + unbinned.size());
     std::merge(groups[0].begin(), groups[0].end(), unbinned.begin(), unbinned.end(),
       std::back_inserter(merged));
     groups[0].swap(merged);

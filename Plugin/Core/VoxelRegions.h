@@ -25,7 +25,11 @@ namespace gve
 /// 1/16 of it.
 constexpr std::int32_t MaxVoxelRegions = 30;
 
-using VoxelList = std::shared_ptr<const std::vector<std::uint32_t>>;
+using VoxelList = std::shared_ptr<const VoxelIndices>;
+/// Values sampled at listed voxels. Single precision: a region's own
+/// histogram needs no more (its bins are 1/256 of its range), and half the
+/// memory of millions of samples is half the page faults.
+using VoxelSamples = LargeVector<float>;
 
 /// A region that is a set of voxels rather than a union of histogram cells:
 /// what components and refine make. Its voxels leave their histogram
@@ -77,8 +81,7 @@ struct VoxelAccess
   const std::int16_t* cells16 = nullptr; ///< one of the two
   const std::int32_t* cells32 = nullptr;
   /// x (value) and y (second axis) of each listed voxel, in list order.
-  std::function<void(const std::vector<std::uint32_t>&, std::vector<double>&, std::vector<double>&)>
-    sample;
+  std::function<void(const VoxelIndices&, VoxelSamples&, VoxelSamples&)> sample;
   RefineSettings refine;
   /// Why voxel operations cannot run here (empty: they can).
   std::string unavailable;
@@ -95,17 +98,17 @@ struct VoxelAccess
 /// Runs of the voxels whose cell is flagged in inCell (ascending voxel
 /// order), leaving out the voxels set in the bit mask `taken` (may be empty).
 std::vector<VoxelRun> cellRuns(
-  const VoxelAccess& access, const std::vector<std::uint8_t>& inCell, const std::vector<std::uint64_t>& taken);
+  const VoxelAccess& access, const std::vector<std::uint8_t>& inCell, const LargeVector<std::uint64_t>& taken);
 
 /// The histogram cells of listed voxels, with counts.
 std::vector<std::pair<std::int32_t, std::uint64_t>> cellsOfVoxels(
-  const VoxelAccess& access, const std::vector<std::uint32_t>& voxels);
+  const VoxelAccess& access, const VoxelIndices& voxels);
 
 /// Refine (paper Sec. 8): the voxels' own 2D histogram over their own
 /// ranges, analysed with the same rules and cut into k regions. Groups of
 /// voxels (ascending indices), largest first; fewer than two groups when
 /// their histogram has a single peak.
-std::vector<std::vector<std::uint32_t>> refineVoxels(const std::vector<std::uint32_t>& voxels,
-  const std::vector<double>& x, const std::vector<double>& y, const RefineSettings& settings, int k);
+std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSamples& x,
+  const VoxelSamples& y, const RefineSettings& settings, int k);
 
 } // namespace gve

@@ -57,6 +57,39 @@ void overwrite(Label* ids, const Exploration& e)
   }
 }
 
+
+/// Voxels per value bin of a voxel region, and the same per histogram cell
+/// its voxels lie in (what it took from each cell).
+template<typename T, typename Label>
+void valueBins(const T* values, const Label* cells, const VoxelIndices& voxels, const BinLookup& bin,
+  std::size_t nx, std::int32_t cellCount, std::vector<double>& own,
+  std::vector<std::vector<double>>& taken)
+{
+  std::vector<double>* row = nullptr;
+  std::int64_t rowCell = -1;
+  for (const std::uint32_t v : voxels)
+  {
+    const int b = bin(static_cast<double>(values[v]));
+    const std::int64_t cell = static_cast<std::int64_t>(cells[v]);
+    if (b < 0 || cell < 0 || cell >= cellCount)
+    {
+      continue;
+    }
+    own[static_cast<std::size_t>(b)] += 1.0;
+    // Neighbouring voxels mostly share a cell: look its row up once a run.
+    if (cell != rowCell)
+    {
+      rowCell = cell;
+      row = &taken[static_cast<std::size_t>(cell)];
+      if (row->empty())
+      {
+        row->assign(nx, 0.0);
+      }
+    }
+    (*row)[static_cast<std::size_t>(b)] += 1.0;
+  }
+}
+
 } // namespace
 
 VoxelAccess voxelAccess(vtkDataArray* cellIds, const int extent[6], vtkDataArray* scalars,
@@ -94,16 +127,30 @@ VoxelAccess voxelAccess(vtkDataArray* cellIds, const int extent[6], vtkDataArray
   vtkSmartPointer<vtkUnsignedShortArray> g = gradient;
   const double g0 = gradientRange.min;
   const double gScale = (gradientRange.max - gradientRange.min) / RealGradientTop;
-  a.sample = [x, g, component, g0, gScale](const std::vector<std::uint32_t>& voxels,
-               std::vector<double>& xs, std::vector<double>& ys)
+  a.sample = [x, g, component, g0, gScale](const VoxelIndices& voxels, VoxelSamples& xs,
+               VoxelSamples& ys)
   {
     xs.resize(voxels.size());
     ys.resize(voxels.size());
     const std::uint16_t* q = g->GetPointer(0);
     for (std::size_t i = 0; i < voxels.size(); ++i)
     {
-      xs[i] = xValue(x, component, voxels[i]);
-      ys[i] = g0 + gScale * q[voxels[i]];
+      ys[i] = static_cast<float>(g0 + gScale * q[voxels[i]]);
+    }
+    if (x->GetNumberOfComponents() == 1 && x->HasStandardMemoryLayout())
+    {
+      switch (x->GetDataType())
+      {
+        vtkTemplateMacro(const auto* p = static_cast<const VTK_TT*>(x->GetVoidPointer(0));
+                         for (std::size_t i = 0; i < voxels.size(); ++i) {
+                           xs[i] = static_cast<float>(p[voxels[i]]);
+                         });
+      }
+      return;
+    }
+    for (std::size_t i = 0; i < voxels.size(); ++i)
+    {
+      xs[i] = static_cast<float>(xValue(x, component, voxels[i]));
     }
   };
   return a;
@@ -136,9 +183,15 @@ void GradientBands::apply(
   }
   std::uint16_t* q = gradient->GetPointer(0);
   // Voxels that are some voxel region's, or already some region's shell.
-  std::vector<std::uint64_t> claimed((nx * ny * nz + 63) / 64, 0);
-  auto isClaimed = [&](std::size_t v) { return (claimed[v >> 6] >> (v & 63)) & 1u; };
-  auto claim = [&](std::size_t v) { claimed[v >> 6] |= std::uint64_t(1) << (v & 63); };
+  LargeVector<std::uint64_t> claimed((nx * ny * nz + 63) / 64, 0);
+  std::size_t inRegions = 0;
+  for (const VoxelRegion& r : e.voxelRegions())
+  {
+    inRegions += r.voxels->size();
+  }
+  // The shell of a compact region is a fraction of it; more just regrows.
+  Voxels.reserve(inRegions + inRegions / 2);
+  Saved.reserve(inRegions + inRegions / 2);
   auto write = [&](std::size_t v, std::uint16_t value)
   {
     Voxels.push_back(static_cast<std::uint32_t>(v));
@@ -150,39 +203,53 @@ void GradientBands::apply(
     const std::uint16_t band = bandValue(static_cast<int>(i));
     for (const std::uint32_t v : *e.voxelRegions()[i].voxels)
     {
-      claim(v);
+      claimed[v >> 6] |= std::uint64_t(1) << (v & 63);
       write(v, band);
     }
   }
+  // The shell, run by run: each run [x0, x1) of a region claims
+  // [x0 - 1, x1 + 1) on the nine rows around its own (26-neighbours), a
+  // 64-voxel word at a time.
   for (std::size_t i = 0; i < e.voxelRegions().size(); ++i)
   {
     const std::uint16_t shell = bandShellValue(static_cast<int>(i));
-    for (const std::uint32_t v : *e.voxelRegions()[i].voxels)
+    for (const VoxelRun& run : runsOfVoxels(*e.voxelRegions()[i].voxels, dims[0]))
     {
-      const std::size_t x = v % nx, y = v / nx % ny, z = v / (nx * ny);
+      const std::size_t y = run.row % ny, z = run.row / ny;
+      const std::size_t a = run.x0 > 0 ? run.x0 - 1 : 0, b = std::min<std::size_t>(run.x1 + 1, nx);
       for (std::size_t cz = z > 0 ? z - 1 : 0; cz <= std::min(z + 1, nz - 1); ++cz)
       {
         for (std::size_t cy = y > 0 ? y - 1 : 0; cy <= std::min(y + 1, ny - 1); ++cy)
         {
-          const std::size_t row = (cz * ny + cy) * nx;
-          for (std::size_t cx = x > 0 ? x - 1 : 0; cx <= std::min(x + 1, nx - 1); ++cx)
+          const std::size_t first = (cz * ny + cy) * nx + a, last = (cz * ny + cy) * nx + b;
+          for (std::size_t w = first >> 6; w <= (last - 1) >> 6; ++w)
           {
-            const std::size_t n = row + cx;
-            if (!isClaimed(n))
+            const std::size_t lo = std::max(first, w << 6) - (w << 6);
+            const std::size_t hi = std::min(last, (w + 1) << 6) - (w << 6);
+            const std::uint64_t mask =
+              (hi == 64 ? ~std::uint64_t(0) : ((std::uint64_t(1) << hi) - 1)) & ~((std::uint64_t(1) << lo) - 1);
+            std::uint64_t fresh = mask & ~claimed[w];
+            claimed[w] |= mask;
+            while (fresh)
             {
-              claim(n);
-              write(n, shell);
+              const int bit = __builtin_ctzll(fresh);
+              write((w << 6) + static_cast<std::size_t>(bit), shell);
+              fresh &= fresh - 1;
             }
           }
         }
       }
     }
   }
+  Key = e.membershipKey();
+  Applied = true;
   gradient->Modified();
 }
 
 void GradientBands::forget()
 {
+  Applied = false;
+  Key.clear();
   Voxels.clear();
   Saved.clear();
   Voxels.shrink_to_fit();
@@ -246,6 +313,14 @@ void VoxelRegionStatistics::update(const Exploration& e, vtkDataArray* regionIds
                        ? cellMoments(grid, v, shortIds->GetPointer(0), ids, origin, shift)
                        : cellMoments(grid, v, intIds->GetPointer(0), ids, origin, shift));
   }
+  const std::int16_t* shortCells =
+    vtkShortArray::SafeDownCast(cellIds) ? vtkShortArray::SafeDownCast(cellIds)->GetPointer(0) : nullptr;
+  const std::int32_t* intCells =
+    vtkIntArray::SafeDownCast(cellIds) ? vtkIntArray::SafeDownCast(cellIds)->GetPointer(0) : nullptr;
+  if (!shortCells && !intCells)
+  {
+    return;
+  }
   // Value bins of the voxel regions' voxels, and per cell what they took
   // from it (the histogram counts the cell's voxels whoever holds them).
   const BinLookup bin(h.x);
@@ -254,21 +329,12 @@ void VoxelRegionStatistics::update(const Exploration& e, vtkDataArray* regionIds
   TakenBins.assign(static_cast<std::size_t>(e.cellCount()), {});
   for (std::size_t i = 0; i < e.voxelRegions().size(); ++i)
   {
-    for (const std::uint32_t v : *e.voxelRegions()[i].voxels)
+    switch (x->GetDataType())
     {
-      const int b = bin(x->GetComponent(v, 0));
-      const auto cell = static_cast<std::int64_t>(cellIds->GetComponent(v, 0));
-      if (b < 0 || cell < 0 || cell >= e.cellCount())
-      {
-        continue;
-      }
-      OwnBins[i][static_cast<std::size_t>(b)] += 1.0;
-      auto& taken = TakenBins[static_cast<std::size_t>(cell)];
-      if (taken.empty())
-      {
-        taken.assign(nx, 0.0);
-      }
-      taken[static_cast<std::size_t>(b)] += 1.0;
+      vtkTemplateMacro(
+        const auto* values = static_cast<const VTK_TT*>(x->GetVoidPointer(0));
+        shortCells ? valueBins(values, shortCells, *e.voxelRegions()[i].voxels, bin, nx, e.cellCount(), OwnBins[i], TakenBins)
+                   : valueBins(values, intCells, *e.voxelRegions()[i].voxels, bin, nx, e.cellCount(), OwnBins[i], TakenBins));
     }
   }
 }

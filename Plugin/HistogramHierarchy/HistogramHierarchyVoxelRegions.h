@@ -48,10 +48,16 @@ public:
   /// a neighbour takes it).
   void apply(vtkUnsignedShortArray* gradient, const Exploration& e, const std::array<int, 3>& dims);
   void forget();
+  /// Whether the bands of this membership (Exploration::membershipKey) are
+  /// in the array: then an update that only changed colours leaves them.
+  bool holds(const std::string& membership) const { return Applied && Key == membership; }
+  bool applied() const { return Applied; }
 
 private:
-  std::vector<std::uint32_t> Voxels;
-  std::vector<std::uint16_t> Saved;
+  bool Applied = false;
+  std::string Key;
+  LargeVector<std::uint32_t> Voxels;
+  LargeVector<std::uint16_t> Saved;
 };
 
 /// Writes the voxel regions' ids into RegionId (over the histogram regions

@@ -1086,8 +1086,6 @@ gve::WeightOptions vtkHistogramHierarchy::HierarchyWeightOptions()
 void vtkHistogramHierarchy::Explore(int rank, vtkImageData* input, const Arrays& arrays)
 {
   Internals& in = *this->Internal;
-  // The true gradients back before anything reads them (refine samples them).
-  in.Bands.restore(in.Gradient);
   const auto& seg = in.Analysis.segmentation;
   const int k = std::max(1, this->NumberOfRegions);
   if (k != this->NumberOfRegions && rank == 0)
@@ -1151,6 +1149,18 @@ void vtkHistogramHierarchy::PrepareVoxelAccess(vtkImageData* input, const Arrays
   in.Access = voxelAccess(in.CellIds, extent, arrays.Scalars, this->ScalarsComponent, in.Gradient,
     in.SecondRange, unavailable);
   in.Access.cache = &in.VoxelCache;
+  if (in.Access.sample)
+  {
+    // The bands stay in the gradient from update to update; a refine that
+    // is not cached needs the true values back first.
+    auto sample = in.Access.sample;
+    in.Access.sample = [&in, sample](
+                         const gve::VoxelIndices& voxels, gve::VoxelSamples& x, gve::VoxelSamples& y)
+    {
+      in.Bands.restore(in.Gradient);
+      sample(voxels, x, y);
+    };
+  }
   gve::RefineSettings& r = in.Access.refine;
   r.binsX = gve::clampBins(this->NumberOfBins[0]);
   r.binsY = gve::clampBins(this->NumberOfBins[1]);
@@ -1229,10 +1239,19 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* volum
     rgbaOfRegion[cellCount + i] = this->RegionRgba(static_cast<int>(cellCount + i));
   }
   writeVoxelRegions(regionIds, rgba, exploration, rgbaOfRegion);
-  const bool banded = in.Gradient && !voxelRegions.empty();
-  if (banded)
+  // The bands change only with the membership of the voxels (not with a
+  // colour or an opacity).
+  bool bandsChanged = false;
+  if (in.Gradient && !voxelRegions.empty() && !in.Bands.holds(exploration.membershipKey()))
   {
+    in.Bands.restore(in.Gradient);
     in.Bands.apply(in.Gradient, exploration, in.Access.dims);
+    bandsChanged = true;
+  }
+  else if (voxelRegions.empty() && in.Bands.applied())
+  {
+    in.Bands.restore(in.Gradient);
+    bandsChanged = true;
   }
   if (voxels > 0)
   {
@@ -1277,7 +1296,7 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* volum
       }
       seedRanges(rgba, channelRanges, normRange);
     }
-    if (in.Gradient)
+    if (in.Gradient && bandsChanged)
     {
       // Writing or clearing bands modifies the array, which drops the
       // seeded range: seed it again (the renderer normalises the y axis

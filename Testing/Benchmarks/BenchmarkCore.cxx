@@ -6,6 +6,9 @@
 #include "Labeling.h"
 #include "TestSupport.h"
 #include "VolumeFile.h"
+#include "VoxelRegions.h"
+
+#include <cmath>
 
 #include <algorithm>
 #include <chrono>
@@ -34,7 +37,8 @@ double median(std::vector<double> v)
 }
 
 const char* const Stages[] = { "ranges", "histogram", "segmentation", "graph", "hierarchy",
-  "voxel cells", "voxel regions", "TOTAL", "relabel after split" };
+  "voxel cells", "voxel regions", "TOTAL", "relabel after split", "components (largest)",
+  "refine (largest)" };
 
 template<typename T>
 void benchmark(const std::string& name, const Grid& g, const T* values, int runs)
@@ -42,6 +46,7 @@ void benchmark(const std::string& name, const Grid& g, const T* values, int runs
   std::map<std::string, std::vector<double>> times;
   std::vector<std::int32_t> cells(g.voxelCount()), regions(g.voxelCount());
   std::size_t cellCount = 0;
+  std::uint64_t largestVoxels = 0;
   for (int run = 0; run < runs; ++run)
   {
     auto t = Clock::now();
@@ -94,6 +99,55 @@ void benchmark(const std::string& name, const Grid& g, const T* values, int runs
     relabel(cells.data(), cells.size(), e.regionOfCell(), regions.data());
     times["relabel after split"].push_back(millisecondsSince(t));
     cellCount = a.segmentation.cells.size();
+    largestVoxels = 0;
+
+    // Beyond the histogram, on the k-cut's largest region, uncached: the
+    // voxels as the filter hands them over (cell ids, a sampler).
+    VoxelAccess access;
+    access.dims = g.dims;
+    access.cells32 = cells.data();
+    // The filter keeps every voxel's gradient magnitude (its 16-bit
+    // GradientMagnitude array): the sampler only looks values up.
+    const detail::GradientStencil<T> stencil(g, values);
+    std::vector<float> magnitude(g.voxelCount());
+    for (int k = 0; k < g.dims[2]; ++k)
+      for (int j = 0; j < g.dims[1]; ++j)
+        for (int i = 0; i < g.dims[0]; ++i)
+        {
+          const std::size_t v = i + static_cast<std::size_t>(g.dims[0]) * (j + static_cast<std::size_t>(g.dims[1]) * k);
+          const int ijk[3] = { i, j, k };
+          magnitude[v] = static_cast<float>(std::sqrt(stencil.magnitudeSquared(v, ijk)));
+        }
+    access.sample = [&](const VoxelIndices& list, VoxelSamples& x, VoxelSamples& y)
+    {
+      x.resize(list.size());
+      y.resize(list.size());
+      for (std::size_t i = 0; i < list.size(); ++i)
+      {
+        x[i] = static_cast<double>(values[list[i]]);
+        y[i] = magnitude[list[i]];
+      }
+    };
+    access.refine.integerX = std::is_integral_v<T>;
+    access.refine.heights = HeightOptions{ HeightScale::Log, 1.0 };
+    access.refine.weights = rules;
+    Exploration cut(a.hierarchy, 6);
+    const auto counts = regionVoxelCounts(a.segmentation.cells, cut);
+    const auto largest = static_cast<std::int32_t>(std::max_element(counts.begin(), counts.end()) - counts.begin());
+    largestVoxels = counts[static_cast<std::size_t>(largest)];
+    for (const auto kind : { Operation::Kind::Components, Operation::Kind::Refine })
+    {
+      Exploration e2(a.hierarchy, 6);
+      e2.setVoxelAccess(&access);
+      Operation op;
+      op.kind = kind;
+      op.region = largest;
+      op.count = kind == Operation::Kind::Components ? 1 : 2;
+      t = Clock::now();
+      const auto error = e2.apply(op);
+      times[kind == Operation::Kind::Components ? "components (largest)" : "refine (largest)"].push_back(
+        error ? -1.0 : millisecondsSince(t));
+    }
   }
   std::printf(
     "%-28s %4dx%4dx%4d  %zu cells\n", name.c_str(), g.dims[0], g.dims[1], g.dims[2], cellCount);
@@ -101,6 +155,8 @@ void benchmark(const std::string& name, const Grid& g, const T* values, int runs
   {
     std::printf("    %-22s %9.2f ms\n", stage, median(times[stage]));
   }
+  std::printf("    (components and refine: the k-cut's largest region, %llu voxels)\n",
+    static_cast<unsigned long long>(largestVoxels));
   std::fflush(stdout);
 }
 

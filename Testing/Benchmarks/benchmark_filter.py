@@ -149,4 +149,5 @@ def main():
         measure("Cranium.inv3 (int16)", cranium, view, RUNS)
 
 
-main()
+if __name__ == "__main__":
+    main()

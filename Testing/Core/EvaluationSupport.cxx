@@ -116,7 +116,7 @@ std::vector<OperationScore> evaluatePhantomOperations(
   access.refine.heights = c.heights;
   access.refine.weights = c.weights;
   const detail::GradientStencil<std::uint8_t> stencil(g, p.values.data());
-  access.sample = [&](const std::vector<std::uint32_t>& voxels, std::vector<double>& x, std::vector<double>& y)
+  access.sample = [&](const VoxelIndices& voxels, VoxelSamples& x, VoxelSamples& y)
   {
     x.resize(voxels.size());
     y.resize(voxels.size());

@@ -109,10 +109,10 @@ TEST(Connectivity, DiagonalNeighboursAreApart)
 {
   // Two voxels touching at an edge only: two pieces with 6-neighbours.
   const std::array<int, 3> d{ { 2, 2, 1 } };
-  const auto c = connectedComponents(runsOfVoxels({ 0, 3 }, 2), d);
+  const auto c = connectedComponents(runsOfVoxels(std::vector<std::uint32_t>{ 0, 3 }, 2), d);
   EXPECT_EQ(c.voxels.size(), 2u);
   // Rows that wrap (x = nx-1, then x = 0 of the next row) are not one run.
-  EXPECT_EQ(runsOfVoxels({ 1, 2 }, 2).size(), 2u);
+  EXPECT_EQ(runsOfVoxels(std::vector<std::uint32_t>{ 1, 2 }, 2).size(), 2u);
 }
 
 /// A histogram with two peaks (cells 0 and 1) and a volume in which cell 0
@@ -170,7 +170,7 @@ struct TwoBlobs
     access.cache = &cache;
     // Values: the blob's voxels in two clusters along x (a left and a right
     // half), so its own histogram has two peaks.
-    access.sample = [this](const std::vector<std::uint32_t>& vs, std::vector<double>& x, std::vector<double>& y)
+    access.sample = [this](const VoxelIndices& vs, VoxelSamples& x, VoxelSamples& y)
     {
       x.clear();
       y.clear();
@@ -280,7 +280,7 @@ TEST(VoxelRegions, UndoRedoAndReplayAreExact)
   EXPECT_EQ(replay.regions(), live.regions());
   EXPECT_EQ(replay.color(2), live.color(2));
   EXPECT_EQ(replay.opacity(3), 0.5);
-  EXPECT_EQ(replay.membershipKey(), "components 1 1\nrefine 1 2\n");
+  EXPECT_EQ(replay.membershipKey(), "k 2\ncomponents 1 1\nrefine 1 2\n");
   // The cached replay reuses the voxel lists themselves.
   Exploration cached(t.analysis.hierarchy, 2);
   cached.setVoxelAccess(&t.access);
@@ -323,7 +323,7 @@ TEST(VoxelRegions, RefineCutsTheRegionsOwnHistogram)
   EXPECT_EQ(e.takenFromCells()[t.blobCell], made.voxelCount());
   EXPECT_LE(2 * made.voxelCount(), t.bigBlob + t.smallBlob) << "the largest group stays the region";
   // Voxels that all share one value have a single peak: nothing to refine.
-  t.access.sample = [](const std::vector<std::uint32_t>& vs, std::vector<double>& x, std::vector<double>& y)
+  t.access.sample = [](const VoxelIndices& vs, VoxelSamples& x, VoxelSamples& y)
   {
     x.assign(vs.size(), 5.0);
     y.assign(vs.size(), 1.0);

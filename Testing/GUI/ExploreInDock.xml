@@ -16,8 +16,8 @@
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/SplitButton" property="enabled" arguments="false" />
 
   <!-- Low value, low gradient: the air around the head (region 0). -->
-  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/Splitter/HistogramCellsView" command="mousePress" arguments="1,1,0,62,258" />
-  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/Splitter/HistogramCellsView" command="mouseRelease" arguments="1,0,0,62,258" />
+  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/Splitter/HistogramCellsView" command="mousePress" arguments="1,1,0,62,232" />
+  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/Splitter/HistogramCellsView" command="mouseRelease" arguments="1,0,0,62,232" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 0 operations; selected: 0" />
   <!-- A deleted region can be restored, not deleted again: no error popup. -->
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/DeleteButton" property="enabled" arguments="false" />
@@ -29,8 +29,8 @@
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 2 operations; selected: 0" />
 
   <!-- Ctrl+click adds region 1 (soft tissue, about 0 HU) to the selection; split both. -->
-  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/Splitter/HistogramCellsView" command="mousePress" arguments="1,1,67108864,131,258" />
-  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/Splitter/HistogramCellsView" command="mouseRelease" arguments="1,0,67108864,131,258" />
+  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/Splitter/HistogramCellsView" command="mousePress" arguments="1,1,67108864,131,232" />
+  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/Splitter/HistogramCellsView" command="mouseRelease" arguments="1,0,67108864,131,232" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 2 operations; selected: 0 1" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/SplitButton" command="activate" arguments="" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="8 regions, 2 deleted; 4 operations; selected: 0 1" />
@@ -49,9 +49,22 @@
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 0 operations; selected: 0 1" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/ResetButton" property="enabled" arguments="false" />
 
+  <!-- Beyond the histogram: the bone (region 6, about 550 HU) into its 3D
+       pieces; the largest becomes region 1919 (the skull without the
+       scanner's headrest). Edit > Undo takes it back like any operation. -->
+  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/Splitter/HistogramCellsView" command="mousePress" arguments="1,1,0,219,232" />
+  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/Splitter/HistogramCellsView" command="mouseRelease" arguments="1,0,0,219,232" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 0 operations; selected: 6" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/ComponentsButton" property="enabled" arguments="true" />
+  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/ComponentsButton" command="activate" arguments="" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="7 regions, 1 deleted; 1 operations; selected: 6" />
+  <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menu_Edit" />
+  <pqevent object="pqClientMainWindow/menubar/menu_Edit" command="activate" arguments="actionEditUndo" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 0 operations; selected: 6" />
+
   <!-- A new k re-cuts the hierarchy without recomputing it. -->
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/RegionCountSpinBox" command="set_int" arguments="8" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="8 regions, 1 deleted; 0 operations; selected: 0 1" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="8 regions, 1 deleted; 0 operations; selected: 6" />
 
   <!-- Flat regions and back: the check below finds the shaded rendering again, in one representation. -->
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/FlatRegionsCheckBox" command="set_boolean" arguments="true" />
@@ -61,7 +74,7 @@
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/ExplorationFilesButton/ExplorationFilesMenu" command="activate" arguments="LoadExplorationAction" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/LoadExplorationDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/colleague.json" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/RegionCountSpinBox" property="value" arguments="7" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="7 regions, 0 deleted; 1 operations; selected: 0 1" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="7 regions, 0 deleted; 1 operations; selected: 6" />
   <!-- Save it again and export the regions for 3D Slicer; the Python check reads both. -->
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/ExplorationFilesButton/ExplorationFilesMenu" command="activate" arguments="SaveExplorationAction" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/SaveExplorationDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/exploration.json" />
