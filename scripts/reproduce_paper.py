@@ -13,6 +13,7 @@ import sys
 import numpy
 
 from paraview.simple import *
+from paraview import servermanager
 
 LoadPlugin(os.environ["GVE_PLUGIN"], remote=False, ns=globals())
 import graph_volume_explorer as gve
@@ -175,6 +176,120 @@ for label, path, window, material, camera in cases:
 lines += table + ["", "What this shows and what it does not: the split count measures one thing the",
                   "paper claims (structures near the top of the hierarchy); issue 6's phantom",
                   "evaluation is the place for ground-truth accuracy.", ""]
+
+
+def largest_piece(mask):
+    """The largest 6-connected piece of a boolean volume, by label
+    propagation in numpy (independent of the plugin's run labelling)."""
+    lab = numpy.where(mask, numpy.arange(1, mask.size + 1).reshape(mask.shape), 0)
+    while True:
+        grown = lab.copy()
+        for axis in range(3):
+            for shift in (1, -1):
+                s = numpy.roll(lab, shift, axis=axis)
+                edge = [slice(None)] * 3
+                edge[axis] = 0 if shift == 1 else -1
+                s[tuple(edge)] = 0
+                grown = numpy.maximum(grown, s)
+        grown = numpy.where(mask, grown, 0)
+        if numpy.array_equal(grown, lab):
+            break
+        lab = grown
+    values, counts = numpy.unique(lab[lab > 0], return_counts=True)
+    return lab == values[counts.argmax()]
+
+
+def away_from_borders(truth, everywhere=False):
+    """Voxels whose 26 neighbours share their truth (the phantoms' rule)."""
+    if everywhere:
+        return numpy.ones_like(truth)
+    same = numpy.ones_like(truth)
+    for dz in (-1, 0, 1):
+        for dy in (-1, 0, 1):
+            for dx in (-1, 0, 1):
+                same &= numpy.roll(truth, (dz, dy, dx), axis=(0, 1, 2)) == truth
+    return same
+
+
+def best_region(h, truth, scored, shape):
+    """(F1, region id) of the region that matches truth best over scored voxels."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    v = gve.fetch(h, gve.VOLUME_PORT)
+    ids = vtk_to_numpy(v.GetPointData().GetArray("RegionId")).reshape(shape)
+    b = truth & scored
+    best = (0.0, -1)
+    for rid in numpy.unique(ids):
+        a = (ids == rid) & scored
+        best = max(best, (2.0 * (a & b).sum() / max(1, a.sum() + b.sum()), int(rid)))
+    return best
+
+
+# Beyond the histogram: components and refine on the real volumes.
+lines += ["## Beyond the histogram: components and refine", "",
+          "Operations of any kind from the initial cut until one region matches the structure",
+          "(F1 over the voxels away from its borders, as for the phantoms; 'all voxels' where the",
+          "structure is too thin to have any). The truths are thresholds (and for the skull the",
+          "largest 6-connected piece, found by numpy label propagation, not by the plugin).", "",
+          "| volume | structure | operations tried | best F1 before | best F1 after | reached (F1 >= 0.9) |",
+          "|---|---|---|---|---|---|"]
+from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
+shots = []
+for label, path, structure, make_truth, everywhere, plan in (
+        ("Cranium CT", CRANIUM, "skull without the headrest (largest piece >= 400 HU)",
+         lambda v: largest_piece(v >= 400), False, ["components {best} 1"]),
+        ("engine CT", engine, "dense inner metal (>= 200)", lambda v: v >= 200, False, []),
+        ("engine CT", engine, "densest part (>= 230)", lambda v: v >= 230, False, ["refine {best} 2"]),
+        ("headsq CT", head, "bone (>= 1500)", lambda v: v >= 1500, True, ["refine {best} 6"])):
+    if not os.path.exists(path):
+        continue
+    reader = OpenDataFile(path)
+    h = HistogramHierarchy(Input=reader)
+    h.UpdatePipeline()
+    image = servermanager.Fetch(reader)
+    nx, ny, nz = image.GetDimensions()
+    values = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(nz, ny, nx)
+    truth = make_truth(values)
+    scored = away_from_borders(truth, everywhere)
+    before, region = best_region(h, truth, scored, values.shape)
+    ops = [line.format(best=region) for line in plan]
+    h.Operations = ops
+    h.UpdatePipeline()
+    after, found = best_region(h, truth, scored, values.shape)
+    errors = gve.operation_errors(h)
+    reached = ("yes, %d operation(s)" % (len(ops) if after >= 0.9 and after >= before else 0)
+               if max(before, after) >= 0.9 else "no")
+    lines.append("| %s | %s%s | `%s` | %.3f | %.3f | %s |" % (label, structure, " (all voxels)" if everywhere else "",
+                                                           "; ".join(ops) or "(none)", before, after, reached))
+    if errors:
+        lines.append("| | errors: %s | | | | |" % "; ".join(errors))
+    if path == CRANIUM:
+        # Pictures: the bone region alone (the headrest a veil behind the
+        # skull), then the piece alone, and the striped histogram.
+        rows = gve.region_table(h)
+        others = [r["RegionId"] for r in rows if r["RegionId"] != found and r["Visible"]]
+        for name, lines_ in (("voxel-regions-1.png", ["delete %d" % r["RegionId"] for r in rows
+                                                       if r["Visible"] and r["RegionId"] not in (region, found)
+                                                       and r["Origin"] == "histogram"]),
+                             ("voxel-regions-2.png", ops + ["delete %d" % r for r in others])):
+            h.Operations = lines_
+            h.UpdatePipeline()
+            render(h, os.path.join(images, name), [0.6, -0.3, -1])
+        h.Operations = ops
+        h.UpdatePipeline()
+        gve.save_histogram_png(h, os.path.join(images, "voxel-regions-histogram.png"))
+        shots = ["voxel-regions-1.png", "voxel-regions-2.png", "voxel-regions-histogram.png"]
+    Delete(h)
+    Delete(reader)
+if shots:
+    lines += ["", "| the bone region of the k-cut | after `components`: the skull alone | the histogram after `components` |",
+              "|---|---|---|", "| " + " | ".join("![](images/paper/%s)" % p for p in shots) + " |", "",
+              "The bone cells now feed two regions, the skull piece and what stays of the bone region",
+              "(the headrest and small bits): the histogram draws them in stripes of both colours.", "",
+              "What it does not reach: the engine's densest part (>= 230) is already a region at F1",
+              "0.94 and refine does not improve it; headsq's bone stays out of reach (best F1 0.25):",
+              "at quarter resolution (64 x 64 x 93) the bone is one or two voxels thick, so every bone",
+              "voxel is a partial-volume voxel whose (value, gradient) pairs lie among soft tissue's",
+              "boundary voxels, and neither the whole histogram nor the region's own has a peak there.", ""]
 with open(os.path.join(root, "docs", "reproducing-the-paper.md"), "w") as f:
     f.write("\n".join(lines))
 print("\n".join(table))
