@@ -239,7 +239,7 @@ for label, path, structure, make_truth, everywhere, plan in (
          lambda v: largest_piece(v >= 400), False, ["components {best} 1"]),
         ("engine CT", engine, "dense inner metal (>= 200)", lambda v: v >= 200, False, []),
         ("engine CT", engine, "densest part (>= 230)", lambda v: v >= 230, False, ["refine {best} 2"]),
-        ("headsq CT", head, "bone (>= 1500)", lambda v: v >= 1500, True, ["refine {best} 6"])):
+        ("headsq CT", head, "bone (>= 2000)", lambda v: v >= 2000, True, ["refine {best} 2"])):
     if not os.path.exists(path):
         continue
     reader = OpenDataFile(path)
@@ -285,11 +285,13 @@ if shots:
               "|---|---|---|", "| " + " | ".join("![](images/paper/%s)" % p for p in shots) + " |", "",
               "The bone cells now feed two regions, the skull piece and what stays of the bone region",
               "(the headrest and small bits): the histogram draws them in stripes of both colours.", "",
-              "What it does not reach: the engine's densest part (>= 230) is already a region at F1",
-              "0.94 and refine does not improve it; headsq's bone stays out of reach (best F1 0.25):",
-              "at quarter resolution (64 x 64 x 93) the bone is one or two voxels thick, so every bone",
-              "voxel is a partial-volume voxel whose (value, gradient) pairs lie among soft tissue's",
-              "boundary voxels, and neither the whole histogram nor the region's own has a peak there.", ""]
+              "headsq's bone has no peak in the whole histogram: its tail breaks into hundreds of",
+              "little cells (a union of 641 of the 1436 cells would match it at F1 0.97), which the",
+              "hierarchy joins to soft tissue one by one. In the soft tissue region's own histogram",
+              "refine's noise tier (2 % of the region's voxels, against 0.05 % of the volume's) chains",
+              "them up first, so its 2-cut is soft tissue against bone: F1 0.10 -> 0.80 in one",
+              "operation, short of 0.9: at quarter resolution (64 x 64 x 93) the bone is one or two",
+              "voxels thick and many of its voxels share (value, gradient) with soft tissue's boundary.", ""]
 with open(os.path.join(root, "docs", "reproducing-the-paper.md"), "w") as f:
     f.write("\n".join(lines))
 print("\n".join(table))

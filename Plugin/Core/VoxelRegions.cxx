@@ -234,7 +234,9 @@ std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSa
       h.counts[b] += c[b];
     }
   }
-  const Analysis a = analyzeHistogram(h, settings.heights, settings.weights);
+  WeightOptions rules = settings.weights;
+  rules.noiseFraction = std::max(rules.noiseFraction, settings.noiseFraction);
+  const Analysis a = analyzeHistogram(h, settings.heights, rules);
   if (a.hierarchy.cellCount < 2)
   {
     return groups;

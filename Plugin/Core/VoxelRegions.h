@@ -55,6 +55,12 @@ struct RefineSettings
   bool integerX = false; ///< integer scalars: bins of whole values
   HeightOptions heights;
   WeightOptions weights;
+  /// The noise tier of the region's own histogram, as a share of the
+  /// region's voxels (at least the analysis's): what is a structure in a
+  /// whole volume is noise within one region, and the tail of a material
+  /// breaks into hundreds of little cells that must chain up before the
+  /// cut (measured: headsq's bone, F1 0.10 -> 0.80 in one refine).
+  double noiseFraction = 0.02;
 };
 
 /// The last results of voxel operations, keyed by the exploration state
