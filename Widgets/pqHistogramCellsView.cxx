@@ -150,14 +150,17 @@ void pqHistogramCellsView::paintEvent(QPaintEvent*)
   QVector<QLineF> thin, thick;
   auto xAt = [&](int i) { return plot.left() + i * bw; };
   auto yAt = [&](int j) { return plot.top() + (s.NY - j) * bh; };
+  // Borders follow the histogram regions: the stripes of a cell that
+  // components or refine divided are not borders.
+  const QVector<int>& owner = s.BaseRegions.size() == s.Regions.size() ? s.BaseRegions : s.Regions;
   for (int j = 0; j < s.NY; ++j)
   {
     for (int i = 0; i < s.NX; ++i)
     {
-      const int r = s.Regions[j * s.NX + i];
+      const int r = owner[j * s.NX + i];
       if (i + 1 < s.NX)
       {
-        const int q = s.Regions[j * s.NX + i + 1];
+        const int q = owner[j * s.NX + i + 1];
         if (q != r && q >= 0 && r >= 0)
         {
           const QLineF l(xAt(i + 1), yAt(j), xAt(i + 1), yAt(j + 1));
@@ -166,7 +169,7 @@ void pqHistogramCellsView::paintEvent(QPaintEvent*)
       }
       if (j + 1 < s.NY)
       {
-        const int q = s.Regions[(j + 1) * s.NX + i];
+        const int q = owner[(j + 1) * s.NX + i];
         if (q != r && q >= 0 && r >= 0)
         {
           const QLineF l(xAt(i), yAt(j + 1), xAt(i + 1), yAt(j + 1));

@@ -106,6 +106,7 @@ pqHistogramHierarchySnapshot pqHistogramHierarchySnapshot::fromProxy(vtkSMProxy*
   // The region each bin is drawn in: a cell divided by components or
   // refine shows stripes of every region holding its voxels.
   auto* regions = vtkDataArray::SafeDownCast(image->GetPointData()->GetArray("ShownRegionId"));
+  auto* base = vtkDataArray::SafeDownCast(image->GetPointData()->GetArray("RegionId"));
   const vtkIdType bins = static_cast<vtkIdType>(dims[0]) * dims[1];
   if (!counts || !regions || counts->GetNumberOfTuples() != bins ||
       regions->GetNumberOfTuples() != bins || bins == 0)
@@ -117,10 +118,16 @@ pqHistogramHierarchySnapshot pqHistogramHierarchySnapshot::fromProxy(vtkSMProxy*
   s.NY = dims[1];
   s.Counts.resize(static_cast<int>(bins));
   s.Regions.resize(static_cast<int>(bins));
+  const bool hasBase = base && base->GetNumberOfTuples() == bins;
+  s.BaseRegions.resize(hasBase ? static_cast<int>(bins) : 0);
   for (vtkIdType b = 0; b < bins; ++b)
   {
     s.Counts[static_cast<int>(b)] = counts->GetTuple1(b);
     s.Regions[static_cast<int>(b)] = static_cast<int>(regions->GetTuple1(b));
+    if (hasBase)
+    {
+      s.BaseRegions[static_cast<int>(b)] = static_cast<int>(base->GetTuple1(b));
+    }
   }
   const std::vector<double> summary =
     vtkSMPropertyHelper(proxy, "RegionSummary").GetArray<double>();

@@ -46,6 +46,7 @@ struct pqHistogramHierarchySnapshot
   double TotalVoxels = 0.0;
   QVector<double> Counts; ///< per bin, x fastest
   QVector<int> Regions;   ///< per bin, the region it is drawn in; -1 empty
+  QVector<int> BaseRegions; ///< per bin, its cell's histogram region (where borders go)
   QVector<Region> RegionList;
 
   bool isEmpty() const { return NX == 0 || NY == 0; }
