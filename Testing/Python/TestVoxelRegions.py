@@ -108,6 +108,25 @@ base = t.array(hist, "RegionId")
 t.check(numpy.any(shown == piece) and numpy.any((shown == B) & (base == B)), "the bone's cells show the bone and the piece")
 t.check(numpy.all((shown == base) | (shown >= cells)), "stripes only where voxel regions share a cell")
 
+# Export: the label map numbers the visible regions, voxel regions
+# included, in region_table order (label n = the n-th visible region).
+import os
+import tempfile
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOImage import vtkMetaImageReader
+path = os.path.join(tempfile.mkdtemp(prefix="gve-voxel-"), "regions.mha")
+gve.export_segmentation(h, path)
+mha = vtkMetaImageReader()
+mha.SetFileName(path)
+mha.Update()
+exported = vtk_to_numpy(mha.GetOutput().GetPointData().GetScalars()).reshape(values.shape)
+visible = [r["RegionId"] for r in gve.region_table(h) if r["Visible"]]
+current = labels()[0]
+t.check(piece in visible, "the piece is exported")
+for n, rid in enumerate(visible, start=1):
+    if rid in (piece,) + tuple(r["RegionId"] for r in made):
+        t.check_equal(int((exported == n).sum()), int((current == rid).sum()), "label %d (region %d) voxels" % (n, rid))
+
 # Replay: a second filter with the same lines labels every voxel alike.
 final = list(h.Operations)
 final_ids = labels()[0]
