@@ -345,16 +345,20 @@ std::optional<std::string> Exploration::applyVoxelOperation(State& s, const Oper
       {
         return "refine needs the voxels' values, which this exploration has not got";
       }
-      VoxelIndices voxels;
       std::size_t total = 0;
       for (const VoxelRun& run : runs)
       {
         total += run.x1 - run.x0;
       }
-      voxels.reserve(total);
+      VoxelIndices voxels(total);
+      std::size_t at = 0;
       for (const VoxelRun& run : runs)
       {
-        appendVoxelsOfRun(run, Voxels->dims[0], voxels);
+        const std::uint32_t base = run.row * static_cast<std::uint32_t>(Voxels->dims[0]);
+        for (std::uint32_t x = run.x0; x < run.x1; ++x)
+        {
+          voxels[at++] = base + x;
+        }
       }
       VoxelSamples x, y;
       Voxels->sample(voxels, x, y);

@@ -207,7 +207,13 @@ std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSa
   h.y = AxisBinning::fromRange(all.ymin, all.ymax, settings.binsY, false);
   const std::size_t bins = static_cast<std::size_t>(h.nx()) * static_cast<std::size_t>(h.ny());
   const BinLookup bx(h.x), by(h.y);
-  LargeVector<std::int32_t> binOfVoxel(n);
+  // The bin of a sample, computed again in the fill pass rather than
+  // stored: writing 4 bytes per voxel costs more than two lookups.
+  auto binOf = [&](std::size_t i) -> std::int32_t
+  {
+    const int i0 = bx(x[i]), j0 = by(y[i]);
+    return i0 >= 0 && j0 >= 0 ? j0 * h.nx() + i0 : -1;
+  };
   std::vector<std::vector<std::uint64_t>> counts(workers);
   parallelFor(0, n,
     [&](std::size_t b, std::size_t e, unsigned w)
@@ -216,9 +222,7 @@ std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSa
       c.assign(bins, 0);
       for (std::size_t i = b; i < e; ++i)
       {
-        const int i0 = bx(x[i]), j0 = by(y[i]);
-        const std::int32_t bin = i0 >= 0 && j0 >= 0 ? j0 * h.nx() + i0 : -1;
-        binOfVoxel[i] = bin;
+        const std::int32_t bin = binOf(i);
         if (bin >= 0)
         {
           ++c[static_cast<std::size_t>(bin)];
@@ -269,7 +273,8 @@ std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSa
   VoxelIndices unbinned;
   for (std::size_t i = 0; i < n; ++i)
   {
-    const std::int32_t g = binOfVoxel[i] >= 0 ? groupOfBin[static_cast<std::size_t>(binOfVoxel[i])] : -1;
+    const std::int32_t bin = binOf(i);
+    const std::int32_t g = bin >= 0 ? groupOfBin[static_cast<std::size_t>(bin)] : -1;
     (g >= 0 ? groups[static_cast<std::size_t>(g)] : unbinned).push_back(voxels[i]);
   }
   groups.erase(std::remove_if(groups.begin(), groups.end(), [](const auto& g) { return g.empty(); }),
