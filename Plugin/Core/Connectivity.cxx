@@ -119,7 +119,8 @@ Components connectedComponents(const std::vector<VoxelRun>& runs, const std::arr
       {
         continue;
       }
-      const auto it = std::lower_bound(rowOf.begin(), rowOf.begin() + static_cast<std::ptrdiff_t>(r), p);
+      const auto it =
+        std::lower_bound(rowOf.begin(), rowOf.begin() + static_cast<std::ptrdiff_t>(r), p);
       if (it != rowOf.begin() + static_cast<std::ptrdiff_t>(r) && *it == p)
       {
         const std::size_t q = static_cast<std::size_t>(it - rowOf.begin());
@@ -144,8 +145,8 @@ Components connectedComponents(const std::vector<VoxelRun>& runs, const std::arr
   }
   std::vector<std::uint32_t> order(size.size());
   std::iota(order.begin(), order.end(), 0u);
-  std::stable_sort(
-    order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return size[a] > size[b]; });
+  std::stable_sort(order.begin(), order.end(),
+    [&](std::uint32_t a, std::uint32_t b) { return size[a] > size[b]; });
   std::vector<std::uint32_t> rank(size.size());
   out.voxels.resize(size.size());
   for (std::size_t i = 0; i < order.size(); ++i)

@@ -282,17 +282,99 @@ std::optional<std::string> Exploration::voxelsOfRegion(
   return std::nullopt;
 }
 
+namespace
+{
+
+/// The N largest pieces of a region's runs, or why there are none.
+std::optional<std::string> largestPieces(const std::vector<VoxelRun>& runs,
+  const std::array<int, 3>& dims, const Operation& op, std::vector<VoxelList>& lists)
+{
+  const std::string region = "region " + std::to_string(op.region);
+  const Components parts = connectedComponents(runs, dims);
+  const std::size_t pieces = parts.voxels.size();
+  if (pieces < 2)
+  {
+    return region + " is one connected piece (6-neighbours): nothing to separate";
+  }
+  if (static_cast<std::size_t>(op.count) >= pieces)
+  {
+    return region + " has " + std::to_string(pieces) + " connected pieces: components can move " +
+           "at most " + std::to_string(pieces - 1) + " of them (the rest stays region " +
+           std::to_string(op.region) + ")";
+  }
+  std::vector<VoxelIndices> out(static_cast<std::size_t>(op.count));
+  for (std::size_t c = 0; c < out.size(); ++c)
+  {
+    out[c].reserve(parts.voxels[c]);
+  }
+  for (std::size_t i = 0; i < runs.size(); ++i)
+  {
+    const std::uint32_t c = parts.componentOfRun[i];
+    if (c < out.size())
+    {
+      appendVoxelsOfRun(runs[i], dims[0], out[c]);
+    }
+  }
+  for (auto& v : out)
+  {
+    lists.push_back(std::make_shared<const VoxelIndices>(std::move(v)));
+  }
+  return std::nullopt;
+}
+
+/// The groups of a region's own histogram cut, but the largest (which
+/// stays the region), or why there are none.
+std::optional<std::string> refinedGroups(const std::vector<VoxelRun>& runs,
+  const VoxelAccess& access, const Operation& op, std::vector<VoxelList>& lists)
+{
+  if (!access.sample)
+  {
+    return "refine needs the voxels' values, which this exploration has not got";
+  }
+  std::size_t total = 0;
+  for (const VoxelRun& run : runs)
+  {
+    total += run.x1 - run.x0;
+  }
+  VoxelIndices voxels(total);
+  std::size_t at = 0;
+  for (const VoxelRun& run : runs)
+  {
+    const std::uint32_t base = run.row * static_cast<std::uint32_t>(access.dims[0]);
+    for (std::uint32_t x = run.x0; x < run.x1; ++x)
+    {
+      voxels[at++] = base + x;
+    }
+  }
+  VoxelSamples x, y;
+  access.sample(voxels, x, y);
+  auto groups = refineVoxels(voxels, x, y, access.refine, op.count);
+  if (groups.size() < 2)
+  {
+    return "region " + std::to_string(op.region) +
+           "'s own histogram has a single peak: nothing to refine";
+  }
+  for (std::size_t g = 1; g < groups.size(); ++g)
+  {
+    lists.push_back(std::make_shared<const VoxelIndices>(std::move(groups[g])));
+  }
+  return std::nullopt;
+}
+
+} // namespace
+
 std::optional<std::string> Exploration::applyVoxelOperation(State& s, const Operation& op) const
 {
   const bool components = op.kind == Operation::Kind::Components;
   const std::string what = components ? "components" : "refine";
-  const std::string region = "region " + std::to_string(op.region);
   if (!Voxels || !Voxels->unavailable.empty() || (!Voxels->cells16 && !Voxels->cells32))
   {
     return what + " needs the voxels, " +
            (Voxels && !Voxels->unavailable.empty() ? Voxels->unavailable
                                                     : std::string("which this exploration has not got"));
   }
+  // The result depends only on the state the operation runs in: the lines
+  // before it (and k).
   const std::string key = s.Key + op.toString();
   std::vector<VoxelList> lists;
   if (const auto* cached = Voxels->cache ? Voxels->cache->find(key) : nullptr)
@@ -305,73 +387,12 @@ std::optional<std::string> Exploration::applyVoxelOperation(State& s, const Oper
     voxelsOfRegion(s, op.region, runs);
     if (runs.empty())
     {
-      return region + " holds no voxels";
+      return "region " + std::to_string(op.region) + " holds no voxels";
     }
-    if (components)
+    if (auto error = components ? largestPieces(runs, Voxels->dims, op, lists)
+                                : refinedGroups(runs, *Voxels, op, lists))
     {
-      const Components parts = connectedComponents(runs, Voxels->dims);
-      const std::size_t pieces = parts.voxels.size();
-      if (pieces < 2)
-      {
-        return region + " is one connected piece (6-neighbours): nothing to separate";
-      }
-      if (static_cast<std::size_t>(op.count) >= pieces)
-      {
-        return region + " has " + std::to_string(pieces) + " connected pieces: components can move " +
-               "at most " + std::to_string(pieces - 1) + " of them (the rest stays region " +
-               std::to_string(op.region) + ")";
-      }
-      std::vector<VoxelIndices> out(static_cast<std::size_t>(op.count));
-      for (std::size_t c = 0; c < out.size(); ++c)
-      {
-        out[c].reserve(parts.voxels[c]);
-      }
-      for (std::size_t i = 0; i < runs.size(); ++i)
-      {
-        const std::uint32_t c = parts.componentOfRun[i];
-        if (c < out.size())
-        {
-          appendVoxelsOfRun(runs[i], Voxels->dims[0], out[c]);
-        }
-      }
-      for (auto& v : out)
-      {
-        lists.push_back(std::make_shared<const VoxelIndices>(std::move(v)));
-      }
-    }
-    else
-    {
-      if (!Voxels->sample)
-      {
-        return "refine needs the voxels' values, which this exploration has not got";
-      }
-      std::size_t total = 0;
-      for (const VoxelRun& run : runs)
-      {
-        total += run.x1 - run.x0;
-      }
-      VoxelIndices voxels(total);
-      std::size_t at = 0;
-      for (const VoxelRun& run : runs)
-      {
-        const std::uint32_t base = run.row * static_cast<std::uint32_t>(Voxels->dims[0]);
-        for (std::uint32_t x = run.x0; x < run.x1; ++x)
-        {
-          voxels[at++] = base + x;
-        }
-      }
-      VoxelSamples x, y;
-      Voxels->sample(voxels, x, y);
-      auto groups = refineVoxels(voxels, x, y, Voxels->refine, op.count);
-      if (groups.size() < 2)
-      {
-        return region + "'s own histogram has a single peak: nothing to refine";
-      }
-      // The largest group stays the region.
-      for (std::size_t g = 1; g < groups.size(); ++g)
-      {
-        lists.push_back(std::make_shared<const VoxelIndices>(std::move(groups[g])));
-      }
+      return error;
     }
     if (Voxels->cache)
     {

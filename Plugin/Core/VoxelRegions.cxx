@@ -56,7 +56,8 @@ void rowRuns(const Label* cells, std::size_t rowBegin, std::size_t rowEnd, int n
       auto member = [&](int i)
       {
         const auto c = static_cast<std::int64_t>(line[i]);
-        if (c < 0 || static_cast<std::size_t>(c) >= cellCount || !inCell[static_cast<std::size_t>(c)])
+        if (c < 0 || static_cast<std::size_t>(c) >= cellCount ||
+            !inCell[static_cast<std::size_t>(c)])
         {
           return false;
         }
@@ -84,15 +85,17 @@ void rowRuns(const Label* cells, std::size_t rowBegin, std::size_t rowEnd, int n
 
 } // namespace
 
-std::vector<VoxelRun> cellRuns(
-  const VoxelAccess& access, const std::vector<std::uint8_t>& inCell, const LargeVector<std::uint64_t>& taken)
+std::vector<VoxelRun> cellRuns(const VoxelAccess& access, const std::vector<std::uint8_t>& inCell,
+  const LargeVector<std::uint64_t>& taken)
 {
   const int nx = access.dims[0];
-  const std::size_t rows = static_cast<std::size_t>(access.dims[1]) * static_cast<std::size_t>(access.dims[2]);
+  const std::size_t rows =
+    static_cast<std::size_t>(access.dims[1]) * static_cast<std::size_t>(access.dims[2]);
   // Contiguous row chunks per worker, concatenated in order: scan order.
   const unsigned workers = workerCount();
   std::vector<std::vector<VoxelRun>> parts(std::max(1u, workers));
-  parallelFor(0, rows,
+  parallelFor(
+    0, rows,
     [&](std::size_t b, std::size_t e, unsigned w)
     {
       if (access.cells16)
@@ -170,7 +173,8 @@ std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSa
     double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
   };
   std::vector<Range> ranges(workers);
-  parallelFor(0, n,
+  parallelFor(
+    0, n,
     [&](std::size_t b, std::size_t e, unsigned w)
     {
       Range r;
@@ -215,7 +219,8 @@ std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSa
     return i0 >= 0 && j0 >= 0 ? j0 * h.nx() + i0 : -1;
   };
   std::vector<std::vector<std::uint64_t>> counts(workers);
-  parallelFor(0, n,
+  parallelFor(
+    0, n,
     [&](std::size_t b, std::size_t e, unsigned w)
     {
       auto& c = counts[w];
@@ -261,7 +266,8 @@ std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSa
     const std::int32_t cell = a.segmentation.cellOfBin[b];
     if (cell >= 0)
     {
-      groupOfBin[b] = groupOfRegion[static_cast<std::size_t>(cut.regionOfCell()[static_cast<std::size_t>(cell)])];
+      groupOfBin[b] =
+        groupOfRegion[static_cast<std::size_t>(cut.regionOfCell()[static_cast<std::size_t>(cell)])];
       sizes[static_cast<std::size_t>(groupOfBin[b])] += h.counts[b];
     }
   }
@@ -277,10 +283,11 @@ std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSa
     const std::int32_t g = bin >= 0 ? groupOfBin[static_cast<std::size_t>(bin)] : -1;
     (g >= 0 ? groups[static_cast<std::size_t>(g)] : unbinned).push_back(voxels[i]);
   }
-  groups.erase(std::remove_if(groups.begin(), groups.end(), [](const auto& g) { return g.empty(); }),
+  groups.erase(
+    std::remove_if(groups.begin(), groups.end(), [](const auto& g) { return g.empty(); }),
     groups.end());
-  std::stable_sort(groups.begin(), groups.end(),
-    [](const auto& a, const auto& b) { return a.size() > b.size(); });
+  std::stable_sort(
+    groups.begin(), groups.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
   if (!groups.empty() && !unbinned.empty())
   {
     // Voxels without a bin (non-finite values) stay with the largest group.

@@ -39,7 +39,7 @@ struct VoxelRegion
 {
   std::int32_t parent = -1; ///< the region its voxels came from
   Operation::Kind origin = Operation::Kind::Components;
-  VoxelList voxels;         ///< ascending linear indices
+  VoxelList voxels; ///< ascending linear indices
   /// The histogram cells its voxels lie in, ascending, with their counts.
   std::vector<std::pair<std::int32_t, std::uint64_t>> cellVoxels;
 
@@ -103,8 +103,8 @@ struct VoxelAccess
 
 /// Runs of the voxels whose cell is flagged in inCell (ascending voxel
 /// order), leaving out the voxels set in the bit mask `taken` (may be empty).
-std::vector<VoxelRun> cellRuns(
-  const VoxelAccess& access, const std::vector<std::uint8_t>& inCell, const LargeVector<std::uint64_t>& taken);
+std::vector<VoxelRun> cellRuns(const VoxelAccess& access, const std::vector<std::uint8_t>& inCell,
+  const LargeVector<std::uint64_t>& taken);
 
 /// The histogram cells of listed voxels, with counts.
 std::vector<std::pair<std::int32_t, std::uint64_t>> cellsOfVoxels(

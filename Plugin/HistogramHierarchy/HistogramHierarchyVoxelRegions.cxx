@@ -57,12 +57,11 @@ void overwrite(Label* ids, const Exploration& e)
   }
 }
 
-
 /// Voxels per value bin of a voxel region, and the same per histogram cell
 /// its voxels lie in (what it took from each cell).
 template<typename T, typename Label>
-void valueBins(const T* values, const Label* cells, const VoxelIndices& voxels, const BinLookup& bin,
-  std::size_t nx, std::int32_t cellCount, std::vector<double>& own,
+void valueBins(const T* values, const Label* cells, const VoxelIndices& voxels,
+  const BinLookup& bin, std::size_t nx, std::int32_t cellCount, std::vector<double>& own,
   std::vector<std::vector<double>>& taken)
 {
   std::vector<double>* row = nullptr;
@@ -104,8 +103,8 @@ VoxelAccess voxelAccess(vtkDataArray* cellIds, const int extent[6], vtkDataArray
     return a;
   }
   if (!cellIds || !scalars || !gradient ||
-    cellIds->GetNumberOfTuples() != static_cast<vtkIdType>(a.voxelCount()) ||
-    scalars->GetNumberOfTuples() != static_cast<vtkIdType>(a.voxelCount()))
+      cellIds->GetNumberOfTuples() != static_cast<vtkIdType>(a.voxelCount()) ||
+      scalars->GetNumberOfTuples() != static_cast<vtkIdType>(a.voxelCount()))
   {
     a.unavailable = "which this update has not got (no analysis of this piece)";
     return a;
@@ -127,8 +126,8 @@ VoxelAccess voxelAccess(vtkDataArray* cellIds, const int extent[6], vtkDataArray
   vtkSmartPointer<vtkUnsignedShortArray> g = gradient;
   const double g0 = gradientRange.min;
   const double gScale = (gradientRange.max - gradientRange.min) / RealGradientTop;
-  a.sample = [x, g, component, g0, gScale](const VoxelIndices& voxels, VoxelSamples& xs,
-               VoxelSamples& ys)
+  a.sample = [x, g, component, g0, gScale](
+               const VoxelIndices& voxels, VoxelSamples& xs, VoxelSamples& ys)
   {
     xs.resize(voxels.size());
     ys.resize(voxels.size());
@@ -142,9 +141,8 @@ VoxelAccess voxelAccess(vtkDataArray* cellIds, const int extent[6], vtkDataArray
       switch (x->GetDataType())
       {
         vtkTemplateMacro(const auto* p = static_cast<const VTK_TT*>(x->GetVoidPointer(0));
-                         for (std::size_t i = 0; i < voxels.size(); ++i) {
-                           xs[i] = static_cast<float>(p[voxels[i]]);
-                         });
+                         for (std::size_t i = 0; i < voxels.size();
+                              ++i) { xs[i] = static_cast<float>(p[voxels[i]]); });
       }
       return;
     }
@@ -177,7 +175,7 @@ void GradientBands::apply(
   const std::size_t nx = static_cast<std::size_t>(dims[0]), ny = static_cast<std::size_t>(dims[1]),
                     nz = static_cast<std::size_t>(dims[2]);
   if (!gradient || e.voxelRegions().empty() ||
-    static_cast<std::size_t>(gradient->GetNumberOfTuples()) != nx * ny * nz)
+      static_cast<std::size_t>(gradient->GetNumberOfTuples()) != nx * ny * nz)
   {
     return;
   }
@@ -227,7 +225,8 @@ void GradientBands::apply(
             const std::size_t lo = std::max(first, w << 6) - (w << 6);
             const std::size_t hi = std::min(last, (w + 1) << 6) - (w << 6);
             const std::uint64_t mask =
-              (hi == 64 ? ~std::uint64_t(0) : ((std::uint64_t(1) << hi) - 1)) & ~((std::uint64_t(1) << lo) - 1);
+              (hi == 64 ? ~std::uint64_t(0) : ((std::uint64_t(1) << hi) - 1)) &
+              ~((std::uint64_t(1) << lo) - 1);
             std::uint64_t fresh = mask & ~claimed[w];
             claimed[w] |= mask;
             while (fresh)
@@ -294,14 +293,15 @@ void VoxelRegionStatistics::update(const Exploration& e, vtkDataArray* regionIds
   int extent[6];
   input->GetExtent(extent);
   Grid grid;
-  grid.dims = { { extent[1] - extent[0] + 1, extent[3] - extent[2] + 1, extent[5] - extent[4] + 1 } };
+  grid.dims = { { extent[1] - extent[0] + 1, extent[3] - extent[2] + 1,
+    extent[5] - extent[4] + 1 } };
   const std::array<int, 3> origin{ { extent[0], extent[2], extent[4] } };
   Moments.assign(ids, CellMoments());
   vtkSmartPointer<vtkDataArray> x = singleComponent(scalars, component);
   auto* shortIds = vtkShortArray::SafeDownCast(regionIds);
   auto* intIds = vtkIntArray::SafeDownCast(regionIds);
   if (!x || !(shortIds || intIds) || x->GetNumberOfTuples() != regionIds->GetNumberOfTuples() ||
-    !cellIds || cellIds->GetNumberOfTuples() != regionIds->GetNumberOfTuples())
+      !cellIds || cellIds->GetNumberOfTuples() != regionIds->GetNumberOfTuples())
   {
     return;
   }
@@ -310,13 +310,15 @@ void VoxelRegionStatistics::update(const Exploration& e, vtkDataArray* regionIds
   {
     vtkTemplateMacro(const auto* v = static_cast<const VTK_TT*>(x->GetVoidPointer(0));
                      Moments = shortIds
-                       ? cellMoments(grid, v, shortIds->GetPointer(0), ids, origin, shift)
-                       : cellMoments(grid, v, intIds->GetPointer(0), ids, origin, shift));
+                                 ? cellMoments(grid, v, shortIds->GetPointer(0), ids, origin, shift)
+                                 : cellMoments(grid, v, intIds->GetPointer(0), ids, origin, shift));
   }
-  const std::int16_t* shortCells =
-    vtkShortArray::SafeDownCast(cellIds) ? vtkShortArray::SafeDownCast(cellIds)->GetPointer(0) : nullptr;
-  const std::int32_t* intCells =
-    vtkIntArray::SafeDownCast(cellIds) ? vtkIntArray::SafeDownCast(cellIds)->GetPointer(0) : nullptr;
+  const std::int16_t* shortCells = vtkShortArray::SafeDownCast(cellIds)
+                                     ? vtkShortArray::SafeDownCast(cellIds)->GetPointer(0)
+                                     : nullptr;
+  const std::int32_t* intCells = vtkIntArray::SafeDownCast(cellIds)
+                                   ? vtkIntArray::SafeDownCast(cellIds)->GetPointer(0)
+                                   : nullptr;
   if (!shortCells && !intCells)
   {
     return;
@@ -331,10 +333,11 @@ void VoxelRegionStatistics::update(const Exploration& e, vtkDataArray* regionIds
   {
     switch (x->GetDataType())
     {
-      vtkTemplateMacro(
-        const auto* values = static_cast<const VTK_TT*>(x->GetVoidPointer(0));
-        shortCells ? valueBins(values, shortCells, *e.voxelRegions()[i].voxels, bin, nx, e.cellCount(), OwnBins[i], TakenBins)
-                   : valueBins(values, intCells, *e.voxelRegions()[i].voxels, bin, nx, e.cellCount(), OwnBins[i], TakenBins));
+      vtkTemplateMacro(const auto* values = static_cast<const VTK_TT*>(x->GetVoidPointer(0));
+                       shortCells ? valueBins(values, shortCells, *e.voxelRegions()[i].voxels, bin,
+                                      nx, e.cellCount(), OwnBins[i], TakenBins)
+                                  : valueBins(values, intCells, *e.voxelRegions()[i].voxels, bin,
+                                      nx, e.cellCount(), OwnBins[i], TakenBins));
     }
   }
 }
@@ -347,8 +350,9 @@ std::vector<RegionStatistics> VoxelRegionStatistics::statistics(
   std::vector<std::uint8_t> inRegion(cells, 0);
   for (const std::int32_t r : e.regions())
   {
-    const CellMoments m =
-      static_cast<std::size_t>(r) < Moments.size() ? Moments[static_cast<std::size_t>(r)] : CellMoments();
+    const CellMoments m = static_cast<std::size_t>(r) < Moments.size()
+                            ? Moments[static_cast<std::size_t>(r)]
+                            : CellMoments();
     if (e.isVoxelRegion(r))
     {
       out.push_back(statisticsOf(m, shift, OwnBins.at(static_cast<std::size_t>(r) - cells), h.x));

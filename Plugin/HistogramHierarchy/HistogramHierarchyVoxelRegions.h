@@ -83,9 +83,9 @@ public:
 
 private:
   std::string Key;
-  std::vector<CellMoments> Moments;             ///< per region id
-  std::vector<std::vector<double>> OwnBins;     ///< per voxel region: voxels per value bin
-  std::vector<std::vector<double>> TakenBins;   ///< per cell: value bins voxel regions took
+  std::vector<CellMoments> Moments;           ///< per region id
+  std::vector<std::vector<double>> OwnBins;   ///< per voxel region: voxels per value bin
+  std::vector<std::vector<double>> TakenBins; ///< per cell: value bins voxel regions took
 };
 
 } // namespace vtkhelpers

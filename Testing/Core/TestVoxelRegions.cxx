@@ -44,7 +44,8 @@ std::vector<int> floodComponents(const std::vector<std::uint8_t>& mask, const st
         {
           continue;
         }
-        const std::size_t w = p[0] + static_cast<std::size_t>(d[0]) * (p[1] + static_cast<std::size_t>(d[1]) * p[2]);
+        const std::size_t w =
+          p[0] + static_cast<std::size_t>(d[0]) * (p[1] + static_cast<std::size_t>(d[1]) * p[2]);
         if (mask[w] && label[w] < 0)
         {
           label[w] = next;
