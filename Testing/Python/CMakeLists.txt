@@ -48,6 +48,8 @@ gve_add_python_test(Statistics
   COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestStatistics.py)
 gve_add_python_test(VoxelRegions
   COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestVoxelRegions.py)
+gve_add_python_test(VoxelRegionsClientServer
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_client_server.sh 1 ${CMAKE_CURRENT_SOURCE_DIR}/TestVoxelRegions.py)
 gve_add_python_test(Export
   COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestExport.py)
 gve_add_python_test(ExportClientServerMPI

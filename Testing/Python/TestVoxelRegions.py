@@ -2,14 +2,23 @@
 filter and the Python module: the regions they make (ids, voxels, the
 statistics against numpy), how they render (the bands in GradientMagnitude,
 restored when the operation is undone), the refusals (clear message, nothing
-changed) and exact replay in a second filter:
+changed) and exact replay in a second filter; serial, or through a one-rank pvserver (GVE_SERVER_URL):
 
-    pvpython TestVoxelRegions.py"""
+    pvpython TestVoxelRegions.py
+    run_client_server.sh 1 TestVoxelRegions.py"""
+import os
+
 import numpy
+from paraview import servermanager
 from paraview.simple import *
 
 import gve_testing as t
 
+url = os.environ.get("GVE_SERVER_URL")
+if url:
+    host, port = url[len("cs://"):].split(":")
+    Connect(host, int(port))
+    t.check(servermanager.ActiveConnection.IsRemote(), "connected to a remote server")
 t.load_plugin(globals())
 import graph_volume_explorer as gve
 
@@ -110,7 +119,6 @@ t.check(numpy.all((shown == base) | (shown >= cells)), "stripes only where voxel
 
 # Export: the label map numbers the visible regions, voxel regions
 # included, in region_table order (label n = the n-th visible region).
-import os
 import tempfile
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkIOImage import vtkMetaImageReader
