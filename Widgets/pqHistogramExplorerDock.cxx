@@ -631,6 +631,20 @@ QStringList pqHistogramExplorerDock::operations() const
   return ops;
 }
 
+namespace
+{
+/// The Operations property, one line an element.
+void writeOperations(vtkSMProxy* proxy, const QStringList& operations)
+{
+  vtkSMPropertyHelper helper(proxy, "Operations");
+  helper.SetNumberOfElements(static_cast<unsigned int>(operations.size()));
+  for (int i = 0; i < operations.size(); ++i)
+  {
+    helper.Set(static_cast<unsigned int>(i), operations[i].toStdString().c_str());
+  }
+}
+} // namespace
+
 void pqHistogramExplorerDock::commit(
   const QStringList& operations, const QString& undoLabel, int numberOfRegions)
 {
@@ -642,17 +656,7 @@ void pqHistogramExplorerDock::commit(
   {
     pqScopedUndoSet undo(undoLabel);
     SM_SCOPED_TRACE(PropertiesModified).arg("proxy", proxy);
-    std::vector<std::string> lines;
-    for (const QString& op : operations)
-    {
-      lines.push_back(op.toStdString());
-    }
-    vtkSMPropertyHelper helper(proxy, "Operations");
-    helper.SetNumberOfElements(static_cast<unsigned int>(lines.size()));
-    for (unsigned int i = 0; i < lines.size(); ++i)
-    {
-      helper.Set(i, lines[i].c_str());
-    }
+    writeOperations(proxy, operations);
     if (numberOfRegions > 0)
     {
       vtkSMPropertyHelper(proxy, "NumberOfRegions").Set(numberOfRegions);
@@ -693,12 +697,7 @@ void pqHistogramExplorerDock::applyToSelection(const QString& verb, const QStrin
 void pqHistogramExplorerDock::setOperationsQuietly(const QStringList& operations)
 {
   vtkSMProxy* proxy = this->Hierarchy->getProxy();
-  vtkSMPropertyHelper helper(proxy, "Operations");
-  helper.SetNumberOfElements(static_cast<unsigned int>(operations.size()));
-  for (int i = 0; i < operations.size(); ++i)
-  {
-    helper.Set(static_cast<unsigned int>(i), operations[i].toStdString().c_str());
-  }
+  writeOperations(proxy, operations);
   proxy->UpdateVTKObjects();
   this->Hierarchy->updatePipeline();
 }

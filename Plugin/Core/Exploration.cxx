@@ -251,14 +251,12 @@ std::optional<std::string> Exploration::applyOperation(State& s, const Operation
   return std::nullopt;
 }
 
-std::optional<std::string> Exploration::voxelsOfRegion(
-  const State& s, std::int32_t r, std::vector<VoxelRun>& runs) const
+std::vector<VoxelRun> Exploration::voxelsOfRegion(const State& s, std::int32_t r) const
 {
   const int nx = Voxels->dims[0];
   if (r >= cellCount())
   {
-    runs = runsOfVoxels(*s.VoxelRegions[static_cast<std::size_t>(r - cellCount())].voxels, nx);
-    return std::nullopt;
+    return runsOfVoxels(*s.VoxelRegions[static_cast<std::size_t>(r - cellCount())].voxels, nx);
   }
   std::vector<std::uint8_t> inCell(AbsorbedAt.size(), 0);
   for (std::size_t c = 0; c < inCell.size(); ++c)
@@ -278,8 +276,7 @@ std::optional<std::string> Exploration::voxelsOfRegion(
       }
     }
   }
-  runs = cellRuns(*Voxels, inCell, taken);
-  return std::nullopt;
+  return cellRuns(*Voxels, inCell, taken);
 }
 
 namespace
@@ -383,8 +380,7 @@ std::optional<std::string> Exploration::applyVoxelOperation(State& s, const Oper
   }
   else
   {
-    std::vector<VoxelRun> runs;
-    voxelsOfRegion(s, op.region, runs);
+    const std::vector<VoxelRun> runs = voxelsOfRegion(s, op.region);
     if (runs.empty())
     {
       return "region " + std::to_string(op.region) + " holds no voxels";

@@ -118,8 +118,8 @@ private:
   void updateRegions(State& s) const;
   void giveColor(State& s, std::int32_t cell) const;
   std::optional<std::string> applyVoxelOperation(State& s, const Operation& op) const;
-  std::optional<std::string> voxelsOfRegion(
-    const State& s, std::int32_t r, std::vector<VoxelRun>& runs) const;
+  /// The runs of region r's voxels in state s.
+  std::vector<VoxelRun> voxelsOfRegion(const State& s, std::int32_t r) const;
   void addVoxelRegions(State& s, const Operation& op, const std::vector<VoxelList>& lists) const;
 
   const Hierarchy* Tree;

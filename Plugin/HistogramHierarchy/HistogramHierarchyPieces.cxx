@@ -30,6 +30,22 @@ namespace vtkhelpers
 /// The scalars as a contiguous single-component array the core can read:
 /// the array itself when it already is one, else a double copy of the
 /// chosen component or the magnitude.
+double componentValue(vtkDataArray* array, int component, vtkIdType tuple)
+{
+  const int nc = array->GetNumberOfComponents();
+  if (component >= 0 && component < nc)
+  {
+    return array->GetComponent(tuple, component);
+  }
+  double v = 0.0;
+  for (int c = 0; c < nc; ++c)
+  {
+    const double x = array->GetComponent(tuple, c);
+    v += x * x;
+  }
+  return std::sqrt(v);
+}
+
 vtkSmartPointer<vtkDataArray> singleComponent(vtkDataArray* array, int component)
 {
   if (array->GetNumberOfComponents() == 1 && array->HasStandardMemoryLayout())
@@ -40,24 +56,9 @@ vtkSmartPointer<vtkDataArray> singleComponent(vtkDataArray* array, int component
   copy->SetName(array->GetName());
   const vtkIdType n = array->GetNumberOfTuples();
   copy->SetNumberOfTuples(n);
-  const int nc = array->GetNumberOfComponents();
   for (vtkIdType t = 0; t < n; ++t)
   {
-    double v = 0.0;
-    if (component >= 0 && component < nc)
-    {
-      v = array->GetComponent(t, component);
-    }
-    else
-    {
-      for (int c = 0; c < nc; ++c)
-      {
-        const double x = array->GetComponent(t, c);
-        v += x * x;
-      }
-      v = std::sqrt(v);
-    }
-    copy->SetValue(t, v);
+    copy->SetValue(t, componentValue(array, component, t));
   }
   return copy;
 }

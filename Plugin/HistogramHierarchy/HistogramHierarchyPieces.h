@@ -26,6 +26,10 @@ namespace vtkhelpers
 /// chosen component or the magnitude.
 vtkSmartPointer<vtkDataArray> singleComponent(vtkDataArray* array, int component);
 
+/// The value of one tuple the histogram reads: the component, or the
+/// magnitude when the component is out of range (what singleComponent copies).
+double componentValue(vtkDataArray* array, int component, vtkIdType tuple);
+
 bool isIntegerType(int vtkType);
 
 /// The range over all ranks (min and max reduced).

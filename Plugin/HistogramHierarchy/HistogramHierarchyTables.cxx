@@ -243,19 +243,22 @@ void fillRegions(vtkTable* table, const gve::Histogram2D& h, const gve::Analysis
 {
   const auto& cells = a.segmentation.cells;
   const vtkIdType n = static_cast<vtkIdType>(cells.size());
+  // Regions made by components and refine: one row each after the cells
+  // (row = region id), with no cell and no peak of their own.
+  const vtkIdType rows = n + static_cast<vtkIdType>(e.voxelRegions().size());
   const auto regionVoxels = regionVoxelCounts(cells, e);
-  auto cellId = column<vtkIntArray>("CellId", n);
-  auto regionId = column<vtkIntArray>("RegionId", n);
-  auto active = column<vtkUnsignedCharArray>("Active", n);
-  auto visible = column<vtkUnsignedCharArray>("Visible", n);
-  auto color = column<vtkDoubleArray>("Color", n, 3);
-  auto opacity = column<vtkDoubleArray>("Opacity", n);
-  auto voxelCount = column<vtkIdTypeArray>("VoxelCount", n);
-  auto cellVoxels = column<vtkIdTypeArray>("CellVoxelCount", n);
-  auto maxBin = column<vtkIntArray>("MaxBin", n, 2);
-  auto maxValue = column<vtkDoubleArray>("MaxValue", n, 2);
-  auto maxHeight = column<vtkDoubleArray>("MaxHeight", n);
-  auto area = column<vtkIdTypeArray>("Area", n);
+  auto cellId = column<vtkIntArray>("CellId", rows);
+  auto regionId = column<vtkIntArray>("RegionId", rows);
+  auto active = column<vtkUnsignedCharArray>("Active", rows);
+  auto visible = column<vtkUnsignedCharArray>("Visible", rows);
+  auto color = column<vtkDoubleArray>("Color", rows, 3);
+  auto opacity = column<vtkDoubleArray>("Opacity", rows);
+  auto voxelCount = column<vtkIdTypeArray>("VoxelCount", rows);
+  auto cellVoxels = column<vtkIdTypeArray>("CellVoxelCount", rows);
+  auto maxBin = column<vtkIntArray>("MaxBin", rows, 2);
+  auto maxValue = column<vtkDoubleArray>("MaxValue", rows, 2);
+  auto maxHeight = column<vtkDoubleArray>("MaxHeight", rows);
+  auto area = column<vtkIdTypeArray>("Area", rows);
   const int nx = std::max(1, h.nx());
   for (vtkIdType c = 0; c < n; ++c)
   {
@@ -277,15 +280,6 @@ void fillRegions(vtkTable* table, const gve::Histogram2D& h, const gve::Analysis
     maxValue->SetTypedComponent(c, 1, h.y.center(by));
     maxHeight->SetValue(c, cells[c].maximumHeight);
     area->SetValue(c, static_cast<vtkIdType>(cells[c].area));
-  }
-  // Regions made by components and refine: one row each after the cells
-  // (row = region id), with no cell and no peak of their own.
-  const vtkIdType rows = n + static_cast<vtkIdType>(e.voxelRegions().size());
-  for (vtkAbstractArray* col : std::initializer_list<vtkAbstractArray*>{ cellId, regionId, active,
-         visible, color, opacity, voxelCount, cellVoxels, maxBin, maxValue, maxHeight, area })
-  {
-    col->Resize(rows);
-    col->SetNumberOfTuples(rows);
   }
   auto origin = vtkSmartPointer<vtkStringArray>::New();
   origin->SetName("Origin");

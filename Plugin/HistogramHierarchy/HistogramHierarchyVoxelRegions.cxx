@@ -22,28 +22,6 @@ namespace vtkhelpers
 namespace
 {
 
-/// The histogram's x value of tuple t: the component, or the magnitude
-/// when the component is out of range (as singleComponent).
-double xValue(vtkDataArray* a, int component, vtkIdType t)
-{
-  const int nc = a->GetNumberOfComponents();
-  if (nc == 1)
-  {
-    return a->GetComponent(t, 0);
-  }
-  if (component >= 0 && component < nc)
-  {
-    return a->GetComponent(t, component);
-  }
-  double m = 0.0;
-  for (int c = 0; c < nc; ++c)
-  {
-    const double v = a->GetComponent(t, c);
-    m += v * v;
-  }
-  return std::sqrt(m);
-}
-
 template<typename Label>
 void overwrite(Label* ids, const Exploration& e)
 {
@@ -148,7 +126,7 @@ VoxelAccess voxelAccess(vtkDataArray* cellIds, const int extent[6], vtkDataArray
     }
     for (std::size_t i = 0; i < voxels.size(); ++i)
     {
-      xs[i] = static_cast<float>(xValue(x, component, voxels[i]));
+      xs[i] = static_cast<float>(componentValue(x, component, voxels[i]));
     }
   };
   return a;
@@ -256,7 +234,7 @@ void GradientBands::forget()
 }
 
 void writeVoxelRegions(vtkDataArray* regionIds, vtkUnsignedCharArray* rgba, const Exploration& e,
-  const std::vector<std::array<unsigned char, 4>>& rgbaOfRegion)
+  const std::vector<std::array<unsigned char, 4>>& rgbaOfVoxelRegion)
 {
   if (auto* s = vtkShortArray::SafeDownCast(regionIds))
   {
@@ -271,7 +249,7 @@ void writeVoxelRegions(vtkDataArray* regionIds, vtkUnsignedCharArray* rgba, cons
     auto* out = reinterpret_cast<std::array<unsigned char, 4>*>(rgba->GetPointer(0));
     for (std::size_t i = 0; i < e.voxelRegions().size(); ++i)
     {
-      const auto& color = rgbaOfRegion.at(static_cast<std::size_t>(e.cellCount()) + i);
+      const auto& color = rgbaOfVoxelRegion.at(i);
       for (const std::uint32_t v : *e.voxelRegions()[i].voxels)
       {
         out[v] = color;

@@ -61,9 +61,10 @@ private:
 };
 
 /// Writes the voxel regions' ids into RegionId (over the histogram regions
-/// relabel wrote) and, when given, their colours into RegionColor.
+/// relabel wrote) and, when given, their colours (one per voxel region, in
+/// order) into RegionColor.
 void writeVoxelRegions(vtkDataArray* regionIds, vtkUnsignedCharArray* rgba, const Exploration& e,
-  const std::vector<std::array<unsigned char, 4>>& rgbaOfRegion);
+  const std::vector<std::array<unsigned char, 4>>& rgbaOfVoxelRegion);
 
 /// Statistics once voxel regions exist: a region is no longer a union of
 /// cells, so its moments come from one pass over the RegionId output, and

@@ -1233,12 +1233,12 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* volum
   // Regions made of voxels: their ids and colours over the cells', and
   // their bands in the gradient the shaded rendering reads.
   const auto& voxelRegions = exploration.voxelRegions();
-  std::vector<std::array<unsigned char, 4>> rgbaOfRegion(cellCount + voxelRegions.size());
+  std::vector<std::array<unsigned char, 4>> rgbaOfVoxelRegion(voxelRegions.size());
   for (std::size_t i = 0; i < voxelRegions.size(); ++i)
   {
-    rgbaOfRegion[cellCount + i] = this->RegionRgba(static_cast<int>(cellCount + i));
+    rgbaOfVoxelRegion[i] = this->RegionRgba(static_cast<int>(cellCount + i));
   }
-  writeVoxelRegions(regionIds, rgba, exploration, rgbaOfRegion);
+  writeVoxelRegions(regionIds, rgba, exploration, rgbaOfVoxelRegion);
   // The bands change only with the membership of the voxels (not with a
   // colour or an opacity).
   bool bandsChanged = false;
@@ -1288,7 +1288,7 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* volum
         double n2 = 0.0;
         for (int k = 0; k < 4; ++k)
         {
-          const double c = rgbaOfRegion[cellCount + i][k];
+          const double c = rgbaOfVoxelRegion[i][k];
           channelRanges[k] = { { std::min(channelRanges[k][0], c), std::max(channelRanges[k][1], c) } };
           n2 += c * c;
         }

@@ -9,16 +9,11 @@ changed) and exact replay in a second filter; serial, or through a one-rank pvse
 import os
 
 import numpy
-from paraview import servermanager
 from paraview.simple import *
 
 import gve_testing as t
 
-url = os.environ.get("GVE_SERVER_URL")
-if url:
-    host, port = url[len("cs://"):].split(":")
-    Connect(host, int(port))
-    t.check(servermanager.ActiveConnection.IsRemote(), "connected to a remote server")
+t.connect_from_environment()
 t.load_plugin(globals())
 import graph_volume_explorer as gve
 

@@ -19,6 +19,17 @@ CRANIUM_VOXELS = 256 * 256 * 108
 failures = []
 
 
+def connect_from_environment():
+    """Connects to the pvserver GVE_SERVER_URL names (run_client_server.sh
+    sets it), if any; returns the URL or None for a built-in session."""
+    url = os.environ.get("GVE_SERVER_URL")
+    if url:
+        host, port = url[len("cs://"):].split(":")
+        simple.Connect(host, int(port))
+        check(servermanager.ActiveConnection.IsRemote(), "connected to a remote server")
+    return url
+
+
 def load_plugin(namespace):
     """Loads the plugin into the client and, when there is one, the server."""
     if not PLUGIN or not os.path.exists(PLUGIN):
