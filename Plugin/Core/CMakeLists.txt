@@ -28,3 +28,10 @@ target_include_directories(GraphVolumeExplorerCore PUBLIC
 set_target_properties(GraphVolumeExplorerCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 find_package(Threads REQUIRED)
 target_link_libraries(GraphVolumeExplorerCore PUBLIC Threads::Threads)
+# The per-voxel loops of Histogram.h (instantiated by every user of the core)
+# vectorise only when sqrt need not set errno; results do not change (IEEE
+# square roots are correctly rounded either way, and the core never reads
+# errno).
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(GraphVolumeExplorerCore PUBLIC -fno-math-errno)
+endif()

@@ -346,14 +346,14 @@ std::optional<std::string> refinedGroups(const std::vector<VoxelRun>& runs,
   VoxelSamples x, y;
   access.sample(voxels, x, y);
   auto groups = refineVoxels(voxels, x, y, access.refine, op.count);
-  if (groups.size() < 2)
+  if (groups.empty())
   {
     return "region " + std::to_string(op.region) +
            "'s own histogram has a single peak: nothing to refine";
   }
-  for (std::size_t g = 1; g < groups.size(); ++g)
+  for (auto& g : groups)
   {
-    lists.push_back(std::make_shared<const VoxelIndices>(std::move(groups[g])));
+    lists.push_back(std::make_shared<const VoxelIndices>(std::move(g)));
   }
   return std::nullopt;
 }

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "Binning.h"
+#include "GradientRows.h"
 #include "Parallel.h"
 #include "Volume.h"
 
@@ -10,6 +11,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <type_traits>
 #include <vector>
 
@@ -437,6 +439,7 @@ GradientRanges measureGradient(const Grid& g, const T* values, std::int32_t* bin
   {
     ValueRange x, y;
     std::vector<double> m2;
+    std::vector<float> f;
   };
   std::vector<Partial> partial(workerCount());
   detail::forEachRow(g,
@@ -449,9 +452,34 @@ GradientRanges measureGradient(const Grid& g, const T* values, std::int32_t* bin
       double lo = INFINITY, hi = -INFINITY;
       const std::uint8_t* excluded = g.excluded;
       const std::uint8_t* uncounted = g.uncounted;
+      if constexpr (detail::hasFastGradientRows<T>())
+      {
+        if (!excluded && !uncounted)
+        {
+          // The common case (a whole 8- or 16-bit volume): vectorised.
+          p.f.resize(p.m2.size());
+          if (detail::measureRow(values + first, m2, g.dims[0], p.f.data(), p.x, lo, hi))
+          {
+            std::memcpy(bins + first, p.f.data(), p.f.size() * sizeof(float));
+          }
+          else
+          {
+            for (int i = 0; i < g.dims[0]; ++i)
+            {
+              detail::storeFloat(bins + first + i, detail::storedMagnitude(std::sqrt(m2[i])));
+            }
+          }
+          if (hi >= lo)
+          {
+            p.y.include(std::sqrt(lo));
+            p.y.include(std::sqrt(hi));
+          }
+          return;
+        }
+      }
       if (!excluded && !uncounted && !std::is_floating_point_v<T>)
       {
-        // The common case (a whole integer volume): branch-free.
+        // A whole integer volume of a wider type: branch-free.
         if (g.dims[0] > 0)
         {
           const auto [xlo, xhi] = std::minmax_element(values + first, values + first + g.dims[0]);
@@ -508,6 +536,71 @@ VoxelTally binWithGradient(const Grid& g, const T* values, const AxisBinning& xB
   // A float f = fl(m) satisfies |f - m| <= 2^-24 m: [f(1-e), f(1+e)] holds m.
   constexpr double e = 1.0 / (1 << 22);
   std::vector<std::vector<double>> exactRows(workerCount());
+  // Whole 8- or 16-bit volumes take the vectorised rows.
+  const detail::FastMagnitudeBins fastY(yBinning, e);
+  std::unique_ptr<detail::ValueBinTable<T>> xTable;
+  const bool fastRows =
+    detail::hasFastGradientRows<T>() && !g.excluded && !g.uncounted && fastY.usable();
+  if constexpr (detail::hasFastGradientRows<T>())
+  {
+    if (fastRows)
+    {
+      xTable = std::make_unique<detail::ValueBinTable<T>>(xBin);
+    }
+  }
+  const double qMin = quantized.min;
+  // One row of a whole 8- or 16-bit volume; returns the voxels it binned and
+  // hands the ones it cannot decide to binVoxel (the documented rule).
+  const auto fastRow = [&](auto quantize, const T* row, std::int32_t* out, std::uint16_t* qrow,
+                         std::uint32_t* c, const auto& binVoxel) -> std::uint64_t
+  {
+    // Locals, so the stores below cannot make the compiler reload them.
+    const detail::FastMagnitudeBins y = fastY;
+    const detail::ValueBinTable<T>& x = *xTable;
+    const double qm = qMin, qs = q;
+    const int n = g.dims[0];
+    std::uint64_t binned = 0;
+    // Neighbouring voxels often share a bin (air, a material's interior):
+    // counting runs keeps the increments off one memory slot's
+    // store-to-load chain.
+    std::int32_t runBin = -1;
+    std::uint32_t runLength = 0;
+    for (int i = 0; i < n; ++i)
+    {
+      const double f = detail::loadFloat(out + i);
+      const int yb = y(f);
+      const std::int32_t xb = x(row[i]);
+      if ((yb | xb) < 0)
+      {
+        binVoxel(i);
+        continue;
+      }
+      if constexpr (decltype(quantize)::value)
+      {
+        // binVoxel's quantisation of a finite f, without its isfinite test.
+        const double tq = std::min(std::max((f - qm) * qs, 0.0), 65535.0);
+        qrow[i] = static_cast<std::uint16_t>(tq + 0.5);
+      }
+      const std::int32_t b = xb + nx * yb;
+      if (b != runBin)
+      {
+        if (runLength > 0)
+        {
+          c[static_cast<std::size_t>(runBin)] += runLength;
+        }
+        binned += runLength;
+        runBin = b;
+        runLength = 0;
+      }
+      ++runLength;
+      out[i] = b;
+    }
+    if (runLength > 0)
+    {
+      c[static_cast<std::size_t>(runBin)] += runLength;
+    }
+    return binned + runLength;
+  };
   return detail::countRows(g, static_cast<std::size_t>(nx) * yBinning.bins, counts,
     [&](int j, int k, std::size_t first, std::uint32_t* c, VoxelTally& t, unsigned w)
     {
@@ -527,7 +620,13 @@ VoxelTally binWithGradient(const Grid& g, const T* values, const AxisBinning& xB
         return exact[static_cast<std::size_t>(i)];
       };
       std::uint16_t* qrow = quantized.values ? quantized.values + first : nullptr;
-      for (int i = 0; i < g.dims[0]; ++i)
+      const auto quantize = [&](int i, double y)
+      {
+        const double tq = (y - quantized.min) * q;
+        qrow[i] = std::isfinite(tq) ? static_cast<std::uint16_t>(std::clamp(tq, 0.0, 65535.0) + 0.5) : 0;
+      };
+      // The documented rule for voxel i of the row.
+      const auto binVoxel = [&](int i)
       {
         const std::size_t v = first + i;
         const double f = detail::loadFloat(bins + v);
@@ -542,8 +641,7 @@ VoxelTally binWithGradient(const Grid& g, const T* values, const AxisBinning& xB
         }
         if (qrow)
         {
-          const double tq = (y - quantized.min) * q;
-          qrow[i] = std::isfinite(tq) ? static_cast<std::uint16_t>(std::clamp(tq, 0.0, 65535.0) + 0.5) : 0;
+          quantize(i, y);
         }
         // scalarBin tallies the voxels that get no x bin.
         const std::int32_t xb = detail::scalarBin(g, v, values[v], xBin, t);
@@ -559,6 +657,25 @@ VoxelTally binWithGradient(const Grid& g, const T* values, const AxisBinning& xB
           b = detail::combineBins(xb, y, yBin, nx, g.counts(v), c, t);
         }
         bins[v] = b;
+      };
+      if constexpr (detail::hasFastGradientRows<T>())
+      {
+        if (fastRows)
+        {
+          if (qrow)
+          {
+            t.binned += fastRow(std::true_type{}, values + first, bins + first, qrow, c, binVoxel);
+          }
+          else
+          {
+            t.binned += fastRow(std::false_type{}, values + first, bins + first, qrow, c, binVoxel);
+          }
+          return;
+        }
+      }
+      for (int i = 0; i < g.dims[0]; ++i)
+      {
+        binVoxel(i);
       }
     });
 }

@@ -3,6 +3,8 @@
 
 #include "Parallel.h"
 
+#include <algorithm>
+
 namespace gve
 {
 
@@ -44,6 +46,61 @@ void compactLabels(std::int32_t* labels, std::size_t count)
     const std::int32_t l = labels[v];
     out[v] = static_cast<std::int16_t>(l < 0 ? -1 : l);
   }
+}
+
+void relabelCompact(std::int32_t* labels, std::size_t count, const std::vector<std::int32_t>& table)
+{
+  const std::int32_t* t = table.data();
+  auto* out = reinterpret_cast<std::int16_t*>(labels);
+  // Rounded up, so that the last 16-bit slot (bytes up to 2 count) stays
+  // below the first 32-bit value step 2 reads (byte 4 half).
+  const std::size_t half = (count + 1) / 2;
+  const unsigned workers = workerCount();
+  if (workers < 2 || count < 2)
+  {
+    for (std::size_t v = 0; v < count; ++v)
+    {
+      const std::int32_t l = labels[v];
+      out[v] = static_cast<std::int16_t>(l < 0 ? -1 : t[l]);
+    }
+    return;
+  }
+  // Step 1: worker 0 takes [0, half) (its 16-bit writes trail its 32-bit
+  // reads), the others relabel [half, count) where it lies.
+  parallelFor(0, workers,
+    [&](std::size_t wb, std::size_t we, unsigned)
+    {
+      for (std::size_t w = wb; w < we; ++w)
+      {
+        if (w == 0)
+        {
+          for (std::size_t v = 0; v < half; ++v)
+          {
+            const std::int32_t l = labels[v];
+            out[v] = static_cast<std::int16_t>(l < 0 ? -1 : t[l]);
+          }
+          continue;
+        }
+        const std::size_t n = count - half, share = (n + workers - 2) / (workers - 1);
+        const std::size_t b = half + (w - 1) * share, e = std::min(count, b + share);
+        for (std::size_t v = b; v < e; ++v)
+        {
+          const std::int32_t l = labels[v];
+          labels[v] = l < 0 ? -1 : t[l];
+        }
+      }
+    },
+    workers);
+  // Step 2: out[half, count) occupies bytes [2 half, 2 count), all below
+  // byte 4 half where the values still to be read begin.
+  parallelFor(half, count,
+    [&](std::size_t b, std::size_t e, unsigned)
+    {
+      for (std::size_t v = b; v < e; ++v)
+      {
+        out[v] = static_cast<std::int16_t>(labels[v]);
+      }
+    });
 }
 
 void relabelInPlace(std::int32_t* labels, std::size_t count, const std::vector<std::int32_t>& table)

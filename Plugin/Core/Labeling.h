@@ -34,6 +34,14 @@ constexpr std::int32_t MaximumCompactLabel = 32767;
 /// overlaps a 32-bit value still to be read).
 void compactLabels(std::int32_t* labels, std::size_t count);
 
+/// relabelInPlace and compactLabels in one go (every table entry -1 or
+/// 0..MaximumCompactLabel): the 16-bit table[labels[v]] in the first half
+/// of the buffer. Parallel in two steps that never write a slot still to be
+/// read: one worker relabels and compacts the first half front to back
+/// while the others relabel the second half in place; then all compact the
+/// second half, whose 16-bit slots lie in the first half's spent bytes.
+void relabelCompact(std::int32_t* labels, std::size_t count, const std::vector<std::int32_t>& table);
+
 /// Voxels per entry of labels (entries < 0 are not counted).
 std::vector<std::uint64_t> countLabels(
   const std::int32_t* labels, std::size_t count, std::size_t labelCount);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace gve
 {
@@ -24,83 +25,109 @@ void CellMoments::merge(const CellMoments& o)
   }
 }
 
+namespace
+{
+
+/// One worker's moments, and the cells the current row touched.
+struct PartialMoments
+{
+  std::vector<CellMoments> moments;
+  std::vector<double> inRow;        ///< voxels of each cell in the current row
+  std::vector<std::size_t> touched; ///< the cells the current row holds
+};
+
+/// 8- and 16-bit values add up exactly in 64-bit integers (one-cycle adds
+/// instead of a floating-point chain per sum), about a whole-number shift;
+/// other types in double about the shift itself.
+template<typename T>
+constexpr bool sumsInIntegers()
+{
+  return std::is_integral_v<T> && sizeof(T) <= 2;
+}
+
+/// Adds one row (its values, labels and ghost flags from voxel 0 of the
+/// row) to p: the row is scanned as runs of one cell (long in real volumes:
+/// air, tissue), each summed in registers and added to its cell's moments
+/// once; its index sums follow from the run's ends.
+template<typename T, typename Label, bool Ghosts>
+void addRow(const T* values, const Label* labels, const std::uint8_t* uncounted, int n,
+  int iOrigin, double shift, PartialMoments& p)
+{
+  using Sum = std::conditional_t<sumsInIntegers<T>(), long long, double>;
+  const Sum base = sumsInIntegers<T>() ? static_cast<Sum>(std::llround(shift)) : static_cast<Sum>(shift);
+  const double residual = shift - static_cast<double>(base); // 0 for double sums
+  const auto counted = [&](int i) { return labels[i] >= 0 && (!Ghosts || !uncounted[i]); };
+  int i = 0;
+  while (i < n)
+  {
+    if (!counted(i))
+    {
+      ++i;
+      continue;
+    }
+    const Label c = labels[i];
+    const int start = i;
+    Sum sum = 0, squares = 0;
+    T lo = values[i], hi = values[i];
+    for (; i < n && labels[i] == c && (!Ghosts || !uncounted[i]); ++i)
+    {
+      const T x = values[i];
+      const Sum d = static_cast<Sum>(x) - base;
+      sum += d;
+      squares += d * d;
+      lo = x < lo ? x : lo;
+      hi = x > hi ? x : hi;
+    }
+    const double count = static_cast<double>(i - start);
+    const auto cell = static_cast<std::size_t>(c);
+    CellMoments& m = p.moments[cell];
+    const double s = static_cast<double>(sum);
+    m.sum += s - count * residual;
+    m.sumSquares += static_cast<double>(squares) - 2.0 * residual * s + count * residual * residual;
+    m.min = std::min(m.min, static_cast<double>(lo));
+    m.max = std::max(m.max, static_cast<double>(hi));
+    m.indexLow[0] = std::min(m.indexLow[0], static_cast<double>(start + iOrigin));
+    m.indexHigh[0] = std::max(m.indexHigh[0], static_cast<double>(i - 1 + iOrigin));
+    // start + ... + (i - 1), offset by the piece's origin.
+    m.indexSum[0] +=
+      0.5 * count * static_cast<double>(start + i - 1) + count * static_cast<double>(iOrigin);
+    if (p.inRow[cell] == 0.0)
+    {
+      p.touched.push_back(cell);
+    }
+    p.inRow[cell] += count;
+  }
+}
+
+} // namespace
+
 template<typename T, typename Label>
 std::vector<CellMoments> cellMoments(const Grid& g, const T* values, const Label* labels,
   std::size_t cellCount, const std::array<int, 3>& indexOrigin, double shift)
 {
   const unsigned workers = workerCount();
-  struct Partial
-  {
-    std::vector<CellMoments> moments;
-    std::vector<double> inRow;         ///< voxels of each cell in the current row
-    std::vector<std::size_t> touched;  ///< the cells the current row holds
-  };
-  std::vector<Partial> partial(workers);
+  std::vector<PartialMoments> partial(workers);
   const std::size_t rows = static_cast<std::size_t>(g.dims[1]) * static_cast<std::size_t>(g.dims[2]);
   parallelFor(0, rows,
     [&](std::size_t rb, std::size_t re, unsigned w)
     {
-      Partial& p = partial[w];
+      PartialMoments& p = partial[w];
       p.moments.resize(cellCount);
       p.inRow.assign(cellCount, 0.0);
       for (std::size_t r = rb; r < re; ++r)
       {
         const std::size_t first = r * static_cast<std::size_t>(g.dims[0]);
-        // Runs of voxels of one cell (long in real volumes: air, tissue)
-        // add up in registers and reach the cell's moments once per run;
-        // j and k (constant on a row) once per cell the row touched.
-        std::size_t runCell = 0;
-        double n = 0.0, sum = 0.0, squares = 0.0, lo = 0.0, hi = 0.0, iLo = 0.0, iHi = 0.0, iSum = 0.0;
-        const auto flush = [&]()
+        if (g.uncounted)
         {
-          if (n == 0.0)
-          {
-            return;
-          }
-          CellMoments& m = p.moments[runCell];
-          m.sum += sum;
-          m.sumSquares += squares;
-          m.min = std::min(m.min, lo);
-          m.max = std::max(m.max, hi);
-          m.indexLow[0] = std::min(m.indexLow[0], iLo);
-          m.indexHigh[0] = std::max(m.indexHigh[0], iHi);
-          m.indexSum[0] += iSum;
-          if (p.inRow[runCell] == 0.0)
-          {
-            p.touched.push_back(runCell);
-          }
-          p.inRow[runCell] += n;
-          n = 0.0;
-        };
-        for (int i = 0; i < g.dims[0]; ++i)
-        {
-          const std::size_t v = first + static_cast<std::size_t>(i);
-          const Label c = labels[v];
-          if (c < 0 || !g.counts(v))
-          {
-            continue;
-          }
-          const auto cell = static_cast<std::size_t>(c);
-          const double x = static_cast<double>(values[v]);
-          const double d = x - shift;
-          const double ii = static_cast<double>(i + indexOrigin[0]);
-          if (cell != runCell || n == 0.0)
-          {
-            flush();
-            runCell = cell;
-            sum = squares = iSum = 0.0;
-            lo = hi = x;
-            iLo = ii;
-          }
-          n += 1.0;
-          sum += d;
-          squares += d * d;
-          lo = x < lo ? x : lo;
-          hi = x > hi ? x : hi;
-          iHi = ii;
-          iSum += ii;
+          addRow<T, Label, true>(values + first, labels + first, g.uncounted + first, g.dims[0],
+            indexOrigin[0], shift, p);
         }
-        flush();
+        else
+        {
+          addRow<T, Label, false>(
+            values + first, labels + first, nullptr, g.dims[0], indexOrigin[0], shift, p);
+        }
+        // j and k (constant on a row) once per cell the row touched.
         const double j = static_cast<double>(r % static_cast<std::size_t>(g.dims[1]) + indexOrigin[1]);
         const double k = static_cast<double>(r / static_cast<std::size_t>(g.dims[1]) + indexOrigin[2]);
         for (const std::size_t cell : p.touched)

@@ -219,10 +219,14 @@ std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSa
     return i0 >= 0 && j0 >= 0 ? j0 * h.nx() + i0 : -1;
   };
   std::vector<std::vector<std::uint64_t>> counts(workers);
+  // Each worker's chunk, so the fill pass goes over the same voxels whose
+  // counts (per worker) give every worker its place in each group.
+  std::vector<std::pair<std::size_t, std::size_t>> chunks(workers, { 0, 0 });
   parallelFor(
     0, n,
     [&](std::size_t b, std::size_t e, unsigned w)
     {
+      chunks[w] = { b, e };
       auto& c = counts[w];
       c.assign(bins, 0);
       for (std::size_t i = b; i < e; ++i)
@@ -257,10 +261,10 @@ std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSa
   {
     groupOfRegion[static_cast<std::size_t>(regions[g])] = static_cast<std::int32_t>(g);
   }
-  // The group of every bin, and each group's size from the counts: one
-  // pass over the voxels fills the groups, each allocated once.
+  // The group of every bin, and each group's size per worker from the
+  // counts: one parallel pass over the voxels fills the groups, each
+  // allocated once, in ascending voxel order.
   std::vector<std::int32_t> groupOfBin(bins, -1);
-  std::vector<std::size_t> sizes(regions.size(), 0);
   for (std::size_t b = 0; b < bins; ++b)
   {
     const std::int32_t cell = a.segmentation.cellOfBin[b];
@@ -268,34 +272,70 @@ std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSa
     {
       groupOfBin[b] =
         groupOfRegion[static_cast<std::size_t>(cut.regionOfCell()[static_cast<std::size_t>(cell)])];
-      sizes[static_cast<std::size_t>(groupOfBin[b])] += h.counts[b];
     }
   }
-  groups.resize(regions.size());
-  for (std::size_t g = 0; g < groups.size(); ++g)
+  std::vector<std::vector<std::size_t>> offsets(workers, std::vector<std::size_t>(regions.size(), 0));
+  std::vector<std::size_t> sizes(regions.size(), 0);
+  for (unsigned w = 0; w < workers; ++w)
   {
-    groups[g].reserve(sizes[g]);
+    for (std::size_t b = 0; b < counts[w].size(); ++b)
+    {
+      if (groupOfBin[b] >= 0)
+      {
+        offsets[w][static_cast<std::size_t>(groupOfBin[b])] += counts[w][b];
+      }
+    }
+    for (std::size_t g = 0; g < sizes.size(); ++g)
+    {
+      const std::size_t inChunk = offsets[w][g];
+      offsets[w][g] = sizes[g]; // where worker w starts writing group g
+      sizes[g] += inChunk;
+    }
   }
-  VoxelIndices unbinned;
-  for (std::size_t i = 0; i < n; ++i)
+  // Largest first (ties in cut order); the largest stays the region, so its
+  // voxels (most of the region's) are not written again.
+  std::vector<std::size_t> order;
+  for (std::size_t g = 0; g < sizes.size(); ++g)
   {
-    const std::int32_t bin = binOf(i);
-    const std::int32_t g = bin >= 0 ? groupOfBin[static_cast<std::size_t>(bin)] : -1;
-    (g >= 0 ? groups[static_cast<std::size_t>(g)] : unbinned).push_back(voxels[i]);
+    if (sizes[g] > 0)
+    {
+      order.push_back(g);
+    }
   }
-  groups.erase(
-    std::remove_if(groups.begin(), groups.end(), [](const auto& g) { return g.empty(); }),
-    groups.end());
   std::stable_sort(
-    groups.begin(), groups.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
-  if (!groups.empty() && !unbinned.empty())
+    order.begin(), order.end(), [&](std::size_t p, std::size_t q) { return sizes[p] > sizes[q]; });
+  if (order.size() < 2)
   {
-    // Voxels without a bin (non-finite values) stay with the largest group.
-    VoxelIndices merged;
-    merged.reserve(groups[0].size() + unbinned.size());
-    std::merge(groups[0].begin(), groups[0].end(), unbinned.begin(), unbinned.end(),
-      std::back_inserter(merged));
-    groups[0].swap(merged);
+    return groups;
+  }
+  std::vector<VoxelIndices> filled(regions.size());
+  for (std::size_t i = 1; i < order.size(); ++i)
+  {
+    filled[order[i]].resize(sizes[order[i]]);
+  }
+  const auto largest = static_cast<std::int32_t>(order[0]);
+  parallelFor(
+    0, workers,
+    [&](std::size_t wb, std::size_t we, unsigned)
+    {
+      for (std::size_t w = wb; w < we; ++w)
+      {
+        std::vector<std::size_t>& at = offsets[w];
+        for (std::size_t i = chunks[w].first; i < chunks[w].second; ++i)
+        {
+          const std::int32_t bin = binOf(i);
+          const std::int32_t g = bin >= 0 ? groupOfBin[static_cast<std::size_t>(bin)] : -1;
+          if (g >= 0 && g != largest)
+          {
+            filled[static_cast<std::size_t>(g)][at[static_cast<std::size_t>(g)]++] = voxels[i];
+          }
+        }
+      }
+    },
+    workers);
+  for (std::size_t i = 1; i < order.size(); ++i)
+  {
+    groups.push_back(std::move(filled[order[i]]));
   }
   return groups;
 }

@@ -111,8 +111,9 @@ std::vector<std::pair<std::int32_t, std::uint64_t>> cellsOfVoxels(
   const VoxelAccess& access, const VoxelIndices& voxels);
 
 /// Refine (paper Sec. 8): the voxels' own 2D histogram over their own
-/// ranges, analysed with the same rules and cut into k regions. Groups of
-/// voxels (ascending indices), largest first; fewer than two groups when
+/// ranges, analysed with the same rules and cut into k regions. Returns
+/// the groups of voxels (ascending indices) but the largest, which stays
+/// the region (with any voxel that has no bin), largest first; none when
 /// their histogram has a single peak.
 std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSamples& x,
   const VoxelSamples& y, const RefineSettings& settings, int k);

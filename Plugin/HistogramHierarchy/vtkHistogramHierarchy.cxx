@@ -217,15 +217,21 @@ gve::Grid analysisGrid(vtkImageData* input, vtkInformation* inInfo,
   return grid;
 }
 
-/// The finished per-voxel cell ids (a malloc'ed int32 buffer) as the
-/// CellId array: shrunk in place to 16 bits when every id fits, so the
-/// array costs 2 bytes a voxel and the peak never holds two copies.
-vtkSmartPointer<vtkDataArray> adoptCellIds(std::int32_t* cells, std::size_t voxels, bool compact)
+/// The per-voxel bins (a malloc'ed int32 buffer) relabelled into cells as
+/// the CellId array: shrunk in place to 16 bits when every id fits (in the
+/// relabelling pass), so the array costs 2 bytes a voxel and the peak never
+/// holds two copies.
+vtkSmartPointer<vtkDataArray> adoptCellIds(
+  std::int32_t* cells, std::size_t voxels, const std::vector<std::int32_t>& cellOfBin, bool compact)
 {
   const vtkIdType n = static_cast<vtkIdType>(voxels);
-  if (compact)
+  if (!compact)
   {
-    gve::compactLabels(cells, voxels);
+    gve::relabelInPlace(cells, voxels, cellOfBin);
+  }
+  else
+  {
+    gve::relabelCompact(cells, voxels, cellOfBin);
     void* shrunk = std::realloc(cells, std::max<std::size_t>(1, voxels) * 2);
     auto* data = static_cast<short*>(shrunk ? shrunk : cells);
     auto a = vtkSmartPointer<vtkShortArray>::New();
@@ -975,8 +981,7 @@ bool vtkHistogramHierarchy::BuildCells(
   vtkLogEndScope("cells and hierarchy");
   this->UpdateProgress(0.9);
   vtkLogStartScope(TRACE, "cell ids");
-  gve::relabelInPlace(bins, grid.voxelCount(), in.Analysis.segmentation.cellOfBin);
-  in.CellIds = adoptCellIds(bins, grid.voxelCount(),
+  in.CellIds = adoptCellIds(bins, grid.voxelCount(), in.Analysis.segmentation.cellOfBin,
     in.Analysis.hierarchy.cellCount <= gve::MaximumCompactLabel + 1);
   vtkLogEndScope("cell ids");
   if (!in.CellIds)

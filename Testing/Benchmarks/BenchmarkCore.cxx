@@ -4,6 +4,8 @@
 #include "Analysis.h"
 #include "Exploration.h"
 #include "Labeling.h"
+#include "RegionStatistics.h"
+#include "TransferImage.h"
 #include "TestSupport.h"
 #include "VolumeFile.h"
 #include "VoxelRegions.h"
@@ -37,7 +39,7 @@ double median(std::vector<double> v)
 }
 
 const char* const Stages[] = { "ranges", "histogram", "segmentation", "graph", "hierarchy",
-  "voxel cells", "voxel regions", "TOTAL", "relabel after split", "components (largest)",
+  "voxel cells", "cell statistics", "voxel regions", "TOTAL", "relabel after split", "components (largest)",
   "refine (largest)" };
 
 template<typename T>
@@ -45,6 +47,7 @@ void benchmark(const std::string& name, const Grid& g, const T* values, int runs
 {
   std::map<std::string, std::vector<double>> times;
   std::vector<std::int32_t> cells(g.voxelCount()), regions(g.voxelCount());
+  std::vector<std::uint16_t> gradient(g.voxelCount());
   std::size_t cellCount = 0;
   std::uint64_t largestVoxels = 0;
   for (int run = 0; run < runs; ++run)
@@ -62,7 +65,9 @@ void benchmark(const std::string& name, const Grid& g, const T* values, int runs
     t = Clock::now();
     h.x = AxisBinning::fromRange(xr.min, xr.max, 256, std::is_integral_v<T>);
     h.y = AxisBinning::fromRange(yr.min, yr.max, 256, false);
-    binWithGradient(g, values, h.x, h.y, cells.data(), h.counts);
+    // The filter stores the 16-bit GradientMagnitude array in this pass.
+    binWithGradient(g, values, h.x, h.y, cells.data(), h.counts,
+      QuantizedGradient{ gradient.data(), yr.min, yr.min + (yr.max - yr.min) * GradientRangeStretch });
     times["histogram"].push_back(millisecondsSince(t));
 
     t = Clock::now();
@@ -83,6 +88,12 @@ void benchmark(const std::string& name, const Grid& g, const T* values, int runs
     t = Clock::now();
     relabelInPlace(cells.data(), cells.size(), a.segmentation.cellOfBin);
     times["voxel cells"].push_back(millisecondsSince(t));
+
+    // The filter's Regions table statistics: one pass over values and cells.
+    t = Clock::now();
+    const auto moments = cellMoments(g, values, cells.data(), a.segmentation.cells.size(),
+      std::array<int, 3>{ { 0, 0, 0 } }, 0.5 * (xr.min + xr.max));
+    times["cell statistics"].push_back(millisecondsSince(t));
 
     t = Clock::now();
     Exploration e(a.hierarchy, 6);

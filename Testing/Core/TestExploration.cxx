@@ -280,6 +280,33 @@ TEST(Operation, NumbersAreReadWithoutTheLocale)
   EXPECT_FALSE(parseOperation("color 2 1 0 1e400", error).has_value());
 }
 
+TEST(Labeling, RelabelCompactEqualsRelabelThenCompactForEveryLength)
+{
+  // Odd and even lengths, from one voxel to enough for every worker: the
+  // two parallel steps must never write a slot still to be read.
+  const std::vector<std::int32_t> table = { 4, -1, 32767, 0, 9, 2 };
+  for (const std::size_t n : { 1u, 2u, 3u, 7u, 8u, 1001u, 100000u, 100001u })
+  {
+    std::vector<std::int32_t> labels(n);
+    std::uint32_t seed = 7;
+    for (auto& l : labels)
+    {
+      seed = seed * 1664525u + 1013904223u;
+      l = static_cast<std::int32_t>((seed >> 16) % 7) - 1; // -1 .. 5
+    }
+    std::vector<std::int32_t> expected(n);
+    relabel(labels.data(), n, table, expected.data());
+    relabelCompact(labels.data(), n, table);
+    const auto* compact = reinterpret_cast<const std::int16_t*>(labels.data());
+    std::size_t differing = 0;
+    for (std::size_t v = 0; v < n; ++v)
+    {
+      differing += compact[v] != expected[v];
+    }
+    EXPECT_EQ(differing, 0u) << n << " labels";
+  }
+}
+
 TEST(Labeling, CompactLabelsKeepEveryValueInHalfTheBytes)
 {
   std::vector<std::int32_t> labels = { -1, 0, 5, 32767, -1, 12, 7 };

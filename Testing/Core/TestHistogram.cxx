@@ -251,6 +251,19 @@ TEST(Histogram, OnePassGradientEqualsTheDefinitionOnNoisyIntegerVolumes)
     x = static_cast<std::int16_t>(static_cast<int>(lcg(seed) % 4096) - 1024);
   }
   expectOnePassEqualsDefinition(g, s16, 256, 256);
+  // The other types of the vectorised rows, and one that takes the general rule.
+  std::vector<std::uint16_t> u16(g.voxelCount());
+  std::vector<std::int8_t> s8(g.voxelCount());
+  std::vector<std::int32_t> s32(g.voxelCount());
+  for (std::size_t v = 0; v < g.voxelCount(); ++v)
+  {
+    u16[v] = static_cast<std::uint16_t>(lcg(seed) % 65536);
+    s8[v] = static_cast<std::int8_t>(static_cast<int>(lcg(seed) % 256) - 128);
+    s32[v] = static_cast<std::int32_t>(lcg(seed) % 100000) - 50000;
+  }
+  expectOnePassEqualsDefinition(g, u16, 256, 256);
+  expectOnePassEqualsDefinition(g, s8, 100, 300);
+  expectOnePassEqualsDefinition(g, s32, 256, 256);
 }
 
 TEST(Histogram, OnePassGradientResolvesMagnitudesOnBinEdgesExactly)
@@ -267,6 +280,14 @@ TEST(Histogram, OnePassGradientResolvesMagnitudesOnBinEdgesExactly)
   expectOnePassEqualsDefinition(g, v, 4, 8);
   std::vector<std::uint8_t> steps = { 0, 0, 2, 4, 8, 12, 18, 24, 32, 40 };
   expectOnePassEqualsDefinition(g, steps, 5, 7);
+  // A whole uint8 volume (the vectorised rows) whose magnitude 2 sqrt(3)
+  // lies on the edge between y bins 1 and 2 of 4 (the maximum is 4 sqrt(3)),
+  // where its float rounds into bin 1: found by searching random volumes.
+  Grid g2;
+  g2.dims = { 5, 5, 2 };
+  const std::vector<std::uint8_t> onEdge = { 4, 5, 2, 1, 1, 4, 1, 4, 5, 0, 5, 3, 4, 5, 0, 4, 2, 4, 5,
+    0, 4, 2, 4, 1, 0, 0, 4, 0, 5, 3, 4, 2, 3, 5, 0, 5, 3, 2, 5, 1, 4, 1, 5, 3, 2, 4, 2, 2, 0, 0 };
+  expectOnePassEqualsDefinition(g2, onEdge, 6, 4);
   // Magnitudes that a float cannot carry: tiny, huge, NaN and masked.
   std::vector<double> tiny(10), huge(10);
   for (int i = 0; i < 10; ++i)
