@@ -454,9 +454,10 @@ GradientRanges measureGradient(const Grid& g, const T* values, std::int32_t* bin
       const std::uint8_t* uncounted = g.uncounted;
       if constexpr (detail::hasFastGradientRows<T>())
       {
-        if (!excluded && !uncounted)
+        if (g.plainRow(first, p.m2.size()))
         {
-          // The common case (a whole 8- or 16-bit volume): vectorised.
+          // The common case (8- or 16-bit values, no voxel of the row
+          // masked): vectorised.
           p.f.resize(p.m2.size());
           if (detail::measureRow(values + first, m2, g.dims[0], p.f.data(), p.x, lo, hi))
           {
@@ -536,11 +537,11 @@ VoxelTally binWithGradient(const Grid& g, const T* values, const AxisBinning& xB
   // A float f = fl(m) satisfies |f - m| <= 2^-24 m: [f(1-e), f(1+e)] holds m.
   constexpr double e = 1.0 / (1 << 22);
   std::vector<std::vector<double>> exactRows(workerCount());
-  // Whole 8- or 16-bit volumes take the vectorised rows.
+  // Rows of 8- or 16-bit values without masked voxels take the vectorised
+  // path.
   const detail::FastMagnitudeBins fastY(yBinning, e);
   std::unique_ptr<detail::ValueBinTable<T>> xTable;
-  const bool fastRows =
-    detail::hasFastGradientRows<T>() && !g.excluded && !g.uncounted && fastY.usable();
+  const bool fastRows = detail::hasFastGradientRows<T>() && fastY.usable();
   if constexpr (detail::hasFastGradientRows<T>())
   {
     if (fastRows)
@@ -549,7 +550,7 @@ VoxelTally binWithGradient(const Grid& g, const T* values, const AxisBinning& xB
     }
   }
   const double qMin = quantized.min;
-  // One row of a whole 8- or 16-bit volume; returns the voxels it binned and
+  // One plain row of 8- or 16-bit values; returns the voxels it binned and
   // hands the ones it cannot decide to binVoxel (the documented rule).
   const auto fastRow = [&](auto quantize, const T* row, std::int32_t* out, std::uint16_t* qrow,
                          std::uint32_t* c, const auto& binVoxel) -> std::uint64_t
@@ -660,7 +661,7 @@ VoxelTally binWithGradient(const Grid& g, const T* values, const AxisBinning& xB
       };
       if constexpr (detail::hasFastGradientRows<T>())
       {
-        if (fastRows)
+        if (fastRows && g.plainRow(first, static_cast<std::size_t>(g.dims[0])))
         {
           if (qrow)
           {

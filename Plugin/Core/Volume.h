@@ -25,6 +25,22 @@ struct Grid
 
   bool counts(std::size_t v) const { return !uncounted || !uncounted[v]; }
 
+  /// True when none of the n voxels from first is excluded or uncounted
+  /// (every row of a serial volume; all but the ghost rows of an MPI piece).
+  bool plainRow(std::size_t first, std::size_t n) const
+  {
+    const auto none = [&](const std::uint8_t* mask)
+    {
+      std::uint8_t any = 0;
+      for (std::size_t i = 0; mask && i < n; ++i)
+      {
+        any |= mask[first + i];
+      }
+      return any == 0;
+    };
+    return none(excluded) && none(uncounted);
+  }
+
   std::size_t voxelCount() const
   {
     return static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) *

@@ -14,6 +14,7 @@
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkUnsignedCharArray.h"
 
 #include "LargeBuffer.h"
 
@@ -110,23 +111,34 @@ std::vector<std::uint8_t> uncountedVoxels(
     translator->PieceToExtent();
     int own[6];
     translator->GetExtent(own);
-    uncounted.assign(n, 0);
-    std::size_t v = 0;
-    for (int k = dataExtent[4]; k <= dataExtent[5]; ++k)
+    // Owned along each axis, then row by row: a voxel is owned when it is
+    // owned along all three (a per-voxel test cost 40 ms for half the
+    // engine in Debian's build).
+    std::vector<std::uint8_t> ownedAlong[3];
+    for (int a = 0; a < 3; ++a)
     {
-      for (int j = dataExtent[2]; j <= dataExtent[3]; ++j)
+      const int lo = own[2 * a], hi = own[2 * a + 1];
+      const bool upperIsWhole = hi == wholeExtent[2 * a + 1];
+      for (int c = dataExtent[2 * a]; c <= dataExtent[2 * a + 1]; ++c)
       {
-        for (int i = dataExtent[0]; i <= dataExtent[1]; ++i, ++v)
+        ownedAlong[a].push_back(c >= lo && (c < hi || (upperIsWhole && c == hi)));
+      }
+    }
+    std::vector<std::uint8_t> rowOfOwned(static_cast<std::size_t>(dims[0]));
+    for (int i = 0; i < dims[0]; ++i)
+    {
+      rowOfOwned[static_cast<std::size_t>(i)] = !ownedAlong[0][static_cast<std::size_t>(i)];
+    }
+    uncounted.assign(n, 1);
+    for (int k = 0; k < dims[2]; ++k)
+    {
+      for (int j = 0; j < dims[1]; ++j)
+      {
+        if (ownedAlong[1][static_cast<std::size_t>(j)] && ownedAlong[2][static_cast<std::size_t>(k)])
         {
-          const int ijk[3] = { i, j, k };
-          bool owned = true;
-          for (int a = 0; a < 3 && owned; ++a)
-          {
-            const int lo = own[2 * a], hi = own[2 * a + 1];
-            const bool upperIsWhole = hi == wholeExtent[2 * a + 1];
-            owned = ijk[a] >= lo && (ijk[a] < hi || (upperIsWhole && ijk[a] == hi));
-          }
-          uncounted[v] = !owned;
+          std::copy(rowOfOwned.begin(), rowOfOwned.end(),
+            uncounted.begin() +
+              static_cast<std::ptrdiff_t>((static_cast<std::size_t>(k) * dims[1] + j) * dims[0]));
         }
       }
     }
@@ -135,30 +147,51 @@ std::vector<std::uint8_t> uncountedVoxels(
   {
     // A single piece that arrives with ghost points (e.g. from a
     // redistribution filter) leaves its duplicates to their owners.
-    uncounted.assign(n, 0);
-    for (std::size_t v = 0; v < n; ++v)
-    {
-      uncounted[v] =
-        (static_cast<int>(ghosts->GetComponent(v, 0)) & vtkDataSetAttributes::DUPLICATEPOINT) != 0;
-    }
+    uncounted = ghostFlags(ghosts, vtkDataSetAttributes::DUPLICATEPOINT);
   }
   return uncounted;
 }
 
-std::vector<std::uint8_t> hiddenVoxels(vtkDataArray* ghosts)
+std::vector<std::uint8_t> ghostFlags(vtkDataArray* ghosts, int flag)
 {
-  std::vector<std::uint8_t> hidden;
-  if (ghosts)
+  std::vector<std::uint8_t> flagged;
+  if (!ghosts)
   {
-    const vtkIdType n = ghosts->GetNumberOfTuples();
-    hidden.assign(static_cast<std::size_t>(n), 0);
+    return flagged;
+  }
+  const vtkIdType n = ghosts->GetNumberOfTuples();
+  flagged.assign(static_cast<std::size_t>(n), 0);
+  std::uint8_t any = 0;
+  auto* bytes = vtkUnsignedCharArray::SafeDownCast(ghosts);
+  if (bytes && bytes->GetNumberOfComponents() == 1)
+  {
+    // vtkGhostType as VTK writes it: read directly (GetComponent per voxel
+    // is a virtual call, slow in Debian's -O0 VTK).
+    const unsigned char* g = bytes->GetPointer(0);
     for (vtkIdType v = 0; v < n; ++v)
     {
-      hidden[v] =
-        (static_cast<int>(ghosts->GetComponent(v, 0)) & vtkDataSetAttributes::HIDDENPOINT) != 0;
+      flagged[static_cast<std::size_t>(v)] = (g[v] & flag) != 0;
+      any |= flagged[static_cast<std::size_t>(v)];
     }
   }
-  return hidden;
+  else
+  {
+    for (vtkIdType v = 0; v < n; ++v)
+    {
+      flagged[static_cast<std::size_t>(v)] = (static_cast<int>(ghosts->GetComponent(v, 0)) & flag) != 0;
+      any |= flagged[static_cast<std::size_t>(v)];
+    }
+  }
+  if (!any)
+  {
+    flagged.clear(); // no mask: the core's unmasked rows
+  }
+  return flagged;
+}
+
+std::vector<std::uint8_t> hiddenVoxels(vtkDataArray* ghosts)
+{
+  return ghostFlags(ghosts, vtkDataSetAttributes::HIDDENPOINT);
 }
 
 void reduceCounts(

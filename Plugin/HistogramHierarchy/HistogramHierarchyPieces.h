@@ -42,8 +42,14 @@ ValueRange reduceRange(vtkMultiProcessController* controller, const ValueRange& 
 std::vector<std::uint8_t> uncountedVoxels(
   const int dataExtent[6], const int wholeExtent[6], int piece, int pieces, vtkDataArray* ghosts);
 
-/// Voxels marked hidden in the ghost array (empty when none is given).
+/// Voxels marked hidden in the ghost array (empty when none is given or
+/// none is hidden).
 std::vector<std::uint8_t> hiddenVoxels(vtkDataArray* ghosts);
+
+/// One flag per voxel: the ghost array's value has the given bit
+/// (vtkDataSetAttributes' DUPLICATEPOINT, HIDDENPOINT...); empty when no
+/// voxel has it, so the core takes its unmasked path.
+std::vector<std::uint8_t> ghostFlags(vtkDataArray* ghosts, int flag);
 
 /// Merges the per-cell moments of all ranks (sums add, bounds reduce).
 void reduceMoments(vtkMultiProcessController* controller, std::vector<CellMoments>& moments);

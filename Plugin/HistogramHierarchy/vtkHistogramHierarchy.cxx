@@ -822,8 +822,10 @@ bool vtkHistogramHierarchy::Analyze(
   const double sigma = this->CheckedAnalysisProperties(arrays);
 
   std::vector<std::uint8_t> uncounted, hidden;
+  vtkLogStartScope(TRACE, "voxel masks");
   const gve::Grid grid = analysisGrid(input, inputVector[0]->GetInformationObject(0), controller,
     arrays.EmptyPiece, uncounted, hidden);
+  vtkLogEndScope("voxel masks");
 
   vtkSmartPointer<vtkDataArray> x = scalars ? singleComponent(scalars, this->ScalarsComponent) : nullptr;
   vtkSmartPointer<vtkDataArray> y = arrays.Second ? singleComponent(arrays.Second, 0) : nullptr;

@@ -244,6 +244,15 @@ TEST(Histogram, OnePassGradientEqualsTheDefinitionOnNoisyIntegerVolumes)
   }
   expectOnePassEqualsDefinition(g, u8, 256, 256);
   expectOnePassEqualsDefinition(g, u8, 64, 1000);
+  // An MPI piece: a ghost plane (uncounted) and a few hidden voxels; the
+  // other rows stay on the vectorised path.
+  Grid piece = g;
+  std::vector<std::uint8_t> ghost(g.voxelCount(), 0), hidden(g.voxelCount(), 0);
+  std::fill(ghost.begin(), ghost.begin() + 23 * 17, 1);
+  hidden[23 * 17 * 5 + 40] = hidden[23 * 17 * 8 + 3] = 1;
+  piece.uncounted = ghost.data();
+  piece.excluded = hidden.data();
+  expectOnePassEqualsDefinition(piece, u8, 256, 256);
   g.spacing = { 0.3, 1.7, 2.5 };
   std::vector<std::int16_t> s16(g.voxelCount());
   for (auto& x : s16)
