@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "Exploration.h"
 
+#include "Parallel.h"
+
 #include <algorithm>
 #include <iterator>
 
@@ -328,21 +330,27 @@ std::optional<std::string> refinedGroups(const std::vector<VoxelRun>& runs,
   {
     return "refine needs the voxels' values, which this exploration has not got";
   }
-  std::size_t total = 0;
-  for (const VoxelRun& run : runs)
+  // Where each run's voxels start in the list, then the list in parallel.
+  std::vector<std::size_t> start(runs.size() + 1, 0);
+  for (std::size_t r = 0; r < runs.size(); ++r)
   {
-    total += run.x1 - run.x0;
+    start[r + 1] = start[r] + (runs[r].x1 - runs[r].x0);
   }
-  VoxelIndices voxels(total);
-  std::size_t at = 0;
-  for (const VoxelRun& run : runs)
-  {
-    const std::uint32_t base = run.row * static_cast<std::uint32_t>(access.dims[0]);
-    for (std::uint32_t x = run.x0; x < run.x1; ++x)
+  VoxelIndices voxels(start.back());
+  parallelFor(0, runs.size(),
+    [&](std::size_t rb, std::size_t re, unsigned)
     {
-      voxels[at++] = base + x;
-    }
-  }
+      for (std::size_t r = rb; r < re; ++r)
+      {
+        const VoxelRun& run = runs[r];
+        const std::uint32_t base = run.row * static_cast<std::uint32_t>(access.dims[0]);
+        std::uint32_t* out = voxels.data() + start[r];
+        for (std::uint32_t x = run.x0; x < run.x1; ++x)
+        {
+          *out++ = base + x;
+        }
+      }
+    });
   VoxelSamples x, y;
   access.sample(voxels, x, y);
   auto groups = refineVoxels(voxels, x, y, access.refine, op.count);

@@ -9,6 +9,10 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 #include <map>
 
 namespace gve
@@ -157,6 +161,65 @@ std::vector<std::pair<std::int32_t, std::uint64_t>> cellsOfVoxels(
   return out;
 }
 
+namespace
+{
+
+struct SampleRange
+{
+  double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
+};
+
+/// The x and y ranges of the n sample pairs whose values are both finite.
+SampleRange rangeOfSamples(const float* x, const float* y, std::size_t n)
+{
+  float xlo = INFINITY, xhi = -INFINITY, ylo = INFINITY, yhi = -INFINITY;
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  // Four pairs at a time (the pass reads 8 bytes a voxel of millions):
+  // a pair with a NaN or infinite value is replaced by the neutral bounds.
+  const __m128 infinity = _mm_set1_ps(INFINITY), minusInfinity = _mm_set1_ps(-INFINITY);
+  const __m128 magnitude = _mm_castsi128_ps(_mm_set1_epi32(0x7fffffff));
+  __m128 xl = infinity, xh = minusInfinity, yl = infinity, yh = minusInfinity;
+  const auto choose = [](__m128 mask, __m128 a, __m128 b)
+  { return _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b)); };
+  for (; i + 4 <= n; i += 4)
+  {
+    const __m128 a = _mm_loadu_ps(x + i), b = _mm_loadu_ps(y + i);
+    const __m128 finite = _mm_and_ps(_mm_cmplt_ps(_mm_and_ps(a, magnitude), infinity),
+      _mm_cmplt_ps(_mm_and_ps(b, magnitude), infinity));
+    xl = _mm_min_ps(xl, choose(finite, a, infinity));
+    xh = _mm_max_ps(xh, choose(finite, a, minusInfinity));
+    yl = _mm_min_ps(yl, choose(finite, b, infinity));
+    yh = _mm_max_ps(yh, choose(finite, b, minusInfinity));
+  }
+  alignas(16) float lanes[4][4];
+  _mm_store_ps(lanes[0], xl);
+  _mm_store_ps(lanes[1], xh);
+  _mm_store_ps(lanes[2], yl);
+  _mm_store_ps(lanes[3], yh);
+  for (int l = 0; l < 4; ++l)
+  {
+    xlo = std::min(xlo, lanes[0][l]);
+    xhi = std::max(xhi, lanes[1][l]);
+    ylo = std::min(ylo, lanes[2][l]);
+    yhi = std::max(yhi, lanes[3][l]);
+  }
+#endif
+  for (; i < n; ++i)
+  {
+    if (std::isfinite(x[i]) && std::isfinite(y[i]))
+    {
+      xlo = std::min(xlo, x[i]);
+      xhi = std::max(xhi, x[i]);
+      ylo = std::min(ylo, y[i]);
+      yhi = std::max(yhi, y[i]);
+    }
+  }
+  return SampleRange{ xlo, xhi, ylo, yhi };
+}
+
+} // namespace
+
 std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSamples& x,
   const VoxelSamples& y, const RefineSettings& settings, int k)
 {
@@ -168,31 +231,12 @@ std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSa
   }
   // Passes over the samples run on every worker, merged in order.
   const unsigned workers = workerCount();
-  struct Range
-  {
-    double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY;
-  };
-  std::vector<Range> ranges(workers);
+  std::vector<SampleRange> ranges(workers);
   parallelFor(
-    0, n,
-    [&](std::size_t b, std::size_t e, unsigned w)
-    {
-      Range r;
-      for (std::size_t i = b; i < e; ++i)
-      {
-        if (std::isfinite(x[i]) && std::isfinite(y[i]))
-        {
-          r.xmin = std::min<double>(r.xmin, x[i]);
-          r.xmax = std::max<double>(r.xmax, x[i]);
-          r.ymin = std::min<double>(r.ymin, y[i]);
-          r.ymax = std::max<double>(r.ymax, y[i]);
-        }
-      }
-      ranges[w] = r;
-    },
-    workers);
-  Range all;
-  for (const Range& r : ranges)
+    0, n, [&](std::size_t b, std::size_t e, unsigned w)
+    { ranges[w] = rangeOfSamples(x.data() + b, y.data() + b, e - b); }, workers);
+  SampleRange all;
+  for (const SampleRange& r : ranges)
   {
     all.xmin = std::min(all.xmin, r.xmin);
     all.xmax = std::max(all.xmax, r.xmax);
@@ -210,13 +254,14 @@ std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSa
   h.x = AxisBinning::fromRange(all.xmin, all.xmax, settings.binsX, settings.integerX);
   h.y = AxisBinning::fromRange(all.ymin, all.ymax, settings.binsY, false);
   const std::size_t bins = static_cast<std::size_t>(h.nx()) * static_cast<std::size_t>(h.ny());
-  const BinLookup bx(h.x), by(h.y);
   // The bin of a sample, computed again in the fill pass rather than
-  // stored: writing 4 bytes per voxel costs more than two lookups.
-  auto binOf = [&](std::size_t i) -> std::int32_t
+  // stored: writing 4 bytes per voxel costs more than two lookups. (By
+  // value: the passes' stores must not make the compiler reload it.)
+  const auto binOf = [bx = BinLookup(h.x), by = BinLookup(h.y), nx = h.nx(), xs = x.data(),
+                       ys = y.data()](std::size_t i) -> std::int32_t
   {
-    const int i0 = bx(x[i]), j0 = by(y[i]);
-    return i0 >= 0 && j0 >= 0 ? j0 * h.nx() + i0 : -1;
+    const int i0 = bx(xs[i]), j0 = by(ys[i]);
+    return i0 >= 0 && j0 >= 0 ? j0 * nx + i0 : -1;
   };
   std::vector<std::vector<std::uint64_t>> counts(workers);
   // Each worker's chunk, so the fill pass goes over the same voxels whose
@@ -227,15 +272,30 @@ std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSa
     [&](std::size_t b, std::size_t e, unsigned w)
     {
       chunks[w] = { b, e };
-      auto& c = counts[w];
-      c.assign(bins, 0);
+      auto& counted = counts[w];
+      counted.assign(bins, 0);
+      std::uint64_t* c = counted.data();
+      // Neighbouring voxels often share a bin: runs keep the increments
+      // off one slot's store-to-load chain.
+      std::int32_t runBin = -1;
+      std::uint64_t runLength = 0;
       for (std::size_t i = b; i < e; ++i)
       {
         const std::int32_t bin = binOf(i);
-        if (bin >= 0)
+        if (bin != runBin)
         {
-          ++c[static_cast<std::size_t>(bin)];
+          if (runBin >= 0)
+          {
+            c[static_cast<std::size_t>(runBin)] += runLength;
+          }
+          runBin = bin;
+          runLength = 0;
         }
+        ++runLength;
+      }
+      if (runBin >= 0)
+      {
+        c[static_cast<std::size_t>(runBin)] += runLength;
       }
     },
     workers);
@@ -320,14 +380,38 @@ std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSa
     {
       for (std::size_t w = wb; w < we; ++w)
       {
-        std::vector<std::size_t>& at = offsets[w];
-        for (std::size_t i = chunks[w].first; i < chunks[w].second; ++i)
+        // Each group's write position in a local pointer, and the largest
+        // group's voxels skipped (most of the region's, not listed).
+        std::vector<std::uint32_t*> at(filled.size(), nullptr);
+        for (std::size_t g = 0; g < filled.size(); ++g)
+        {
+          at[g] = filled[g].empty() ? nullptr : filled[g].data() + offsets[w][g];
+        }
+        const std::int32_t* groupOf = groupOfBin.data();
+        const std::uint32_t* voxel = voxels.data();
+        const std::size_t end = chunks[w].second;
+        if (order.size() == 2)
+        {
+          // One group to list (k = 2, the default): its pointer in a register.
+          const auto target = static_cast<std::int32_t>(order[1]);
+          std::uint32_t* out = at[order[1]];
+          for (std::size_t i = chunks[w].first; i < end; ++i)
+          {
+            const std::int32_t bin = binOf(i);
+            if (bin >= 0 && groupOf[bin] == target)
+            {
+              *out++ = voxel[i];
+            }
+          }
+          continue;
+        }
+        for (std::size_t i = chunks[w].first; i < end; ++i)
         {
           const std::int32_t bin = binOf(i);
-          const std::int32_t g = bin >= 0 ? groupOfBin[static_cast<std::size_t>(bin)] : -1;
+          const std::int32_t g = bin >= 0 ? groupOf[bin] : -1;
           if (g >= 0 && g != largest)
           {
-            filled[static_cast<std::size_t>(g)][at[static_cast<std::size_t>(g)]++] = voxels[i];
+            *at[static_cast<std::size_t>(g)]++ = voxel[i];
           }
         }
       }

@@ -110,23 +110,32 @@ VoxelAccess voxelAccess(vtkDataArray* cellIds, const int extent[6], vtkDataArray
     xs.resize(voxels.size());
     ys.resize(voxels.size());
     const std::uint16_t* q = g->GetPointer(0);
-    for (std::size_t i = 0; i < voxels.size(); ++i)
-    {
-      ys[i] = static_cast<float>(g0 + gScale * q[voxels[i]]);
-    }
-    if (x->GetNumberOfComponents() == 1 && x->HasStandardMemoryLayout())
-    {
-      switch (x->GetDataType())
+    const bool direct = x->GetNumberOfComponents() == 1 && x->HasStandardMemoryLayout();
+    // Plain reads of two arrays: every worker takes a share of the list.
+    gve::parallelFor(0, voxels.size(),
+      [&](std::size_t b, std::size_t e, unsigned)
       {
-        vtkTemplateMacro(const auto* p = static_cast<const VTK_TT*>(x->GetVoidPointer(0));
-                         for (std::size_t i = 0; i < voxels.size();
-                              ++i) { xs[i] = static_cast<float>(p[voxels[i]]); });
-      }
-      return;
-    }
-    for (std::size_t i = 0; i < voxels.size(); ++i)
+        for (std::size_t i = b; i < e; ++i)
+        {
+          ys[i] = static_cast<float>(g0 + gScale * q[voxels[i]]);
+        }
+        if (direct)
+        {
+          switch (x->GetDataType())
+          {
+            vtkTemplateMacro(const auto* p = static_cast<const VTK_TT*>(x->GetVoidPointer(0));
+                             for (std::size_t i = b; i < e; ++i) { xs[i] = static_cast<float>(p[voxels[i]]); });
+          }
+        }
+      });
+    if (!direct)
     {
-      xs[i] = static_cast<float>(componentValue(x, component, voxels[i]));
+      // Through vtkDataArray's virtual accessors, on one thread (not every
+      // array layout promises thread-safe reads).
+      for (std::size_t i = 0; i < voxels.size(); ++i)
+      {
+        xs[i] = static_cast<float>(componentValue(x, component, voxels[i]));
+      }
     }
   };
   return a;

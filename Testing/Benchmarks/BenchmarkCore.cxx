@@ -131,13 +131,18 @@ void benchmark(const std::string& name, const Grid& g, const T* values, int runs
         }
     access.sample = [&](const VoxelIndices& list, VoxelSamples& x, VoxelSamples& y)
     {
+      // On every worker, as the filter's sampler.
       x.resize(list.size());
       y.resize(list.size());
-      for (std::size_t i = 0; i < list.size(); ++i)
-      {
-        x[i] = static_cast<double>(values[list[i]]);
-        y[i] = magnitude[list[i]];
-      }
+      parallelFor(0, list.size(),
+        [&](std::size_t b, std::size_t e, unsigned)
+        {
+          for (std::size_t i = b; i < e; ++i)
+          {
+            x[i] = static_cast<float>(values[list[i]]);
+            y[i] = magnitude[list[i]];
+          }
+        });
     };
     access.refine.integerX = std::is_integral_v<T>;
     access.refine.heights = HeightOptions{ HeightScale::Log, 1.0 };
