@@ -233,8 +233,10 @@ std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSa
   const unsigned workers = workerCount();
   std::vector<SampleRange> ranges(workers);
   parallelFor(
-    0, n, [&](std::size_t b, std::size_t e, unsigned w)
-    { ranges[w] = rangeOfSamples(x.data() + b, y.data() + b, e - b); }, workers);
+    0, n,
+    [&](std::size_t b, std::size_t e, unsigned w)
+    { ranges[w] = rangeOfSamples(x.data() + b, y.data() + b, e - b); },
+    workers);
   SampleRange all;
   for (const SampleRange& r : ranges)
   {
@@ -334,7 +336,8 @@ std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSa
         groupOfRegion[static_cast<std::size_t>(cut.regionOfCell()[static_cast<std::size_t>(cell)])];
     }
   }
-  std::vector<std::vector<std::size_t>> offsets(workers, std::vector<std::size_t>(regions.size(), 0));
+  std::vector<std::vector<std::size_t>> offsets(
+    workers, std::vector<std::size_t>(regions.size(), 0));
   std::vector<std::size_t> sizes(regions.size(), 0);
   for (unsigned w = 0; w < workers; ++w)
   {
