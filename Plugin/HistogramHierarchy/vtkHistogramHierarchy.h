@@ -247,7 +247,8 @@ private:
   bool BuildCells(
     vtkImageData* input, const gve::Grid& grid, vtkDataArray* xArray, double sigma, std::int32_t* bins);
   void ReportTally(const Arrays& arrays);
-  void MeasureCells(vtkImageData* input, const gve::Grid& grid, vtkDataArray* values);
+  void MeasureCells(
+    vtkImageData* input, const gve::Grid& grid, vtkDataArray* values, std::int32_t* compactBins);
   bool WriteVolume(
     vtkImageData* input, vtkImageData* volume, vtkInformation* volumeInfo, bool analysed);
   std::vector<gve::RegionStatistics> CurrentStatistics(
