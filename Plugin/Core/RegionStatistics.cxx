@@ -99,53 +99,6 @@ void addRow(const T* values, const Label* labels, const std::uint8_t* uncounted,
   }
 }
 
-/// Adds row r (voxel first = r * nx) with its labels to p, then its j and k
-/// (constant on a row) once per cell the row touched.
-template<typename T, typename Label>
-void addRowMoments(const Grid& g, const T* values, const Label* rowLabels, std::size_t r,
-  const std::array<int, 3>& indexOrigin, double shift, PartialMoments& p)
-{
-  const std::size_t first = r * static_cast<std::size_t>(g.dims[0]);
-  if (g.uncounted)
-  {
-    addRow<T, Label, true>(values + first, rowLabels, g.uncounted + first, g.dims[0],
-      indexOrigin[0], shift, p);
-  }
-  else
-  {
-    addRow<T, Label, false>(values + first, rowLabels, nullptr, g.dims[0], indexOrigin[0], shift, p);
-  }
-  const double j = static_cast<double>(r % static_cast<std::size_t>(g.dims[1]) + indexOrigin[1]);
-  const double k = static_cast<double>(r / static_cast<std::size_t>(g.dims[1]) + indexOrigin[2]);
-  for (const std::size_t cell : p.touched)
-  {
-    CellMoments& m = p.moments[cell];
-    const double n = p.inRow[cell];
-    m.count += n;
-    m.indexLow[1] = std::min(m.indexLow[1], j);
-    m.indexHigh[1] = std::max(m.indexHigh[1], j);
-    m.indexLow[2] = std::min(m.indexLow[2], k);
-    m.indexHigh[2] = std::max(m.indexHigh[2], k);
-    m.indexSum[1] += n * j;
-    m.indexSum[2] += n * k;
-    p.inRow[cell] = 0.0;
-  }
-  p.touched.clear();
-}
-
-std::vector<CellMoments> mergeMoments(std::vector<PartialMoments>& partial, std::size_t cellCount)
-{
-  std::vector<CellMoments> all(cellCount);
-  for (const auto& p : partial)
-  {
-    for (std::size_t c = 0; c < p.moments.size(); ++c)
-    {
-      all[c].merge(p.moments[c]);
-    }
-  }
-  return all;
-}
-
 } // namespace
 
 template<typename T, typename Label>
@@ -163,89 +116,48 @@ std::vector<CellMoments> cellMoments(const Grid& g, const T* values, const Label
       p.inRow.assign(cellCount, 0.0);
       for (std::size_t r = rb; r < re; ++r)
       {
-        addRowMoments(
-          g, values, labels + r * static_cast<std::size_t>(g.dims[0]), r, indexOrigin, shift, p);
+        const std::size_t first = r * static_cast<std::size_t>(g.dims[0]);
+        if (g.uncounted)
+        {
+          addRow<T, Label, true>(values + first, labels + first, g.uncounted + first, g.dims[0],
+            indexOrigin[0], shift, p);
+        }
+        else
+        {
+          addRow<T, Label, false>(
+            values + first, labels + first, nullptr, g.dims[0], indexOrigin[0], shift, p);
+        }
+        // j and k (constant on a row) once per cell the row touched.
+        const double j = static_cast<double>(r % static_cast<std::size_t>(g.dims[1]) + indexOrigin[1]);
+        const double k = static_cast<double>(r / static_cast<std::size_t>(g.dims[1]) + indexOrigin[2]);
+        for (const std::size_t cell : p.touched)
+        {
+          CellMoments& m = p.moments[cell];
+          const double n = p.inRow[cell];
+          m.count += n;
+          m.indexLow[1] = std::min(m.indexLow[1], j);
+          m.indexHigh[1] = std::max(m.indexHigh[1], j);
+          m.indexLow[2] = std::min(m.indexLow[2], k);
+          m.indexHigh[2] = std::max(m.indexHigh[2], k);
+          m.indexSum[1] += n * j;
+          m.indexSum[2] += n * k;
+          p.inRow[cell] = 0.0;
+        }
+        p.touched.clear();
       }
     });
-  return mergeMoments(partial, cellCount);
-}
-
-template<typename T>
-std::vector<CellMoments> relabelCompactMeasuring(const Grid& g, const T* values, std::int32_t* bins,
-  const std::vector<std::int32_t>& cellOfBin, std::size_t cellCount,
-  const std::array<int, 3>& indexOrigin, double shift)
-{
-  const std::size_t nx = static_cast<std::size_t>(g.dims[0]);
-  const std::size_t rows = static_cast<std::size_t>(g.dims[1]) * static_cast<std::size_t>(g.dims[2]);
-  const std::size_t count = rows * nx;
-  auto* out = reinterpret_cast<std::int16_t*>(bins);
-  const std::int32_t* table = cellOfBin.data();
-  const unsigned workers = std::max(1u, workerCount());
-  std::vector<PartialMoments> partial(workers);
-  // Rows [0, upper) are task 0's: it writes each row's 16-bit cells (behind
-  // its reads, as relabelCompact's step 1); rounded up so that the upper
-  // rows' 16-bit slots, written in step 2, lie below byte 4 * upper * nx.
-  const std::size_t upper = workers > 1 ? (rows + 1) / 2 : rows;
-  parallelFor(0, workers,
-    [&](std::size_t wb, std::size_t we, unsigned)
-    {
-      std::vector<std::int32_t> cells(nx);
-      for (std::size_t w = wb; w < we; ++w)
-      {
-        PartialMoments& p = partial[w];
-        p.moments.resize(cellCount);
-        p.inRow.assign(cellCount, 0.0);
-        std::size_t rb = 0, re = upper;
-        if (w > 0)
-        {
-          const std::size_t share = (rows - upper + workers - 2) / (workers - 1);
-          rb = std::min(rows, upper + (w - 1) * share);
-          re = std::min(rows, rb + share);
-        }
-        for (std::size_t r = rb; r < re; ++r)
-        {
-          std::int32_t* row = bins + r * nx;
-          for (std::size_t i = 0; i < nx; ++i)
-          {
-            cells[i] = row[i] < 0 ? -1 : table[row[i]];
-          }
-          addRowMoments(g, values, cells.data(), r, indexOrigin, shift, p);
-          if (w == 0)
-          {
-            std::int16_t* compact = out + r * nx;
-            for (std::size_t i = 0; i < nx; ++i)
-            {
-              compact[i] = static_cast<std::int16_t>(cells[i]);
-            }
-          }
-          else
-          {
-            std::copy(cells.begin(), cells.end(), row);
-          }
-        }
-      }
-    },
-    workers);
-  // Step 2: the upper rows' 16-bit slots, bytes [2 upper nx, 2 count),
-  // all below byte 4 upper nx where their 32-bit values begin.
-  if (upper < rows)
+  std::vector<CellMoments> all(cellCount);
+  for (const auto& p : partial)
   {
-    parallelFor(upper * nx, count,
-      [&](std::size_t b, std::size_t e, unsigned)
-      {
-        for (std::size_t v = b; v < e; ++v)
-        {
-          out[v] = static_cast<std::int16_t>(bins[v]);
-        }
-      });
+    for (std::size_t c = 0; c < p.moments.size(); ++c)
+    {
+      all[c].merge(p.moments[c]);
+    }
   }
-  return mergeMoments(partial, cellCount);
+  return all;
 }
 
 #define GVE_INSTANTIATE(T)                                                                         \
-  template std::vector<CellMoments> relabelCompactMeasuring<T>(const Grid&, const T*,              \
-    std::int32_t*, const std::vector<std::int32_t>&, std::size_t, const std::array<int, 3>&,       \
-    double);                                                                                       \
   template std::vector<CellMoments> cellMoments<T, std::int16_t>(const Grid&, const T*,            \
     const std::int16_t*, std::size_t, const std::array<int, 3>&, double);                          \
   template std::vector<CellMoments> cellMoments<T, std::int32_t>(const Grid&, const T*,            \

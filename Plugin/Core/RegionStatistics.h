@@ -37,15 +37,6 @@ template<typename T, typename Label>
 std::vector<CellMoments> cellMoments(const Grid& g, const T* values, const Label* labels,
   std::size_t cellCount, const std::array<int, 3>& indexOrigin, double shift);
 
-/// cellMoments of the cells cellOfBin[bins[v]], measured while the bins are
-/// rewritten as 16-bit cells in the first half of their buffer (what
-/// relabelCompact does; every table entry -1 or 0..MaximumCompactLabel):
-/// the first update then reads every voxel's bin once for both.
-template<typename T>
-std::vector<CellMoments> relabelCompactMeasuring(const Grid& g, const T* values, std::int32_t* bins,
-  const std::vector<std::int32_t>& cellOfBin, std::size_t cellCount,
-  const std::array<int, 3>& indexOrigin, double shift);
-
 /// What a user reads about one region, 3D Slicer's Segment Statistics and
 /// more: voxel count, value min / max / mean / standard deviation
 /// (population, as numpy's std) / median, and index bounds and centroid.

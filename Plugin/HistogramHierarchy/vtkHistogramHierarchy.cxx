@@ -217,10 +217,10 @@ gve::Grid analysisGrid(vtkImageData* input, vtkInformation* inInfo,
   return grid;
 }
 
-/// The per-voxel bins (a malloc'ed int32 buffer) as the CellId array:
-/// relabelled into cells here, or, when every id fits 16 bits, already
-/// relabelled and compacted by MeasureCells and shrunk here to half, so the
-/// array costs 2 bytes a voxel and the peak never holds two copies.
+/// The per-voxel bins (a malloc'ed int32 buffer) relabelled into cells as
+/// the CellId array: shrunk in place to 16 bits when every id fits (in the
+/// relabelling pass), so the array costs 2 bytes a voxel and the peak never
+/// holds two copies.
 vtkSmartPointer<vtkDataArray> adoptCellIds(
   std::int32_t* cells, std::size_t voxels, const std::vector<std::int32_t>& cellOfBin, bool compact)
 {
@@ -231,7 +231,7 @@ vtkSmartPointer<vtkDataArray> adoptCellIds(
   }
   else
   {
-    // MeasureCells has written the 16-bit cells in the buffer's first half.
+    gve::relabelCompact(cells, voxels, cellOfBin);
     void* shrunk = std::realloc(cells, std::max<std::size_t>(1, voxels) * 2);
     auto* data = static_cast<short*>(shrunk ? shrunk : cells);
     auto a = vtkSmartPointer<vtkShortArray>::New();
@@ -982,26 +982,18 @@ bool vtkHistogramHierarchy::BuildCells(
     in.Analysis.segmentation.cellOfBin, in.Histogram.nx(), in.Histogram.ny());
   vtkLogEndScope("cells and hierarchy");
   this->UpdateProgress(0.9);
-  // 16-bit cell ids are written in the pass that measures the cells; wider
-  // ones are relabelled first and measured after.
-  const bool compact = in.Analysis.hierarchy.cellCount <= gve::MaximumCompactLabel + 1;
-  vtkLogStartScope(TRACE, "cell ids and statistics");
-  if (compact)
-  {
-    this->MeasureCells(input, grid, xArray, bins);
-  }
-  in.CellIds =
-    adoptCellIds(bins, grid.voxelCount(), in.Analysis.segmentation.cellOfBin, compact);
-  if (in.CellIds && !compact)
-  {
-    this->MeasureCells(input, grid, xArray, nullptr);
-  }
-  vtkLogEndScope("cell ids and statistics");
+  vtkLogStartScope(TRACE, "cell ids");
+  in.CellIds = adoptCellIds(bins, grid.voxelCount(), in.Analysis.segmentation.cellOfBin,
+    in.Analysis.hierarchy.cellCount <= gve::MaximumCompactLabel + 1);
+  vtkLogEndScope("cell ids");
   if (!in.CellIds)
   {
     vtkErrorMacro("Not enough memory for the cell ids.");
     return false;
   }
+  vtkLogStartScope(TRACE, "cell statistics");
+  this->MeasureCells(input, grid, xArray);
+  vtkLogEndScope("cell statistics");
   return true;
 }
 
@@ -1028,7 +1020,7 @@ void vtkHistogramHierarchy::ReportTally(const Arrays& arrays)
 /// counted voxels, then reduced over all ranks: regions merge their cells'
 /// at every update without another pass over the voxels.
 void vtkHistogramHierarchy::MeasureCells(
-  vtkImageData* input, const gve::Grid& grid, vtkDataArray* values, std::int32_t* compactBins)
+  vtkImageData* input, const gve::Grid& grid, vtkDataArray* values)
 {
   Internals& in = *this->Internal;
   StatisticsSource& st = in.Statistics;
@@ -1040,24 +1032,7 @@ void vtkHistogramHierarchy::MeasureCells(
   const std::array<int, 3> origin{ { extent[0], extent[2], extent[4] } };
   const bool empty = grid.voxelCount() == 0 || values->GetNumberOfTuples() == 0;
   st.moments.assign(cellCount, gve::CellMoments());
-  if (compactBins)
-  {
-    const auto& cellOfBin = in.Analysis.segmentation.cellOfBin;
-    if (empty)
-    {
-      gve::relabelCompact(compactBins, grid.voxelCount(), cellOfBin);
-    }
-    else
-    {
-      switch (values->GetDataType())
-      {
-        vtkTemplateMacro(st.moments = gve::relabelCompactMeasuring(grid,
-                           static_cast<const VTK_TT*>(values->GetVoidPointer(0)), compactBins,
-                           cellOfBin, cellCount, origin, st.shift));
-      }
-    }
-  }
-  else if (!empty)
+  if (!empty)
   {
     auto* shortCells = vtkShortArray::SafeDownCast(in.CellIds);
     auto* intCells = vtkIntArray::SafeDownCast(in.CellIds);

@@ -247,8 +247,7 @@ private:
   bool BuildCells(
     vtkImageData* input, const gve::Grid& grid, vtkDataArray* xArray, double sigma, std::int32_t* bins);
   void ReportTally(const Arrays& arrays);
-  void MeasureCells(
-    vtkImageData* input, const gve::Grid& grid, vtkDataArray* values, std::int32_t* compactBins);
+  void MeasureCells(vtkImageData* input, const gve::Grid& grid, vtkDataArray* values);
   bool WriteVolume(
     vtkImageData* input, vtkImageData* volume, vtkInformation* volumeInfo, bool analysed);
   std::vector<gve::RegionStatistics> CurrentStatistics(
