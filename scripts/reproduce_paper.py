@@ -291,7 +291,16 @@ if shots:
               "refine's noise tier (2 % of the region's voxels, against 0.05 % of the volume's) chains",
               "them up first, so its 2-cut is soft tissue against bone: F1 0.10 -> 0.80 in one",
               "operation, short of 0.9: at quarter resolution (64 x 64 x 93) the bone is one or two",
-              "voxels thick and many of its voxels share (value, gradient) with soft tissue's boundary.", ""]
+              "voxels thick and many of its voxels share (value, gradient) with soft tissue's boundary.", "",
+              'What limits it, measured on the RegionId output: 853 of the 8694 bone voxels lie outside',
+              'the soft tissue region R of the k-cut, so any part of R recalls at most 0.90 of the bone; the',
+              'refined bone group holds 9100 voxels at precision 0.79 and recall 0.82; its values start at',
+              "1716 where the truth starts at 2000, and R's value histogram falls smoothly from 1100 to 2500",
+              'with no valley a cut could find. Every sequence of up to three operations of `refine` (K 2-4)',
+              'and `components` on the best region stays at or below 0.80 (`components` lowers it to',
+              '0.47-0.62: at this resolution the bone is not one 6-connected piece). Only a cut at the',
+              "truth's own threshold inside R would pass 0.9 (F1 0.947), which is a hand-made transfer",
+              'function, not exploration.', ""]
 with open(os.path.join(root, "docs", "reproducing-the-paper.md"), "w") as f:
     f.write("\n".join(lines))
 print("\n".join(table))
