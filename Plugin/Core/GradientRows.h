@@ -51,26 +51,34 @@ bool measureRow(const T* values, const double* m2, int n, float* magnitudes, Val
   }
   x.include(static_cast<double>(lo));
   x.include(static_cast<double>(hi));
-  // A magnitude a float cannot carry (storedMagnitude's test, widened so
-  // it can run on the squares: 1e-59 > (1e-30)^2, 1e59 < (1e30)^2).
-  constexpr double small = 1e-59, large = 1e59;
+  // The stored magnitude is a single-precision square root of the float
+  // m^2: within 1.5 * 2^-24 of the exact magnitude, inside the rounding
+  // interval pass 2 allows (2^-22), as long as m^2 is a normal float.
+  // Rows with a square outside [1e-36, 1e36] (and not 0) take the double
+  // path instead (storedMagnitude's test, widened accordingly).
+  constexpr double small = 1e-36, large = 1e36;
   int k = 0;
   bool unrepresentable = false;
 #if defined(__SSE2__)
-  // Two lanes, two accumulators: min/max/sqrt exactly as the scalar code
-  // (minpd(a, b) is a < b ? a : b, std::min(lo, a) is a < lo ? a : lo).
+  // Four voxels at a time: min/max exactly as the scalar code (minpd(a, b)
+  // is a < b ? a : b, std::min(lo, a) is a < lo ? a : lo), then one sqrtps.
   __m128d lo2 = _mm_set1_pd(m2Low), hi2 = _mm_set1_pd(m2High);
   __m128d flagged = _mm_setzero_pd();
   const __m128d zero = _mm_setzero_pd(), smallest = _mm_set1_pd(small),
                 largest = _mm_set1_pd(large);
-  for (; k + 1 < n; k += 2)
+  const auto flag = [&](__m128d m)
   {
-    const __m128d m = _mm_loadu_pd(m2 + k);
-    lo2 = _mm_min_pd(m, lo2);
-    hi2 = _mm_max_pd(m, hi2);
-    _mm_storel_pi(reinterpret_cast<__m64*>(magnitudes + k), _mm_cvtpd_ps(_mm_sqrt_pd(m)));
-    flagged = _mm_or_pd(flagged, _mm_and_pd(_mm_cmpneq_pd(m, zero),
-                                   _mm_or_pd(_mm_cmplt_pd(m, smallest), _mm_cmpgt_pd(m, largest))));
+    return _mm_and_pd(
+      _mm_cmpneq_pd(m, zero), _mm_or_pd(_mm_cmplt_pd(m, smallest), _mm_cmpgt_pd(m, largest)));
+  };
+  for (; k + 3 < n; k += 4)
+  {
+    const __m128d a = _mm_loadu_pd(m2 + k), b = _mm_loadu_pd(m2 + k + 2);
+    lo2 = _mm_min_pd(a, _mm_min_pd(b, lo2));
+    hi2 = _mm_max_pd(a, _mm_max_pd(b, hi2));
+    flagged = _mm_or_pd(flagged, _mm_or_pd(flag(a), flag(b)));
+    const __m128 squares = _mm_movelh_ps(_mm_cvtpd_ps(a), _mm_cvtpd_ps(b));
+    _mm_storeu_ps(magnitudes + k, _mm_sqrt_ps(squares));
   }
   alignas(16) double lanes[2];
   _mm_store_pd(lanes, lo2);
@@ -83,7 +91,7 @@ bool measureRow(const T* values, const double* m2, int n, float* magnitudes, Val
   {
     m2Low = std::min(m2Low, m2[k]);
     m2High = std::max(m2High, m2[k]);
-    magnitudes[k] = static_cast<float>(std::sqrt(m2[k]));
+    magnitudes[k] = std::sqrt(static_cast<float>(m2[k]));
     unrepresentable |= m2[k] != 0.0 && (m2[k] < small || m2[k] > large);
   }
   return !unrepresentable;

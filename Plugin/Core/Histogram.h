@@ -113,11 +113,18 @@ public:
     const std::ptrdiff_t sy = Strides[1], sz = Strides[2];
     const double hx = 0.5 * InverseSpacing[0], hy = 0.5 * InverseSpacing[1],
                  hz = 0.5 * InverseSpacing[2];
+    // Integer differences first where they are exact (8- and 16-bit
+    // values): the same doubles as differences of doubles, with half the
+    // conversions.
+    using Difference = std::conditional_t<(sizeof(T) <= 2), int, double>;
     for (int i = 1; i < nx - 1; ++i)
     {
-      const double gx = (static_cast<double>(row[i + 1]) - static_cast<double>(row[i - 1])) * hx;
-      const double gy = (static_cast<double>(row[i + sy]) - static_cast<double>(row[i - sy])) * hy;
-      const double gz = (static_cast<double>(row[i + sz]) - static_cast<double>(row[i - sz])) * hz;
+      const double gx =
+        static_cast<double>(static_cast<Difference>(row[i + 1]) - static_cast<Difference>(row[i - 1])) * hx;
+      const double gy =
+        static_cast<double>(static_cast<Difference>(row[i + sy]) - static_cast<Difference>(row[i - sy])) * hy;
+      const double gz =
+        static_cast<double>(static_cast<Difference>(row[i + sz]) - static_cast<Difference>(row[i - sz])) * hz;
       out[i] = gx * gx + gy * gy + gz * gz;
     }
     ijk[0] = 0;
@@ -534,7 +541,9 @@ VoxelTally binWithGradient(const Grid& g, const T* values, const AxisBinning& xB
   const BinLookup xBin(xBinning), yBin(yBinning);
   const int nx = xBinning.bins;
   const double q = quantized.max > quantized.min ? 65535.0 / (quantized.max - quantized.min) : 0.0;
-  // A float f = fl(m) satisfies |f - m| <= 2^-24 m: [f(1-e), f(1+e)] holds m.
+  // A float f = fl(m) satisfies |f - m| <= 2^-24 m, and the vectorised
+  // rows' f = sqrtf(fl(m^2)) |f - m| <= 1.5 * 2^-24 m (GradientRows.h):
+  // either way [f(1-e), f(1+e)] holds m.
   constexpr double e = 1.0 / (1 << 22);
   std::vector<std::vector<double>> exactRows(workerCount());
   // Rows of 8- or 16-bit values without masked voxels take the vectorised
