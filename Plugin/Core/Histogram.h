@@ -558,7 +558,10 @@ VoxelTally binWithGradient(const Grid& g, const T* values, const AxisBinning& xB
       xTable = std::make_unique<detail::ValueBinTable<T>>(xBin);
     }
   }
-  const double qMin = quantized.min;
+  // A finite magnitude's 16-bit level (by value: the row loops below copy
+  // it into registers).
+  const auto levelOf = [qMin = quantized.min, q](double y)
+  { return static_cast<std::uint16_t>(std::min(std::max((y - qMin) * q, 0.0), 65535.0) + 0.5); };
   // One plain row of 8- or 16-bit values; returns the voxels it binned and
   // hands the ones it cannot decide to binVoxel (the documented rule).
   const auto fastRow = [&](auto quantize, const T* row, std::int32_t* out, std::uint16_t* qrow,
@@ -567,7 +570,7 @@ VoxelTally binWithGradient(const Grid& g, const T* values, const AxisBinning& xB
     // Locals, so the stores below cannot make the compiler reload them.
     const detail::FastMagnitudeBins y = fastY;
     const detail::ValueBinTable<T>& x = *xTable;
-    const double qm = qMin, qs = q;
+    const auto level = levelOf;
     const int n = g.dims[0];
     std::uint64_t binned = 0;
     // Neighbouring voxels often share a bin (air, a material's interior):
@@ -587,9 +590,7 @@ VoxelTally binWithGradient(const Grid& g, const T* values, const AxisBinning& xB
       }
       if constexpr (decltype(quantize)::value)
       {
-        // binVoxel's quantisation of a finite f, without its isfinite test.
-        const double tq = std::min(std::max((f - qm) * qs, 0.0), 65535.0);
-        qrow[i] = static_cast<std::uint16_t>(tq + 0.5);
+        qrow[i] = level(f); // f is finite here
       }
       const std::int32_t b = xb + nx * yb;
       if (b != runBin)
@@ -632,8 +633,7 @@ VoxelTally binWithGradient(const Grid& g, const T* values, const AxisBinning& xB
       std::uint16_t* qrow = quantized.values ? quantized.values + first : nullptr;
       const auto quantize = [&](int i, double y)
       {
-        const double tq = (y - quantized.min) * q;
-        qrow[i] = std::isfinite(tq) ? static_cast<std::uint16_t>(std::clamp(tq, 0.0, 65535.0) + 0.5) : 0;
+        qrow[i] = std::isfinite((y - quantized.min) * q) ? levelOf(y) : 0;
       };
       // The documented rule for voxel i of the row.
       const auto binVoxel = [&](int i)

@@ -38,16 +38,6 @@ void relabel(const std::int16_t* in, std::size_t count, const std::vector<std::i
   relabelAny(in, count, table, out);
 }
 
-void compactLabels(std::int32_t* labels, std::size_t count)
-{
-  auto* out = reinterpret_cast<std::int16_t*>(labels);
-  for (std::size_t v = 0; v < count; ++v)
-  {
-    const std::int32_t l = labels[v];
-    out[v] = static_cast<std::int16_t>(l < 0 ? -1 : l);
-  }
-}
-
 void relabelCompact(std::int32_t* labels, std::size_t count, const std::vector<std::int32_t>& table)
 {
   const std::int32_t* t = table.data();

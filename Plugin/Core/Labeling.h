@@ -24,22 +24,17 @@ void relabel(const std::int32_t* in, std::size_t count, const std::vector<std::i
 void relabel(const std::int16_t* in, std::size_t count, const std::vector<std::int32_t>& table,
   std::int16_t* out);
 
-/// Largest label compactLabels keeps.
+/// Largest label relabelCompact keeps.
 constexpr std::int32_t MaximumCompactLabel = 32767;
 
-/// Rewrites labels (each -1 or 0..MaximumCompactLabel) as 16-bit values in
-/// the first half of the same buffer, so the caller can shrink it to half:
-/// the per-voxel cell ids then cost 2 bytes instead of 4, and the peak
-/// never holds both. Serial, front to back (a value's 16-bit slot never
-/// overlaps a 32-bit value still to be read).
-void compactLabels(std::int32_t* labels, std::size_t count);
-
-/// relabelInPlace and compactLabels in one go (every table entry -1 or
-/// 0..MaximumCompactLabel): the 16-bit table[labels[v]] in the first half
-/// of the buffer. Parallel in two steps that never write a slot still to be
-/// read: one worker relabels and compacts the first half front to back
-/// while the others relabel the second half in place; then all compact the
-/// second half, whose 16-bit slots lie in the first half's spent bytes.
+/// relabelInPlace, then the result (every table entry -1 or
+/// 0..MaximumCompactLabel) as 16-bit values in the first half of the same
+/// buffer, so the caller can shrink it to half: the per-voxel cell ids then
+/// cost 2 bytes instead of 4, and the peak never holds both. Parallel in
+/// two steps that never write a slot still to be read: one worker relabels
+/// and compacts the first half front to back while the others relabel the
+/// second half in place; then all compact the second half, whose 16-bit
+/// slots lie in the first half's spent bytes.
 void relabelCompact(std::int32_t* labels, std::size_t count, const std::vector<std::int32_t>& table);
 
 /// Voxels per entry of labels (entries < 0 are not counted).

@@ -21,6 +21,23 @@ using namespace gve::testing;
 namespace
 {
 
+/// A Markdown table header: the leading columns (a format taking the
+/// structure total), then one column per phantom structure.
+void printStructureTableHeader(const char* leading, int leadingColumns, int total)
+{
+  std::printf(leading, total);
+  for (int s = 1; s <= Phantom::StructureCount; ++s)
+  {
+    std::printf(" %s |", Phantom::structureName(s));
+  }
+  std::printf("\n|");
+  for (int c = 0; c < leadingColumns + Phantom::StructureCount; ++c)
+  {
+    std::printf("---|");
+  }
+  std::printf("\n");
+}
+
 int evaluateLabelled(const std::string& volumePath, const std::string& labelPath)
 {
   const auto f = readVolumeFile(volumePath);
@@ -106,18 +123,9 @@ int main(int argc, char** argv)
   std::printf("%d of %d phantom structures are reachable by some union of histogram cells "
               "(F1 >= 0.9 away from borders).\n\n",
     reachable, static_cast<int>(phantoms.size()) * Phantom::StructureCount);
-  std::printf("| configuration | found (of %d) | within one split | total splits | total deletes |",
+  printStructureTableHeader(
+    "| configuration | found (of %d) | within one split | total splits | total deletes |", 5,
     static_cast<int>(phantoms.size()) * Phantom::StructureCount);
-  for (int s = 1; s <= Phantom::StructureCount; ++s)
-  {
-    std::printf(" %s |", Phantom::structureName(s));
-  }
-  std::printf("\n|---|---|---|---|---|");
-  for (int s = 1; s <= Phantom::StructureCount; ++s)
-  {
-    std::printf("---|");
-  }
-  std::printf("\n");
   for (const auto& config : standardConfigurations())
   {
     int found = 0, splits = 0, deletes = 0, withinOne = 0;
@@ -151,18 +159,8 @@ int main(int argc, char** argv)
   // Operations of any kind (split, components, refine): what a user can
   // reach with the whole grammar, not only the hierarchy.
   std::printf("\nWith every operation (split, components R 1-2, refine R 2-3; beam search, at most 3):\n\n");
-  std::printf("| configuration | found (of %d) | within one operation | total operations |",
-    static_cast<int>(phantoms.size()) * Phantom::StructureCount);
-  for (int s = 1; s <= Phantom::StructureCount; ++s)
-  {
-    std::printf(" %s |", Phantom::structureName(s));
-  }
-  std::printf("\n|---|---|---|---|");
-  for (int s = 1; s <= Phantom::StructureCount; ++s)
-  {
-    std::printf("---|");
-  }
-  std::printf("\n");
+  printStructureTableHeader("| configuration | found (of %d) | within one operation | total operations |",
+    4, static_cast<int>(phantoms.size()) * Phantom::StructureCount);
   const auto configs = standardConfigurations();
   for (const auto* config : { &configs[0], &configs[1] })
   {

@@ -311,7 +311,12 @@ TEST(Labeling, CompactLabelsKeepEveryValueInHalfTheBytes)
 {
   std::vector<std::int32_t> labels = { -1, 0, 5, 32767, -1, 12, 7 };
   const std::vector<std::int32_t> expected = labels;
-  compactLabels(labels.data(), labels.size());
+  std::vector<std::int32_t> identity(MaximumCompactLabel + 1);
+  for (std::size_t l = 0; l < identity.size(); ++l)
+  {
+    identity[l] = static_cast<std::int32_t>(l);
+  }
+  relabelCompact(labels.data(), labels.size(), identity);
   const auto* compact = reinterpret_cast<const std::int16_t*>(labels.data());
   for (std::size_t v = 0; v < expected.size(); ++v)
   {
