@@ -5,8 +5,8 @@ set(classes
 vtk_module_add_module(GraphVolumeExplorer::HistogramHierarchy
   FORCE_STATIC # built into the plugin library, as ParaView's examples do
   CLASSES ${classes}
-  SOURCES HistogramHierarchyPieces.cxx HistogramHierarchyTables.cxx HistogramHierarchyVoxelRegions.cxx
-  PRIVATE_HEADERS HistogramHierarchyArrays.h HistogramHierarchyPieces.h HistogramHierarchyTables.h
+  SOURCES HistogramHierarchyHalo.cxx HistogramHierarchyPieces.cxx HistogramHierarchyTables.cxx HistogramHierarchyVoxelRegions.cxx
+  PRIVATE_HEADERS HistogramHierarchyArrays.h HistogramHierarchyHalo.h HistogramHierarchyPieces.h HistogramHierarchyTables.h
     HistogramHierarchyVoxelRegions.h)
 vtk_module_link(GraphVolumeExplorer::HistogramHierarchy
   PRIVATE GraphVolumeExplorer::Core)

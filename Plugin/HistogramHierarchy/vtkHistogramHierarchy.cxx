@@ -5,6 +5,7 @@
 #include "Exploration.h"
 #include "Histogram.h"
 #include "HistogramHierarchyArrays.h"
+#include "HistogramHierarchyHalo.h"
 #include "HistogramHierarchyPieces.h"
 #include "HistogramHierarchyTables.h"
 #include "HistogramHierarchyVoxelRegions.h"
@@ -30,12 +31,12 @@
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkShortArray.h"
 #include "vtkSmartPointer.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkUnsignedCharArray.h"
-#include "vtkShortArray.h"
 #include "vtkUnsignedShortArray.h"
 
 #include <algorithm>
@@ -105,8 +106,8 @@ struct vtkHistogramHierarchy::Internals
   gve::Histogram2D Histogram;
   gve::Analysis Analysis;
   gve::VoxelTally Tally;
-  gve::ValueRange ScalarRange; ///< global, of the x axis
-  gve::ValueRange SecondRange; ///< global, of the y axis
+  gve::ValueRange ScalarRange;           ///< global, of the x axis
+  gve::ValueRange SecondRange;           ///< global, of the y axis
   std::vector<std::int32_t> NearestCell; ///< per bin (gve::nearestCellOfBins)
   /// Cell of every input voxel: a vtkShortArray (2 bytes a voxel) when the
   /// histogram has at most 32768 cells, else a vtkIntArray.
@@ -120,7 +121,14 @@ struct vtkHistogramHierarchy::Internals
   std::optional<std::vector<std::string>> ReportedOperations;
   gve::TransferSource Source;
   vtkTimeStamp SourceTime;
-  CropCache Crops; ///< under MPI: the output's cropped arrays
+  CropCache Crops; ///< the output's arrays cropped to a smaller update extent
+  /// Under MPI: the piece grown by its neighbours' planes (the analysis'
+  /// input), what it was grown from, its arrays (scalars, second) and the
+  /// labels cropped back to the piece.
+  vtkSmartPointer<vtkImageData> Grown;
+  InputKey GrownKey;
+  std::array<vtkDataArray*, 2> GrownArrays{ { nullptr, nullptr } };
+  CropCache GrownCrops;
   StatisticsSource Statistics; ///< per cell, reduced over ranks
   // Regions made of voxels (components, refine).
   gve::HeightOptions Heights; ///< what the analysis ran with
@@ -140,7 +148,8 @@ gve::ValueRange arrayRange(const gve::Grid& grid, vtkDataArray* array)
   gve::ValueRange r;
   switch (array->GetDataType())
   {
-    vtkTemplateMacro(r = gve::fieldRange(grid, static_cast<const VTK_TT*>(array->GetVoidPointer(0))));
+    vtkTemplateMacro(
+      r = gve::fieldRange(grid, static_cast<const VTK_TT*>(array->GetVoidPointer(0))));
   }
   return r;
 }
@@ -149,15 +158,16 @@ gve::ValueRange arrayRange(const gve::Grid& grid, vtkDataArray* array)
 /// ranks (y: the gradient magnitude, whose pass also stores each voxel's
 /// magnitude in bins for the binning pass; or the second array).
 void measureRanges(const gve::Grid& grid, vtkDataArray* xArray, vtkDataArray* yArray, bool gradient,
-  std::int32_t* bins, vtkMultiProcessController* controller, gve::ValueRange& xr, gve::ValueRange& yr)
+  std::int32_t* bins, vtkMultiProcessController* controller, gve::ValueRange& xr,
+  gve::ValueRange& yr)
 {
   if (gradient)
   {
     gve::GradientRanges r;
     switch (xArray->GetDataType())
     {
-      vtkTemplateMacro(
-        r = gve::measureGradient(grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0)), bins));
+      vtkTemplateMacro(r = gve::measureGradient(
+                         grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0)), bins));
     }
     xr = reduceRange(controller, r.x);
     yr = reduceRange(controller, r.y);
@@ -297,9 +307,8 @@ void vtkHistogramHierarchy::fillSummaries(
       static_cast<double>(ib[3]), static_cast<double>(ib[4]), static_cast<double>(ib[5]), box[0],
       box[1], box[2], box[3], box[4], box[5], centre[0], centre[1], centre[2],
       e.isVoxelRegion(r) ? static_cast<double>(e.voxelRegion(r).parent) : -1.0,
-      e.isVoxelRegion(r)
-        ? (e.voxelRegion(r).origin == gve::Operation::Kind::Refine ? 2.0 : 1.0)
-        : 0.0 };
+      e.isVoxelRegion(r) ? (e.voxelRegion(r).origin == gve::Operation::Kind::Refine ? 2.0 : 1.0)
+                         : 0.0 };
     for (double v : row)
     {
       in.RegionSummary->SetValue(k++, v);
@@ -469,7 +478,8 @@ int vtkHistogramHierarchy::RequestInformation(
   // to fill an extent they leave empty (it did, on every update).
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   const bool first = !controller || controller->GetLocalProcessId() == 0;
-  const int histogramExtent[6] = { 0, first ? nx - 1 : -1, 0, first ? ny - 1 : -1, 0, first ? 0 : -1 };
+  const int histogramExtent[6] = { 0, first ? nx - 1 : -1, 0, first ? ny - 1 : -1, 0,
+    first ? 0 : -1 };
   histogramInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), histogramExtent, 6);
   histogramInfo->Remove(vtkDataObject::ORIGIN());
   histogramInfo->Remove(vtkDataObject::SPACING());
@@ -492,12 +502,17 @@ int vtkHistogramHierarchy::RequestUpdateExtent(
   const int ghosts = port == VOLUME_PORT && outInfo->Has(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS())
                        ? outInfo->Get(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS())
                        : 0;
-  // One more ghost layer than asked for, so central differences at piece
-  // borders see the neighbouring piece's voxels. Piece requests (not an
-  // explicit extent) are what ParaView's parallel readers split themselves.
+  // Piece requests (not an explicit extent) are what ParaView's parallel
+  // readers split themselves. Central differences at piece borders need the
+  // neighbouring piece's voxels: under MPI the ranks exchange that plane
+  // (growPiece); a piece asked for in one process (streaming) gets it as
+  // one more ghost layer than asked for.
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const bool distributed = controller && controller->GetNumberOfProcesses() > 1;
   inInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), piece);
   inInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), pieces);
-  inInfo->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), pieces > 1 ? ghosts + 1 : 0);
+  inInfo->Set(
+    SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), pieces > 1 ? (distributed ? ghosts : ghosts + 1) : 0);
   return 1;
 }
 
@@ -615,8 +630,7 @@ bool vtkHistogramHierarchy::SelectArrays(vtkImageData* input, Arrays& arrays)
     }
     (idx == 0 ? arrays.Scalars : arrays.Second) = array;
   }
-  arrays.ScalarsName =
-    arrays.Scalars && arrays.Scalars->GetName() ? arrays.Scalars->GetName() : "";
+  arrays.ScalarsName = arrays.Scalars && arrays.Scalars->GetName() ? arrays.Scalars->GetName() : "";
   if (!arrays.EmptyPiece)
   {
     this->SetScalarsUsed(arrays.ScalarsName.c_str());
@@ -645,10 +659,10 @@ int vtkHistogramHierarchy::RequestData(
   // Ranks share the machine's cores: mpiexec -n 2 on two cores must not
   // run four threads. (Assumes the ranks share one machine; on a cluster
   // node with fewer ranks than cores this leaves cores idle.)
-  gve::setWorkerLimit(distributed ? std::max(1u, gve::systemWorkerCount() /
-                                                    static_cast<unsigned>(
-                                                      controller->GetNumberOfProcesses()))
-                                  : 0u);
+  gve::setWorkerLimit(distributed
+                        ? std::max(1u, gve::systemWorkerCount() /
+                                         static_cast<unsigned>(controller->GetNumberOfProcesses()))
+                        : 0u);
 
   Arrays arrays;
   if (!distributed && input->GetNumberOfPoints() == 0)
@@ -670,6 +684,16 @@ int vtkHistogramHierarchy::RequestData(
   const InputKey key = InputKey::Of(input, arrays.Scalars, arrays.Second);
   const bool stale =
     !in.HasAnalysis || in.AnalysisChanged > in.AnalysisComputed || !(key == in.Key);
+  // Under MPI the analysis reads the piece grown by the planes of its
+  // neighbours (exchanged here, not asked of the reader: see growPiece).
+  vtkImageData* source =
+    distributed ? this->GrowPiece(inputVector, input, !(key == in.GrownKey), arrays) : input;
+  if (!source)
+  {
+    in.HasAnalysis = false;
+    return 0;
+  }
+  in.GrownKey = key;
   if (stale)
   {
     // The previous labels are about to be replaced: let them go first, so a
@@ -678,7 +702,7 @@ int vtkHistogramHierarchy::RequestData(
     // Stage timings: pvpython/pvbatch --verbosity=9 (TRACE; or
     // vtkLogger.SetStderrVerbosity) prints each scope's duration.
     vtkLogScopeF(TRACE, "HistogramHierarchy: analysis");
-    if (!this->Analyze(inputVector, input, arrays))
+    if (!this->Analyze(inputVector, source, arrays))
     {
       return 0;
     }
@@ -686,12 +710,12 @@ int vtkHistogramHierarchy::RequestData(
   }
 
   vtkLogStartScope(TRACE, "HistogramHierarchy: explore");
-  this->Explore(rank, input, arrays);
+  this->Explore(rank, source, arrays);
   vtkLogEndScope("HistogramHierarchy: explore");
   this->UpdateProgress(0.92);
   vtkLogStartScope(TRACE, "HistogramHierarchy: write volume");
-  const bool written =
-    this->WriteVolume(input, volume, outputVector->GetInformationObject(VOLUME_PORT), stale);
+  const bool written = this->WriteVolume(
+    input, source, volume, outputVector->GetInformationObject(VOLUME_PORT), stale);
   vtkLogEndScope("HistogramHierarchy: write volume");
   if (!written)
   {
@@ -699,20 +723,28 @@ int vtkHistogramHierarchy::RequestData(
     return 0;
   }
   vtkDataArray* shownScalars = arrays.Scalars && !arrays.ScalarsName.empty()
-    ? volume->GetPointData()->GetArray(arrays.ScalarsName.c_str())
-    : nullptr;
+                                 ? volume->GetPointData()->GetArray(arrays.ScalarsName.c_str())
+                                 : nullptr;
   if (distributed && shownScalars && in.Tally.binned > 0)
   {
     // Each rank's renderer maps the scalars over the array's range; give
     // every rank the global one, so all ranks use the same transfer function
-    // (on the output's array: under MPI it is a cropped copy of the input's).
+    // (on an array object of the output's own, sharing the input's values:
+    // the reader's array keeps its own range).
+    if (shownScalars == input->GetPointData()->GetArray(arrays.ScalarsName.c_str()))
+    {
+      auto own = vtkSmartPointer<vtkDataArray>::Take(shownScalars->NewInstance());
+      own->ShallowCopy(shownScalars);
+      volume->GetPointData()->AddArray(own); // replaces it, in the same slot
+      shownScalars = own;
+    }
     const std::array<double, 2> xr{ { in.ScalarRange.min, in.ScalarRange.max } };
     std::vector<std::array<double, 2>> components(
       static_cast<std::size_t>(shownScalars->GetNumberOfComponents()), xr);
     seedRanges(shownScalars, components, xr);
   }
   vtkLogStartScope(TRACE, "HistogramHierarchy: tables");
-  const auto statistics = this->CurrentStatistics(input, volume, arrays);
+  const auto statistics = this->CurrentStatistics(source, volume, arrays);
   this->UpdateTransferSource(statistics);
   fillSummaries(in, *in.Explored, statistics);
 
@@ -725,9 +757,10 @@ int vtkHistogramHierarchy::RequestData(
   {
     const int outputBins[2] = { gve::clampBins(this->NumberOfBins[0]),
       gve::clampBins(this->NumberOfBins[1]) };
-    fillHistogram(histogram, outputBins, in.Histogram, in.Analysis, *in.Explored, in.Source.binRgba);
-    fillRegions(regions, in.Histogram, in.Analysis, *in.Explored, in.Tally,
-      in.Statistics.geometry, statistics);
+    fillHistogram(
+      histogram, outputBins, in.Histogram, in.Analysis, *in.Explored, in.Source.binRgba);
+    fillRegions(regions, in.Histogram, in.Analysis, *in.Explored, in.Tally, in.Statistics.geometry,
+      statistics);
     fillHierarchy(joins, in.Analysis);
   }
   regions->GetFieldData()->AddArray(in.Errors);
@@ -752,8 +785,8 @@ void vtkHistogramHierarchy::ReleaseLabels()
   {
     in.Explored->setVoxelAccess(nullptr);
   }
-  for (vtkDataArray* old : { static_cast<vtkDataArray*>(in.CellIds.Get()),
-         static_cast<vtkDataArray*>(in.Gradient.Get()) })
+  for (vtkDataArray* old :
+    { static_cast<vtkDataArray*>(in.CellIds.Get()), static_cast<vtkDataArray*>(in.Gradient.Get()) })
   {
     if (old)
     {
@@ -806,7 +839,43 @@ double vtkHistogramHierarchy::CheckedAnalysisProperties(const Arrays& arrays)
     sigma = 0.0;
   }
   return sigma;
+}
 
+//------------------------------------------------------------------------------
+/// Under MPI: the piece the analysis reads, grown by its neighbours'
+/// planes, exchanged again only when the input changed (on any rank: the
+/// exchange is collective, so the ranks decide together); arrays then
+/// point into it. nullptr (reported) when the ranks' arrays disagree.
+vtkImageData* vtkHistogramHierarchy::GrowPiece(
+  vtkInformationVector** inputVector, vtkImageData* input, bool inputChanged, Arrays& arrays)
+{
+  Internals& in = *this->Internal;
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const int changedHere = !in.Grown || inputChanged;
+  int changed = changedHere;
+  controller->AllReduce(&changedHere, &changed, 1, vtkCommunicator::MAX_OP);
+  if (changed)
+  {
+    vtkLogScopeF(TRACE, "HistogramHierarchy: piece borders");
+    in.Grown = nullptr; // the previous copy goes before the new one is made
+    in.GrownCrops.Entries.clear();
+    int whole[6];
+    inputVector[0]->GetInformationObject(0)->Get(
+      vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+    std::vector<vtkDataArray*> grown;
+    std::string error;
+    in.Grown = growPiece(input, whole,
+      { arrays.Scalars, arrays.Second, input->GetPointGhostArray() }, controller, grown, error);
+    if (!in.Grown)
+    {
+      vtkErrorMacro("Cannot exchange the voxels at the MPI piece borders: " << error << ".");
+      return nullptr;
+    }
+    in.GrownArrays = { { grown[0], grown[1] } };
+  }
+  arrays.Scalars = in.GrownArrays[0];
+  arrays.Second = in.GrownArrays[1];
+  return in.Grown;
 }
 
 //------------------------------------------------------------------------------
@@ -827,7 +896,8 @@ bool vtkHistogramHierarchy::Analyze(
     arrays.EmptyPiece, uncounted, hidden);
   vtkLogEndScope("voxel masks");
 
-  vtkSmartPointer<vtkDataArray> x = scalars ? singleComponent(scalars, this->ScalarsComponent) : nullptr;
+  vtkSmartPointer<vtkDataArray> x =
+    scalars ? singleComponent(scalars, this->ScalarsComponent) : nullptr;
   vtkSmartPointer<vtkDataArray> y = arrays.Second ? singleComponent(arrays.Second, 0) : nullptr;
   // Without data on this rank, the reductions still need a type.
   vtkNew<vtkDoubleArray> none;
@@ -893,8 +963,8 @@ bool vtkHistogramHierarchy::Analyze(
 /// pass (with the gradient: the stored magnitudes become the 2D bins and the
 /// quantised GradientMagnitude array), the counts reduced over all ranks.
 bool vtkHistogramHierarchy::BinVoxels(const gve::Grid& grid, vtkDataArray* xArray,
-  vtkDataArray* yArray, const gve::ValueRange& xr, const gve::ValueRange& yr,
-  const bool integer[2], bool emptyPiece, std::int32_t* bins)
+  vtkDataArray* yArray, const gve::ValueRange& xr, const gve::ValueRange& yr, const bool integer[2],
+  bool emptyPiece, std::int32_t* bins)
 {
   Internals& in = *this->Internal;
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
@@ -918,8 +988,8 @@ bool vtkHistogramHierarchy::BinVoxels(const gve::Grid& grid, vtkDataArray* xArra
   {
     // The y axis of the region transfer function: the same gradient as the
     // histogram's, stored in the same pass, 16 bits over the global range.
-    in.Gradient =
-      newLargeArray<vtkUnsignedShortArray>(GradientArrayName, 1, static_cast<vtkIdType>(voxelCount));
+    in.Gradient = newLargeArray<vtkUnsignedShortArray>(
+      GradientArrayName, 1, static_cast<vtkIdType>(voxelCount));
     if (!in.Gradient)
     {
       vtkErrorMacro("Not enough memory for the gradient magnitude of " << voxelCount << " voxels.");
@@ -931,9 +1001,9 @@ bool vtkHistogramHierarchy::BinVoxels(const gve::Grid& grid, vtkDataArray* xArra
       yr.min + (yr.max - yr.min) * gve::GradientRangeStretch };
     switch (xArray->GetDataType())
     {
-      vtkTemplateMacro(tally = gve::binWithGradient(grid,
-                         static_cast<const VTK_TT*>(xArray->GetVoidPointer(0)), h.x, h.y, bins,
-                         h.counts, quantized));
+      vtkTemplateMacro(
+        tally = gve::binWithGradient(grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0)),
+          h.x, h.y, bins, h.counts, quantized));
     }
   }
   else
@@ -964,8 +1034,8 @@ bool vtkHistogramHierarchy::BinVoxels(const gve::Grid& grid, vtkDataArray* xArra
 /// Stage 3 of Analyze: cells and hierarchy from the histogram, then the
 /// bins buffer (ownership taken) relabelled into the CellId array, and the
 /// cells' statistics.
-bool vtkHistogramHierarchy::BuildCells(
-  vtkImageData* input, const gve::Grid& grid, vtkDataArray* xArray, double sigma, std::int32_t* bins)
+bool vtkHistogramHierarchy::BuildCells(vtkImageData* input, const gve::Grid& grid,
+  vtkDataArray* xArray, double sigma, std::int32_t* bins)
 {
   Internals& in = *this->Internal;
   gve::HeightOptions heightOptions;
@@ -1003,15 +1073,15 @@ void vtkHistogramHierarchy::ReportTally(const Arrays& arrays)
   const gve::VoxelTally& tally = this->Internal->Tally;
   if (tally.nonFinite > 0)
   {
-    vtkWarningMacro(<< tally.nonFinite
-                    << " voxels were left out of the histogram: their value"
+    vtkWarningMacro(<< tally.nonFinite << " voxels were left out of the histogram: their value"
                     << (this->SecondAxis == GRADIENT_MAGNITUDE ? " or gradient magnitude" : "")
                     << " is NaN or infinite (a gradient overflows next to values near the "
                        "largest double).");
   }
   if (tally.binned == 0)
   {
-    vtkWarningMacro("No voxel of '" << arrays.ScalarsName << "' has a finite value: there are no regions.");
+    vtkWarningMacro(
+      "No voxel of '" << arrays.ScalarsName << "' has a finite value: there are no regions.");
   }
 }
 
@@ -1040,9 +1110,10 @@ void vtkHistogramHierarchy::MeasureCells(
     {
       vtkTemplateMacro(
         const auto* v = static_cast<const VTK_TT*>(values->GetVoidPointer(0));
-        st.moments = shortCells
-          ? gve::cellMoments(grid, v, shortCells->GetPointer(0), cellCount, origin, st.shift)
-          : gve::cellMoments(grid, v, intCells->GetPointer(0), cellCount, origin, st.shift));
+        st.moments =
+          shortCells
+            ? gve::cellMoments(grid, v, shortCells->GetPointer(0), cellCount, origin, st.shift)
+            : gve::cellMoments(grid, v, intCells->GetPointer(0), cellCount, origin, st.shift));
     }
   }
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
@@ -1065,12 +1136,13 @@ gve::WeightOptions vtkHistogramHierarchy::HierarchyWeightOptions()
   w.useHeight = this->UseHeightFactor;
   w.useArea = this->UseAreaFactor;
   w.useDistance = this->UseDistanceFactor;
-  w.saddle =
-    this->RepresentativeSaddle == LOWEST_SADDLE ? gve::SaddleRule::Lowest : gve::SaddleRule::Highest;
+  w.saddle = this->RepresentativeSaddle == LOWEST_SADDLE ? gve::SaddleRule::Lowest
+                                                         : gve::SaddleRule::Highest;
   if (this->RepresentativeSaddle != LOWEST_SADDLE && this->RepresentativeSaddle != HIGHEST_SADDLE)
   {
-    vtkWarningMacro("Representative Saddle " << this->RepresentativeSaddle
-                                             << " is neither 0 (Lowest) nor 1 (Highest); using Highest.");
+    vtkWarningMacro("Representative Saddle "
+                    << this->RepresentativeSaddle
+                    << " is neither 0 (Lowest) nor 1 (Highest); using Highest.");
   }
   w.noiseFraction = this->NoiseFraction;
   if (!(w.noiseFraction >= 0.0 && w.noiseFraction <= 0.5))
@@ -1138,8 +1210,8 @@ void vtkHistogramHierarchy::PrepareVoxelAccess(vtkImageData* input, const Arrays
   {
     // Pieces would have to merge their components across ranks.
     unavailable = "which are split over " + std::to_string(ranks) +
-      " MPI ranks here; components and refine run in serial (pvpython, pvbatch without "
-      "mpiexec, or a pvserver with one rank) for now";
+                  " MPI ranks here; components and refine run in serial (pvpython, pvbatch without "
+                  "mpiexec, or a pvserver with one rank) for now";
   }
   else if (this->SecondAxis != GRADIENT_MAGNITUDE)
   {
@@ -1147,7 +1219,7 @@ void vtkHistogramHierarchy::PrepareVoxelAccess(vtkImageData* input, const Arrays
                   "regions apart through the filter's own GradientMagnitude array)";
   }
   else if (vtkShortArray::SafeDownCast(in.CellIds) &&
-    in.Analysis.hierarchy.cellCount + gve::MaxVoxelRegions > gve::MaximumCompactLabel + 1)
+           in.Analysis.hierarchy.cellCount + gve::MaxVoxelRegions > gve::MaximumCompactLabel + 1)
   {
     unavailable = "and this histogram has too many cells to give them 16-bit region ids";
   }
@@ -1161,8 +1233,8 @@ void vtkHistogramHierarchy::PrepareVoxelAccess(vtkImageData* input, const Arrays
     // The bands stay in the gradient from update to update; a refine that
     // is not cached needs the true values back first.
     auto sample = in.Access.sample;
-    in.Access.sample = [&in, sample](
-                         const gve::VoxelIndices& voxels, gve::VoxelSamples& x, gve::VoxelSamples& y)
+    in.Access.sample =
+      [&in, sample](const gve::VoxelIndices& voxels, gve::VoxelSamples& x, gve::VoxelSamples& y)
     {
       in.Bands.restore(in.Gradient);
       sample(voxels, x, y);
@@ -1172,7 +1244,7 @@ void vtkHistogramHierarchy::PrepareVoxelAccess(vtkImageData* input, const Arrays
   r.binsX = gve::clampBins(this->NumberOfBins[0]);
   r.binsY = gve::clampBins(this->NumberOfBins[1]);
   r.integerX = arrays.Scalars && isIntegerType(arrays.Scalars->GetDataType()) &&
-    arrays.Scalars->GetNumberOfComponents() == 1;
+               arrays.Scalars->GetNumberOfComponents() == 1;
   // The rules the analysis ran with: a region's own histogram is read the
   // same way as the whole one.
   r.heights = in.Heights;
@@ -1182,8 +1254,8 @@ void vtkHistogramHierarchy::PrepareVoxelAccess(vtkImageData* input, const Arrays
 //------------------------------------------------------------------------------
 /// Port 0: the input with RegionId, CellId, the gradient magnitude and
 /// (optionally) RegionColor, cropped to the requested piece.
-bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* volume,
-  vtkInformation* volumeInfo, bool analysed)
+bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* source,
+  vtkImageData* volume, vtkInformation* volumeInfo, bool analysed)
 {
   Internals& in = *this->Internal;
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
@@ -1194,17 +1266,18 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* volum
   auto* wideCells = vtkIntArray::SafeDownCast(in.CellIds);
   const std::size_t cellCount = static_cast<std::size_t>(in.Analysis.hierarchy.cellCount);
   const auto rgbaOfCell = this->CellColors();
-  vtkUnsignedCharArray* rgba = this->OutputRegionColors
-    ? in.RegionColorArrays.next("RegionColor", 4, static_cast<vtkIdType>(voxels))
-    : nullptr;
+  vtkUnsignedCharArray* rgba = this->OutputRegionColors ? in.RegionColorArrays.next("RegionColor",
+                                                            4, static_cast<vtkIdType>(voxels))
+                                                        : nullptr;
   if (!rgba)
   {
     in.RegionColorArrays.release(); // 4 bytes a voxel back when flat rendering ends
   }
-  vtkDataArray* regionIds = compactCells
-    ? static_cast<vtkDataArray*>(
-        in.CompactRegionIdArrays.next("RegionId", 1, static_cast<vtkIdType>(voxels)))
-    : static_cast<vtkDataArray*>(in.RegionIdArrays.next("RegionId", 1, static_cast<vtkIdType>(voxels)));
+  vtkDataArray* regionIds =
+    compactCells ? static_cast<vtkDataArray*>(
+                     in.CompactRegionIdArrays.next("RegionId", 1, static_cast<vtkIdType>(voxels)))
+                 : static_cast<vtkDataArray*>(
+                     in.RegionIdArrays.next("RegionId", 1, static_cast<vtkIdType>(voxels)));
   if (!regionIds || (this->OutputRegionColors && !rgba))
   {
     vtkErrorMacro("Not enough memory for the region labels of " << voxels << " voxels.");
@@ -1218,7 +1291,8 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* volum
   }
   else
   {
-    gve::relabel(wideCells->GetPointer(0), voxels, table, vtkIntArray::SafeDownCast(regionIds)->GetPointer(0));
+    gve::relabel(
+      wideCells->GetPointer(0), voxels, table, vtkIntArray::SafeDownCast(regionIds)->GetPointer(0));
   }
   // The output arrays' ranges, from the cells that hold voxels anywhere
   // (last entry: -1, for voxels without a cell): a superset of this piece's,
@@ -1230,7 +1304,7 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* volum
   }
   const gve::VoxelTally& tally = in.Tally;
   present[cellCount] = tally.excluded + tally.nonFinite + tally.outOfRange > 0 ||
-    (controller && controller->GetNumberOfProcesses() > 1);
+                       (controller && controller->GetNumberOfProcesses() > 1);
   if (rgba)
   {
     auto* out = reinterpret_cast<std::array<unsigned char, 4>*>(rgba->GetPointer(0));
@@ -1296,10 +1370,12 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* volum
         for (int k = 0; k < 4; ++k)
         {
           const double c = rgbaOfVoxelRegion[i][k];
-          channelRanges[k] = { { std::min(channelRanges[k][0], c), std::max(channelRanges[k][1], c) } };
+          channelRanges[k] = { { std::min(channelRanges[k][0], c),
+            std::max(channelRanges[k][1], c) } };
           n2 += c * c;
         }
-        normRange = { { std::min(normRange[0], std::sqrt(n2)), std::max(normRange[1], std::sqrt(n2)) } };
+        normRange = { { std::min(normRange[0], std::sqrt(n2)),
+          std::max(normRange[1], std::sqrt(n2)) } };
       }
       seedRanges(rgba, channelRanges, normRange);
     }
@@ -1325,16 +1401,29 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* volum
     }
   }
 
-  volume->ShallowCopy(input);
-  volume->GetPointData()->AddArray(regionIds);
-  volume->GetPointData()->AddArray(in.CellIds);
+  // The input's arrays pass through; the labels cover the analysed grid,
+  // under MPI the piece grown by its neighbours' planes, cropped back to
+  // the piece (copies kept while their arrays do not change).
+  vtkNew<vtkImageData> labels;
+  labels->SetExtent(source->GetExtent());
+  labels->GetPointData()->AddArray(regionIds);
+  labels->GetPointData()->AddArray(in.CellIds);
   if (in.Gradient)
   {
-    volume->GetPointData()->AddArray(in.Gradient);
+    labels->GetPointData()->AddArray(in.Gradient);
   }
   if (rgba)
   {
-    volume->GetPointData()->AddArray(rgba);
+    labels->GetPointData()->AddArray(rgba);
+  }
+  if (source != input && labels->GetNumberOfPoints() > 0)
+  {
+    cropImage(labels, input->GetExtent(), in.GrownCrops);
+  }
+  volume->ShallowCopy(input);
+  for (int a = 0; a < labels->GetPointData()->GetNumberOfArrays(); ++a)
+  {
+    volume->GetPointData()->AddArray(labels->GetPointData()->GetArray(a));
   }
   if (volumeInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
   {
@@ -1444,7 +1533,8 @@ std::vector<gve::RegionStatistics> vtkHistogramHierarchy::CurrentStatistics(
 //------------------------------------------------------------------------------
 /// The colour of every bin for the region transfer function: empty bins
 /// take their nearest cell's region, deleted regions are transparent.
-void vtkHistogramHierarchy::UpdateTransferSource(const std::vector<gve::RegionStatistics>& statistics)
+void vtkHistogramHierarchy::UpdateTransferSource(
+  const std::vector<gve::RegionStatistics>& statistics)
 {
   Internals& in = *this->Internal;
   gve::TransferSource& s = in.Source;
@@ -1458,7 +1548,8 @@ void vtkHistogramHierarchy::UpdateTransferSource(const std::vector<gve::RegionSt
   {
     // The gradient's 16 bits span the stretched range (real gradients
     // below RealGradientTop, bands above).
-    s.yData[1] = in.SecondRange.min + (in.SecondRange.max - in.SecondRange.min) * gve::GradientRangeStretch;
+    s.yData[1] =
+      in.SecondRange.min + (in.SecondRange.max - in.SecondRange.min) * gve::GradientRangeStretch;
     const auto regions = in.Explored->regions();
     for (std::size_t i = 0; i < regions.size() && i < statistics.size(); ++i)
     {

@@ -16,19 +16,20 @@
  * Changing NumberOfRegions, Operations or anything else that only affects
  * the exploration reuses the cached histogram, cells and hierarchy and only
  * relabels the voxels. Under MPI, ranges and histograms are reduced over
- * all ranks, so each rank builds the same hierarchy; one ghost layer keeps
- * gradients at piece borders equal to the serial ones.
+ * all ranks, so each rank builds the same hierarchy; the ranks exchange the
+ * voxel planes at their piece borders, so the gradients there equal the
+ * serial ones.
  */
 #pragma once
 
 #include "vtkHistogramHierarchyModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
 
-#include <array>  // for std::array
+#include <array>   // for std::array
 #include <cstdint> // for std::int32_t
-#include <memory> // for std::unique_ptr
-#include <string> // for std::string
-#include <vector> // for std::vector
+#include <memory>  // for std::unique_ptr
+#include <string>  // for std::string
+#include <vector>  // for std::vector
 
 namespace gve
 {
@@ -236,6 +237,8 @@ private:
 
   /// The stages of RequestData, in order.
   bool SelectArrays(vtkImageData* input, Arrays& arrays);
+  vtkImageData* GrowPiece(
+    vtkInformationVector** inputVector, vtkImageData* input, bool inputChanged, Arrays& arrays);
   bool Analyze(vtkInformationVector** inputVector, vtkImageData* input, const Arrays& arrays);
   double CheckedAnalysisProperties(const Arrays& arrays);
   void ReleaseLabels();
@@ -244,12 +247,12 @@ private:
   bool BinVoxels(const gve::Grid& grid, vtkDataArray* xArray, vtkDataArray* yArray,
     const gve::ValueRange& xr, const gve::ValueRange& yr, const bool integer[2], bool emptyPiece,
     std::int32_t* bins);
-  bool BuildCells(
-    vtkImageData* input, const gve::Grid& grid, vtkDataArray* xArray, double sigma, std::int32_t* bins);
+  bool BuildCells(vtkImageData* input, const gve::Grid& grid, vtkDataArray* xArray, double sigma,
+    std::int32_t* bins);
   void ReportTally(const Arrays& arrays);
   void MeasureCells(vtkImageData* input, const gve::Grid& grid, vtkDataArray* values);
-  bool WriteVolume(
-    vtkImageData* input, vtkImageData* volume, vtkInformation* volumeInfo, bool analysed);
+  bool WriteVolume(vtkImageData* input, vtkImageData* source, vtkImageData* volume,
+    vtkInformation* volumeInfo, bool analysed);
   std::vector<gve::RegionStatistics> CurrentStatistics(
     vtkImageData* input, vtkImageData* volume, const Arrays& arrays);
   void UpdateTransferSource(const std::vector<gve::RegionStatistics>& statistics);

@@ -6,8 +6,8 @@
 Without volumes, the reference run writes the Debian Cranium CT and a
 generated phantom into DIR as NRRD + raw (what ParaView reads in pieces)
 and both runs use those. The NRRD reader hands each rank its own piece
-(with the ghost layer the filter asks for); the reference comes from a
-separate serial process."""
+(without ghost layers: the ranks exchange the planes at their borders);
+the reference comes from a separate serial process."""
 import os
 import sys
 
