@@ -62,8 +62,13 @@ gve_add_python_test(ParallelReference
 gve_add_python_test(Parallel
   COMMAND ${GVE_MPIEXEC} -n 2 ${GVE_PVBATCH} --force-offscreen-rendering
           ${CMAKE_CURRENT_SOURCE_DIR}/TestParallel.py compare ${gve_parallel_dir})
+# Four ranks (two ranks a core here): pieces split along two axes, so the
+# planes the ranks exchange meet at edges shared by up to four pieces.
+gve_add_python_test(Parallel4
+  COMMAND ${GVE_MPIEXEC} -n 4 ${GVE_PVBATCH} --force-offscreen-rendering
+          ${CMAKE_CURRENT_SOURCE_DIR}/TestParallel.py compare ${gve_parallel_dir})
 set_tests_properties(pv.ParallelReference PROPERTIES FIXTURES_SETUP gve_parallel)
-set_tests_properties(pv.Parallel PROPERTIES FIXTURES_REQUIRED gve_parallel)
+set_tests_properties(pv.Parallel pv.Parallel4 PROPERTIES FIXTURES_REQUIRED gve_parallel)
 
 if (GVE_DATA_DIR AND EXISTS "${GVE_DATA_DIR}/engine_ct.nhdr")
   # Extra: the shared engine and head CTs, serial against MPI.
