@@ -114,15 +114,49 @@ public:
     }
   }
 
-  std::int32_t operator()(T v) const
+  std::int32_t operator()(T v) const { return Bins[index(v)]; }
+
+  /// The table and its index, for loops that keep the pointer in a register.
+  const std::int32_t* table() const { return Bins.data(); }
+  static std::size_t index(T v)
   {
-    return Bins[static_cast<std::size_t>(
-      static_cast<long long>(v) - static_cast<long long>(std::numeric_limits<T>::lowest()))];
+    return static_cast<std::size_t>(
+      static_cast<long long>(v) - static_cast<long long>(std::numeric_limits<T>::lowest()));
   }
 
 private:
   std::vector<std::int32_t> Bins;
 };
+
+/// The 16-bit gradient level of each float of a row, exactly as
+/// static_cast<uint16_t>(min(max((f - qMin) * q, 0), 65535) + 0.5) in
+/// double, two at a time (the same IEEE operations; only NaN, which the
+/// caller rewrites, can come out differently).
+inline void levelsOfRow(const float* f, int n, double qMin, double q, std::uint16_t* levels)
+{
+  int i = 0;
+#if defined(__SSE2__)
+  const __m128d lo = _mm_set1_pd(qMin), scale = _mm_set1_pd(q), zero = _mm_setzero_pd();
+  const __m128d top = _mm_set1_pd(65535.0), half = _mm_set1_pd(0.5);
+  for (; i + 2 <= n; i += 2)
+  {
+    const __m128d y =
+      _mm_cvtps_pd(_mm_castpd_ps(_mm_load_sd(reinterpret_cast<const double*>(f + i))));
+    const __m128d d =
+      _mm_add_pd(_mm_min_pd(_mm_max_pd(_mm_mul_pd(_mm_sub_pd(y, lo), scale), zero), top), half);
+    const __m128i w = _mm_cvttpd_epi32(d);
+    levels[i] = static_cast<std::uint16_t>(_mm_cvtsi128_si32(w));
+    levels[i + 1] = static_cast<std::uint16_t>(_mm_cvtsi128_si32(_mm_srli_si128(w, 4)));
+  }
+#endif
+  for (; i < n; ++i)
+  {
+    float v; // copied: the row is the bins buffer, int32 storage
+    std::memcpy(&v, f + i, sizeof v);
+    levels[i] = static_cast<std::uint16_t>(
+      std::min(std::max((static_cast<double>(v) - qMin) * q, 0.0), 65535.0) + 0.5);
+  }
+}
 
 /// Pass 2's decision for one stored float magnitude f: the y bin when both
 /// ends of f's rounding interval [f(1-e), f(1+e)] fall in the same bin
@@ -138,6 +172,10 @@ public:
     , High(1.0 + e)
     , Usable(std::isfinite(1.0 / b.width) && std::isfinite(b.width * b.bins))
   {
+    if (Usable)
+    {
+      buildIntervals();
+    }
   }
 
   /// False when BinLookup divides or pre-scales (denormal or huge widths).
@@ -155,6 +193,122 @@ public:
     return bLow == static_cast<int>(tHigh) ? bLow : -1;
   }
 
+  /// The same decision, cheaper: a guess in single precision, checked
+  /// against the floats its bin takes for sure (FloatLow..FloatHigh); a
+  /// guess that misses (near an edge, NaN) asks operator() instead.
+  int decide(float f) const
+  {
+    const int guess = truncate((f - OriginF) * InverseF);
+    if (static_cast<unsigned>(guess) < static_cast<unsigned>(Bins) &&
+        f >= FloatLow[static_cast<std::size_t>(guess)] &&
+        f <= FloatHigh[static_cast<std::size_t>(guess)])
+    {
+      return guess;
+    }
+    return (*this)(static_cast<double>(f));
+  }
+
+private:
+  /// Truncation toward zero, any input: -2^31 for NaN and out of range
+  /// values (what cvttss2si returns; a plain cast would be undefined).
+  static int truncate(float t)
+  {
+#if defined(__SSE2__)
+    return _mm_cvttss_si32(_mm_set_ss(t));
+#else
+    return t >= 0.0f && t < 2147483520.0f ? static_cast<int>(t) : std::numeric_limits<int>::min();
+#endif
+  }
+
+  static float floatOf(std::uint32_t bits)
+  {
+    float f;
+    std::memcpy(&f, &bits, sizeof f);
+    return f;
+  }
+
+  /// The smallest non-negative float bit pattern u with pred(float(u)),
+  /// pred monotone in u; Top + 1 when none.
+  template<typename Pred>
+  static std::uint64_t firstTrue(Pred pred)
+  {
+    constexpr std::uint64_t Top = 0x7f7fffffu; // the largest finite float
+    std::uint64_t lo = 0, hi = Top + 1;
+    while (lo < hi)
+    {
+      const std::uint64_t mid = lo + (hi - lo) / 2;
+      if (pred(floatOf(static_cast<std::uint32_t>(mid))))
+      {
+        hi = mid;
+      }
+      else
+      {
+        lo = mid + 1;
+      }
+    }
+    return lo;
+  }
+
+  /// For each bin b, the floats operator() puts in b: those with
+  /// tLow >= b and tHigh < b + 1 (both grow with f, so an interval of
+  /// floats; empty when the bin is narrower than the rounding interval).
+  void buildIntervals()
+  {
+    constexpr std::uint64_t None = 0x7f7fffffu + 1;
+    FloatLow.assign(static_cast<std::size_t>(Bins), std::numeric_limits<float>::infinity());
+    FloatHigh.assign(static_cast<std::size_t>(Bins), -std::numeric_limits<float>::infinity());
+    for (int b = 0; b < Bins; ++b)
+    {
+      const std::uint64_t first =
+        firstTrue([&](float f) { return (f * Low - Origin) * Inverse >= b; });
+      const std::uint64_t beyond =
+        firstTrue([&](float f) { return (f * High - Origin) * Inverse >= b + 1.0; });
+      if (first < None && beyond > first)
+      {
+        FloatLow[static_cast<std::size_t>(b)] = floatOf(static_cast<std::uint32_t>(first));
+        FloatHigh[static_cast<std::size_t>(b)] = floatOf(static_cast<std::uint32_t>(beyond - 1));
+      }
+    }
+    OriginF = static_cast<float>(Origin);
+    InverseF = static_cast<float>(Inverse);
+    // How far from a bin edge a single-precision t = (f - Origin) / width
+    // must lie for the rule to agree with floor(t): the rule's interval
+    // moves t by at most 2^-22 (Bins + |Origin| / width), the float
+    // arithmetic by at most 3 * 2^-24 of the same; twice their sum.
+    const double margin = std::ldexp(1.0, -20) * (Bins + std::fabs(Origin) * Inverse + 1.0);
+    SureMargin = static_cast<float>(std::min(margin * 1.001, 0.5));
+  }
+
+public:
+  /// The y bin of every float of a row where floor((f - Origin) / width)
+  /// is certainly the rule's (else -1: ask decide()), four at a time.
+  void sureBins(const float* f, int n, std::int32_t* bins) const
+  {
+    int i = 0;
+#if defined(__SSE2__)
+    const __m128 origin = _mm_set1_ps(OriginF), inverse = _mm_set1_ps(InverseF);
+    const __m128 top = _mm_set1_ps(static_cast<float>(Bins)), zero = _mm_setzero_ps();
+    const __m128 low = _mm_set1_ps(SureMargin), high = _mm_set1_ps(1.0f - SureMargin);
+    const __m128i none = _mm_set1_epi32(-1);
+    for (; i + 4 <= n; i += 4)
+    {
+      const __m128 t = _mm_mul_ps(_mm_sub_ps(_mm_loadu_ps(f + i), origin), inverse);
+      const __m128i whole = _mm_cvttps_epi32(t);
+      const __m128 frac = _mm_sub_ps(t, _mm_cvtepi32_ps(whole));
+      // NaN fails every comparison, so it is never sure.
+      const __m128 sure = _mm_and_ps(_mm_and_ps(_mm_cmpge_ps(t, zero), _mm_cmplt_ps(t, top)),
+        _mm_and_ps(_mm_cmpgt_ps(frac, low), _mm_cmplt_ps(frac, high)));
+      const __m128i mask = _mm_castps_si128(sure);
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(bins + i),
+        _mm_or_si128(_mm_and_si128(mask, whole), _mm_andnot_si128(mask, none)));
+    }
+#endif
+    for (; i < n; ++i)
+    {
+      bins[i] = -1; // the tail: decide() for each
+    }
+  }
+
 private:
   double Origin;
   double Inverse;
@@ -162,6 +316,10 @@ private:
   double Low;
   double High;
   bool Usable;
+  float OriginF = 0.0f;
+  float InverseF = 0.0f;
+  float SureMargin = 0.5f;
+  std::vector<float> FloatLow, FloatHigh;
 };
 
 } // namespace detail

@@ -119,12 +119,15 @@ public:
     using Difference = std::conditional_t<(sizeof(T) <= 2), int, double>;
     for (int i = 1; i < nx - 1; ++i)
     {
-      const double gx =
-        static_cast<double>(static_cast<Difference>(row[i + 1]) - static_cast<Difference>(row[i - 1])) * hx;
-      const double gy =
-        static_cast<double>(static_cast<Difference>(row[i + sy]) - static_cast<Difference>(row[i - sy])) * hy;
-      const double gz =
-        static_cast<double>(static_cast<Difference>(row[i + sz]) - static_cast<Difference>(row[i - sz])) * hz;
+      const double gx = static_cast<double>(static_cast<Difference>(row[i + 1]) -
+                                            static_cast<Difference>(row[i - 1])) *
+                        hx;
+      const double gy = static_cast<double>(static_cast<Difference>(row[i + sy]) -
+                                            static_cast<Difference>(row[i - sy])) *
+                        hy;
+      const double gz = static_cast<double>(static_cast<Difference>(row[i + sz]) -
+                                            static_cast<Difference>(row[i - sz])) *
+                        hz;
       out[i] = gx * gx + gy * gy + gz * gz;
     }
     ijk[0] = 0;
@@ -289,8 +292,8 @@ namespace detail
 /// before they could overflow) merged into counts at the end.
 /// rowFn(j, k, first, partialCounts, tally, worker) handles one row.
 template<typename RowFn>
-VoxelTally countRows(const Grid& g, std::size_t binTotal, std::vector<std::uint64_t>& counts,
-  RowFn&& rowFn)
+VoxelTally countRows(
+  const Grid& g, std::size_t binTotal, std::vector<std::uint64_t>& counts, RowFn&& rowFn)
 {
   const unsigned workers = workerCount();
   std::vector<std::vector<std::uint32_t>> partialCounts(workers);
@@ -546,6 +549,9 @@ VoxelTally binWithGradient(const Grid& g, const T* values, const AxisBinning& xB
   // either way [f(1-e), f(1+e)] holds m.
   constexpr double e = 1.0 / (1 << 22);
   std::vector<std::vector<double>> exactRows(workerCount());
+  // Per worker: the y bins of a row that sureBins decided (-1: not sure).
+  std::vector<std::vector<std::int32_t>> sureRows(
+    workerCount(), std::vector<std::int32_t>(static_cast<std::size_t>(std::max(g.dims[0], 0))));
   // Rows of 8- or 16-bit values without masked voxels take the vectorised
   // path.
   const detail::FastMagnitudeBins fastY(yBinning, e);
@@ -565,34 +571,39 @@ VoxelTally binWithGradient(const Grid& g, const T* values, const AxisBinning& xB
   // One plain row of 8- or 16-bit values; returns the voxels it binned and
   // hands the ones it cannot decide to binVoxel (the documented rule).
   const auto fastRow = [&](auto quantize, const T* row, std::int32_t* out, std::uint16_t* qrow,
-                         std::uint32_t* c, const auto& binVoxel) -> std::uint64_t
+                         std::uint32_t* c, std::vector<std::int32_t>& sureRow,
+                         const auto& binVoxel) -> std::uint64_t
   {
     // Locals, so the stores below cannot make the compiler reload them.
-    const detail::FastMagnitudeBins y = fastY;
-    const detail::ValueBinTable<T>& x = *xTable;
-    const auto level = levelOf;
+    const detail::FastMagnitudeBins& y = fastY;
+    const std::int32_t* xBins = xTable->table();
     const int n = g.dims[0];
+    const std::int32_t columns = nx;
     std::uint64_t binned = 0;
     // Neighbouring voxels often share a bin (air, a material's interior):
     // counting runs keeps the increments off one memory slot's
     // store-to-load chain.
     std::int32_t runBin = -1;
     std::uint32_t runLength = 0;
+    std::int32_t* sure = sureRow.data();
+    y.sureBins(reinterpret_cast<const float*>(out), n, sure);
+    if constexpr (decltype(quantize)::value)
+    {
+      // Every voxel's level from its float; binVoxel rewrites the ones it
+      // takes (NaN markers, edges) from the exact magnitude.
+      detail::levelsOfRow(reinterpret_cast<const float*>(out), n, quantized.min, q, qrow);
+    }
     for (int i = 0; i < n; ++i)
     {
-      const double f = detail::loadFloat(out + i);
-      const int yb = y(f);
-      const std::int32_t xb = x(row[i]);
+      const float f = detail::loadFloat(out + i);
+      const int yb = sure[i] >= 0 ? sure[i] : y.decide(f);
+      const std::int32_t xb = xBins[detail::ValueBinTable<T>::index(row[i])];
       if ((yb | xb) < 0)
       {
         binVoxel(i);
         continue;
       }
-      if constexpr (decltype(quantize)::value)
-      {
-        qrow[i] = level(f); // f is finite here
-      }
-      const std::int32_t b = xb + nx * yb;
+      const std::int32_t b = xb + columns * yb;
       if (b != runBin)
       {
         if (runLength > 0)
@@ -632,9 +643,7 @@ VoxelTally binWithGradient(const Grid& g, const T* values, const AxisBinning& xB
       };
       std::uint16_t* qrow = quantized.values ? quantized.values + first : nullptr;
       const auto quantize = [&](int i, double y)
-      {
-        qrow[i] = std::isfinite((y - quantized.min) * q) ? levelOf(y) : 0;
-      };
+      { qrow[i] = std::isfinite((y - quantized.min) * q) ? levelOf(y) : 0; };
       // The documented rule for voxel i of the row.
       const auto binVoxel = [&](int i)
       {
@@ -674,11 +683,13 @@ VoxelTally binWithGradient(const Grid& g, const T* values, const AxisBinning& xB
         {
           if (qrow)
           {
-            t.binned += fastRow(std::true_type{}, values + first, bins + first, qrow, c, binVoxel);
+            t.binned += fastRow(
+              std::true_type{}, values + first, bins + first, qrow, c, sureRows[w], binVoxel);
           }
           else
           {
-            t.binned += fastRow(std::false_type{}, values + first, bins + first, qrow, c, binVoxel);
+            t.binned += fastRow(
+              std::false_type{}, values + first, bins + first, qrow, c, sureRows[w], binVoxel);
           }
           return;
         }

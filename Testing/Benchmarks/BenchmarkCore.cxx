@@ -5,8 +5,8 @@
 #include "Exploration.h"
 #include "Labeling.h"
 #include "RegionStatistics.h"
-#include "TransferImage.h"
 #include "TestSupport.h"
+#include "TransferImage.h"
 #include "VolumeFile.h"
 #include "VoxelRegions.h"
 
@@ -39,14 +39,17 @@ double median(std::vector<double> v)
 }
 
 const char* const Stages[] = { "ranges", "histogram", "segmentation", "graph", "hierarchy",
-  "voxel cells", "cell statistics", "voxel regions", "TOTAL", "relabel after split", "components (largest)",
-  "refine (largest)" };
+  "voxel cells", "cell statistics", "voxel regions", "TOTAL", "relabel after split",
+  "components (largest)", "refine (largest)" };
 
 template<typename T>
 void benchmark(const std::string& name, const Grid& g, const T* values, int runs)
 {
   std::map<std::string, std::vector<double>> times;
   std::vector<std::int32_t> cells(g.voxelCount()), regions(g.voxelCount());
+  // The filter's 16-bit labels (every histogram here has few enough cells).
+  std::vector<std::int16_t> regions16(g.voxelCount());
+  const auto* cells16 = reinterpret_cast<const std::int16_t*>(cells.data());
   std::vector<std::uint16_t> gradient(g.voxelCount());
   std::size_t cellCount = 0;
   std::uint64_t largestVoxels = 0;
@@ -67,7 +70,8 @@ void benchmark(const std::string& name, const Grid& g, const T* values, int runs
     h.y = AxisBinning::fromRange(yr.min, yr.max, 256, false);
     // The filter stores the 16-bit GradientMagnitude array in this pass.
     binWithGradient(g, values, h.x, h.y, cells.data(), h.counts,
-      QuantizedGradient{ gradient.data(), yr.min, yr.min + (yr.max - yr.min) * GradientRangeStretch });
+      QuantizedGradient{
+        gradient.data(), yr.min, yr.min + (yr.max - yr.min) * GradientRangeStretch });
     times["histogram"].push_back(millisecondsSince(t));
 
     t = Clock::now();
@@ -85,19 +89,31 @@ void benchmark(const std::string& name, const Grid& g, const T* values, int runs
     a.hierarchy = buildHierarchy(a.segmentation, a.edges, rules);
     times["hierarchy"].push_back(millisecondsSince(t));
 
+    // As the filter: the cell ids shrink to 16 bits in the relabelling
+    // pass when they fit, and the later passes read and write 16 bits.
+    const bool compact = a.segmentation.cells.size() <= MaximumCompactLabel + 1u;
+    const auto relabelRegions = [&](const Exploration& x)
+    {
+      compact ? relabel(cells16, cells.size(), x.regionOfCell(), regions16.data())
+              : relabel(cells.data(), cells.size(), x.regionOfCell(), regions.data());
+    };
     t = Clock::now();
-    relabelInPlace(cells.data(), cells.size(), a.segmentation.cellOfBin);
+    compact ? relabelCompact(cells.data(), cells.size(), a.segmentation.cellOfBin)
+            : relabelInPlace(cells.data(), cells.size(), a.segmentation.cellOfBin);
     times["voxel cells"].push_back(millisecondsSince(t));
 
     // The filter's Regions table statistics: one pass over values and cells.
     t = Clock::now();
-    const auto moments = cellMoments(g, values, cells.data(), a.segmentation.cells.size(),
-      std::array<int, 3>{ { 0, 0, 0 } }, 0.5 * (xr.min + xr.max));
+    const std::array<int, 3> origin{ { 0, 0, 0 } };
+    const double shift = 0.5 * (xr.min + xr.max);
+    const auto moments =
+      compact ? cellMoments(g, values, cells16, a.segmentation.cells.size(), origin, shift)
+              : cellMoments(g, values, cells.data(), a.segmentation.cells.size(), origin, shift);
     times["cell statistics"].push_back(millisecondsSince(t));
 
     t = Clock::now();
     Exploration e(a.hierarchy, 6);
-    relabel(cells.data(), cells.size(), e.regionOfCell(), regions.data());
+    relabelRegions(e);
     times["voxel regions"].push_back(millisecondsSince(t));
     times["TOTAL"].push_back(millisecondsSince(total));
 
@@ -107,7 +123,7 @@ void benchmark(const std::string& name, const Grid& g, const T* values, int runs
     split.region = r.front();
     t = Clock::now();
     e.apply(split);
-    relabel(cells.data(), cells.size(), e.regionOfCell(), regions.data());
+    relabelRegions(e);
     times["relabel after split"].push_back(millisecondsSince(t));
     cellCount = a.segmentation.cells.size();
     largestVoxels = 0;
@@ -116,7 +132,14 @@ void benchmark(const std::string& name, const Grid& g, const T* values, int runs
     // voxels as the filter hands them over (cell ids, a sampler).
     VoxelAccess access;
     access.dims = g.dims;
-    access.cells32 = cells.data();
+    if (compact)
+    {
+      access.cells16 = cells16;
+    }
+    else
+    {
+      access.cells32 = cells.data();
+    }
     // The filter keeps every voxel's gradient magnitude (its 16-bit
     // GradientMagnitude array): the sampler only looks values up.
     const detail::GradientStencil<T> stencil(g, values);
@@ -125,7 +148,8 @@ void benchmark(const std::string& name, const Grid& g, const T* values, int runs
       for (int j = 0; j < g.dims[1]; ++j)
         for (int i = 0; i < g.dims[0]; ++i)
         {
-          const std::size_t v = i + static_cast<std::size_t>(g.dims[0]) * (j + static_cast<std::size_t>(g.dims[1]) * k);
+          const std::size_t v =
+            i + static_cast<std::size_t>(g.dims[0]) * (j + static_cast<std::size_t>(g.dims[1]) * k);
           const int ijk[3] = { i, j, k };
           magnitude[v] = static_cast<float>(std::sqrt(stencil.magnitudeSquared(v, ijk)));
         }
@@ -149,7 +173,8 @@ void benchmark(const std::string& name, const Grid& g, const T* values, int runs
     access.refine.weights = rules;
     Exploration cut(a.hierarchy, 6);
     const auto counts = regionVoxelCounts(a.segmentation.cells, cut);
-    const auto largest = static_cast<std::int32_t>(std::max_element(counts.begin(), counts.end()) - counts.begin());
+    const auto largest =
+      static_cast<std::int32_t>(std::max_element(counts.begin(), counts.end()) - counts.begin());
     largestVoxels = counts[static_cast<std::size_t>(largest)];
     for (const auto kind : { Operation::Kind::Components, Operation::Kind::Refine })
     {
@@ -161,8 +186,8 @@ void benchmark(const std::string& name, const Grid& g, const T* values, int runs
       op.count = kind == Operation::Kind::Components ? 1 : 2;
       t = Clock::now();
       const auto error = e2.apply(op);
-      times[kind == Operation::Kind::Components ? "components (largest)" : "refine (largest)"].push_back(
-        error ? -1.0 : millisecondsSince(t));
+      times[kind == Operation::Kind::Components ? "components (largest)" : "refine (largest)"]
+        .push_back(error ? -1.0 : millisecondsSince(t));
     }
   }
   std::printf(

@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <numeric>
+#include <tuple>
 #include <vector>
 
 using namespace gve;
@@ -204,7 +206,8 @@ void expectOnePassEqualsDefinition(const Grid& g, const std::vector<T>& v, int b
 {
   std::vector<std::int32_t> expected(g.voxelCount()), actual(g.voxelCount());
   VoxelTally te, ta;
-  const Histogram2D he = reference::gradientHistogram(g, v.data(), binsX, binsY, expected.data(), te);
+  const Histogram2D he =
+    reference::gradientHistogram(g, v.data(), binsX, binsY, expected.data(), te);
   HistogramOptions o;
   o.binsX = binsX;
   o.binsY = binsY;
@@ -294,8 +297,9 @@ TEST(Histogram, OnePassGradientResolvesMagnitudesOnBinEdgesExactly)
   // where its float rounds into bin 1: found by searching random volumes.
   Grid g2;
   g2.dims = { 5, 5, 2 };
-  const std::vector<std::uint8_t> onEdge = { 4, 5, 2, 1, 1, 4, 1, 4, 5, 0, 5, 3, 4, 5, 0, 4, 2, 4, 5,
-    0, 4, 2, 4, 1, 0, 0, 4, 0, 5, 3, 4, 2, 3, 5, 0, 5, 3, 2, 5, 1, 4, 1, 5, 3, 2, 4, 2, 2, 0, 0 };
+  const std::vector<std::uint8_t> onEdge = { 4, 5, 2, 1, 1, 4, 1, 4, 5, 0, 5, 3, 4, 5, 0, 4, 2, 4,
+    5, 0, 4, 2, 4, 1, 0, 0, 4, 0, 5, 3, 4, 2, 3, 5, 0, 5, 3, 2, 5, 1, 4, 1, 5, 3, 2, 4, 2, 2, 0,
+    0 };
   expectOnePassEqualsDefinition(g2, onEdge, 6, 4);
   // Magnitudes that a float cannot carry: tiny, huge, NaN and masked.
   std::vector<double> tiny(10), huge(10);
@@ -313,6 +317,84 @@ TEST(Histogram, OnePassGradientResolvesMagnitudesOnBinEdgesExactly)
   masked.uncounted = uncounted.data();
   huge[5] = std::numeric_limits<double>::quiet_NaN();
   expectOnePassEqualsDefinition(masked, huge, 3, 5);
-  std::vector<float> floats = { 1, 2, std::numeric_limits<float>::infinity(), 4, 5, 6, 7, 8, 9, 10 };
+  std::vector<float> floats = { 1, 2, std::numeric_limits<float>::infinity(), 4, 5, 6, 7, 8, 9,
+    10 };
   expectOnePassEqualsDefinition(masked, floats, 4, 4);
+}
+
+TEST(Histogram, VectorisedLevelsAreTheScalarRule)
+{
+  // Random floats over and beyond the range, and the values where rounding
+  // turns: level edges (k + 0.5) / q, the range's ends, zero.
+  const double qMin = 0.75, qMax = 91.5;
+  const double q = 65535.0 / (qMax - qMin);
+  std::vector<float> f;
+  std::uint64_t seed = 3;
+  for (int i = 0; i < 20001; ++i) // odd: the two-wide loop's tail
+  {
+    f.push_back(static_cast<float>(static_cast<double>(lcg(seed) % 1000000) * 1e-4));
+  }
+  for (int k = 0; k < 65535; k += 97)
+  {
+    const float edge = static_cast<float>(qMin + (k + 0.5) / q);
+    f.insert(f.end(), { std::nextafter(edge, 0.0f), edge, std::nextafter(edge, 1e9f) });
+  }
+  f.insert(f.end(), { 0.0f, static_cast<float>(qMin), static_cast<float>(qMax), 1e30f, 1.0f });
+  std::vector<std::uint16_t> levels(f.size());
+  detail::levelsOfRow(f.data(), static_cast<int>(f.size()), qMin, q, levels.data());
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < f.size(); ++i)
+  {
+    const auto expected = static_cast<std::uint16_t>(
+      std::min(std::max((static_cast<double>(f[i]) - qMin) * q, 0.0), 65535.0) + 0.5);
+    differing += levels[i] != expected;
+  }
+  EXPECT_EQ(differing, 0u);
+}
+
+TEST(Histogram, SureMagnitudeBinsAreTheRulesBins)
+{
+  // Whenever the four-wide single-precision guess is sure, the rule
+  // (both ends of the float's rounding interval in one bin) says the same;
+  // near edges it must not be sure of a different bin. Binnings with the
+  // origin at zero and far from it, and narrow bins.
+  constexpr double e = 1.0 / (1 << 22);
+  for (const auto& [origin, top, bins] : std::vector<std::tuple<double, double, int>>{
+         { 0.0, 127.5, 256 }, { 3.0, 40.0, 7 }, { 1000.0, 2000.0, 1000 }, { 0.0, 1e-3, 64 } })
+  {
+    const AxisBinning b = AxisBinning::fromRange(origin, top, bins, false);
+    const detail::FastMagnitudeBins rule(b, e);
+    std::vector<float> f;
+    std::uint64_t seed = 7;
+    for (int i = 0; i < 4001; ++i)
+    {
+      f.push_back(static_cast<float>(origin + (top - origin) * 1.1 * (lcg(seed) % 100000) * 1e-5));
+    }
+    for (int k = 0; k <= bins; ++k)
+    {
+      const float edge = static_cast<float>(b.origin + k * b.width);
+      float below = edge, above = edge;
+      for (int step = 0; step < 8; ++step)
+      {
+        f.insert(f.end(), { below, above });
+        below = std::nextafter(below, -1e30f);
+        above = std::nextafter(above, 1e30f);
+      }
+    }
+    f.push_back(std::numeric_limits<float>::quiet_NaN());
+    std::vector<std::int32_t> sure(f.size());
+    rule.sureBins(f.data(), static_cast<int>(f.size()), sure.data());
+    std::size_t wrong = 0, decided = 0;
+    for (std::size_t i = 0; i < f.size(); ++i)
+    {
+      if (sure[i] >= 0)
+      {
+        ++decided;
+        wrong += sure[i] != rule(static_cast<double>(f[i]));
+      }
+      wrong += rule.decide(f[i]) != rule(static_cast<double>(f[i]));
+    }
+    EXPECT_EQ(wrong, 0u) << "origin " << origin << ", " << bins << " bins";
+    EXPECT_GT(decided, 4001u * 8 / 10) << "the guess decides most floats in range";
+  }
 }
