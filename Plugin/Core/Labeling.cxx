@@ -11,7 +11,8 @@ namespace gve
 namespace
 {
 template<typename Label>
-void relabelAny(const Label* in, std::size_t count, const std::vector<std::int32_t>& table, Label* out)
+void relabelAny(
+  const Label* in, std::size_t count, const std::vector<std::int32_t>& table, Label* out)
 {
   const std::int32_t* t = table.data();
   parallelFor(0, count,
@@ -38,14 +39,15 @@ void relabel(const std::int16_t* in, std::size_t count, const std::vector<std::i
   relabelAny(in, count, table, out);
 }
 
-void relabelCompact(std::int32_t* labels, std::size_t count, const std::vector<std::int32_t>& table)
+void relabelCompact(
+  std::int32_t* labels, std::size_t count, const std::vector<std::int32_t>& table, unsigned workers)
 {
   const std::int32_t* t = table.data();
   auto* out = reinterpret_cast<std::int16_t*>(labels);
   // Rounded up, so that the last 16-bit slot (bytes up to 2 count) stays
   // below the first 32-bit value step 2 reads (byte 4 half).
   const std::size_t half = (count + 1) / 2;
-  const unsigned workers = workerCount();
+  workers = workers > 0 ? workers : workerCount();
   if (workers < 2 || count < 2)
   {
     for (std::size_t v = 0; v < count; ++v)
@@ -57,7 +59,8 @@ void relabelCompact(std::int32_t* labels, std::size_t count, const std::vector<s
   }
   // Step 1: worker 0 takes [0, half) (its 16-bit writes trail its 32-bit
   // reads), the others relabel [half, count) where it lies.
-  parallelFor(0, workers,
+  parallelFor(
+    0, workers,
     [&](std::size_t wb, std::size_t we, unsigned)
     {
       for (std::size_t w = wb; w < we; ++w)
@@ -83,14 +86,16 @@ void relabelCompact(std::int32_t* labels, std::size_t count, const std::vector<s
     workers);
   // Step 2: out[half, count) occupies bytes [2 half, 2 count), all below
   // byte 4 half where the values still to be read begin.
-  parallelFor(half, count,
+  parallelFor(
+    half, count,
     [&](std::size_t b, std::size_t e, unsigned)
     {
       for (std::size_t v = b; v < e; ++v)
       {
         out[v] = static_cast<std::int16_t>(labels[v]);
       }
-    });
+    },
+    workers);
 }
 
 void relabelInPlace(std::int32_t* labels, std::size_t count, const std::vector<std::int32_t>& table)

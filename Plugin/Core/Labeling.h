@@ -35,7 +35,9 @@ constexpr std::int32_t MaximumCompactLabel = 32767;
 /// and compacts the first half front to back while the others relabel the
 /// second half in place; then all compact the second half, whose 16-bit
 /// slots lie in the first half's spent bytes.
-void relabelCompact(std::int32_t* labels, std::size_t count, const std::vector<std::int32_t>& table);
+/// workers: 0 for workerCount() (the tests ask for more than the machine has).
+void relabelCompact(std::int32_t* labels, std::size_t count, const std::vector<std::int32_t>& table,
+  unsigned workers = 0);
 
 /// Voxels per entry of labels (entries < 0 are not counted).
 std::vector<std::uint64_t> countLabels(

@@ -296,14 +296,20 @@ TEST(Labeling, RelabelCompactEqualsRelabelThenCompactForEveryLength)
     }
     std::vector<std::int32_t> expected(n);
     relabel(labels.data(), n, table, expected.data());
-    relabelCompact(labels.data(), n, table);
-    const auto* compact = reinterpret_cast<const std::int16_t*>(labels.data());
-    std::size_t differing = 0;
-    for (std::size_t v = 0; v < n; ++v)
+    // One to many workers (more than this machine's cores: the shares of
+    // the second half move past each other in step 2).
+    for (const unsigned workers : { 1u, 2u, 3u, 5u, 16u })
     {
-      differing += compact[v] != expected[v];
+      std::vector<std::int32_t> work = labels;
+      relabelCompact(work.data(), n, table, workers);
+      const auto* compact = reinterpret_cast<const std::int16_t*>(work.data());
+      std::size_t differing = 0;
+      for (std::size_t v = 0; v < n; ++v)
+      {
+        differing += compact[v] != expected[v];
+      }
+      EXPECT_EQ(differing, 0u) << n << " labels, " << workers << " workers";
     }
-    EXPECT_EQ(differing, 0u) << n << " labels";
   }
 }
 
