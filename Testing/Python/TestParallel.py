@@ -6,8 +6,9 @@
 Without volumes, the reference run writes the Debian Cranium CT and a
 generated phantom into DIR as NRRD + raw (what ParaView reads in pieces)
 and both runs use those. The NRRD reader hands each rank its own piece
-(without ghost layers: the ranks exchange the planes at their borders);
-the reference comes from a separate serial process."""
+(without ghost layers: the ranks exchange the planes at their borders, and
+the reader, which ran first, does not run again); the reference comes from
+a separate serial process."""
 import os
 import sys
 
@@ -36,9 +37,23 @@ for volume in volumes:
     if not os.path.exists(volume):
         sys.exit("missing volume %s (the reference run writes it)" % volume)
     name = os.path.splitext(os.path.basename(volume))[0]
-    h = HistogramHierarchy(Input=OpenDataFile(volume))
+    reader = OpenDataFile(volume)
+    # As in the GUI: the reader has run (for its data information) before
+    # the filter is applied.
+    reader.UpdatePipeline()
+
+    def scalars_on_rank_0():
+        a = reader.GetClientSideObject().GetOutputDataObject(0).GetPointData().GetArray(0)
+        return (a.GetAddressAsString("vtkDataArray"), a.GetMTime())
+
+    read = scalars_on_rank_0()
+    h = HistogramHierarchy(Input=reader)
     h.Operations = OPERATIONS
     h.UpdatePipeline()
+    if mode == "compare":
+        # The ranks exchange the planes at their piece borders themselves:
+        # asking the reader for a ghost layer made it read its piece again.
+        t.check(scalars_on_rank_0() == read, "%s: the reader did not execute again for the filter" % name)
     counts = t.array(gve.fetch(h, gve.HISTOGRAM_PORT), "Count")
     absorbed = t.array(gve.fetch(h, gve.HIERARCHY_PORT), "Absorbed", "row")
     table = gve.region_table(h)
