@@ -14,8 +14,7 @@ std::string OperationError::describe() const
   return "line " + std::to_string(line) + " ('" + text + "'): " + reason;
 }
 
-Exploration::Exploration(
-  const Hierarchy& hierarchy, std::int32_t k, const StartAppearance& start)
+Exploration::Exploration(const Hierarchy& hierarchy, std::int32_t k, const StartAppearance& start)
   : Tree(&hierarchy)
   , K(std::max<std::int32_t>(1, k))
   , CutJoins(hierarchy.joinsForRegions(K))
@@ -368,40 +367,70 @@ std::optional<std::string> refinedGroups(const std::vector<VoxelRun>& runs,
 
 } // namespace
 
-std::optional<std::string> Exploration::applyVoxelOperation(State& s, const Operation& op) const
+std::optional<std::string> Exploration::computeVoxelOperation(
+  const State& s, const Operation& op, std::vector<VoxelList>& lists) const
 {
-  const bool components = op.kind == Operation::Kind::Components;
-  const std::string what = components ? "components" : "refine";
-  if (!Voxels || !Voxels->unavailable.empty() || (!Voxels->cells16 && !Voxels->cells32))
+  if (!Voxels->cells16 && !Voxels->cells32)
   {
-    return what + " needs the voxels, " +
-           (Voxels && !Voxels->unavailable.empty() ? Voxels->unavailable
-                                                    : std::string("which this exploration has not got"));
+    return std::string(op.kind == Operation::Kind::Components ? "components" : "refine") +
+           " needs the voxels, which this exploration has not got";
   }
   // The result depends only on the state the operation runs in: the lines
   // before it (and k).
   const std::string key = s.Key + op.toString();
-  std::vector<VoxelList> lists;
   if (const auto* cached = Voxels->cache ? Voxels->cache->find(key) : nullptr)
   {
     lists = *cached;
+    return std::nullopt;
   }
-  else
+  const std::vector<VoxelRun> runs = voxelsOfRegion(s, op.region);
+  if (runs.empty())
   {
-    const std::vector<VoxelRun> runs = voxelsOfRegion(s, op.region);
-    if (runs.empty())
+    return "region " + std::to_string(op.region) + " holds no voxels";
+  }
+  if (auto error = op.kind == Operation::Kind::Components
+                     ? largestPieces(runs, Voxels->dims, op, lists)
+                     : refinedGroups(runs, *Voxels, op, lists))
+  {
+    lists.clear();
+    return error;
+  }
+  if (Voxels->cache)
+  {
+    Voxels->cache->store(key, lists);
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> Exploration::applyVoxelOperation(State& s, const Operation& op) const
+{
+  const bool components = op.kind == Operation::Kind::Components;
+  const std::string what = components ? "components" : "refine";
+  if (!Voxels || !Voxels->unavailable.empty())
+  {
+    return what + " needs the voxels, " +
+           (Voxels ? Voxels->unavailable : std::string("which this exploration has not got"));
+  }
+  std::vector<VoxelList> lists;
+  std::optional<std::string> error;
+  if (Voxels->holdsVoxels)
+  {
+    error = computeVoxelOperation(s, op, lists);
+  }
+  if (Voxels->agree)
+  {
+    // Every rank applies what the holder found: the others add as many
+    // regions, without voxels, so region ids stay the same everywhere.
+    std::size_t regions = lists.size();
+    Voxels->agree(error, regions);
+    if (!Voxels->holdsVoxels)
     {
-      return "region " + std::to_string(op.region) + " holds no voxels";
+      lists.assign(regions, std::make_shared<const VoxelIndices>());
     }
-    if (auto error = components ? largestPieces(runs, Voxels->dims, op, lists)
-                                : refinedGroups(runs, *Voxels, op, lists))
-    {
-      return error;
-    }
-    if (Voxels->cache)
-    {
-      Voxels->cache->store(key, lists);
-    }
+  }
+  if (error)
+  {
+    return error;
   }
   if (s.VoxelRegions.size() + lists.size() > static_cast<std::size_t>(MaxVoxelRegions))
   {
@@ -413,7 +442,8 @@ std::optional<std::string> Exploration::applyVoxelOperation(State& s, const Oper
   return std::nullopt;
 }
 
-void Exploration::addVoxelRegions(State& s, const Operation& op, const std::vector<VoxelList>& lists) const
+void Exploration::addVoxelRegions(
+  State& s, const Operation& op, const std::vector<VoxelList>& lists) const
 {
   const std::int32_t r = op.region;
   if (r >= cellCount())
@@ -532,7 +562,8 @@ std::vector<std::uint64_t> regionVoxelCounts(const std::vector<Cell>& cells, con
   return voxels;
 }
 
-std::vector<std::vector<std::int32_t>> regionsOfCells(const std::vector<Cell>& cells, const Exploration& e)
+std::vector<std::vector<std::int32_t>> regionsOfCells(
+  const std::vector<Cell>& cells, const Exploration& e)
 {
   std::vector<std::vector<std::int32_t>> out(cells.size());
   const auto taken = e.takenFromCells();
@@ -569,7 +600,9 @@ std::vector<std::int32_t> regionsOfVoxels(const Exploration& e, const VoxelAcces
   for (std::size_t v = 0; v < n; ++v)
   {
     const std::int32_t c = access.cellOf(static_cast<std::uint32_t>(v));
-    out[v] = c >= 0 && static_cast<std::size_t>(c) < table.size() ? table[static_cast<std::size_t>(c)] : -1;
+    out[v] = c >= 0 && static_cast<std::size_t>(c) < table.size()
+               ? table[static_cast<std::size_t>(c)]
+               : -1;
   }
   for (std::size_t i = 0; i < e.voxelRegions().size(); ++i)
   {

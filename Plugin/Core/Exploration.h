@@ -74,7 +74,8 @@ public:
   const std::vector<VoxelRegion>& voxelRegions() const { return Current.VoxelRegions; }
   bool isVoxelRegion(std::int32_t r) const
   {
-    return r >= cellCount() && r - cellCount() < static_cast<std::int32_t>(Current.VoxelRegions.size());
+    return r >= cellCount() &&
+           r - cellCount() < static_cast<std::int32_t>(Current.VoxelRegions.size());
   }
   const VoxelRegion& voxelRegion(std::int32_t r) const
   {
@@ -118,6 +119,9 @@ private:
   void updateRegions(State& s) const;
   void giveColor(State& s, std::int32_t cell) const;
   std::optional<std::string> applyVoxelOperation(State& s, const Operation& op) const;
+  /// components or refine on this process's voxels (cached by state).
+  std::optional<std::string> computeVoxelOperation(
+    const State& s, const Operation& op, std::vector<VoxelList>& lists) const;
   /// The runs of region r's voxels in state s.
   std::vector<VoxelRun> voxelsOfRegion(const State& s, std::int32_t r) const;
   void addVoxelRegions(State& s, const Operation& op, const std::vector<VoxelList>& lists) const;
@@ -142,7 +146,8 @@ std::vector<std::uint64_t> regionVoxelCounts(const std::vector<Cell>& cells, con
 /// Per cell, the regions holding its voxels: its histogram region (unless
 /// voxel regions took them all) and then the voxel regions that took some,
 /// in id order. One entry for every cell no voxel region touched.
-std::vector<std::vector<std::int32_t>> regionsOfCells(const std::vector<Cell>& cells, const Exploration& e);
+std::vector<std::vector<std::int32_t>> regionsOfCells(
+  const std::vector<Cell>& cells, const Exploration& e);
 
 /// The region of every voxel of access's grid (-1: no cell): the histogram
 /// region of its cell, unless a voxel region holds it.

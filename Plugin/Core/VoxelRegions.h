@@ -92,6 +92,13 @@ struct VoxelAccess
   /// Why voxel operations cannot run here (empty: they can).
   std::string unavailable;
   VoxelOperationCache* cache = nullptr;
+  /// Under MPI with one piece holding the whole volume and the other
+  /// ranks none (a serial reader): whether this rank holds it, and how the
+  /// ranks agree on each voxel operation's outcome (the holder's error and
+  /// number of new regions replace the others', called once per operation
+  /// on every rank, in the same order). Unset: one process.
+  bool holdsVoxels = true;
+  std::function<void(std::optional<std::string>& error, std::size_t& regions)> agree;
 
   std::size_t voxelCount() const
   {

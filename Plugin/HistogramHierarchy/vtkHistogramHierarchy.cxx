@@ -227,6 +227,59 @@ gve::Grid analysisGrid(vtkImageData* input, vtkInformation* inInfo,
   return grid;
 }
 
+/// Under MPI with rank 0 holding every voxel: rank 0's outcome of a voxel
+/// operation (error or the number of new regions) for every rank.
+void agreeWithRankZero(
+  vtkMultiProcessController* controller, std::optional<std::string>& error, std::size_t& regions)
+{
+  long long header[2] = { error ? static_cast<long long>(error->size()) : -1,
+    static_cast<long long>(regions) };
+  controller->Broadcast(header, 2, 0);
+  regions = static_cast<std::size_t>(header[1]);
+  if (header[0] < 0)
+  {
+    error.reset();
+    return;
+  }
+  std::string text = error ? *error : std::string();
+  text.resize(static_cast<std::size_t>(header[0]));
+  if (header[0] > 0)
+  {
+    controller->Broadcast(&text[0], static_cast<vtkIdType>(header[0]), 0);
+  }
+  error = text;
+}
+
+/// Whether the input holds the extent asked of the volume port (nothing
+/// asked counts as held).
+bool holdsRequest(vtkImageData* input, vtkInformation* volumeInfo)
+{
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  if (!volumeInfo->Has(SDDP::UPDATE_EXTENT()))
+  {
+    return true;
+  }
+  int asked[6], held[6];
+  volumeInfo->Get(SDDP::UPDATE_EXTENT(), asked);
+  input->GetExtent(held);
+  if (asked[0] > asked[1] || asked[2] > asked[3] || asked[4] > asked[5])
+  {
+    return true;
+  }
+  if (input->GetNumberOfPoints() == 0)
+  {
+    return false;
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    if (asked[2 * a] < held[2 * a] || asked[2 * a + 1] > held[2 * a + 1])
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 /// The per-voxel bins (a malloc'ed int32 buffer) relabelled into cells as
 /// the CellId array: shrunk in place to 16 bits when every id fits (in the
 /// relabelling pass), so the array costs 2 bytes a voxel and the peak never
@@ -694,6 +747,17 @@ int vtkHistogramHierarchy::RequestData(
     return 0;
   }
   in.GrownKey = key;
+  // The volume is cropped to the extent asked of it only when every rank
+  // holds what it was asked for: a reader that is not parallel (.mha,
+  // DICOM) gives rank 0 the whole volume and the others nothing, and
+  // cropping rank 0 to its piece dropped the rest of the volume from
+  // every picture (under MPI before this check: half the engine).
+  int holdsHere = holdsRequest(input, outputVector->GetInformationObject(VOLUME_PORT)) ? 1 : 0;
+  int everyRankHolds = holdsHere;
+  if (distributed)
+  {
+    controller->AllReduce(&holdsHere, &everyRankHolds, 1, vtkCommunicator::MIN_OP);
+  }
   if (stale)
   {
     // The previous labels are about to be replaced: let them go first, so a
@@ -714,8 +778,8 @@ int vtkHistogramHierarchy::RequestData(
   vtkLogEndScope("HistogramHierarchy: explore");
   this->UpdateProgress(0.92);
   vtkLogStartScope(TRACE, "HistogramHierarchy: write volume");
-  const bool written = this->WriteVolume(
-    input, source, volume, outputVector->GetInformationObject(VOLUME_PORT), stale);
+  const bool written = this->WriteVolume(input, source, volume,
+    outputVector->GetInformationObject(VOLUME_PORT), stale, everyRankHolds != 0);
   vtkLogEndScope("HistogramHierarchy: write volume");
   if (!written)
   {
@@ -1206,12 +1270,33 @@ void vtkHistogramHierarchy::PrepareVoxelAccess(vtkImageData* input, const Arrays
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   const int ranks = controller ? controller->GetNumberOfProcesses() : 1;
   std::string unavailable;
+  bool holds = true;
   if (ranks > 1)
   {
-    // Pieces would have to merge their components across ranks.
-    unavailable = "which are split over " + std::to_string(ranks) +
-                  " MPI ranks here; components and refine run in serial (pvpython, pvbatch without "
-                  "mpiexec, or a pvserver with one rank) for now";
+    // Rank 0 holding the whole volume and each other rank all of it or
+    // nothing (a serial reader: .inv3, MetaImage, DICOM): rank 0's voxels
+    // decide, the others follow (agreeWithRankZero). Real pieces would
+    // have to merge their components across ranks.
+    int extent[6], whole[6];
+    input->GetExtent(extent);
+    this->GetInputInformation(0, 0)->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+    const bool empty = input->GetNumberOfPoints() == 0;
+    holds = !empty && std::equal(extent, extent + 6, whole);
+    const int pieceHere = !holds && (controller->GetLocalProcessId() == 0 || !empty) ? 1 : 0;
+    int pieces = pieceHere;
+    controller->AllReduce(&pieceHere, &pieces, 1, vtkCommunicator::MAX_OP);
+    if (pieces)
+    {
+      unavailable =
+        "which are split over " + std::to_string(ranks) +
+        " MPI ranks here (a parallel reader such as NRRD reads them in pieces); components and "
+        "refine run when one process holds the volume: pvpython, pvbatch without mpiexec, a "
+        "pvserver with one rank, or a reader that is not parallel (.inv3, .mha, DICOM)";
+    }
+  }
+  if (!unavailable.empty())
+  {
+    // the MPI reason above comes first
   }
   else if (this->SecondAxis != GRADIENT_MAGNITUDE)
   {
@@ -1228,6 +1313,18 @@ void vtkHistogramHierarchy::PrepareVoxelAccess(vtkImageData* input, const Arrays
   in.Access = voxelAccess(in.CellIds, extent, arrays.Scalars, this->ScalarsComponent, in.Gradient,
     in.SecondRange, unavailable);
   in.Access.cache = &in.VoxelCache;
+  if (ranks > 1 && unavailable.empty())
+  {
+    // A rank without voxels follows rank 0 (voxelAccess calls an empty
+    // piece unavailable).
+    if (!holds)
+    {
+      in.Access.unavailable.clear();
+    }
+    in.Access.holdsVoxels = holds;
+    in.Access.agree = [controller](std::optional<std::string>& error, std::size_t& regions)
+    { agreeWithRankZero(controller, error, regions); };
+  }
   if (in.Access.sample)
   {
     // The bands stay in the gradient from update to update; a refine that
@@ -1255,7 +1352,7 @@ void vtkHistogramHierarchy::PrepareVoxelAccess(vtkImageData* input, const Arrays
 /// Port 0: the input with RegionId, CellId, the gradient magnitude and
 /// (optionally) RegionColor, cropped to the requested piece.
 bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* source,
-  vtkImageData* volume, vtkInformation* volumeInfo, bool analysed)
+  vtkImageData* volume, vtkInformation* volumeInfo, bool analysed, bool cropToRequest)
 {
   Internals& in = *this->Internal;
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
@@ -1425,7 +1522,7 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* sourc
   {
     volume->GetPointData()->AddArray(labels->GetPointData()->GetArray(a));
   }
-  if (volumeInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  if (cropToRequest && volumeInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
   {
     int updateExtent[6], extent[6];
     input->GetExtent(extent);
@@ -1523,6 +1620,12 @@ std::vector<gve::RegionStatistics> vtkHistogramHierarchy::CurrentStatistics(
   if (e.voxelRegions().empty())
   {
     return currentRegionStatistics(in.Histogram, in.Analysis, e, in.Statistics);
+  }
+  if (!in.Access.holdsVoxels)
+  {
+    // Under MPI, a rank without voxels while rank 0 holds them all: rank 0
+    // outputs the tables; here one empty row a region keeps the shapes.
+    return std::vector<gve::RegionStatistics>(e.regions().size());
   }
   vtkLogScopeF(TRACE, "voxel region statistics");
   in.VoxelStatistics.update(e, volume->GetPointData()->GetArray("RegionId"), in.CellIds, input,

@@ -252,7 +252,7 @@ private:
   void ReportTally(const Arrays& arrays);
   void MeasureCells(vtkImageData* input, const gve::Grid& grid, vtkDataArray* values);
   bool WriteVolume(vtkImageData* input, vtkImageData* source, vtkImageData* volume,
-    vtkInformation* volumeInfo, bool analysed);
+    vtkInformation* volumeInfo, bool analysed, bool cropToRequest);
   std::vector<gve::RegionStatistics> CurrentStatistics(
     vtkImageData* input, vtkImageData* volume, const Arrays& arrays);
   void UpdateTransferSource(const std::vector<gve::RegionStatistics>& statistics);

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <random>
 
 using namespace gve;
@@ -363,3 +364,53 @@ TEST(VoxelRegions, PiecesOfAVoxelRegionLeaveIt)
 }
 
 } // namespace
+
+TEST(VoxelRegions, RanksWithoutVoxelsFollowTheRankThatHoldsThem)
+{
+  // Under MPI with rank 0 holding every voxel: rank 0 computes, the agree
+  // hook carries its outcome, and a rank without voxels adds as many empty
+  // regions (or refuses with the same reason), so region ids match.
+  TwoBlobs t;
+  std::optional<std::string> sharedError;
+  std::size_t sharedRegions = 0;
+  int calls = 0;
+  t.access.agree = [&](std::optional<std::string>& error, std::size_t& regions)
+  {
+    ++calls;
+    sharedError = error;
+    sharedRegions = regions;
+  };
+  Exploration holder(t.analysis.hierarchy, 2);
+  holder.setVoxelAccess(&t.access);
+  ASSERT_FALSE(holder.apply(Operation{ Operation::Kind::Components, t.blobCell }));
+  EXPECT_EQ(calls, 1);
+  EXPECT_FALSE(sharedError);
+  EXPECT_EQ(sharedRegions, 1u);
+
+  VoxelAccess none;
+  none.dims = t.access.dims; // no cell ids here: this rank holds nothing
+  none.holdsVoxels = false;
+  none.agree = [&](std::optional<std::string>& error, std::size_t& regions)
+  {
+    EXPECT_FALSE(error) << "a rank without voxels computes nothing";
+    error = sharedError;
+    regions = sharedRegions;
+  };
+  Exploration follower(t.analysis.hierarchy, 2);
+  follower.setVoxelAccess(&none);
+  ASSERT_FALSE(follower.apply(Operation{ Operation::Kind::Components, t.blobCell }));
+  ASSERT_EQ(follower.voxelRegions().size(), 1u);
+  EXPECT_EQ(follower.regions(), holder.regions());
+  EXPECT_EQ(follower.voxelRegion(follower.cellCount()).voxelCount(), 0u);
+  EXPECT_EQ(follower.color(follower.cellCount()), holder.color(holder.cellCount()));
+
+  // The holder's refusal is the follower's, and nothing changes on either.
+  const auto refused = holder.apply(Operation{ Operation::Kind::Components, t.backgroundCell });
+  ASSERT_TRUE(refused);
+  ASSERT_TRUE(sharedError);
+  const auto followed = follower.apply(Operation{ Operation::Kind::Components, t.backgroundCell });
+  ASSERT_TRUE(followed);
+  EXPECT_EQ(*followed, *refused);
+  EXPECT_EQ(follower.voxelRegions().size(), 1u);
+  EXPECT_EQ(follower.history().size(), holder.history().size());
+}

@@ -27,11 +27,14 @@ partitions = servermanager.ActiveConnection.GetNumberOfDataPartitions()
 
 volumes = sys.argv[3:]
 if not volumes:
-    volumes = [os.path.join(directory, "cranium.nhdr"), os.path.join(directory, "phantom.nhdr")]
+    # The phantom also as MetaImage, which ParaView reads in one process:
+    # rank 0 holds the whole volume and the others nothing.
+    volumes = [os.path.join(directory, n) for n in ("cranium.nhdr", "phantom.nhdr", "serial.mha")]
     if mode == "reference":
         values, spacing = t.cranium_values()
         t.write_nrrd(values, spacing, directory, "cranium")
         t.write_nrrd(t.phantom(57, seed=5), (1.0, 1.0, 1.0), directory, "phantom")
+        t.write_mha(t.phantom(57, seed=5), (1.0, 1.0, 1.0), directory, "serial")
 
 for volume in volumes:
     if not os.path.exists(volume):
@@ -64,16 +67,32 @@ for volume in volumes:
                               + list(r["Bounds"]) + list(r["Centroid"]) for r in table])
     path = os.path.join(directory, name + ".npz")
 
+    serial_reader = volume.endswith(".mha")
+    if serial_reader:
+        # Voxel operations run when one rank holds every voxel: the same
+        # regions and labels as in one process.
+        by_size = sorted((r for r in table if r["Visible"]), key=lambda r: -r["VoxelCount"])
+        voxel_errors = gve.apply_operations(h, "components %d 1" % by_size[1]["RegionId"],
+                                            "refine %d 2" % by_size[0]["RegionId"])
+        voxel_table = [(r["RegionId"], r["VoxelCount"], r["Origin"]) for r in gve.region_table(h)]
     if mode == "reference":
         whole = gve.fetch(h, gve.VOLUME_PORT)
         labels = t.array(whole, "RegionId").reshape(whole.GetDimensions()[::-1])
-        numpy.savez(path, labels=labels, counts=counts, absorbed=absorbed, statistics=statistics)
+        saved = dict(labels=labels, counts=counts, absorbed=absorbed, statistics=statistics)
+        if serial_reader:
+            t.check(voxel_errors == [], "%s: components and refine apply in one process: %r" % (name, voxel_errors))
+            saved["voxel_table"] = numpy.array([(r, c) for r, c, _ in voxel_table])
+        numpy.savez(path, **saved)
         t.check_equal(voxel_total, labels.size, "%s: serial voxel counts" % name)
         continue
 
     t.check(partitions >= 2, "runs on %d ranks (expected at least 2)" % partitions)
     reference = numpy.load(path)
     expected = reference["labels"]
+    if serial_reader:
+        t.check(voxel_errors == [], "%s: components and refine apply under MPI: %r" % (name, voxel_errors))
+        t.check(numpy.array_equal(numpy.array([(r, c) for r, c, _ in voxel_table]), reference["voxel_table"]),
+                "%s: the same regions and voxel counts after components and refine as in one process" % name)
     t.check(numpy.array_equal(counts, reference["counts"]), "%s: reduced histogram equals the serial one" % name)
     t.check(numpy.array_equal(absorbed, reference["absorbed"]), "%s: same hierarchy" % name)
     t.check_equal(voxel_total, expected.size, "%s: voxel counts sum to the voxels, once each" % name)
@@ -92,7 +111,8 @@ for volume in volumes:
         piece = servermanager.Fetch(h, rank, idx=0)
         if piece.GetNumberOfPoints() == 0:
             continue
-        t.check(piece.GetNumberOfPoints() < expected.size, "%s: rank %d holds a piece, not the volume" % (name, rank))
+        if not serial_reader:
+            t.check(piece.GetNumberOfPoints() < expected.size, "%s: rank %d holds a piece, not the volume" % (name, rank))
         e = piece.GetExtent()
         labels = t.array(piece, "RegionId").reshape(piece.GetDimensions()[::-1])
         window = (slice(e[4], e[5] + 1), slice(e[2], e[3] + 1), slice(e[0], e[1] + 1))
@@ -102,6 +122,8 @@ for volume in volumes:
     t.check_equal(mismatches, 0, "%s: voxels whose RegionId differs from serial" % name)
     # components and refine run in serial only for now: refused with the
     # reason, the other operations still applied.
+    if serial_reader:
+        continue
     for line in ("components 0", "refine 0"):
         errors = gve.apply_operations(h, line)
         t.check(len(errors) == 1 and "MPI ranks" in errors[0], "%s: '%s' refused under MPI: %r" % (name, line, errors))

@@ -122,6 +122,23 @@ def write_nrrd(values, spacing=(1.0, 1.0, 1.0), directory=None, name="volume"):
     return header
 
 
+def write_mha(values, spacing=(1.0, 1.0, 1.0), directory=None, name="volume"):
+    """Writes a uint8 numpy volume (z, y, x) as MetaImage .mha + .raw: what
+    ParaView reads in one process only (rank 0 gets it all under MPI)."""
+    import numpy
+    directory = directory or tempfile.mkdtemp(prefix="gve-")
+    values = numpy.ascontiguousarray(values, dtype=numpy.uint8)
+    raw = name + ".raw"
+    values.tofile(os.path.join(directory, raw))
+    header = os.path.join(directory, name + ".mha")
+    with open(header, "w") as f:
+        f.write("ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n")
+        f.write("DimSize = %d %d %d\n" % (values.shape[2], values.shape[1], values.shape[0]))
+        f.write("ElementSpacing = %g %g %g\n" % tuple(spacing))
+        f.write("ElementType = MET_UCHAR\nElementDataFile = %s\n" % raw)
+    return header
+
+
 def phantom(n=48, seed=3):
     """A small CT-like phantom: noisy air, a soft shell, a dense core."""
     import numpy
