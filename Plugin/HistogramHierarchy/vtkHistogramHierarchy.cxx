@@ -55,6 +55,24 @@ using namespace gve::vtkhelpers;
 namespace
 {
 
+/// What the ranks decide together at each update. Each decision is a
+/// collective every rank must reach, so they are taken in one all-reduce
+/// at one place (agreeOnLayout); serial: this process's own answers.
+struct RankLayout
+{
+  /// Some rank's input changed: the border planes are exchanged again.
+  bool inputChanged = true;
+  /// Every rank holds the extent asked of it, so the volume may be cropped
+  /// to it: a reader that is not parallel (.mha, DICOM) gives rank 0 the
+  /// whole volume and the others nothing, and cropping rank 0 to its piece
+  /// dropped the rest of the volume from every picture.
+  bool everyRankHoldsRequest = true;
+  /// Some rank holds a proper piece of the volume (voxel operations refused).
+  bool volumeInPieces = false;
+  /// This rank holds the whole volume.
+  bool holdsWholeVolume = true;
+};
+
 /// Identifies the input data the analysis read.
 struct InputKey
 {
@@ -129,6 +147,7 @@ struct vtkHistogramHierarchy::Internals
   InputKey GrownKey;
   std::array<vtkDataArray*, 2> GrownArrays{ { nullptr, nullptr } };
   CropCache GrownCrops;
+  RankLayout Layout;           ///< what the ranks agreed on at this update
   StatisticsSource Statistics; ///< per cell, reduced over ranks
   // Regions made of voxels (components, refine).
   gve::HeightOptions Heights; ///< what the analysis ran with
@@ -278,6 +297,35 @@ bool holdsRequest(vtkImageData* input, vtkInformation* volumeInfo)
     }
   }
   return true;
+}
+
+/// The update's RankLayout: this rank's answers, reduced over the ranks.
+RankLayout agreeOnLayout(vtkMultiProcessController* controller, vtkImageData* input,
+  vtkInformation* inInfo, vtkInformation* volumeInfo, bool inputChangedHere)
+{
+  int extent[6], whole[6];
+  input->GetExtent(extent);
+  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  const bool empty = input->GetNumberOfPoints() == 0;
+  const bool first = !controller || controller->GetLocalProcessId() == 0;
+  RankLayout here;
+  here.holdsWholeVolume = !empty && std::equal(extent, extent + 6, whole);
+  here.inputChanged = inputChangedHere;
+  here.everyRankHoldsRequest = holdsRequest(input, volumeInfo);
+  here.volumeInPieces = !here.holdsWholeVolume && (first || !empty);
+  if (!controller || controller->GetNumberOfProcesses() < 2)
+  {
+    return here;
+  }
+  // All three as "any rank" flags: MAX over the ranks.
+  const int mine[3] = { here.inputChanged, !here.everyRankHoldsRequest, here.volumeInPieces };
+  int any[3] = { 0, 0, 0 };
+  controller->AllReduce(mine, any, 3, vtkCommunicator::MAX_OP);
+  RankLayout all = here;
+  all.inputChanged = any[0] != 0;
+  all.everyRankHoldsRequest = any[1] == 0;
+  all.volumeInPieces = any[2] != 0;
+  return all;
 }
 
 /// The per-voxel bins (a malloc'ed int32 buffer) relabelled into cells as
@@ -739,25 +787,16 @@ int vtkHistogramHierarchy::RequestData(
     !in.HasAnalysis || in.AnalysisChanged > in.AnalysisComputed || !(key == in.Key);
   // Under MPI the analysis reads the piece grown by the planes of its
   // neighbours (exchanged here, not asked of the reader: see growPiece).
+  in.Layout = agreeOnLayout(controller, input, this->GetInputInformation(0, 0),
+    outputVector->GetInformationObject(VOLUME_PORT), !in.Grown || !(key == in.GrownKey));
   vtkImageData* source =
-    distributed ? this->GrowPiece(inputVector, input, !(key == in.GrownKey), arrays) : input;
+    distributed ? this->GrowPiece(inputVector, input, in.Layout.inputChanged, arrays) : input;
   if (!source)
   {
     in.HasAnalysis = false;
     return 0;
   }
   in.GrownKey = key;
-  // The volume is cropped to the extent asked of it only when every rank
-  // holds what it was asked for: a reader that is not parallel (.mha,
-  // DICOM) gives rank 0 the whole volume and the others nothing, and
-  // cropping rank 0 to its piece dropped the rest of the volume from
-  // every picture (under MPI before this check: half the engine).
-  int holdsHere = holdsRequest(input, outputVector->GetInformationObject(VOLUME_PORT)) ? 1 : 0;
-  int everyRankHolds = holdsHere;
-  if (distributed)
-  {
-    controller->AllReduce(&holdsHere, &everyRankHolds, 1, vtkCommunicator::MIN_OP);
-  }
   if (stale)
   {
     // The previous labels are about to be replaced: let them go first, so a
@@ -779,7 +818,7 @@ int vtkHistogramHierarchy::RequestData(
   this->UpdateProgress(0.92);
   vtkLogStartScope(TRACE, "HistogramHierarchy: write volume");
   const bool written = this->WriteVolume(input, source, volume,
-    outputVector->GetInformationObject(VOLUME_PORT), stale, everyRankHolds != 0);
+    outputVector->GetInformationObject(VOLUME_PORT), stale, in.Layout.everyRankHoldsRequest);
   vtkLogEndScope("HistogramHierarchy: write volume");
   if (!written)
   {
@@ -907,18 +946,15 @@ double vtkHistogramHierarchy::CheckedAnalysisProperties(const Arrays& arrays)
 
 //------------------------------------------------------------------------------
 /// Under MPI: the piece the analysis reads, grown by its neighbours'
-/// planes, exchanged again only when the input changed (on any rank: the
-/// exchange is collective, so the ranks decide together); arrays then
-/// point into it. nullptr (reported) when the ranks' arrays disagree.
+/// planes, exchanged again only when the input changed (inputChanged: on
+/// any rank, agreed in RankLayout, as the exchange is collective); arrays
+/// then point into it. nullptr (reported) when the ranks' arrays disagree.
 vtkImageData* vtkHistogramHierarchy::GrowPiece(
   vtkInformationVector** inputVector, vtkImageData* input, bool inputChanged, Arrays& arrays)
 {
   Internals& in = *this->Internal;
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  const int changedHere = !in.Grown || inputChanged;
-  int changed = changedHere;
-  controller->AllReduce(&changedHere, &changed, 1, vtkCommunicator::MAX_OP);
-  if (changed)
+  if (inputChanged)
   {
     vtkLogScopeF(TRACE, "HistogramHierarchy: piece borders");
     in.Grown = nullptr; // the previous copy goes before the new one is made
@@ -1269,34 +1305,19 @@ void vtkHistogramHierarchy::PrepareVoxelAccess(vtkImageData* input, const Arrays
   Internals& in = *this->Internal;
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   const int ranks = controller ? controller->GetNumberOfProcesses() : 1;
+  // Under MPI, rank 0 holding the whole volume and each other rank all of
+  // it or nothing (a reader that is not parallel: MetaImage, DICOM): rank
+  // 0's voxels decide, the others follow (agreeWithRankZero). Real pieces
+  // would have to merge their components across ranks.
   std::string unavailable;
-  bool holds = true;
-  if (ranks > 1)
+  const bool holds = in.Layout.holdsWholeVolume;
+  if (ranks > 1 && in.Layout.volumeInPieces)
   {
-    // Rank 0 holding the whole volume and each other rank all of it or
-    // nothing (a serial reader: .inv3, MetaImage, DICOM): rank 0's voxels
-    // decide, the others follow (agreeWithRankZero). Real pieces would
-    // have to merge their components across ranks.
-    int extent[6], whole[6];
-    input->GetExtent(extent);
-    this->GetInputInformation(0, 0)->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-    const bool empty = input->GetNumberOfPoints() == 0;
-    holds = !empty && std::equal(extent, extent + 6, whole);
-    const int pieceHere = !holds && (controller->GetLocalProcessId() == 0 || !empty) ? 1 : 0;
-    int pieces = pieceHere;
-    controller->AllReduce(&pieceHere, &pieces, 1, vtkCommunicator::MAX_OP);
-    if (pieces)
-    {
-      unavailable =
-        "which are split over " + std::to_string(ranks) +
-        " MPI ranks here (a parallel reader such as NRRD reads them in pieces); components and "
-        "refine run when one process holds the volume: pvpython, pvbatch without mpiexec, a "
-        "pvserver with one rank, or a reader that is not parallel (.inv3, .mha, DICOM)";
-    }
-  }
-  if (!unavailable.empty())
-  {
-    // the MPI reason above comes first
+    unavailable =
+      "which are split over " + std::to_string(ranks) +
+      " MPI ranks here (a parallel reader such as NRRD reads them in pieces); components and "
+      "refine run when one process holds the volume: pvpython, pvbatch without mpiexec, a "
+      "pvserver with one rank, or a reader that is not parallel (.mha, DICOM)";
   }
   else if (this->SecondAxis != GRADIENT_MAGNITUDE)
   {
