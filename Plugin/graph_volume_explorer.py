@@ -17,10 +17,72 @@ VOLUME_PORT, HISTOGRAM_PORT, REGIONS_PORT, HIERARCHY_PORT = 0, 1, 2, 3
 def fetch(hierarchy, port):
     """The whole output `port` of a Histogram Hierarchy on the client.
 
-    Ports 1 to 3 are produced by rank 0 only, so the fetch asks rank 0 and
-    works in serial, under MPI and against a pvserver."""
+    Ports 1 to 3 are produced by rank 0 only, so the fetch asks rank 0. The
+    volume (port 0) is in pieces under MPI (pvbatch under mpiexec, a
+    pvserver of several ranks): each rank's piece is fetched and placed by
+    its extent into one image of the whole extent (pieces share their
+    border planes, which hold the same labels), so the result is the one
+    process's in serial, under MPI and against a pvserver."""
     hierarchy.UpdatePipeline()
-    return servermanager.Fetch(hierarchy, 0, idx=port)
+    if port != VOLUME_PORT:
+        return servermanager.Fetch(hierarchy, 0, idx=port)
+    return fetch_image(hierarchy, port)
+
+
+def fetch_image(proxy, port=0):
+    """The whole image output `port` of any pipeline proxy (a reader, the
+    filter) on the client: under MPI each rank's piece placed by its extent
+    (ParaView's own Fetch returns one rank's piece, or merges pieces into
+    an unstructured grid)."""
+    proxy.UpdatePipeline()
+    ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
+    if ranks < 2:
+        return servermanager.Fetch(proxy, 0, idx=port)
+    pieces = [servermanager.Fetch(proxy, rank, idx=port) for rank in range(ranks)]
+    pieces = [p for p in pieces if p.GetNumberOfPoints() > 0]
+    if len(pieces) < 2:
+        return pieces[0] if pieces else servermanager.Fetch(proxy, 0, idx=port)
+    return _assemble(pieces)
+
+
+def _assemble(pieces):
+    """One image of the pieces' union extent with their point arrays."""
+    import numpy
+    from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+
+    extents = [p.GetExtent() for p in pieces]
+    extent = []
+    for a in range(3):
+        extent += [min(e[2 * a] for e in extents), max(e[2 * a + 1] for e in extents)]
+    image = vtkImageData()
+    image.SetExtent(extent)
+    image.SetOrigin(pieces[0].GetOrigin())
+    image.SetSpacing(pieces[0].GetSpacing())
+    shape = (extent[5] - extent[4] + 1, extent[3] - extent[2] + 1, extent[1] - extent[0] + 1)
+    first = pieces[0].GetPointData()
+    for i in range(first.GetNumberOfArrays()):
+        name = first.GetArrayName(i)
+        if not name or any(p.GetPointData().GetArray(name) is None for p in pieces):
+            continue
+        sample = vtk_to_numpy(first.GetArray(name))
+        components = first.GetArray(name).GetNumberOfComponents()
+        values = numpy.zeros(shape + ((components,) if components > 1 else ()), sample.dtype)
+        for p in pieces:
+            e = p.GetExtent()
+            block = vtk_to_numpy(p.GetPointData().GetArray(name)).reshape(
+                (e[5] - e[4] + 1, e[3] - e[2] + 1, e[1] - e[0] + 1) + ((components,) if components > 1 else ()))
+            values[e[4] - extent[4]:e[5] - extent[4] + 1, e[2] - extent[2]:e[3] - extent[2] + 1,
+                   e[0] - extent[0]:e[1] - extent[0] + 1] = block
+        array = numpy_to_vtk(values.reshape(-1, components) if components > 1 else values.ravel(), deep=True,
+                             array_type=first.GetArray(name).GetDataType())
+        array.SetName(name)
+        image.GetPointData().AddArray(array)
+    if first.GetScalars() is not None and first.GetScalars().GetName():
+        image.GetPointData().SetActiveScalars(first.GetScalars().GetName())
+    for i in range(pieces[0].GetFieldData().GetNumberOfArrays()):
+        image.GetFieldData().AddArray(pieces[0].GetFieldData().GetAbstractArray(i))
+    return image
 
 
 #: The Regions table's statistics columns (filled on the rows of current

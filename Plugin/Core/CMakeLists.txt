@@ -19,6 +19,7 @@ add_library(GraphVolumeExplorerCore STATIC
   Segmentation.cxx
   Suggestion.cxx
   TransferImage.cxx
+  VoxelPieces.cxx
   VoxelRegions.cxx
   Weights.cxx)
 add_library(GraphVolumeExplorer::Core ALIAS GraphVolumeExplorerCore)

@@ -283,11 +283,22 @@ std::vector<VoxelRun> Exploration::voxelsOfRegion(const State& s, std::int32_t r
 namespace
 {
 
-/// The N largest pieces of a region's runs, or why there are none.
-std::optional<std::string> largestPieces(const std::vector<VoxelRun>& runs,
-  const std::array<int, 3>& dims, const Operation& op, std::vector<VoxelList>& lists)
+/// The N largest pieces of a region's runs, or why there are none. With
+/// pieces, of every rank's counted runs (collective): each rank lists the
+/// voxels of its grid that lie in them.
+std::optional<std::string> largestPieces(const std::vector<VoxelRun>& localRuns,
+  const VoxelAccess& access, const Operation& op, std::vector<VoxelList>& lists)
 {
   const std::string region = "region " + std::to_string(op.region);
+  const VoxelPieces* distributed = access.pieces ? &*access.pieces : nullptr;
+  const std::vector<VoxelRun> gathered =
+    distributed ? gatherCountedRuns(*distributed, localRuns, access.dims) : std::vector<VoxelRun>();
+  const std::vector<VoxelRun>& runs = distributed ? gathered : localRuns;
+  if (runs.empty())
+  {
+    return region + " holds no voxels";
+  }
+  const std::array<int, 3>& dims = distributed ? distributed->wholeDims : access.dims;
   const Components parts = connectedComponents(runs, dims);
   const std::size_t pieces = parts.voxels.size();
   if (pieces < 2)
@@ -301,7 +312,7 @@ std::optional<std::string> largestPieces(const std::vector<VoxelRun>& runs,
            std::to_string(op.region) + ")";
   }
   std::vector<VoxelIndices> out(static_cast<std::size_t>(op.count));
-  for (std::size_t c = 0; c < out.size(); ++c)
+  for (std::size_t c = 0; c < out.size() && !distributed; ++c)
   {
     out[c].reserve(parts.voxels[c]);
   }
@@ -310,7 +321,8 @@ std::optional<std::string> largestPieces(const std::vector<VoxelRun>& runs,
     const std::uint32_t c = parts.componentOfRun[i];
     if (c < out.size())
     {
-      appendVoxelsOfRun(runs[i], dims[0], out[c]);
+      distributed ? appendHeldVoxels(*distributed, runs[i], access.dims, out[c])
+                  : appendVoxelsOfRun(runs[i], dims[0], out[c]);
     }
   }
   for (auto& v : out)
@@ -325,6 +337,10 @@ std::optional<std::string> largestPieces(const std::vector<VoxelRun>& runs,
 std::optional<std::string> refinedGroups(const std::vector<VoxelRun>& runs,
   const VoxelAccess& access, const Operation& op, std::vector<VoxelList>& lists)
 {
+  if (access.pieces ? countedVoxelCount(*access.pieces, runs, access.dims) == 0 : runs.empty())
+  {
+    return "region " + std::to_string(op.region) + " holds no voxels";
+  }
   if (!access.sample)
   {
     return "refine needs the voxels' values, which this exploration has not got";
@@ -352,7 +368,8 @@ std::optional<std::string> refinedGroups(const std::vector<VoxelRun>& runs,
     });
   VoxelSamples x, y;
   access.sample(voxels, x, y);
-  auto groups = refineVoxels(voxels, x, y, access.refine, op.count);
+  const VoxelPieces* pieces = access.pieces ? &*access.pieces : nullptr;
+  auto groups = refineVoxels(voxels, x, y, access.refine, op.count, pieces, access.dims);
   if (groups.empty())
   {
     return "region " + std::to_string(op.region) +
@@ -370,7 +387,8 @@ std::optional<std::string> refinedGroups(const std::vector<VoxelRun>& runs,
 std::optional<std::string> Exploration::computeVoxelOperation(
   const State& s, const Operation& op, std::vector<VoxelList>& lists) const
 {
-  if (!Voxels->cells16 && !Voxels->cells32)
+  // (A rank of a volume in pieces may hold no voxels: it still takes part.)
+  if (!Voxels->cells16 && !Voxels->cells32 && !Voxels->pieces)
   {
     return std::string(op.kind == Operation::Kind::Components ? "components" : "refine") +
            " needs the voxels, which this exploration has not got";
@@ -384,13 +402,8 @@ std::optional<std::string> Exploration::computeVoxelOperation(
     return std::nullopt;
   }
   const std::vector<VoxelRun> runs = voxelsOfRegion(s, op.region);
-  if (runs.empty())
-  {
-    return "region " + std::to_string(op.region) + " holds no voxels";
-  }
-  if (auto error = op.kind == Operation::Kind::Components
-                     ? largestPieces(runs, Voxels->dims, op, lists)
-                     : refinedGroups(runs, *Voxels, op, lists))
+  if (auto error = op.kind == Operation::Kind::Components ? largestPieces(runs, *Voxels, op, lists)
+                                                          : refinedGroups(runs, *Voxels, op, lists))
   {
     lists.clear();
     return error;
@@ -461,7 +474,7 @@ void Exploration::addVoxelRegions(
     std::set_difference(parent.voxels->begin(), parent.voxels->end(), moved.begin(), moved.end(),
       std::back_inserter(rest));
     parent.voxels = std::make_shared<const VoxelIndices>(std::move(rest));
-    parent.cellVoxels = cellsOfVoxels(*Voxels, *parent.voxels);
+    parent.cellVoxels = cellsOfVoxels(*Voxels, *parent.voxels, cellCount());
   }
   for (const VoxelList& l : lists)
   {
@@ -469,7 +482,7 @@ void Exploration::addVoxelRegions(
     v.parent = r;
     v.origin = op.kind;
     v.voxels = l;
-    v.cellVoxels = cellsOfVoxels(*Voxels, *l);
+    v.cellVoxels = cellsOfVoxels(*Voxels, *l, cellCount());
     s.VoxelRegions.push_back(std::move(v));
     // A new region starts as its parent looked, in a colour of its own.
     s.Deleted.push_back(s.Deleted[static_cast<std::size_t>(r)]);
@@ -557,7 +570,7 @@ std::vector<std::uint64_t> regionVoxelCounts(const std::vector<Cell>& cells, con
   }
   for (std::size_t i = 0; i < e.voxelRegions().size(); ++i)
   {
-    voxels[cells.size() + i] = e.voxelRegions()[i].voxelCount();
+    voxels[cells.size() + i] = e.voxelRegions()[i].totalVoxelCount();
   }
   return voxels;
 }

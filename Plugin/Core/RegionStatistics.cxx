@@ -50,11 +50,12 @@ constexpr bool sumsInIntegers()
 /// air, tissue), each summed in registers and added to its cell's moments
 /// once; its index sums follow from the run's ends.
 template<typename T, typename Label, bool Ghosts>
-void addRow(const T* values, const Label* labels, const std::uint8_t* uncounted, int n,
-  int iOrigin, double shift, PartialMoments& p)
+void addRow(const T* values, const Label* labels, const std::uint8_t* uncounted, int n, int iOrigin,
+  double shift, PartialMoments& p)
 {
   using Sum = std::conditional_t<sumsInIntegers<T>(), long long, double>;
-  const Sum base = sumsInIntegers<T>() ? static_cast<Sum>(std::llround(shift)) : static_cast<Sum>(shift);
+  const Sum base =
+    sumsInIntegers<T>() ? static_cast<Sum>(std::llround(shift)) : static_cast<Sum>(shift);
   const double residual = shift - static_cast<double>(base); // 0 for double sums
   const auto counted = [&](int i) { return labels[i] >= 0 && (!Ghosts || !uncounted[i]); };
   int i = 0;
@@ -103,11 +104,26 @@ void addRow(const T* values, const Label* labels, const std::uint8_t* uncounted,
 
 template<typename T, typename Label>
 std::vector<CellMoments> cellMoments(const Grid& g, const T* values, const Label* labels,
-  std::size_t cellCount, const std::array<int, 3>& indexOrigin, double shift)
+  std::size_t cellCount, const std::array<int, 3>& indexOrigin, double shift,
+  const std::array<int, 6>* box)
 {
+  // The x range of every row, and which rows: all, or the box's.
+  const int x0 = box ? std::max(0, (*box)[0]) : 0;
+  const int x1 = box ? std::min(g.dims[0], (*box)[1]) : g.dims[0];
+  const auto inBox = [&](std::size_t r)
+  {
+    if (!box)
+    {
+      return true;
+    }
+    const int y = static_cast<int>(r % static_cast<std::size_t>(g.dims[1]));
+    const int z = static_cast<int>(r / static_cast<std::size_t>(g.dims[1]));
+    return x0 < x1 && y >= (*box)[2] && y < (*box)[3] && z >= (*box)[4] && z < (*box)[5];
+  };
   const unsigned workers = workerCount();
   std::vector<PartialMoments> partial(workers);
-  const std::size_t rows = static_cast<std::size_t>(g.dims[1]) * static_cast<std::size_t>(g.dims[2]);
+  const std::size_t rows =
+    static_cast<std::size_t>(g.dims[1]) * static_cast<std::size_t>(g.dims[2]);
   parallelFor(0, rows,
     [&](std::size_t rb, std::size_t re, unsigned w)
     {
@@ -116,20 +132,27 @@ std::vector<CellMoments> cellMoments(const Grid& g, const T* values, const Label
       p.inRow.assign(cellCount, 0.0);
       for (std::size_t r = rb; r < re; ++r)
       {
-        const std::size_t first = r * static_cast<std::size_t>(g.dims[0]);
+        if (!inBox(r))
+        {
+          continue;
+        }
+        const std::size_t first =
+          r * static_cast<std::size_t>(g.dims[0]) + static_cast<std::size_t>(x0);
         if (g.uncounted)
         {
-          addRow<T, Label, true>(values + first, labels + first, g.uncounted + first, g.dims[0],
-            indexOrigin[0], shift, p);
+          addRow<T, Label, true>(values + first, labels + first, g.uncounted + first, x1 - x0,
+            indexOrigin[0] + x0, shift, p);
         }
         else
         {
           addRow<T, Label, false>(
-            values + first, labels + first, nullptr, g.dims[0], indexOrigin[0], shift, p);
+            values + first, labels + first, nullptr, x1 - x0, indexOrigin[0] + x0, shift, p);
         }
         // j and k (constant on a row) once per cell the row touched.
-        const double j = static_cast<double>(r % static_cast<std::size_t>(g.dims[1]) + indexOrigin[1]);
-        const double k = static_cast<double>(r / static_cast<std::size_t>(g.dims[1]) + indexOrigin[2]);
+        const double j =
+          static_cast<double>(r % static_cast<std::size_t>(g.dims[1]) + indexOrigin[1]);
+        const double k =
+          static_cast<double>(r / static_cast<std::size_t>(g.dims[1]) + indexOrigin[2]);
         for (const std::size_t cell : p.touched)
         {
           CellMoments& m = p.moments[cell];
@@ -159,9 +182,11 @@ std::vector<CellMoments> cellMoments(const Grid& g, const T* values, const Label
 
 #define GVE_INSTANTIATE(T)                                                                         \
   template std::vector<CellMoments> cellMoments<T, std::int16_t>(const Grid&, const T*,            \
-    const std::int16_t*, std::size_t, const std::array<int, 3>&, double);                          \
+    const std::int16_t*, std::size_t, const std::array<int, 3>&, double,                           \
+    const std::array<int, 6>*);                                                                    \
   template std::vector<CellMoments> cellMoments<T, std::int32_t>(const Grid&, const T*,            \
-    const std::int32_t*, std::size_t, const std::array<int, 3>&, double);
+    const std::int32_t*, std::size_t, const std::array<int, 3>&, double,                           \
+    const std::array<int, 6>*);
 GVE_INSTANTIATE(std::int8_t)
 GVE_INSTANTIATE(std::uint8_t)
 GVE_INSTANTIATE(std::int16_t)
@@ -205,8 +230,8 @@ double medianOfBins(const std::vector<double>& perBin, double total, const AxisB
 
 } // namespace
 
-std::vector<double> valueBinsOfCells(
-  const Histogram2D& h, const std::vector<std::int32_t>& cellOfBin, const std::vector<std::uint8_t>& inRegion)
+std::vector<double> valueBinsOfCells(const Histogram2D& h,
+  const std::vector<std::int32_t>& cellOfBin, const std::vector<std::uint8_t>& inRegion)
 {
   std::vector<double> perBin(static_cast<std::size_t>(std::max(0, h.nx())), 0.0);
   for (std::size_t b = 0; b < h.counts.size() && b < cellOfBin.size(); ++b)
@@ -232,7 +257,8 @@ RegionStatistics statisticsOf(
   }
   const double meanShifted = m.sum / m.count;
   s.mean = shift + meanShifted;
-  s.standardDeviation = std::sqrt(std::max(0.0, m.sumSquares / m.count - meanShifted * meanShifted));
+  s.standardDeviation =
+    std::sqrt(std::max(0.0, m.sumSquares / m.count - meanShifted * meanShifted));
   s.min = m.min;
   s.max = m.max;
   for (int a = 0; a < 3; ++a)

@@ -33,9 +33,12 @@ struct CellMoments
 /// voxels (ghost copies another piece owns are left out). indexOrigin is
 /// the piece's first voxel in the whole image; shift (any value near the
 /// data, e.g. the middle of the range) keeps the sums of squares precise.
+/// box, when given, limits them to the voxels [lo, hi) along x, y and z of
+/// the grid (an MPI piece's counted voxels, with no per-voxel mask).
 template<typename T, typename Label>
 std::vector<CellMoments> cellMoments(const Grid& g, const T* values, const Label* labels,
-  std::size_t cellCount, const std::array<int, 3>& indexOrigin, double shift);
+  std::size_t cellCount, const std::array<int, 3>& indexOrigin, double shift,
+  const std::array<int, 6>* box = nullptr);
 
 /// What a user reads about one region, 3D Slicer's Segment Statistics and
 /// more: voxel count, value min / max / mean / standard deviation
@@ -59,8 +62,8 @@ RegionStatistics regionStatistics(const std::vector<CellMoments>& moments,
 
 /// The voxels of the cells flagged in inRegion per value (x) bin: the
 /// histogram summed over the second axis.
-std::vector<double> valueBinsOfCells(
-  const Histogram2D& h, const std::vector<std::int32_t>& cellOfBin, const std::vector<std::uint8_t>& inRegion);
+std::vector<double> valueBinsOfCells(const Histogram2D& h,
+  const std::vector<std::int32_t>& cellOfBin, const std::vector<std::uint8_t>& inRegion);
 
 /// The statistics of one set of voxels from its merged moments and its
 /// voxels per value bin (for the median): what regionStatistics computes

@@ -127,31 +127,42 @@ std::vector<VoxelRun> cellRuns(const VoxelAccess& access, const std::vector<std:
 }
 
 std::vector<std::pair<std::int32_t, std::uint64_t>> cellsOfVoxels(
-  const VoxelAccess& access, const VoxelIndices& voxels)
+  const VoxelAccess& access, const VoxelIndices& voxels, std::int32_t cellCount)
 {
-  // Dense counts (a std::map per voxel cost 100 ms for 3 M voxels).
-  std::vector<std::uint64_t> counts;
-  std::uint64_t none = 0;
-  for (const std::uint32_t v : voxels)
+  // Dense counts (a std::map per voxel cost 100 ms for 3 M voxels); the
+  // last entry holds the voxels without a cell.
+  const std::size_t cells = static_cast<std::size_t>(std::max(0, cellCount));
+  std::vector<std::uint64_t> counts(cells + 1, 0);
+  const auto add = [&](std::uint32_t v)
   {
     const std::int32_t c = access.cellOf(v);
-    if (c < 0)
+    ++counts[c >= 0 && static_cast<std::size_t>(c) < cells ? static_cast<std::size_t>(c) : cells];
+  };
+  if (access.pieces)
+  {
+    CountedVoxels counted(*access.pieces, access.dims);
+    for (const std::uint32_t v : voxels)
     {
-      ++none;
-      continue;
+      if (counted(v))
+      {
+        add(v);
+      }
     }
-    if (static_cast<std::size_t>(c) >= counts.size())
+    access.pieces->sum(counts);
+  }
+  else
+  {
+    for (const std::uint32_t v : voxels)
     {
-      counts.resize(static_cast<std::size_t>(c) + 1, 0);
+      add(v);
     }
-    ++counts[static_cast<std::size_t>(c)];
   }
   std::vector<std::pair<std::int32_t, std::uint64_t>> out;
-  if (none > 0)
+  if (counts[cells] > 0)
   {
-    out.emplace_back(-1, none);
+    out.emplace_back(-1, counts[cells]);
   }
-  for (std::size_t c = 0; c < counts.size(); ++c)
+  for (std::size_t c = 0; c < cells; ++c)
   {
     if (counts[c] > 0)
     {
@@ -218,24 +229,33 @@ SampleRange rangeOfSamples(const float* x, const float* y, std::size_t n)
   return SampleRange{ xlo, xhi, ylo, yhi };
 }
 
-} // namespace
-
-std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSamples& x,
-  const VoxelSamples& y, const RefineSettings& settings, int k)
+/// Stage 1 of refine: the samples' ranges, with pieces those of every
+/// rank's counted samples (counted: one flag a sample, else nullptr).
+SampleRange refineRange(const VoxelSamples& x, const VoxelSamples& y, std::size_t n,
+  const std::uint8_t* counted, const VoxelPieces* pieces, unsigned workers)
 {
-  std::vector<VoxelIndices> groups;
-  const std::size_t n = voxels.size();
-  if (n == 0 || x.size() != n || y.size() != n)
-  {
-    return groups;
-  }
-  // Passes over the samples run on every worker, merged in order.
-  const unsigned workers = workerCount();
   std::vector<SampleRange> ranges(workers);
   parallelFor(
     0, n,
     [&](std::size_t b, std::size_t e, unsigned w)
-    { ranges[w] = rangeOfSamples(x.data() + b, y.data() + b, e - b); },
+    {
+      if (!counted)
+      {
+        ranges[w] = rangeOfSamples(x.data() + b, y.data() + b, e - b);
+        return;
+      }
+      for (std::size_t i = b; i < e; ++i)
+      {
+        if (counted[i])
+        {
+          const SampleRange one = rangeOfSamples(x.data() + i, y.data() + i, 1);
+          ranges[w].xmin = std::min(ranges[w].xmin, one.xmin);
+          ranges[w].xmax = std::max(ranges[w].xmax, one.xmax);
+          ranges[w].ymin = std::min(ranges[w].ymin, one.ymin);
+          ranges[w].ymax = std::max(ranges[w].ymax, one.ymax);
+        }
+      }
+    },
     workers);
   SampleRange all;
   for (const SampleRange& r : ranges)
@@ -245,38 +265,47 @@ std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSa
     all.ymin = std::min(all.ymin, r.ymin);
     all.ymax = std::max(all.ymax, r.ymax);
   }
-  if (!(all.xmin <= all.xmax))
+  if (pieces)
   {
-    return groups;
+    std::vector<double> m{ all.xmin, -all.xmax, all.ymin, -all.ymax };
+    pieces->minimum(m);
+    all = SampleRange{ m[0], -m[1], m[2], -m[3] };
   }
-  // The region's own ranges, at the analysis's bin counts: finer bins
-  // where the region lies, which is what lets a shoulder of the whole
-  // histogram become a peak of its own.
-  Histogram2D h;
-  h.x = AxisBinning::fromRange(all.xmin, all.xmax, settings.binsX, settings.integerX);
-  h.y = AxisBinning::fromRange(all.ymin, all.ymax, settings.binsY, false);
-  const std::size_t bins = static_cast<std::size_t>(h.nx()) * static_cast<std::size_t>(h.ny());
-  // The bin of a sample, computed again in the fill pass rather than
-  // stored: writing 4 bytes per voxel costs more than two lookups. (By
-  // value: the passes' stores must not make the compiler reload it.)
-  const auto binOf = [bx = BinLookup(h.x), by = BinLookup(h.y), nx = h.nx(), xs = x.data(),
-                       ys = y.data()](std::size_t i) -> std::int32_t
-  {
-    const int i0 = bx(xs[i]), j0 = by(ys[i]);
-    return i0 >= 0 && j0 >= 0 ? j0 * nx + i0 : -1;
-  };
-  std::vector<std::vector<std::uint64_t>> counts(workers);
-  // Each worker's chunk, so the fill pass goes over the same voxels whose
-  // counts (per worker) give every worker its place in each group.
-  std::vector<std::pair<std::size_t, std::size_t>> chunks(workers, { 0, 0 });
+  return all;
+}
+
+/// Stage 2 of refine: per worker chunk, the voxels in each bin (what the
+/// fill pass writes), and the region's histogram (with pieces: of the
+/// counted voxels, summed over the ranks).
+template<typename BinOf>
+void countBins(const BinOf& binOf, std::size_t n, std::size_t bins, const std::uint8_t* counted,
+  const VoxelPieces* pieces, unsigned workers, std::vector<std::vector<std::uint64_t>>& counts,
+  std::vector<std::pair<std::size_t, std::size_t>>& chunks, std::vector<std::uint64_t>& histogram)
+{
+  counts.assign(workers, {});
+  chunks.assign(workers, { 0, 0 });
+  std::vector<std::vector<std::uint64_t>> countedCounts(counted ? workers : 0);
   parallelFor(
     0, n,
     [&](std::size_t b, std::size_t e, unsigned w)
     {
       chunks[w] = { b, e };
-      auto& counted = counts[w];
-      counted.assign(bins, 0);
-      std::uint64_t* c = counted.data();
+      counts[w].assign(bins, 0);
+      std::uint64_t* c = counts[w].data();
+      if (counted)
+      {
+        countedCounts[w].assign(bins, 0);
+        for (std::size_t i = b; i < e; ++i)
+        {
+          const std::int32_t bin = binOf(i);
+          if (bin >= 0)
+          {
+            ++c[static_cast<std::size_t>(bin)];
+            countedCounts[w][static_cast<std::size_t>(bin)] += counted[i];
+          }
+        }
+        return;
+      }
       // Neighbouring voxels often share a bin: runs keep the increments
       // off one slot's store-to-load chain.
       std::int32_t runBin = -1;
@@ -301,33 +330,42 @@ std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSa
       }
     },
     workers);
-  h.counts.assign(bins, 0);
-  for (const auto& c : counts)
+  histogram.assign(bins, 0);
+  for (const auto& c : counted ? countedCounts : counts)
   {
     for (std::size_t b = 0; b < c.size(); ++b)
     {
-      h.counts[b] += c[b];
+      histogram[b] += c[b];
     }
   }
+  if (pieces)
+  {
+    pieces->sum(histogram);
+  }
+}
+
+/// Stage 3 of refine: the group (region of the k-cut of the region's own
+/// hierarchy) of every bin, -1 for none; empty when there is one cell.
+std::vector<std::int32_t> groupsOfBins(
+  const Histogram2D& h, const RefineSettings& settings, int k, std::size_t& groupCount)
+{
   WeightOptions rules = settings.weights;
   rules.noiseFraction = std::max(rules.noiseFraction, settings.noiseFraction);
   const Analysis a = analyzeHistogram(h, settings.heights, rules);
   if (a.hierarchy.cellCount < 2)
   {
-    return groups;
+    return {};
   }
   const Exploration cut(a.hierarchy, std::max(2, k));
   const auto regions = cut.regions();
+  groupCount = regions.size();
   std::vector<std::int32_t> groupOfRegion(static_cast<std::size_t>(a.hierarchy.cellCount), -1);
   for (std::size_t g = 0; g < regions.size(); ++g)
   {
     groupOfRegion[static_cast<std::size_t>(regions[g])] = static_cast<std::int32_t>(g);
   }
-  // The group of every bin, and each group's size per worker from the
-  // counts: one parallel pass over the voxels fills the groups, each
-  // allocated once, in ascending voxel order.
-  std::vector<std::int32_t> groupOfBin(bins, -1);
-  for (std::size_t b = 0; b < bins; ++b)
+  std::vector<std::int32_t> groupOfBin(h.counts.size(), -1);
+  for (std::size_t b = 0; b < groupOfBin.size(); ++b)
   {
     const std::int32_t cell = a.segmentation.cellOfBin[b];
     if (cell >= 0)
@@ -336,46 +374,18 @@ std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSa
         groupOfRegion[static_cast<std::size_t>(cut.regionOfCell()[static_cast<std::size_t>(cell)])];
     }
   }
-  std::vector<std::vector<std::size_t>> offsets(
-    workers, std::vector<std::size_t>(regions.size(), 0));
-  std::vector<std::size_t> sizes(regions.size(), 0);
-  for (unsigned w = 0; w < workers; ++w)
-  {
-    for (std::size_t b = 0; b < counts[w].size(); ++b)
-    {
-      if (groupOfBin[b] >= 0)
-      {
-        offsets[w][static_cast<std::size_t>(groupOfBin[b])] += counts[w][b];
-      }
-    }
-    for (std::size_t g = 0; g < sizes.size(); ++g)
-    {
-      const std::size_t inChunk = offsets[w][g];
-      offsets[w][g] = sizes[g]; // where worker w starts writing group g
-      sizes[g] += inChunk;
-    }
-  }
-  // Largest first (ties in cut order); the largest stays the region, so its
-  // voxels (most of the region's) are not written again.
-  std::vector<std::size_t> order;
-  for (std::size_t g = 0; g < sizes.size(); ++g)
-  {
-    if (sizes[g] > 0)
-    {
-      order.push_back(g);
-    }
-  }
-  std::stable_sort(
-    order.begin(), order.end(), [&](std::size_t p, std::size_t q) { return sizes[p] > sizes[q]; });
-  if (order.size() < 2)
-  {
-    return groups;
-  }
-  std::vector<VoxelIndices> filled(regions.size());
-  for (std::size_t i = 1; i < order.size(); ++i)
-  {
-    filled[order[i]].resize(sizes[order[i]]);
-  }
+  return groupOfBin;
+}
+
+/// Stage 4 of refine: every group but the largest (order[0]) gets its
+/// voxels, each worker writing its chunk's from its offsets.
+template<typename BinOf>
+void fillGroups(const BinOf& binOf, const std::vector<std::int32_t>& groupOfBin,
+  const VoxelIndices& voxels, const std::vector<std::pair<std::size_t, std::size_t>>& chunks,
+  const std::vector<std::vector<std::size_t>>& offsets, const std::vector<std::size_t>& order,
+  std::vector<VoxelIndices>& filled)
+{
+  const unsigned workers = static_cast<unsigned>(chunks.size());
   const auto largest = static_cast<std::int32_t>(order[0]);
   parallelFor(
     0, workers,
@@ -412,7 +422,9 @@ std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSa
         {
           const std::int32_t bin = binOf(i);
           const std::int32_t g = bin >= 0 ? groupOf[bin] : -1;
-          if (g >= 0 && g != largest)
+          // (A group no rank counts a voxel of is not listed: with pieces,
+          // voxels a rank holds but does not count may still fall in it.)
+          if (g >= 0 && g != largest && at[static_cast<std::size_t>(g)])
           {
             *at[static_cast<std::size_t>(g)]++ = voxel[i];
           }
@@ -420,6 +432,114 @@ std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSa
       }
     },
     workers);
+}
+
+} // namespace
+
+std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSamples& x,
+  const VoxelSamples& y, const RefineSettings& settings, int k, const VoxelPieces* pieces,
+  const std::array<int, 3>& dims)
+{
+  std::vector<VoxelIndices> groups;
+  // With pieces every rank goes through every collective, voxels or not.
+  const std::size_t n = x.size() == voxels.size() && y.size() == voxels.size() ? voxels.size() : 0;
+  if (n == 0 && !pieces)
+  {
+    return groups;
+  }
+  std::vector<std::uint8_t> counted;
+  if (pieces)
+  {
+    counted.resize(n);
+    CountedVoxels countedHere(*pieces, dims);
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      counted[i] = countedHere(voxels[i]);
+    }
+  }
+  const std::uint8_t* countedFlags = pieces ? counted.data() : nullptr;
+  const unsigned workers = workerCount();
+  const SampleRange all = refineRange(x, y, n, countedFlags, pieces, workers);
+  if (!(all.xmin <= all.xmax))
+  {
+    return groups;
+  }
+  // The region's own ranges, at the analysis's bin counts: finer bins
+  // where the region lies, which is what lets a shoulder of the whole
+  // histogram become a peak of its own.
+  Histogram2D h;
+  h.x = AxisBinning::fromRange(all.xmin, all.xmax, settings.binsX, settings.integerX);
+  h.y = AxisBinning::fromRange(all.ymin, all.ymax, settings.binsY, false);
+  const std::size_t bins = static_cast<std::size_t>(h.nx()) * static_cast<std::size_t>(h.ny());
+  // The bin of a sample, computed again in the fill pass rather than
+  // stored: writing 4 bytes per voxel costs more than two lookups. (By
+  // value: the passes' stores must not make the compiler reload it.)
+  const auto binOf = [bx = BinLookup(h.x), by = BinLookup(h.y), nx = h.nx(), xs = x.data(),
+                       ys = y.data()](std::size_t i) -> std::int32_t
+  {
+    const int i0 = bx(xs[i]), j0 = by(ys[i]);
+    return i0 >= 0 && j0 >= 0 ? j0 * nx + i0 : -1;
+  };
+  // Each worker's chunk, so the fill pass goes over the same voxels whose
+  // counts (per worker) give every worker its place in each group.
+  std::vector<std::vector<std::uint64_t>> counts;
+  std::vector<std::pair<std::size_t, std::size_t>> chunks;
+  countBins(binOf, n, bins, countedFlags, pieces, workers, counts, chunks, h.counts);
+  std::size_t groupCount = 0;
+  const std::vector<std::int32_t> groupOfBin = groupsOfBins(h, settings, k, groupCount);
+  if (groupOfBin.empty())
+  {
+    return groups;
+  }
+  // Each group's size (from the region's histogram: over all ranks), and
+  // per worker where it starts writing each group (from its own counts).
+  std::vector<std::uint64_t> sizes(groupCount, 0), held(groupCount, 0);
+  for (std::size_t b = 0; b < bins; ++b)
+  {
+    if (groupOfBin[b] >= 0)
+    {
+      sizes[static_cast<std::size_t>(groupOfBin[b])] += h.counts[b];
+    }
+  }
+  std::vector<std::vector<std::size_t>> offsets(workers, std::vector<std::size_t>(groupCount, 0));
+  for (unsigned w = 0; w < workers; ++w)
+  {
+    for (std::size_t b = 0; b < counts[w].size(); ++b)
+    {
+      if (groupOfBin[b] >= 0)
+      {
+        offsets[w][static_cast<std::size_t>(groupOfBin[b])] += counts[w][b];
+      }
+    }
+    for (std::size_t g = 0; g < groupCount; ++g)
+    {
+      const std::size_t inChunk = offsets[w][g];
+      offsets[w][g] = held[g]; // where worker w starts writing group g
+      held[g] += inChunk;
+    }
+  }
+  // Largest first (ties in cut order); the largest stays the region, so its
+  // voxels (most of the region's) are not written again.
+  std::vector<std::size_t> order;
+  for (std::size_t g = 0; g < sizes.size(); ++g)
+  {
+    if (sizes[g] > 0)
+    {
+      order.push_back(g);
+    }
+  }
+  std::stable_sort(
+    order.begin(), order.end(), [&](std::size_t p, std::size_t q) { return sizes[p] > sizes[q]; });
+  if (order.size() < 2)
+  {
+    return groups;
+  }
+  std::vector<VoxelIndices> filled(groupCount);
+  for (std::size_t i = 1; i < order.size(); ++i)
+  {
+    filled[order[i]].resize(held[order[i]]);
+  }
+  fillGroups(binOf, groupOfBin, voxels, chunks, offsets, order, filled);
   for (std::size_t i = 1; i < order.size(); ++i)
   {
     groups.push_back(std::move(filled[order[i]]));

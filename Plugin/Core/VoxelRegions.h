@@ -4,6 +4,7 @@
 #include "Connectivity.h"
 #include "Heights.h"
 #include "Operation.h"
+#include "VoxelPieces.h"
 #include "Weights.h"
 
 #include <array>
@@ -43,7 +44,18 @@ struct VoxelRegion
   /// The histogram cells its voxels lie in, ascending, with their counts.
   std::vector<std::pair<std::int32_t, std::uint64_t>> cellVoxels;
 
+  /// The voxels listed here: with pieces under MPI, this rank's grid's.
   std::uint64_t voxelCount() const { return voxels ? voxels->size() : 0; }
+  /// The region's voxels over all ranks, each counted once (cellVoxels).
+  std::uint64_t totalVoxelCount() const
+  {
+    std::uint64_t n = 0;
+    for (const auto& c : cellVoxels)
+    {
+      n += c.second;
+    }
+    return n;
+  }
 };
 
 /// What refine needs to build a region's own histogram: the analysis's
@@ -99,6 +111,9 @@ struct VoxelAccess
   /// on every rank, in the same order). Unset: one process.
   bool holdsVoxels = true;
   std::function<void(std::optional<std::string>& error, std::size_t& regions)> agree;
+  /// Under MPI with the volume in pieces (a parallel reader): this rank's
+  /// piece and the collectives every rank takes part in (VoxelPieces.h).
+  std::optional<VoxelPieces> pieces;
 
   std::size_t voxelCount() const
   {
@@ -113,16 +128,22 @@ struct VoxelAccess
 std::vector<VoxelRun> cellRuns(const VoxelAccess& access, const std::vector<std::uint8_t>& inCell,
   const LargeVector<std::uint64_t>& taken);
 
-/// The histogram cells of listed voxels, with counts.
+/// The histogram cells (0 .. cellCount - 1; -1 first for voxels without
+/// one) of listed voxels, with counts; with pieces, of the voxels each rank
+/// counts, summed over the ranks (collective).
 std::vector<std::pair<std::int32_t, std::uint64_t>> cellsOfVoxels(
-  const VoxelAccess& access, const VoxelIndices& voxels);
+  const VoxelAccess& access, const VoxelIndices& voxels, std::int32_t cellCount);
 
 /// Refine (paper Sec. 8): the voxels' own 2D histogram over their own
 /// ranges, analysed with the same rules and cut into k regions. Returns
 /// the groups of voxels (ascending indices) but the largest, which stays
 /// the region (with any voxel that has no bin), largest first; none when
-/// their histogram has a single peak.
+/// their histogram has a single peak. With pieces (collective), the
+/// ranges, the histogram and the groups' sizes are those of every rank's
+/// counted voxels, so every rank makes the same cut and lists the voxels
+/// of its grid that fall in each group; dims is then its grid's shape.
 std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSamples& x,
-  const VoxelSamples& y, const RefineSettings& settings, int k);
+  const VoxelSamples& y, const RefineSettings& settings, int k, const VoxelPieces* pieces = nullptr,
+  const std::array<int, 3>& dims = { { 0, 0, 0 } });
 
 } // namespace gve

@@ -93,6 +93,77 @@ gve::ValueRange reduceRange(vtkMultiProcessController* controller, const gve::Va
 /// layers and share their boundary planes, so each voxel is counted by the
 /// one piece whose ghost-free extent holds it, the upper plane going to the
 /// next piece unless it is the whole extent's.
+std::array<int, 6> countedBox(
+  const int dataExtent[6], const int wholeExtent[6], int piece, int pieces)
+{
+  vtkNew<vtkExtentTranslator> translator;
+  translator->SetWholeExtent(const_cast<int*>(wholeExtent));
+  translator->SetPiece(piece);
+  translator->SetNumberOfPieces(pieces);
+  translator->SetGhostLevel(0);
+  translator->PieceToExtent();
+  int own[6];
+  translator->GetExtent(own);
+  std::array<int, 6> box{};
+  for (int a = 0; a < 3; ++a)
+  {
+    const int lo = own[2 * a], hi = own[2 * a + 1];
+    const int end = hi == wholeExtent[2 * a + 1] ? hi + 1 : hi; // exclusive
+    box[2 * a] =
+      std::min(std::max(lo, dataExtent[2 * a]), dataExtent[2 * a + 1] + 1) - dataExtent[2 * a];
+    box[2 * a + 1] =
+      std::max(box[2 * a], std::min(end, dataExtent[2 * a + 1] + 1) - dataExtent[2 * a]);
+  }
+  return box;
+}
+
+VoxelPieces voxelPieces(vtkMultiProcessController* controller, const int gridExtent[6],
+  const int wholeExtent[6], const std::array<int, 6>& counted)
+{
+  VoxelPieces p;
+  for (int a = 0; a < 3; ++a)
+  {
+    p.offset[a] = gridExtent[2 * a] - wholeExtent[2 * a];
+    p.wholeDims[a] = wholeExtent[2 * a + 1] - wholeExtent[2 * a] + 1;
+  }
+  p.counted = counted;
+  p.sum = [controller](std::vector<std::uint64_t>& v)
+  {
+    std::vector<unsigned long long> local(v.begin(), v.end()), global(v.size());
+    controller->AllReduce(
+      local.data(), global.data(), static_cast<vtkIdType>(v.size()), vtkCommunicator::SUM_OP);
+    std::copy(global.begin(), global.end(), v.begin());
+  };
+  p.minimum = [controller](std::vector<double>& v)
+  {
+    std::vector<double> global(v.size());
+    controller->AllReduce(
+      v.data(), global.data(), static_cast<vtkIdType>(v.size()), vtkCommunicator::MIN_OP);
+    v = global;
+  };
+  p.gather = [controller](std::vector<std::uint32_t>& v)
+  {
+    const int ranks = controller->GetNumberOfProcesses();
+    const long long mine = static_cast<long long>(v.size());
+    std::vector<long long> sizes(static_cast<std::size_t>(ranks));
+    controller->AllGather(&mine, sizes.data(), 1);
+    std::vector<vtkIdType> lengths(sizes.begin(), sizes.end()), offsets(lengths.size(), 0);
+    for (std::size_t r = 1; r < offsets.size(); ++r)
+    {
+      offsets[r] = offsets[r - 1] + lengths[r - 1];
+    }
+    std::vector<std::uint32_t> all(static_cast<std::size_t>(offsets.back() + lengths.back()));
+    static_assert(sizeof(unsigned int) == sizeof(std::uint32_t), "32-bit words");
+    // (A rank with nothing to send still passes a valid pointer.)
+    std::uint32_t none = 0;
+    std::uint32_t dummy = 0;
+    controller->AllGatherV(v.empty() ? &none : v.data(), all.empty() ? &dummy : all.data(),
+      static_cast<vtkIdType>(v.size()), lengths.data(), offsets.data());
+    v.swap(all);
+  };
+  return p;
+}
+
 std::vector<std::uint8_t> uncountedVoxels(
   const int dataExtent[6], const int wholeExtent[6], int piece, int pieces, vtkDataArray* ghosts)
 {
@@ -103,43 +174,20 @@ std::vector<std::uint8_t> uncountedVoxels(
   const bool isWhole = std::equal(dataExtent, dataExtent + 6, wholeExtent);
   if (pieces > 1 && !isWhole)
   {
-    vtkNew<vtkExtentTranslator> translator;
-    translator->SetWholeExtent(const_cast<int*>(wholeExtent));
-    translator->SetPiece(piece);
-    translator->SetNumberOfPieces(pieces);
-    translator->SetGhostLevel(0);
-    translator->PieceToExtent();
-    int own[6];
-    translator->GetExtent(own);
-    // Owned along each axis, then row by row: a voxel is owned when it is
-    // owned along all three (a per-voxel test cost 40 ms for half the
-    // engine in Debian's build).
-    std::vector<std::uint8_t> ownedAlong[3];
-    for (int a = 0; a < 3; ++a)
-    {
-      const int lo = own[2 * a], hi = own[2 * a + 1];
-      const bool upperIsWhole = hi == wholeExtent[2 * a + 1];
-      for (int c = dataExtent[2 * a]; c <= dataExtent[2 * a + 1]; ++c)
-      {
-        ownedAlong[a].push_back(c >= lo && (c < hi || (upperIsWhole && c == hi)));
-      }
-    }
-    std::vector<std::uint8_t> rowOfOwned(static_cast<std::size_t>(dims[0]));
-    for (int i = 0; i < dims[0]; ++i)
-    {
-      rowOfOwned[static_cast<std::size_t>(i)] = !ownedAlong[0][static_cast<std::size_t>(i)];
-    }
+    // Row by row: a voxel is counted when it is inside the box along all
+    // three axes (a per-voxel test cost 40 ms for half the engine in
+    // Debian's build).
+    const std::array<int, 6> box = countedBox(dataExtent, wholeExtent, piece, pieces);
+    std::vector<std::uint8_t> rowOfOwned(static_cast<std::size_t>(dims[0]), 1);
+    std::fill(rowOfOwned.begin() + box[0], rowOfOwned.begin() + box[1], 0);
     uncounted.assign(n, 1);
-    for (int k = 0; k < dims[2]; ++k)
+    for (int k = box[4]; k < box[5]; ++k)
     {
-      for (int j = 0; j < dims[1]; ++j)
+      for (int j = box[2]; j < box[3]; ++j)
       {
-        if (ownedAlong[1][static_cast<std::size_t>(j)] && ownedAlong[2][static_cast<std::size_t>(k)])
-        {
-          std::copy(rowOfOwned.begin(), rowOfOwned.end(),
-            uncounted.begin() +
-              static_cast<std::ptrdiff_t>((static_cast<std::size_t>(k) * dims[1] + j) * dims[0]));
-        }
+        std::copy(rowOfOwned.begin(), rowOfOwned.end(),
+          uncounted.begin() +
+            static_cast<std::ptrdiff_t>((static_cast<std::size_t>(k) * dims[1] + j) * dims[0]));
       }
     }
   }
@@ -178,7 +226,8 @@ std::vector<std::uint8_t> ghostFlags(vtkDataArray* ghosts, int flag)
   {
     for (vtkIdType v = 0; v < n; ++v)
     {
-      flagged[static_cast<std::size_t>(v)] = (static_cast<int>(ghosts->GetComponent(v, 0)) & flag) != 0;
+      flagged[static_cast<std::size_t>(v)] =
+        (static_cast<int>(ghosts->GetComponent(v, 0)) & flag) != 0;
       any |= flagged[static_cast<std::size_t>(v)];
     }
   }
@@ -217,7 +266,8 @@ void reduceMoments(vtkMultiProcessController* controller, std::vector<CellMoment
   for (std::size_t c = 0; c < n; ++c)
   {
     const CellMoments& m = moments[c];
-    const double s[6] = { m.count, m.sum, m.sumSquares, m.indexSum[0], m.indexSum[1], m.indexSum[2] };
+    const double s[6] = { m.count, m.sum, m.sumSquares, m.indexSum[0], m.indexSum[1],
+      m.indexSum[2] };
     const double lo[4] = { m.min, m.indexLow[0], m.indexLow[1], m.indexLow[2] };
     const double hi[4] = { m.max, m.indexHigh[0], m.indexHigh[1], m.indexHigh[2] };
     std::copy(s, s + 6, sums.begin() + 6 * c);
@@ -225,7 +275,8 @@ void reduceMoments(vtkMultiProcessController* controller, std::vector<CellMoment
     std::copy(hi, hi + 4, highs.begin() + 4 * c);
   }
   std::vector<double> sumsAll(sums.size()), lowsAll(lows.size()), highsAll(highs.size());
-  const vtkIdType ns = static_cast<vtkIdType>(sums.size()), nb = static_cast<vtkIdType>(lows.size());
+  const vtkIdType ns = static_cast<vtkIdType>(sums.size()),
+                  nb = static_cast<vtkIdType>(lows.size());
   controller->AllReduce(sums.data(), sumsAll.data(), ns, vtkCommunicator::SUM_OP);
   controller->AllReduce(lows.data(), lowsAll.data(), nb, vtkCommunicator::MIN_OP);
   controller->AllReduce(highs.data(), highsAll.data(), nb, vtkCommunicator::MAX_OP);
@@ -264,8 +315,8 @@ vtkSmartPointer<vtkDataArray> cropArray(
   const std::size_t inX = static_cast<std::size_t>(in[1] - in[0] + 1);
   const std::size_t inY = static_cast<std::size_t>(in[3] - in[2] + 1);
   const std::size_t outX = static_cast<std::size_t>(out[1] - out[0] + 1);
-  const std::size_t rows = static_cast<std::size_t>(out[3] - out[2] + 1) *
-                           static_cast<std::size_t>(out[5] - out[4] + 1);
+  const std::size_t rows =
+    static_cast<std::size_t>(out[3] - out[2] + 1) * static_cast<std::size_t>(out[5] - out[4] + 1);
   const std::size_t bytes = rows * outX * tupleBytes;
   vtkSmartPointer<vtkDataArray> copy;
   void* data = nullptr;
@@ -300,7 +351,8 @@ vtkSmartPointer<vtkDataArray> cropArray(
   {
     for (int j = out[2]; j <= out[3]; ++j, ++row)
     {
-      const std::size_t first = static_cast<std::size_t>(out[0] - in[0]) +
+      const std::size_t first =
+        static_cast<std::size_t>(out[0] - in[0]) +
         inX * (static_cast<std::size_t>(j - in[2]) + inY * static_cast<std::size_t>(k - in[4]));
       std::memcpy(target + row * outX * tupleBytes, source + first * tupleBytes, outX * tupleBytes);
     }

@@ -5,6 +5,7 @@
 
 #include "RegionStatistics.h"
 #include "Volume.h"
+#include "VoxelPieces.h"
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
 
@@ -34,6 +35,18 @@ bool isIntegerType(int vtkType);
 
 /// The range over all ranks (min and max reduced).
 ValueRange reduceRange(vtkMultiProcessController* controller, const ValueRange& local);
+
+/// The box [lo, hi) of grid indices along x, y and z (the grid covering
+/// dataExtent) whose voxels the piece counts: its ghost-free extent, the
+/// upper plane going to the next piece unless it is the whole extent's.
+std::array<int, 6> countedBox(
+  const int dataExtent[6], const int wholeExtent[6], int piece, int pieces);
+
+/// This rank's piece for components and refine (gve::VoxelPieces): where
+/// the grid over gridExtent lies in the whole extent, the box it counts,
+/// and the collectives through the controller.
+VoxelPieces voxelPieces(vtkMultiProcessController* controller, const int gridExtent[6],
+  const int wholeExtent[6], const std::array<int, 6>& counted);
 
 /// Voxels this piece counts: under MPI, pieces overlap by their ghost
 /// layers and share their boundary planes, so each voxel is counted by the

@@ -87,8 +87,8 @@ void addStatisticsColumns(vtkTable* table, const gve::Analysis& a, const gve::Ex
     const auto p = g.point(s.centroidIndex);
     centroid->SetTuple3(row, p[0], p[1], p[2]);
   }
-  for (vtkAbstractArray* col : std::initializer_list<vtkAbstractArray*>{ volume, minimum, maximum,
-         mean, deviation, median, indexBounds, bounds, centroid })
+  for (vtkAbstractArray* col : std::initializer_list<vtkAbstractArray*>{
+         volume, minimum, maximum, mean, deviation, median, indexBounds, bounds, centroid })
   {
     table->AddColumn(col);
   }
@@ -124,9 +124,8 @@ void fillHistogram(vtkImageData* image, const int outputBins[2], const Histogram
   // region holding its voxels; ShownRegionId says which a bin shows (what
   // the dock draws and clicks).
   auto shownRegion = column<vtkIntArray>("ShownRegionId", n);
-  const auto holders = e.voxelRegions().empty()
-    ? std::vector<std::vector<std::int32_t>>()
-    : regionsOfCells(a.segmentation.cells, e);
+  const auto holders = e.voxelRegions().empty() ? std::vector<std::vector<std::int32_t>>()
+                                                : regionsOfCells(a.segmentation.cells, e);
   const auto shading = HistogramShading::forCounts(h.counts);
   const auto& seg = a.segmentation;
   for (vtkIdType out = 0; out < n; ++out)
@@ -232,7 +231,8 @@ std::vector<RegionStatistics> currentRegionStatistics(
     {
       inRegion[c] = e.regionOfCell()[c] == r;
     }
-    out.push_back(regionStatistics(source.moments, inRegion, source.shift, h, a.segmentation.cellOfBin));
+    out.push_back(
+      regionStatistics(source.moments, inRegion, source.shift, h, a.segmentation.cellOfBin));
   }
   return out;
 }
@@ -301,7 +301,7 @@ void fillRegions(vtkTable* table, const gve::Histogram2D& h, const gve::Analysis
     const auto& col = e.color(r);
     color->SetTuple3(row, col[0], col[1], col[2]);
     opacity->SetValue(row, e.opacity(r));
-    voxelCount->SetValue(row, static_cast<vtkIdType>(v.voxelCount()));
+    voxelCount->SetValue(row, static_cast<vtkIdType>(v.totalVoxelCount()));
     cellVoxels->SetValue(row, 0);
     maxBin->SetTypedComponent(row, 0, -1);
     maxBin->SetTypedComponent(row, 1, -1);
@@ -311,9 +311,9 @@ void fillRegions(vtkTable* table, const gve::Histogram2D& h, const gve::Analysis
     origin->SetValue(row, v.origin == Operation::Kind::Refine ? "refine" : "components");
     parent->SetValue(row, v.parent);
   }
-  for (vtkAbstractArray* col : std::initializer_list<vtkAbstractArray*>{ cellId, regionId, active,
-         visible, color, opacity, voxelCount, cellVoxels, maxBin, maxValue, maxHeight, area, origin,
-         parent })
+  for (vtkAbstractArray* col :
+    std::initializer_list<vtkAbstractArray*>{ cellId, regionId, active, visible, color, opacity,
+      voxelCount, cellVoxels, maxBin, maxValue, maxHeight, area, origin, parent })
   {
     table->AddColumn(col);
   }

@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace gve
 {
@@ -37,15 +38,25 @@ void overwrite(Label* ids, const Exploration& e)
 
 /// Voxels per value bin of a voxel region, and the same per histogram cell
 /// its voxels lie in (what it took from each cell).
+/// (With pieces, the voxels another rank counts are left out.)
 template<typename T, typename Label>
 void valueBins(const T* values, const Label* cells, const VoxelIndices& voxels,
-  const BinLookup& bin, std::size_t nx, std::int32_t cellCount, std::vector<double>& own,
-  std::vector<std::vector<double>>& taken)
+  const VoxelPieces* pieces, const std::array<int, 3>& dims, const BinLookup& bin, std::size_t nx,
+  std::int32_t cellCount, std::vector<double>& own, std::vector<std::vector<double>>& taken)
 {
   std::vector<double>* row = nullptr;
   std::int64_t rowCell = -1;
+  std::optional<CountedVoxels> counted;
+  if (pieces)
+  {
+    counted.emplace(*pieces, dims);
+  }
   for (const std::uint32_t v : voxels)
   {
+    if (counted && !(*counted)(v))
+    {
+      continue;
+    }
     const int b = bin(static_cast<double>(values[v]));
     const std::int64_t cell = static_cast<std::int64_t>(cells[v]);
     if (b < 0 || cell < 0 || cell >= cellCount)
@@ -123,8 +134,9 @@ VoxelAccess voxelAccess(vtkDataArray* cellIds, const int extent[6], vtkDataArray
         {
           switch (x->GetDataType())
           {
-            vtkTemplateMacro(const auto* p = static_cast<const VTK_TT*>(x->GetVoidPointer(0));
-                             for (std::size_t i = b; i < e; ++i) { xs[i] = static_cast<float>(p[voxels[i]]); });
+            vtkTemplateMacro(
+              const auto* p = static_cast<const VTK_TT*>(x->GetVoidPointer(0));
+              for (std::size_t i = b; i < e; ++i) { xs[i] = static_cast<float>(p[voxels[i]]); });
           }
         }
       });
@@ -269,7 +281,8 @@ void writeVoxelRegions(vtkDataArray* regionIds, vtkUnsignedCharArray* rgba, cons
 
 void VoxelRegionStatistics::update(const Exploration& e, vtkDataArray* regionIds,
   vtkDataArray* cellIds, vtkImageData* input, vtkDataArray* scalars, int component,
-  const Histogram2D& h, double shift)
+  const Histogram2D& h, double shift, const VoxelPieces* pieces,
+  vtkMultiProcessController* controller)
 {
   if (!Moments.empty() && Key == e.membershipKey())
   {
@@ -283,22 +296,30 @@ void VoxelRegionStatistics::update(const Exploration& e, vtkDataArray* regionIds
   grid.dims = { { extent[1] - extent[0] + 1, extent[3] - extent[2] + 1,
     extent[5] - extent[4] + 1 } };
   const std::array<int, 3> origin{ { extent[0], extent[2], extent[4] } };
+  // A volume in pieces: each rank counts its own voxels, then the ranks
+  // add up (the copies at piece borders are counted by their owners).
+  const std::array<int, 6>* box = pieces ? &pieces->counted : nullptr;
   Moments.assign(ids, CellMoments());
   vtkSmartPointer<vtkDataArray> x = singleComponent(scalars, component);
   auto* shortIds = vtkShortArray::SafeDownCast(regionIds);
   auto* intIds = vtkIntArray::SafeDownCast(regionIds);
-  if (!x || !(shortIds || intIds) || x->GetNumberOfTuples() != regionIds->GetNumberOfTuples() ||
-      !cellIds || cellIds->GetNumberOfTuples() != regionIds->GetNumberOfTuples())
+  const bool readable = x && (shortIds || intIds) && cellIds &&
+                        x->GetNumberOfTuples() == regionIds->GetNumberOfTuples() &&
+                        cellIds->GetNumberOfTuples() == regionIds->GetNumberOfTuples();
+  if (!readable && !pieces)
   {
     return;
   }
   // One pass over the labels the volume shows: every region's moments.
-  switch (x->GetDataType())
+  if (readable)
   {
-    vtkTemplateMacro(const auto* v = static_cast<const VTK_TT*>(x->GetVoidPointer(0));
-                     Moments = shortIds
-                                 ? cellMoments(grid, v, shortIds->GetPointer(0), ids, origin, shift)
-                                 : cellMoments(grid, v, intIds->GetPointer(0), ids, origin, shift));
+    switch (x->GetDataType())
+    {
+      vtkTemplateMacro(
+        const auto* v = static_cast<const VTK_TT*>(x->GetVoidPointer(0));
+        Moments = shortIds ? cellMoments(grid, v, shortIds->GetPointer(0), ids, origin, shift, box)
+                           : cellMoments(grid, v, intIds->GetPointer(0), ids, origin, shift, box));
+    }
   }
   const std::int16_t* shortCells = vtkShortArray::SafeDownCast(cellIds)
                                      ? vtkShortArray::SafeDownCast(cellIds)->GetPointer(0)
@@ -306,25 +327,75 @@ void VoxelRegionStatistics::update(const Exploration& e, vtkDataArray* regionIds
   const std::int32_t* intCells = vtkIntArray::SafeDownCast(cellIds)
                                    ? vtkIntArray::SafeDownCast(cellIds)->GetPointer(0)
                                    : nullptr;
-  if (!shortCells && !intCells)
-  {
-    return;
-  }
   // Value bins of the voxel regions' voxels, and per cell what they took
   // from it (the histogram counts the cell's voxels whoever holds them).
   const BinLookup bin(h.x);
   const std::size_t nx = static_cast<std::size_t>(std::max(0, h.nx()));
   OwnBins.assign(e.voxelRegions().size(), std::vector<double>(nx, 0.0));
   TakenBins.assign(static_cast<std::size_t>(e.cellCount()), {});
-  for (std::size_t i = 0; i < e.voxelRegions().size(); ++i)
+  for (std::size_t i = 0; readable && (shortCells || intCells) && i < e.voxelRegions().size(); ++i)
   {
+    const VoxelIndices& voxels = *e.voxelRegions()[i].voxels;
     switch (x->GetDataType())
     {
       vtkTemplateMacro(const auto* values = static_cast<const VTK_TT*>(x->GetVoidPointer(0));
-                       shortCells ? valueBins(values, shortCells, *e.voxelRegions()[i].voxels, bin,
+                       shortCells ? valueBins(values, shortCells, voxels, pieces, grid.dims, bin,
                                       nx, e.cellCount(), OwnBins[i], TakenBins)
-                                  : valueBins(values, intCells, *e.voxelRegions()[i].voxels, bin,
-                                      nx, e.cellCount(), OwnBins[i], TakenBins));
+                                  : valueBins(values, intCells, voxels, pieces, grid.dims, bin, nx,
+                                      e.cellCount(), OwnBins[i], TakenBins));
+    }
+  }
+  if (pieces)
+  {
+    reduceOverPieces(e, *pieces, controller, nx);
+  }
+}
+
+void VoxelRegionStatistics::reduceOverPieces(const Exploration& e, const VoxelPieces& pieces,
+  vtkMultiProcessController* controller, std::size_t nx)
+{
+  reduceMoments(controller, Moments);
+  // The value bins are voxel counts: summed as integers. The cells voxel
+  // regions took from are the same on every rank (their cellVoxels are
+  // reduced), so only those cells' rows travel.
+  std::vector<std::uint8_t> touched(TakenBins.size(), 0);
+  for (const VoxelRegion& v : e.voxelRegions())
+  {
+    for (const auto& [cell, count] : v.cellVoxels)
+    {
+      if (cell >= 0 && static_cast<std::size_t>(cell) < touched.size() && count > 0)
+      {
+        touched[static_cast<std::size_t>(cell)] = 1;
+      }
+    }
+  }
+  std::vector<std::uint64_t> bins;
+  for (const auto& row : OwnBins)
+  {
+    bins.insert(bins.end(), row.begin(), row.end());
+  }
+  for (std::size_t c = 0; c < TakenBins.size(); ++c)
+  {
+    for (std::size_t b = 0; touched[c] && b < nx; ++b)
+    {
+      bins.push_back(b < TakenBins[c].size() ? static_cast<std::uint64_t>(TakenBins[c][b]) : 0);
+    }
+  }
+  pieces.sum(bins);
+  std::size_t at = 0;
+  for (auto& row : OwnBins)
+  {
+    for (auto& b : row)
+    {
+      b = static_cast<double>(bins[at++]);
+    }
+  }
+  for (std::size_t c = 0; c < TakenBins.size(); ++c)
+  {
+    TakenBins[c].assign(touched[c] ? nx : 0, 0.0);
+    for (std::size_t b = 0; touched[c] && b < nx; ++b)
+    {
+      TakenBins[c][b] = static_cast<double>(bins[at++]);
     }
   }
 }

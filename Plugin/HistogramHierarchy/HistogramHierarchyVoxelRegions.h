@@ -17,6 +17,7 @@
 
 class vtkDataArray;
 class vtkImageData;
+class vtkMultiProcessController;
 class vtkUnsignedCharArray;
 class vtkUnsignedShortArray;
 
@@ -73,9 +74,12 @@ void writeVoxelRegions(vtkDataArray* regionIds, vtkUnsignedCharArray* rgba, cons
 class VoxelRegionStatistics
 {
 public:
-  /// Recomputes when e's membership differs from the last call's.
+  /// Recomputes when e's membership differs from the last call's. With
+  /// pieces (a volume split over MPI ranks; collective), of the voxels each
+  /// rank counts, reduced over the ranks.
   void update(const Exploration& e, vtkDataArray* regionIds, vtkDataArray* cellIds,
-    vtkImageData* input, vtkDataArray* scalars, int component, const Histogram2D& h, double shift);
+    vtkImageData* input, vtkDataArray* scalars, int component, const Histogram2D& h, double shift,
+    const VoxelPieces* pieces = nullptr, vtkMultiProcessController* controller = nullptr);
   void forget() { Key.clear(); }
 
   /// One per e.regions() entry.
@@ -83,6 +87,9 @@ public:
     const Exploration& e, const Histogram2D& h, const Analysis& a, double shift) const;
 
 private:
+  void reduceOverPieces(const Exploration& e, const VoxelPieces& pieces,
+    vtkMultiProcessController* controller, std::size_t nx);
+
   std::string Key;
   std::vector<CellMoments> Moments;           ///< per region id
   std::vector<std::vector<double>> OwnBins;   ///< per voxel region: voxels per value bin

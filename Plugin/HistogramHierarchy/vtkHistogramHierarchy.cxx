@@ -154,6 +154,11 @@ struct vtkHistogramHierarchy::Internals
   gve::WeightOptions Weights;
   gve::VoxelOperationCache VoxelCache;
   gve::VoxelAccess Access;
+  /// The RegionId array over the analysed grid (the output's is cropped
+  /// to the piece under MPI).
+  vtkSmartPointer<vtkDataArray> GridRegionIds;
+  /// Under MPI, the voxels of the analysed piece this rank counts.
+  std::array<int, 6> CountedBox{ { 0, 0, 0, 0, 0, 0 } };
   GradientBands Bands;
   VoxelRegionStatistics VoxelStatistics;
 };
@@ -198,10 +203,11 @@ void measureRanges(const gve::Grid& grid, vtkDataArray* xArray, vtkDataArray* yA
 
 /// The grid the core reads: the piece's dimensions and spacing, with the
 /// ghost voxels other ranks own marked uncounted and hidden ones excluded
-/// (the two masks live in the caller's vectors).
+/// (the two masks live in the caller's vectors), and under MPI the box of
+/// grid indices this rank counts (what components and refine count).
 gve::Grid analysisGrid(vtkImageData* input, vtkInformation* inInfo,
   vtkMultiProcessController* controller, bool emptyPiece, std::vector<std::uint8_t>& uncounted,
-  std::vector<std::uint8_t>& hidden)
+  std::vector<std::uint8_t>& hidden, std::array<int, 6>& counted)
 {
   int extent[6];
   input->GetExtent(extent);
@@ -226,6 +232,7 @@ gve::Grid analysisGrid(vtkImageData* input, vtkInformation* inInfo,
     const int mine = firstWhole;
     controller->AllReduce(&mine, &firstWhole, 1, vtkCommunicator::MIN_OP);
   }
+  counted = { { 0, 0, 0, 0, 0, 0 } };
   if (emptyPiece)
   {
     grid.dims = { 0, 1, 1 };
@@ -239,6 +246,9 @@ gve::Grid analysisGrid(vtkImageData* input, vtkInformation* inInfo,
   else
   {
     uncounted = uncountedVoxels(extent, whole, piece, pieces, ghosts);
+    counted = pieces > 1 && !holdsWhole
+                ? countedBox(extent, whole, piece, pieces)
+                : std::array<int, 6>{ { 0, grid.dims[0], 0, grid.dims[1], 0, grid.dims[2] } };
   }
   hidden = hiddenVoxels(ghosts);
   grid.uncounted = uncounted.empty() ? nullptr : uncounted.data();
@@ -898,6 +908,7 @@ void vtkHistogramHierarchy::ReleaseLabels()
   }
   in.Gradient = nullptr;
   in.CellIds = nullptr;
+  in.GridRegionIds = nullptr;
   in.CompactRegionIdArrays.release();
   in.RegionIdArrays.release();
 }
@@ -993,7 +1004,7 @@ bool vtkHistogramHierarchy::Analyze(
   std::vector<std::uint8_t> uncounted, hidden;
   vtkLogStartScope(TRACE, "voxel masks");
   const gve::Grid grid = analysisGrid(input, inputVector[0]->GetInformationObject(0), controller,
-    arrays.EmptyPiece, uncounted, hidden);
+    arrays.EmptyPiece, uncounted, hidden, in.CountedBox);
   vtkLogEndScope("voxel masks");
 
   vtkSmartPointer<vtkDataArray> x =
@@ -1305,21 +1316,15 @@ void vtkHistogramHierarchy::PrepareVoxelAccess(vtkImageData* input, const Arrays
   Internals& in = *this->Internal;
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   const int ranks = controller ? controller->GetNumberOfProcesses() : 1;
-  // Under MPI, rank 0 holding the whole volume and each other rank all of
-  // it or nothing (a reader that is not parallel: MetaImage, DICOM): rank
-  // 0's voxels decide, the others follow (agreeWithRankZero). Real pieces
-  // would have to merge their components across ranks.
+  // Under MPI, either the volume in pieces (a parallel reader: every rank
+  // counts its own voxels and the collectives of VoxelPieces merge them),
+  // or rank 0 holding it all and each other rank all of it or nothing (a
+  // reader that is not parallel: MetaImage, DICOM), where rank 0's voxels
+  // decide and the others follow (agreeWithRankZero).
   std::string unavailable;
+  const bool inPieces = ranks > 1 && in.Layout.volumeInPieces;
   const bool holds = in.Layout.holdsWholeVolume;
-  if (ranks > 1 && in.Layout.volumeInPieces)
-  {
-    unavailable =
-      "which are split over " + std::to_string(ranks) +
-      " MPI ranks here (a parallel reader such as NRRD reads them in pieces); components and "
-      "refine run when one process holds the volume: pvpython, pvbatch without mpiexec, a "
-      "pvserver with one rank, or a reader that is not parallel (.mha, DICOM)";
-  }
-  else if (this->SecondAxis != GRADIENT_MAGNITUDE)
+  if (this->SecondAxis != GRADIENT_MAGNITUDE)
   {
     unavailable = "and need Second Axis = Gradient Magnitude (the shaded rendering tells their "
                   "regions apart through the filter's own GradientMagnitude array)";
@@ -1334,7 +1339,11 @@ void vtkHistogramHierarchy::PrepareVoxelAccess(vtkImageData* input, const Arrays
   in.Access = voxelAccess(in.CellIds, extent, arrays.Scalars, this->ScalarsComponent, in.Gradient,
     in.SecondRange, unavailable);
   in.Access.cache = &in.VoxelCache;
-  if (ranks > 1 && unavailable.empty())
+  if (inPieces)
+  {
+    this->ShareVoxelPieces(input, arrays);
+  }
+  else if (ranks > 1 && unavailable.empty())
   {
     // A rank without voxels follows rank 0 (voxelAccess calls an empty
     // piece unavailable).
@@ -1370,6 +1379,44 @@ void vtkHistogramHierarchy::PrepareVoxelAccess(vtkImageData* input, const Arrays
 }
 
 //------------------------------------------------------------------------------
+/// The volume in pieces under MPI: this rank's place and counted voxels,
+/// and the collectives, in the voxel access; a rank without voxels takes
+/// part with none. When any rank cannot run voxel operations, every rank
+/// refuses them (one all-reduce): a rank that refused alone would leave the
+/// others waiting in a collective.
+void vtkHistogramHierarchy::ShareVoxelPieces(vtkImageData* input, const Arrays& arrays)
+{
+  Internals& in = *this->Internal;
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  gve::VoxelAccess& a = in.Access;
+  if (arrays.EmptyPiece && in.HasAnalysis && a.unavailable.find("no analysis") != std::string::npos)
+  {
+    a.unavailable.clear();
+    a.dims = { { 0, 0, 0 } };
+    a.sample = [](const gve::VoxelIndices&, gve::VoxelSamples& x, gve::VoxelSamples& y)
+    {
+      x.clear();
+      y.clear();
+    };
+  }
+  const int mine = a.unavailable.empty() ? 0 : 1;
+  int any = 0;
+  controller->AllReduce(&mine, &any, 1, vtkCommunicator::MAX_OP);
+  if (any)
+  {
+    if (a.unavailable.empty())
+    {
+      a.unavailable = "which another MPI rank cannot read here";
+    }
+    return;
+  }
+  int extent[6], whole[6];
+  input->GetExtent(extent);
+  this->GetInputInformation(0, 0)->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  a.pieces = voxelPieces(controller, extent, whole, in.CountedBox);
+}
+
+//------------------------------------------------------------------------------
 /// Port 0: the input with RegionId, CellId, the gradient magnitude and
 /// (optionally) RegionColor, cropped to the requested piece.
 bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* source,
@@ -1396,6 +1443,7 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* sourc
                      in.CompactRegionIdArrays.next("RegionId", 1, static_cast<vtkIdType>(voxels)))
                  : static_cast<vtkDataArray*>(
                      in.RegionIdArrays.next("RegionId", 1, static_cast<vtkIdType>(voxels)));
+  in.GridRegionIds = regionIds;
   if (!regionIds || (this->OutputRegionColors && !rgba))
   {
     vtkErrorMacro("Not enough memory for the region labels of " << voxels << " voxels.");
@@ -1649,8 +1697,10 @@ std::vector<gve::RegionStatistics> vtkHistogramHierarchy::CurrentStatistics(
     return std::vector<gve::RegionStatistics>(e.regions().size());
   }
   vtkLogScopeF(TRACE, "voxel region statistics");
-  in.VoxelStatistics.update(e, volume->GetPointData()->GetArray("RegionId"), in.CellIds, input,
-    arrays.Scalars, this->ScalarsComponent, in.Histogram, in.Statistics.shift);
+  in.VoxelStatistics.update(e, in.GridRegionIds, in.CellIds, input, arrays.Scalars,
+    this->ScalarsComponent, in.Histogram, in.Statistics.shift,
+    in.Access.pieces ? &*in.Access.pieces : nullptr,
+    vtkMultiProcessController::GetGlobalController());
   return in.VoxelStatistics.statistics(e, in.Histogram, in.Analysis, in.Statistics.shift);
 }
 

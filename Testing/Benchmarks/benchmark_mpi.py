@@ -13,6 +13,9 @@ volumes: the shared engine CT when GVE_DATA_DIR or ../shared/data has it, and a 
                  the reader is applied, then the filter)
   with reader    the first UpdatePipeline of a fresh reader and filter together
   op med         the median update over four operations
+  components     the update after "components R 1" on the largest visible region R
+                 (not cached: under MPI the ranks gather R's runs and label them)
+  refine         the update after "refine R 2" (R's own histogram, reduced)
 Each rank runs its share of the worker threads (cores / ranks)."""
 import os
 import statistics
@@ -54,7 +57,7 @@ def timed(proxy):
 
 
 def measure(path):
-    after, together, ops = [], [], []
+    after, together, ops, comp, ref = [], [], [], [], []
     for _ in range(RUNS):
         reader = OpenDataFile(path)
         reader.UpdatePipeline()
@@ -66,6 +69,14 @@ def measure(path):
             gve.set_operations(h, ["delete %d" % regions[step % len(regions)]] if step % 2 == 0 else [])
             times.append(timed(h))
         ops.append(statistics.median(times))
+        rows = [r for r in gve.region_table(h) if r["Visible"]]
+        R = max(rows, key=lambda r: r["VoxelCount"])["RegionId"]
+        gve.set_operations(h, ["components %d 1" % R])
+        comp.append(timed(h))
+        gve.set_operations(h, ["components %d 1" % R, "refine %d 2" % R])
+        ref.append(timed(h))
+        if gve.operation_errors(h):
+            print("  (%s: %s)" % (os.path.basename(path), gve.operation_errors(h)))
         Delete(h)
         Delete(reader)
         reader = OpenDataFile(path)
@@ -73,7 +84,8 @@ def measure(path):
         together.append(timed(h))
         Delete(h)
         Delete(reader)
-    return statistics.median(after), statistics.median(together), statistics.median(ops)
+    med = statistics.median
+    return med(after), med(together), med(ops), med(comp), med(ref)
 
 
 volumes = sys.argv[2:]
@@ -86,9 +98,10 @@ if not volumes:
     scratch = tempfile.mkdtemp(prefix="gve-mpi-bench-")
     volumes.append(cube(256, scratch))
 ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
-print("| volume | ranks | after reader | with reader | op med |")
-print("|---|---|---|---|---|")
+print("| volume | ranks | after reader | with reader | op med | components R 1 | refine R 2 |")
+print("|---|---|---|---|---|---|---|")
 for path in volumes:
-    a, w, o = measure(path)
-    print("| %s | %d | %.3f s | %.3f s | %.1f ms |" % (os.path.basename(path), ranks, a, w, 1000 * o))
+    a, w, o, c, r = measure(path)
+    print("| %s | %d | %.3f s | %.3f s | %.1f ms | %.1f ms | %.1f ms |"
+          % (os.path.basename(path), ranks, a, w, 1000 * o, 1000 * c, 1000 * r))
     sys.stdout.flush()

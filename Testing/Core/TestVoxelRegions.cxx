@@ -8,10 +8,15 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
 #include <numeric>
 #include <optional>
 #include <random>
+#include <thread>
 
 using namespace gve;
 
@@ -413,4 +418,241 @@ TEST(VoxelRegions, RanksWithoutVoxelsFollowTheRankThatHoldsThem)
   EXPECT_EQ(*followed, *refused);
   EXPECT_EQ(follower.voxelRegions().size(), 1u);
   EXPECT_EQ(follower.history().size(), holder.history().size());
+}
+
+namespace
+{
+
+/// Ranks of one process, one thread each: the collectives VoxelPieces
+/// needs, as MPI would give them (every rank deposits, all read the result).
+class ThreadRanks
+{
+public:
+  explicit ThreadRanks(int n)
+    : Count(n)
+    , Words(n)
+    , Sums(n)
+    , Minima(n)
+  {
+  }
+
+  void install(VoxelPieces& p, int rank)
+  {
+    p.sum = [this, rank](std::vector<std::uint64_t>& v) { exchange(Sums, rank, v, Combine::Sum); };
+    p.minimum = [this, rank](std::vector<double>& v) { exchange(Minima, rank, v, Combine::Min); };
+    p.gather = [this, rank](std::vector<std::uint32_t>& v)
+    { exchange(Words, rank, v, Combine::Concatenate); };
+  }
+
+private:
+  enum class Combine
+  {
+    Sum,
+    Min,
+    Concatenate
+  };
+
+  template<typename T>
+  void exchange(std::vector<std::vector<T>>& slots, int rank, std::vector<T>& v, Combine how)
+  {
+    slots[static_cast<std::size_t>(rank)] = v;
+    barrier();
+    std::vector<T> out;
+    for (const auto& s : slots)
+    {
+      if (how == Combine::Concatenate || out.empty())
+      {
+        out.insert(out.end(), s.begin(), s.end());
+        continue;
+      }
+      EXPECT_EQ(s.size(), out.size()) << "every rank reduces as many values";
+      for (std::size_t i = 0; i < out.size() && i < s.size(); ++i)
+      {
+        out[i] = how == Combine::Sum ? out[i] + s[i] : std::min(out[i], s[i]);
+      }
+    }
+    barrier(); // nobody writes a slot before every rank has read them all
+    v = out;
+  }
+
+  void barrier()
+  {
+    std::unique_lock<std::mutex> lock(Mutex);
+    const int generation = Generation;
+    if (++Arrived == Count)
+    {
+      Arrived = 0;
+      ++Generation;
+      Wake.notify_all();
+      return;
+    }
+    // A rank that skipped a collective would leave the others here: fail
+    // instead of hanging the test.
+    ASSERT_TRUE(
+      Wake.wait_for(lock, std::chrono::seconds(20), [&] { return Generation != generation; }))
+      << "a rank did not reach a collective";
+  }
+
+  int Count;
+  std::vector<std::vector<std::uint32_t>> Words;
+  std::vector<std::vector<std::uint64_t>> Sums;
+  std::vector<std::vector<double>> Minima;
+  std::mutex Mutex;
+  std::condition_variable Wake;
+  int Arrived = 0;
+  int Generation = 0;
+};
+
+/// One rank's piece of TwoBlobs: the voxels [lo, hi) it counts and the
+/// grid it holds (one more plane where the volume continues, as the filter's
+/// grown pieces), its cell ids and a sampler over whole-grid indices.
+struct RankPiece
+{
+  std::array<int, 3> lo{}, hi{}, heldLo{}, dims{};
+  std::vector<std::int32_t> cells;
+  VoxelAccess access;
+  VoxelOperationCache cache;
+
+  RankPiece(const TwoBlobs& t, std::array<int, 3> l, std::array<int, 3> h)
+    : lo(l)
+    , hi(h)
+  {
+    bool empty = false;
+    for (int a = 0; a < 3; ++a)
+    {
+      empty = empty || lo[a] >= hi[a];
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      heldLo[a] = empty ? 0 : std::max(0, lo[a] - 1);
+      dims[a] = empty ? 0 : std::min(t.dims[a], hi[a] + 1) - heldLo[a];
+    }
+    for (int z = 0; z < dims[2]; ++z)
+      for (int y = 0; y < dims[1]; ++y)
+        for (int x = 0; x < dims[0]; ++x)
+        {
+          cells.push_back(
+            t.cells[whole(t, static_cast<std::uint32_t>(x + dims[0] * (y + dims[1] * z)))]);
+        }
+    access.dims = dims;
+    access.cells32 = cells.empty() ? nullptr : cells.data();
+    access.cache = &cache;
+    access.refine = t.access.refine;
+    const auto sampleWhole = t.access.sample;
+    access.sample = [this, &t, sampleWhole](
+                      const VoxelIndices& vs, VoxelSamples& x, VoxelSamples& y)
+    {
+      VoxelIndices w;
+      for (const auto v : vs)
+      {
+        w.push_back(whole(t, v));
+      }
+      sampleWhole(w, x, y);
+    };
+    VoxelPieces p;
+    p.wholeDims = t.dims;
+    p.offset = heldLo;
+    for (int a = 0; a < 3; ++a)
+    {
+      p.counted[2 * a] = empty ? 0 : lo[a] - heldLo[a];
+      p.counted[2 * a + 1] = empty ? 0 : hi[a] - heldLo[a];
+    }
+    access.pieces = p;
+  }
+
+  std::uint32_t whole(const TwoBlobs& t, std::uint32_t v) const
+  {
+    const int x = static_cast<int>(v % dims[0]), y = static_cast<int>(v / dims[0] % dims[1]),
+              z = static_cast<int>(v / (static_cast<std::uint32_t>(dims[0]) * dims[1]));
+    return static_cast<std::uint32_t>(
+      x + heldLo[0] + t.dims[0] * (y + heldLo[1] + t.dims[1] * (z + heldLo[2])));
+  }
+};
+
+} // namespace
+
+TEST(VoxelRegions, PiecesOverRanksGiveTheOneProcessRegions)
+{
+  // components and refine on a volume split over ranks (a parallel reader
+  // under MPI): every rank lists exactly the one-process regions' voxels it
+  // holds, counted voxels add up to them once each, the cells' counts and
+  // every refusal are the same, and no rank waits for a collective another
+  // skipped. Splits along x (through a blob), z, x and y, and with a rank
+  // that holds nothing.
+  const std::vector<std::string> lines{ "components 1", "refine 1", "components 0", "refine 0",
+    "components 1 4", "components 3", "refine 2", "delete 2" };
+  TwoBlobs serial;
+  Exploration one(serial.analysis.hierarchy, 2);
+  one.setVoxelAccess(&serial.access);
+  const auto serialErrors = one.applyLines(lines);
+  ASSERT_GE(one.voxelRegions().size(), 3u) << "the lines make regions";
+  ASSERT_FALSE(serialErrors.empty()) << "and some are refused";
+  using Box = std::pair<std::array<int, 3>, std::array<int, 3>>;
+  const std::vector<std::vector<Box>> splits{
+    { { { 0, 0, 0 }, { 8, 12, 10 } }, { { 8, 0, 0 }, { 16, 12, 10 } } },
+    { { { 0, 0, 0 }, { 16, 12, 3 } }, { { 0, 0, 3 }, { 16, 12, 6 } },
+      { { 0, 0, 6 }, { 16, 12, 10 } } },
+    { { { 0, 0, 0 }, { 11, 5, 10 } }, { { 11, 0, 0 }, { 16, 5, 10 } },
+      { { 0, 5, 0 }, { 11, 12, 10 } }, { { 11, 5, 0 }, { 16, 12, 10 } } },
+    { { { 0, 0, 0 }, { 16, 12, 4 } }, { { 0, 0, 0 }, { 0, 0, 0 } },
+      { { 0, 0, 4 }, { 16, 12, 10 } } },
+  };
+  for (std::size_t s = 0; s < splits.size(); ++s)
+  {
+    const int n = static_cast<int>(splits[s].size());
+    ThreadRanks ranks(n);
+    std::vector<std::unique_ptr<RankPiece>> pieces;
+    std::vector<std::unique_ptr<Exploration>> explorations;
+    for (int r = 0; r < n; ++r)
+    {
+      pieces.push_back(
+        std::make_unique<RankPiece>(serial, splits[s][r].first, splits[s][r].second));
+      ranks.install(*pieces.back()->access.pieces, r);
+      explorations.push_back(std::make_unique<Exploration>(serial.analysis.hierarchy, 2));
+      explorations.back()->setVoxelAccess(&pieces.back()->access);
+    }
+    std::vector<std::vector<OperationError>> errors(n);
+    std::vector<std::thread> threads;
+    for (int r = 0; r < n; ++r)
+    {
+      threads.emplace_back([&, r] { errors[r] = explorations[r]->applyLines(lines); });
+    }
+    for (auto& th : threads)
+    {
+      th.join();
+    }
+    for (int r = 0; r < n; ++r)
+    {
+      SCOPED_TRACE("split " + std::to_string(s) + ", rank " + std::to_string(r));
+      const Exploration& e = *explorations[r];
+      const RankPiece& p = *pieces[r];
+      ASSERT_EQ(errors[r].size(), serialErrors.size());
+      for (std::size_t i = 0; i < errors[r].size(); ++i)
+      {
+        EXPECT_EQ(errors[r][i].describe(), serialErrors[i].describe());
+      }
+      ASSERT_EQ(e.regions(), one.regions());
+      ASSERT_EQ(e.voxelRegions().size(), one.voxelRegions().size());
+      for (std::size_t i = 0; i < e.voxelRegions().size(); ++i)
+      {
+        EXPECT_EQ(e.voxelRegions()[i].cellVoxels, one.voxelRegions()[i].cellVoxels)
+          << "region " << i;
+        EXPECT_EQ(e.color(e.cellCount() + static_cast<int>(i)),
+          one.color(one.cellCount() + static_cast<int>(i)));
+        // The one-process region's voxels that this rank holds, exactly.
+        VoxelIndices expected;
+        for (const auto v : *one.voxelRegions()[i].voxels)
+        {
+          const int x = static_cast<int>(v % 16) - p.heldLo[0],
+                    y = static_cast<int>(v / 16 % 12) - p.heldLo[1],
+                    z = static_cast<int>(v / (16 * 12)) - p.heldLo[2];
+          if (x >= 0 && y >= 0 && z >= 0 && x < p.dims[0] && y < p.dims[1] && z < p.dims[2])
+          {
+            expected.push_back(static_cast<std::uint32_t>(x + p.dims[0] * (y + p.dims[1] * z)));
+          }
+        }
+        EXPECT_EQ(*e.voxelRegions()[i].voxels, expected) << "region " << i;
+      }
+    }
+  }
 }

@@ -50,6 +50,10 @@ gve_add_python_test(VoxelRegions
   COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestVoxelRegions.py)
 gve_add_python_test(VoxelRegionsClientServer
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_client_server.sh 1 ${CMAKE_CURRENT_SOURCE_DIR}/TestVoxelRegions.py)
+# Two server ranks: the InVesalius reader splits the Cranium over them, and
+# components and refine merge the pieces (the same checks against numpy).
+gve_add_python_test(VoxelRegionsClientServerMPI
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_client_server.sh 2 ${CMAKE_CURRENT_SOURCE_DIR}/TestVoxelRegions.py)
 gve_add_python_test(Export
   COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestExport.py)
 gve_add_python_test(ExportClientServerMPI

@@ -8,7 +8,8 @@ generated phantom into DIR as NRRD + raw (what ParaView reads in pieces)
 and both runs use those. The NRRD reader hands each rank its own piece
 (without ghost layers: the ranks exchange the planes at their borders, and
 the reader, which ran first, does not run again); the reference comes from
-a separate serial process."""
+a separate serial process. After the hierarchy's operations, components and
+refine: the same regions, labels and statistics as in one process."""
 import os
 import sys
 
@@ -36,6 +37,21 @@ if not volumes:
         t.write_nrrd(t.phantom(57, seed=5), (1.0, 1.0, 1.0), directory, "phantom")
         t.write_mha(t.phantom(57, seed=5), (1.0, 1.0, 1.0), directory, "serial")
 
+def statistics_of(rows):
+    """Region statistics, reduced over ranks: one row per region."""
+    return numpy.array([[r["RegionId"], r["VoxelCount"], r["Minimum"], r["Maximum"], r["Mean"],
+                         r["StandardDeviation"], r["Median"], r["Volume"]] + list(r["IndexBounds"])
+                        + list(r["Bounds"]) + list(r["Centroid"]) for r in rows])
+
+
+def same_statistics(statistics, serial, what):
+    t.check_equal(statistics.shape, serial.shape, "%s: statistics of as many regions" % what)
+    if statistics.shape == serial.shape:
+        t.check(numpy.allclose(statistics, serial, rtol=1e-9, atol=1e-9, equal_nan=True),
+                "%s: region statistics equal the serial ones (largest difference %g)"
+                % (what, numpy.nanmax(numpy.abs(statistics - serial))))
+
+
 for volume in volumes:
     if not os.path.exists(volume):
         sys.exit("missing volume %s (the reference run writes it)" % volume)
@@ -61,47 +77,40 @@ for volume in volumes:
     absorbed = t.array(gve.fetch(h, gve.HIERARCHY_PORT), "Absorbed", "row")
     table = gve.region_table(h)
     voxel_total = sum(r["VoxelCount"] for r in table)
-    # Region statistics, reduced over ranks: one row per region.
-    statistics = numpy.array([[r["RegionId"], r["VoxelCount"], r["Minimum"], r["Maximum"], r["Mean"],
-                               r["StandardDeviation"], r["Median"], r["Volume"]] + list(r["IndexBounds"])
-                              + list(r["Bounds"]) + list(r["Centroid"]) for r in table])
+    statistics = statistics_of(table)
     path = os.path.join(directory, name + ".npz")
 
+    # Voxel operations: under MPI with the volume in pieces (NRRD) the
+    # ranks merge their pieces' components and refine's histogram; with a
+    # serial reader (MetaImage) rank 0 computes and the others follow.
+    # Either way the same regions, labels and statistics as in one process.
     serial_reader = volume.endswith(".mha")
-    if serial_reader:
-        # Voxel operations run when one rank holds every voxel: the same
-        # regions and labels as in one process.
-        by_size = sorted((r for r in table if r["Visible"]), key=lambda r: -r["VoxelCount"])
-        voxel_errors = gve.apply_operations(h, "components %d 1" % by_size[1]["RegionId"],
-                                            "refine %d 2" % by_size[0]["RegionId"])
-        voxel_table = [(r["RegionId"], r["VoxelCount"], r["Origin"]) for r in gve.region_table(h)]
+    by_size = sorted((r for r in table if r["Visible"]), key=lambda r: -r["VoxelCount"])
+    voxel_lines = ["components %d 1" % by_size[1]["RegionId"], "refine %d 2" % by_size[0]["RegionId"]]
+    voxel_errors = gve.apply_operations(h, *voxel_lines)
+    voxel_rows = gve.region_table(h)
+    voxel_table = numpy.array([(r["RegionId"], r["VoxelCount"]) for r in voxel_rows])
+    voxel_statistics = statistics_of(voxel_rows)
     if mode == "reference":
         whole = gve.fetch(h, gve.VOLUME_PORT)
         labels = t.array(whole, "RegionId").reshape(whole.GetDimensions()[::-1])
-        saved = dict(labels=labels, counts=counts, absorbed=absorbed, statistics=statistics)
-        if serial_reader:
-            t.check(voxel_errors == [], "%s: components and refine apply in one process: %r" % (name, voxel_errors))
-            saved["voxel_table"] = numpy.array([(r, c) for r, c, _ in voxel_table])
-        numpy.savez(path, **saved)
+        t.check(voxel_errors == [], "%s: components and refine apply in one process: %r" % (name, voxel_errors))
+        numpy.savez(path, labels=labels, counts=counts, absorbed=absorbed, statistics=statistics,
+                    voxel_table=voxel_table, voxel_statistics=voxel_statistics)
         t.check_equal(voxel_total, labels.size, "%s: serial voxel counts" % name)
         continue
 
     t.check(partitions >= 2, "runs on %d ranks (expected at least 2)" % partitions)
     reference = numpy.load(path)
     expected = reference["labels"]
-    if serial_reader:
-        t.check(voxel_errors == [], "%s: components and refine apply under MPI: %r" % (name, voxel_errors))
-        t.check(numpy.array_equal(numpy.array([(r, c) for r, c, _ in voxel_table]), reference["voxel_table"]),
-                "%s: the same regions and voxel counts after components and refine as in one process" % name)
+    t.check(voxel_errors == [], "%s: %s apply under MPI: %r" % (name, "; ".join(voxel_lines), voxel_errors))
+    t.check(numpy.array_equal(voxel_table, reference["voxel_table"]),
+            "%s: the same regions and voxel counts after components and refine as in one process" % name)
+    same_statistics(voxel_statistics, reference["voxel_statistics"], "%s after components and refine" % name)
     t.check(numpy.array_equal(counts, reference["counts"]), "%s: reduced histogram equals the serial one" % name)
     t.check(numpy.array_equal(absorbed, reference["absorbed"]), "%s: same hierarchy" % name)
     t.check_equal(voxel_total, expected.size, "%s: voxel counts sum to the voxels, once each" % name)
-    serial = reference["statistics"]
-    t.check_equal(statistics.shape, serial.shape, "%s: statistics of as many regions" % name)
-    if statistics.shape == serial.shape:
-        t.check(numpy.allclose(statistics, serial, rtol=1e-9, atol=1e-9, equal_nan=True),
-                "%s: region statistics equal the serial ones (largest difference %g)"
-                % (name, numpy.nanmax(numpy.abs(statistics - serial))))
+    same_statistics(statistics, reference["statistics"], name)
 
     # Each rank's piece, placed by its extent: pieces share their border
     # planes, and every copy must agree with the serial run.
@@ -119,14 +128,7 @@ for volume in volumes:
         mismatches += int(numpy.count_nonzero(expected[window] != labels))
         covered[window] = True
     t.check(bool(covered.all()), "%s: pieces cover the volume" % name)
-    t.check_equal(mismatches, 0, "%s: voxels whose RegionId differs from serial" % name)
-    # components and refine run in serial only for now: refused with the
-    # reason, the other operations still applied.
-    if serial_reader:
-        continue
-    for line in ("components 0", "refine 0"):
-        errors = gve.apply_operations(h, line)
-        t.check(len(errors) == 1 and "MPI ranks" in errors[0], "%s: '%s' refused under MPI: %r" % (name, line, errors))
-        h.Operations = OPERATIONS
+    t.check_equal(mismatches, 0, "%s: voxels whose RegionId differs from serial (after %s)"
+                  % (name, "; ".join(voxel_lines)))
 
 t.finish()

@@ -2,10 +2,12 @@
 filter and the Python module: the regions they make (ids, voxels, the
 statistics against numpy), how they render (the bands in GradientMagnitude,
 restored when the operation is undone), the refusals (clear message, nothing
-changed) and exact replay in a second filter; serial, or through a one-rank pvserver (GVE_SERVER_URL):
+changed) and exact replay in a second filter; serial, or through a pvserver
+(GVE_SERVER_URL) of one rank or of two, over which the reader splits the CT:
 
     pvpython TestVoxelRegions.py
-    run_client_server.sh 1 TestVoxelRegions.py"""
+    run_client_server.sh 1 TestVoxelRegions.py
+    run_client_server.sh 2 TestVoxelRegions.py"""
 import os
 
 import numpy

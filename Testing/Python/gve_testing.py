@@ -60,9 +60,9 @@ def cranium():
 def cranium_values():
     """The Cranium's Hounsfield values as a numpy int16 array (z, y, x)."""
     from vtkmodules.util.numpy_support import vtk_to_numpy
+    import graph_volume_explorer as gve  # after load_plugin, which puts it on the path
     reader = simple.OpenDataFile(cranium())
-    reader.UpdatePipeline()
-    data = servermanager.Fetch(reader)
+    data = gve.fetch_image(reader)  # whole, also when the reader splits it over MPI ranks
     nx, ny, nz = data.GetDimensions()
     values = vtk_to_numpy(data.GetPointData().GetScalars()).reshape(nz, ny, nx).copy()
     simple.Delete(reader)
