@@ -300,7 +300,13 @@ if shots:
               'and `components` on the best region stays at or below 0.80 (`components` lowers it to',
               '0.47-0.62: at this resolution the bone is not one 6-connected piece). Only a cut at the',
               "truth's own threshold inside R would pass 0.9 (F1 0.947), which is a hand-made transfer",
-              'function, not exploration.', ""]
+              'function, not exploration. Two more checks: even the union of up to three',
+              "of the regions after `refine R K` (K 2-8; a union no operation makes, since regions made",
+              "of voxels do not join) stays at or below 0.835; and the truth's threshold is not what",
+              "holds it back: above soft tissue, headsq's values form a plateau from 1200 to 2500 that ends",
+              "in a sharp fall, and other bone thresholds inside it fare no better (1150, the bone",
+              "isovalue of VTK's Medical2 example (headsq/quarter): 0.77; 1424, i.e. 400 HU as for the",
+              "Cranium: 0.79; 1300: 0.83; 1500: 0.79).", ""]
 with open(os.path.join(root, "docs", "reproducing-the-paper.md"), "w") as f:
     f.write("\n".join(lines))
 print("\n".join(table))
