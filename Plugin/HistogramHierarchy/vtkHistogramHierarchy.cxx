@@ -1341,7 +1341,7 @@ void vtkHistogramHierarchy::PrepareVoxelAccess(vtkImageData* input, const Arrays
   in.Access.cache = &in.VoxelCache;
   if (inPieces)
   {
-    this->ShareVoxelPieces(input, arrays);
+    this->ShareVoxelPieces(input, arrays, unavailable);
   }
   else if (ranks > 1 && unavailable.empty())
   {
@@ -1384,12 +1384,15 @@ void vtkHistogramHierarchy::PrepareVoxelAccess(vtkImageData* input, const Arrays
 /// part with none. When any rank cannot run voxel operations, every rank
 /// refuses them (one all-reduce): a rank that refused alone would leave the
 /// others waiting in a collective.
-void vtkHistogramHierarchy::ShareVoxelPieces(vtkImageData* input, const Arrays& arrays)
+void vtkHistogramHierarchy::ShareVoxelPieces(
+  vtkImageData* input, const Arrays& arrays, const std::string& refused)
 {
   Internals& in = *this->Internal;
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   gve::VoxelAccess& a = in.Access;
-  if (arrays.EmptyPiece && in.HasAnalysis && a.unavailable.find("no analysis") != std::string::npos)
+  // (voxelAccess calls a piece without voxels unavailable: here it takes
+  // part with none, unless the properties refuse voxel operations anyway.)
+  if (arrays.EmptyPiece && in.HasAnalysis && refused.empty())
   {
     a.unavailable.clear();
     a.dims = { { 0, 0, 0 } };

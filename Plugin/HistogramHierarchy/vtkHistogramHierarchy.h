@@ -244,7 +244,7 @@ private:
   void ReleaseLabels();
   void Explore(int rank, vtkImageData* input, const Arrays& arrays);
   void PrepareVoxelAccess(vtkImageData* input, const Arrays& arrays);
-  void ShareVoxelPieces(vtkImageData* input, const Arrays& arrays);
+  void ShareVoxelPieces(vtkImageData* input, const Arrays& arrays, const std::string& refused);
   bool BinVoxels(const gve::Grid& grid, vtkDataArray* xArray, vtkDataArray* yArray,
     const gve::ValueRange& xr, const gve::ValueRange& yr, const bool integer[2], bool emptyPiece,
     std::int32_t* bins);
