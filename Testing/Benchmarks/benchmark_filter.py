@@ -7,6 +7,11 @@ SIZES is a comma list of synthetic cube edges (default 64,128,256,512).
 For each volume (synthetic uint8 cubes, then the real volumes found in
 GVE_DATA_DIR or ../shared/data, and Debian's Cranium):
   first     the first UpdatePipeline (ranges, histogram, cells, hierarchy, labels)
+  freed     the same for a second filter created right after a first one was
+            deleted, on the memory it freed: the code without the cost of
+            memory the machine has to back again (this VM's balloon returns
+            freed memory to its host within seconds; the next first write to
+            it faults in the host, about 1.2 ms a MB)
   op 1      the update after the first operation
   op med    the median update over five further operations
   render    a render after an operation (shaded region transfer function)
@@ -122,9 +127,22 @@ def measure(label, path, view, runs):
         if run < min(runs, 3) and voxels <= 64 * 1024 * 1024:
             peer.append(numpy_peer(reader, name))
         Delete(reader)
+    freed = []
+    for _ in range(min(runs, 3)):
+        reader = OpenDataFile(path)
+        reader.UpdatePipeline()
+        h = HistogramHierarchy(Input=reader)
+        h.UpdatePipeline()
+        Delete(h)
+        h = HistogramHierarchy(Input=reader)
+        t = time.perf_counter()
+        h.UpdatePipeline()
+        freed.append(time.perf_counter() - t)
+        Delete(h)
+        Delete(reader)
     med = statistics.median
-    row = "| %s | %d | %.3f s | %.1f ms | %.1f ms | %s | %.2f B | %s | %s |" % (
-        label, voxels, med(first), 1e3 * med(op1), 1e3 * med(ops),
+    row = "| %s | %d | %.3f s | %.3f s | %.1f ms | %.1f ms | %s | %.2f B | %s | %s |" % (
+        label, voxels, med(first), med(freed), 1e3 * med(op1), 1e3 * med(ops),
         "%.2f s" % med(render) if render else "-", max(peak),
         "%.3f s" % med(peer) if peer else "-", "%.2f" % (med(first) / med(peer)) if peer else "-")
     print(row, flush=True)
@@ -136,8 +154,8 @@ def main():
         view = CreateView("RenderView")
         view.ViewSize = [800, 800]
     print("medians of %d runs (numpy: of up to 3); pvbatch, Debian ParaView 5.11 (-O0), plugin Release" % RUNS)
-    print("| volume | voxels | first update | first op | median op | render after op | peak beyond input | numpy peer | first / numpy |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| volume | voxels | first update | first, freed memory | first op | median op | render after op | peak beyond input | numpy peer | first / numpy |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     directory = tempfile.mkdtemp(prefix="gve-bench-")
     for n in SIZES:
         measure("cube %d^3 uint8" % n, synthetic(n, directory), view, RUNS if n < 512 else max(1, min(RUNS, 3)))
