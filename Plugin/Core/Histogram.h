@@ -426,6 +426,19 @@ inline float storedMagnitude(double g)
                                                : std::numeric_limits<float>::quiet_NaN();
 }
 
+/// The magnitude pass 1 stores for a squared magnitude m2, whichever way
+/// its row goes: the vectorised rows' single-precision root of the float
+/// square wherever m2 is a normal float (within 1.5 * 2^-24 of the exact
+/// magnitude), else storedMagnitude of the double root. One rule, so the
+/// GradientMagnitude output does not depend on the row's path: under MPI a
+/// piece cut along x has a masked voxel in every row, and those rows'
+/// levels came out one step off the one-process ones.
+inline float storedMagnitudeOfSquare(double m2)
+{
+  return m2 == 0.0 || (m2 >= 1e-36 && m2 <= 1e36) ? std::sqrt(static_cast<float>(m2))
+                                                  : storedMagnitude(std::sqrt(m2));
+}
+
 inline void storeFloat(std::int32_t* slot, float f)
 {
   std::memcpy(slot, &f, sizeof f);
@@ -477,7 +490,7 @@ GradientRanges measureGradient(const Grid& g, const T* values, std::int32_t* bin
           {
             for (int i = 0; i < g.dims[0]; ++i)
             {
-              detail::storeFloat(bins + first + i, detail::storedMagnitude(std::sqrt(m2[i])));
+              detail::storeFloat(bins + first + i, detail::storedMagnitudeOfSquare(m2[i]));
             }
           }
           if (hi >= lo)
@@ -501,7 +514,7 @@ GradientRanges measureGradient(const Grid& g, const T* values, std::int32_t* bin
         {
           lo = std::min(lo, m2[i]);
           hi = std::max(hi, m2[i]);
-          detail::storeFloat(bins + first + i, detail::storedMagnitude(std::sqrt(m2[i])));
+          detail::storeFloat(bins + first + i, detail::storedMagnitudeOfSquare(m2[i]));
         }
       }
       else
@@ -509,7 +522,7 @@ GradientRanges measureGradient(const Grid& g, const T* values, std::int32_t* bin
         for (int i = 0; i < g.dims[0]; ++i)
         {
           const std::size_t v = first + i;
-          detail::storeFloat(bins + v, detail::storedMagnitude(std::sqrt(m2[i])));
+          detail::storeFloat(bins + v, detail::storedMagnitudeOfSquare(m2[i]));
           if ((excluded && excluded[v]) || (uncounted && uncounted[v]) ||
               !detail::isFinite(values[v]))
           {

@@ -145,22 +145,15 @@ struct Slot
   }
 };
 
-} // namespace
-
-vtkSmartPointer<vtkImageData> growPiece(vtkImageData* input, const int wholeExtent[6],
-  const std::vector<vtkDataArray*>& arrays, vtkMultiProcessController* controller,
-  std::vector<vtkDataArray*>& grown, std::string& error)
+/// Every rank's extent, its grown box, and the arrays' types as all ranks
+/// must see them (collective); false, with error, when the ranks' arrays
+/// disagree in type or components (the same answer on every rank).
+bool gatherLayout(vtkMultiProcessController* controller, const Box& mine, const int wholeExtent[6],
+  const std::vector<vtkDataArray*>& arrays, std::vector<Box>& extents, std::vector<Box>& wanted,
+  std::vector<Slot>& agreed, std::string& error)
 {
   const int ranks = controller ? controller->GetNumberOfProcesses() : 1;
-  const int me = controller ? controller->GetLocalProcessId() : 0;
   const std::size_t slots = arrays.size();
-
-  // Everyone's extent and arrays.
-  Box mine{ { 0, -1, 0, -1, 0, -1 } };
-  if (input->GetNumberOfPoints() > 0)
-  {
-    input->GetExtent(mine.data());
-  }
   std::vector<int> local(mine.begin(), mine.end());
   for (vtkDataArray* a : arrays)
   {
@@ -177,8 +170,9 @@ vtkSmartPointer<vtkImageData> growPiece(vtkImageData* input, const int wholeExte
   {
     all = local;
   }
-  std::vector<Box> extents(static_cast<std::size_t>(ranks)), wanted(extents.size());
-  std::vector<Slot> agreed(slots);
+  extents.assign(static_cast<std::size_t>(ranks), Box{});
+  wanted.assign(extents.size(), Box{});
+  agreed.assign(slots, Slot{});
   error.clear();
   for (std::size_t r = 0; r < extents.size(); ++r)
   {
@@ -207,8 +201,118 @@ vtkSmartPointer<vtkImageData> growPiece(vtkImageData* input, const int wholeExte
       }
     }
   }
+  return error.empty();
+}
+
+/// Sends every other rank the voxels of this rank's piece that its grown
+/// box lacks (read from arrays laid out over sourceBox), and receives into
+/// arrays laid out over targetBox the voxels of this rank's grown box that
+/// the other pieces hold. Planes between each pair of ranks go the lower
+/// rank first (one consistent order, so blocking sends cannot wait on
+/// each other in a cycle); both ends compute the same boxes from the
+/// gathered extents.
+void exchangePlanes(vtkMultiProcessController* controller, const std::vector<Box>& extents,
+  const std::vector<Box>& wanted, const std::vector<Slot>& agreed,
+  const std::vector<const char*>& sources, const Box& sourceBox, const std::vector<char*>& targets,
+  const Box& targetBox)
+{
+  const int ranks = controller ? controller->GetNumberOfProcesses() : 1;
+  const int me = controller ? controller->GetLocalProcessId() : 0;
+  const std::size_t slots = agreed.size();
+  const Box& mine = extents[static_cast<std::size_t>(me)];
+  const Box& myWanted = wanted[static_cast<std::size_t>(me)];
+  std::vector<char> buffer;
+  auto sendTo = [&](int peer)
+  {
+    const Box part = intersect(wanted[static_cast<std::size_t>(peer)], mine);
+    if (isEmpty(part) || inside(part, extents[static_cast<std::size_t>(peer)]))
+    {
+      return;
+    }
+    buffer.clear();
+    for (std::size_t s = 0; s < slots; ++s)
+    {
+      if (agreed[s].type < 0)
+      {
+        continue;
+      }
+      const std::size_t tb = agreed[s].tupleBytes();
+      const std::size_t at = buffer.size();
+      buffer.resize(at + voxels(part) * tb, 0);
+      if (sources[s])
+      {
+        copyPart(sources[s], sourceBox, buffer.data() + at, part, part, tb);
+      }
+    }
+    controller->Send(buffer.data(), static_cast<vtkIdType>(buffer.size()), peer, HaloTag);
+  };
+  auto receiveFrom = [&](int peer)
+  {
+    const Box part = intersect(myWanted, extents[static_cast<std::size_t>(peer)]);
+    if (isEmpty(part) || inside(part, mine))
+    {
+      return;
+    }
+    std::size_t bytes = 0;
+    for (const Slot& slot : agreed)
+    {
+      bytes += slot.type < 0 ? 0 : voxels(part) * slot.tupleBytes();
+    }
+    buffer.resize(bytes);
+    controller->Receive(buffer.data(), static_cast<vtkIdType>(bytes), peer, HaloTag);
+    std::size_t at = 0;
+    for (std::size_t s = 0; s < slots; ++s)
+    {
+      if (agreed[s].type < 0)
+      {
+        continue;
+      }
+      const std::size_t tb = agreed[s].tupleBytes();
+      if (targets[s])
+      {
+        copyPart(buffer.data() + at, part, targets[s], targetBox, part, tb);
+      }
+      at += voxels(part) * tb;
+    }
+  };
+  for (int peer = 0; peer < ranks; ++peer)
+  {
+    if (peer == me)
+    {
+      continue;
+    }
+    if (me < peer)
+    {
+      sendTo(peer);
+      receiveFrom(peer);
+    }
+    else
+    {
+      receiveFrom(peer);
+      sendTo(peer);
+    }
+  }
+}
+
+} // namespace
+
+vtkSmartPointer<vtkImageData> growPiece(vtkImageData* input, const int wholeExtent[6],
+  const std::vector<vtkDataArray*>& arrays, vtkMultiProcessController* controller,
+  std::vector<vtkDataArray*>& grown, std::string& error)
+{
+  const int ranks = controller ? controller->GetNumberOfProcesses() : 1;
+  const int me = controller ? controller->GetLocalProcessId() : 0;
+  const std::size_t slots = arrays.size();
+
+  Box mine{ { 0, -1, 0, -1, 0, -1 } };
+  if (input->GetNumberOfPoints() > 0)
+  {
+    input->GetExtent(mine.data());
+  }
+  std::vector<Box> extents, wanted;
+  std::vector<Slot> agreed;
   grown.assign(slots, nullptr);
-  if (!error.empty())
+  if (!gatherLayout(controller, mine, wholeExtent, arrays, extents, wanted, agreed, error))
   {
     return nullptr; // every rank saw the same table: all return here
   }
@@ -286,80 +390,57 @@ vtkSmartPointer<vtkImageData> growPiece(vtkImageData* input, const int wholeExte
     return nullptr;
   }
 
-  // Planes between each pair of ranks, the lower rank sending first (one
-  // consistent order, so blocking sends cannot wait on each other in a
-  // cycle). Both ends compute the same boxes from the gathered extents.
-  std::vector<char> buffer;
-  auto sendTo = [&](int peer)
+  std::vector<const char*> sources(slots, nullptr);
+  std::vector<char*> targets(slots, nullptr);
+  for (std::size_t s = 0; s < slots; ++s)
   {
-    const Box part = intersect(wanted[static_cast<std::size_t>(peer)], mine);
-    if (isEmpty(part) || inside(part, extents[static_cast<std::size_t>(peer)]))
-    {
-      return;
-    }
-    buffer.clear();
-    for (std::size_t s = 0; s < slots; ++s)
-    {
-      if (agreed[s].type < 0)
-      {
-        continue;
-      }
-      const std::size_t tb = agreed[s].tupleBytes();
-      const std::size_t at = buffer.size();
-      buffer.resize(at + voxels(part) * tb, 0);
-      if (arrays[s])
-      {
-        copyPart(static_cast<const char*>(arrays[s]->GetVoidPointer(0)), mine, buffer.data() + at,
-          part, part, tb);
-      }
-    }
-    controller->Send(buffer.data(), static_cast<vtkIdType>(buffer.size()), peer, HaloTag);
-  };
-  auto receiveFrom = [&](int peer)
+    sources[s] = arrays[s] ? static_cast<const char*>(arrays[s]->GetVoidPointer(0)) : nullptr;
+    targets[s] = grown[s] ? static_cast<char*>(grown[s]->GetVoidPointer(0)) : nullptr;
+  }
+  exchangePlanes(controller, extents, wanted, agreed, sources, mine, targets, imageBox);
+  return image;
+}
+
+bool refreshGrownPlanes(vtkImageData* piece, const int wholeExtent[6],
+  const std::vector<vtkDataArray*>& arrays, vtkMultiProcessController* controller,
+  std::string& error)
+{
+  Box mine{ { 0, -1, 0, -1, 0, -1 } };
+  if (piece->GetNumberOfPoints() > 0)
   {
-    const Box part = intersect(myWanted, extents[static_cast<std::size_t>(peer)]);
-    if (isEmpty(part) || inside(part, mine))
-    {
-      return;
-    }
-    std::size_t bytes = 0;
-    for (const Slot& slot : agreed)
-    {
-      bytes += slot.type < 0 ? 0 : voxels(part) * slot.tupleBytes();
-    }
-    buffer.resize(bytes);
-    controller->Receive(buffer.data(), static_cast<vtkIdType>(bytes), peer, HaloTag);
-    std::size_t at = 0;
-    for (std::size_t s = 0; s < slots; ++s)
-    {
-      if (agreed[s].type < 0)
-      {
-        continue;
-      }
-      const std::size_t tb = agreed[s].tupleBytes();
-      copyPart(buffer.data() + at, part, static_cast<char*>(grown[s]->GetVoidPointer(0)), imageBox,
-        part, tb);
-      at += voxels(part) * tb;
-    }
-  };
-  for (int peer = 0; peer < ranks; ++peer)
+    piece->GetExtent(mine.data());
+  }
+  std::vector<Box> extents, wanted;
+  std::vector<Slot> agreed;
+  if (!gatherLayout(controller, mine, wholeExtent, arrays, extents, wanted, agreed, error))
   {
-    if (peer == me)
+    return false;
+  }
+  const int me = controller ? controller->GetLocalProcessId() : 0;
+  const Box& grownBox = wanted[static_cast<std::size_t>(me)];
+  std::vector<const char*> sources(arrays.size(), nullptr);
+  std::vector<char*> targets(arrays.size(), nullptr);
+  for (std::size_t s = 0; s < arrays.size(); ++s)
+  {
+    // Only arrays over the grown box take part (the others send zeros and
+    // receive nothing, so every rank still makes the same messages).
+    vtkDataArray* a = arrays[s];
+    if (a && !isEmpty(grownBox) &&
+        static_cast<std::size_t>(a->GetNumberOfTuples()) == voxels(grownBox))
     {
-      continue;
-    }
-    if (me < peer)
-    {
-      sendTo(peer);
-      receiveFrom(peer);
-    }
-    else
-    {
-      receiveFrom(peer);
-      sendTo(peer);
+      targets[s] = static_cast<char*>(a->GetVoidPointer(0));
+      sources[s] = targets[s];
     }
   }
-  return image;
+  exchangePlanes(controller, extents, wanted, agreed, sources, grownBox, targets, grownBox);
+  for (vtkDataArray* a : arrays)
+  {
+    if (a)
+    {
+      a->Modified();
+    }
+  }
+  return true;
 }
 
 } // namespace vtkhelpers

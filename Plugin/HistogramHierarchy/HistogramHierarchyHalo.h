@@ -40,5 +40,15 @@ vtkSmartPointer<vtkImageData> growPiece(vtkImageData* input, const int wholeExte
   const std::vector<vtkDataArray*>& arrays, vtkMultiProcessController* controller,
   std::vector<vtkDataArray*>& grown, std::string& error);
 
+/// After the analysis of grown pieces: the voxels of each rank's grown
+/// planes take the values their owners computed (arrays laid out over the
+/// piece grown as growPiece grows it, e.g. the cell ids and the gradient
+/// magnitude: at a grown plane the stencil is one-sided, at the owner it
+/// is the one-process value). Collective; false, with error, on every
+/// rank when the ranks' arrays disagree in type.
+bool refreshGrownPlanes(vtkImageData* piece, const int wholeExtent[6],
+  const std::vector<vtkDataArray*>& arrays, vtkMultiProcessController* controller,
+  std::string& error);
+
 } // namespace vtkhelpers
 } // namespace gve

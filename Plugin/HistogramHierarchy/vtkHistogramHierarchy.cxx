@@ -1061,6 +1061,23 @@ bool vtkHistogramHierarchy::Analyze(
   {
     return false;
   }
+  if (controller && controller->GetNumberOfProcesses() > 1)
+  {
+    // At the planes the ranks exchanged the stencil was one-sided: those
+    // voxels take the cells and gradients their owners computed, so every
+    // voxel a rank holds is the one-process one (components, refine and the
+    // rendering bands read them).
+    int whole[6];
+    inputVector[0]->GetInformationObject(0)->Get(
+      vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+    std::string error;
+    if (!refreshGrownPlanes(vtkImageData::GetData(inputVector[0]), whole,
+          { in.CellIds.Get(), in.Gradient.Get() }, controller, error))
+    {
+      vtkErrorMacro("Cannot exchange the cells at the MPI piece borders: " << error << ".");
+      return false;
+    }
+  }
   this->ReportTally(arrays);
   in.HasAnalysis = true;
   ++this->AnalysisCount;

@@ -398,3 +398,37 @@ TEST(Histogram, SureMagnitudeBinsAreTheRulesBins)
     EXPECT_GT(decided, 4001u * 8 / 10) << "the guess decides most floats in range";
   }
 }
+
+TEST(Histogram, StoredMagnitudesDoNotDependOnTheRowsPath)
+{
+  // Rows without a masked voxel take the vectorised pass, rows with one the
+  // per-voxel rule; the magnitude either stores (and so the GradientMagnitude
+  // output) must be the same. Under MPI a piece cut along x has an
+  // uncounted voxel in every row, and its levels came out one step off the
+  // one-process ones at a few voxels.
+  Grid g;
+  g.dims = { 40, 30, 20 };
+  g.spacing = { 0.49, 0.49, 1.25 };
+  std::uint64_t seed = 11;
+  std::vector<std::int16_t> v(g.voxelCount());
+  for (auto& x : v)
+  {
+    x = static_cast<std::int16_t>(static_cast<int>(lcg(seed) % 3000) - 1000);
+  }
+  std::vector<std::int32_t> plain(g.voxelCount()), masked(g.voxelCount());
+  measureGradient(g, v.data(), plain.data());
+  Grid piece = g;
+  std::vector<std::uint8_t> ghost(g.voxelCount(), 0);
+  for (std::size_t row = 0; row < g.voxelCount() / 40; ++row)
+  {
+    ghost[row * 40 + 39] = 1; // the piece's border column
+  }
+  piece.uncounted = ghost.data();
+  measureGradient(piece, v.data(), masked.data());
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < plain.size(); ++i)
+  {
+    differing += plain[i] != masked[i];
+  }
+  EXPECT_EQ(differing, 0u) << "of " << plain.size() << " stored magnitudes";
+}

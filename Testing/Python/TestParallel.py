@@ -94,8 +94,9 @@ for volume in volumes:
     if mode == "reference":
         whole = gve.fetch(h, gve.VOLUME_PORT)
         labels = t.array(whole, "RegionId").reshape(whole.GetDimensions()[::-1])
+        gradient = t.array(whole, "GradientMagnitude").reshape(labels.shape)
         t.check(voxel_errors == [], "%s: components and refine apply in one process: %r" % (name, voxel_errors))
-        numpy.savez(path, labels=labels, counts=counts, absorbed=absorbed, statistics=statistics,
+        numpy.savez(path, labels=labels, gradient=gradient, counts=counts, absorbed=absorbed, statistics=statistics,
                     voxel_table=voxel_table, voxel_statistics=voxel_statistics)
         t.check_equal(voxel_total, labels.size, "%s: serial voxel counts" % name)
         continue
@@ -114,8 +115,11 @@ for volume in volumes:
 
     # Each rank's piece, placed by its extent: pieces share their border
     # planes, and every copy must agree with the serial run.
+    # The gradient too, with the rendering bands of the regions components
+    # and refine made (they reach one voxel around each region, across the
+    # piece borders).
     covered = numpy.zeros(expected.shape, dtype=bool)
-    mismatches = 0
+    mismatches = gradient_mismatches = 0
     for rank in range(partitions):
         piece = servermanager.Fetch(h, rank, idx=0)
         if piece.GetNumberOfPoints() == 0:
@@ -126,9 +130,13 @@ for volume in volumes:
         labels = t.array(piece, "RegionId").reshape(piece.GetDimensions()[::-1])
         window = (slice(e[4], e[5] + 1), slice(e[2], e[3] + 1), slice(e[0], e[1] + 1))
         mismatches += int(numpy.count_nonzero(expected[window] != labels))
+        gradient = t.array(piece, "GradientMagnitude").reshape(labels.shape)
+        gradient_mismatches += int(numpy.count_nonzero(reference["gradient"][window] != gradient))
         covered[window] = True
     t.check(bool(covered.all()), "%s: pieces cover the volume" % name)
     t.check_equal(mismatches, 0, "%s: voxels whose RegionId differs from serial (after %s)"
                   % (name, "; ".join(voxel_lines)))
+    t.check_equal(gradient_mismatches, 0, "%s: voxels whose GradientMagnitude (with the bands) differs from serial"
+                  % name)
 
 t.finish()
