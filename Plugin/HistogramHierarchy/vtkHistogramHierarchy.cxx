@@ -67,7 +67,8 @@ struct RankLayout
   /// whole volume and the others nothing, and cropping rank 0 to its piece
   /// dropped the rest of the volume from every picture.
   bool everyRankHoldsRequest = true;
-  /// Some rank holds a proper piece of the volume (voxel operations refused).
+  /// Some rank holds a proper piece of the volume (a parallel reader):
+  /// voxel operations merge the ranks' pieces (VoxelPieces).
   bool volumeInPieces = false;
   /// This rank holds the whole volume.
   bool holdsWholeVolume = true;
@@ -857,7 +858,7 @@ int vtkHistogramHierarchy::RequestData(
     seedRanges(shownScalars, components, xr);
   }
   vtkLogStartScope(TRACE, "HistogramHierarchy: tables");
-  const auto statistics = this->CurrentStatistics(source, volume, arrays);
+  const auto statistics = this->CurrentStatistics(source, arrays);
   this->UpdateTransferSource(statistics);
   fillSummaries(in, *in.Explored, statistics);
 
@@ -1700,9 +1701,10 @@ double vtkHistogramHierarchy::ShownOpacity(int region) const
 //------------------------------------------------------------------------------
 /// The statistics of every current region: merged from the cells' moments
 /// while every region is a union of cells, from the labels once components
-/// or refine made regions of voxels.
+/// or refine made regions of voxels (from the labels over the analysed
+/// grid, input: under MPI the output's are cropped to the piece).
 std::vector<gve::RegionStatistics> vtkHistogramHierarchy::CurrentStatistics(
-  vtkImageData* input, vtkImageData* volume, const Arrays& arrays)
+  vtkImageData* input, const Arrays& arrays)
 {
   Internals& in = *this->Internal;
   const gve::Exploration& e = *in.Explored;

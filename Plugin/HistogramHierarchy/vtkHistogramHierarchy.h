@@ -254,8 +254,7 @@ private:
   void MeasureCells(vtkImageData* input, const gve::Grid& grid, vtkDataArray* values);
   bool WriteVolume(vtkImageData* input, vtkImageData* source, vtkImageData* volume,
     vtkInformation* volumeInfo, bool analysed, bool cropToRequest);
-  std::vector<gve::RegionStatistics> CurrentStatistics(
-    vtkImageData* input, vtkImageData* volume, const Arrays& arrays);
+  std::vector<gve::RegionStatistics> CurrentStatistics(vtkImageData* input, const Arrays& arrays);
   void UpdateTransferSource(const std::vector<gve::RegionStatistics>& statistics);
 
   std::vector<std::array<unsigned char, 4>> CellColors() const;

@@ -89,6 +89,13 @@ def numpy_peer(reader, name):
     return time.perf_counter() - t
 
 
+def timed_update(proxy):
+    """Seconds one UpdatePipeline takes."""
+    t = time.perf_counter()
+    proxy.UpdatePipeline()
+    return time.perf_counter() - t
+
+
 def measure(label, path, view, runs):
     first, op1, ops, render, peak, peer = [], [], [], [], [], []
     voxels = 0
@@ -99,17 +106,13 @@ def measure(label, path, view, runs):
         reset_peak()
         base = current_kib()
         h = HistogramHierarchy(Input=reader)
-        t = time.perf_counter()
-        h.UpdatePipeline()
-        first.append(time.perf_counter() - t)
+        first.append(timed_update(h))
         table = gve.region_table(h)
         regions = [r["RegionId"] for r in table if r["Visible"]] or [r["RegionId"] for r in table]
         times = []
         for step in range(6):
             gve.set_operations(h, ["delete %d" % regions[step % len(regions)]] if step % 2 == 0 else [])
-            t = time.perf_counter()
-            h.UpdatePipeline()
-            times.append(time.perf_counter() - t)
+            times.append(timed_update(h))
         op1.append(times[0])
         ops.append(statistics.median(times[1:]))
         peak.append((peak_kib() - base) * 1024.0 / max(1, voxels))
@@ -135,9 +138,7 @@ def measure(label, path, view, runs):
         h.UpdatePipeline()
         Delete(h)
         h = HistogramHierarchy(Input=reader)
-        t = time.perf_counter()
-        h.UpdatePipeline()
-        freed.append(time.perf_counter() - t)
+        freed.append(timed_update(h))
         Delete(h)
         Delete(reader)
     med = statistics.median
