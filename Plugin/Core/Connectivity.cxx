@@ -14,9 +14,11 @@ std::vector<VoxelRun> runsOfVoxels(const std::uint32_t* voxels, std::size_t coun
   for (std::size_t i = 0; i < count;)
   {
     const std::uint32_t row = voxels[i] / w, x0 = voxels[i] % w;
+    // Consecutive indices on the same row continue the run (the row's end
+    // once per run: no division per voxel).
+    const std::uint64_t end = std::uint64_t(voxels[i]) + (w - x0);
     std::size_t j = i + 1;
-    // Consecutive indices on the same row continue the run.
-    while (j < count && voxels[j] == voxels[j - 1] + 1 && voxels[j] / w == row)
+    while (j < count && voxels[j] == voxels[j - 1] + 1 && voxels[j] < end)
     {
       ++j;
     }

@@ -2,15 +2,18 @@
 #include "HistogramHierarchyVoxelRegions.h"
 
 #include "HistogramHierarchyPieces.h"
+#include "Parallel.h"
 #include "TransferImage.h"
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkIntArray.h"
+#include "vtkLogger.h"
 #include "vtkShortArray.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnsignedShortArray.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -37,46 +40,111 @@ void overwrite(Label* ids, const Exploration& e)
 }
 
 /// Voxels per value bin of a voxel region, and the same per histogram cell
-/// its voxels lie in (what it took from each cell).
-/// (With pieces, the voxels another rank counts are left out.)
+/// its voxels lie in (what it took from each cell), added to own and taken.
+/// (With pieces, the voxels another rank counts are left out.) Every
+/// worker counts a share of the list in integers; the shares are added in
+/// worker order.
 template<typename T, typename Label>
 void valueBins(const T* values, const Label* cells, const VoxelIndices& voxels,
   const VoxelPieces* pieces, const std::array<int, 3>& dims, const BinLookup& bin, std::size_t nx,
   std::int32_t cellCount, std::vector<double>& own, std::vector<std::vector<double>>& taken)
 {
-  std::vector<double>* row = nullptr;
-  std::int64_t rowCell = -1;
-  std::optional<CountedVoxels> counted;
-  if (pieces)
+  struct Share
   {
-    counted.emplace(*pieces, dims);
-  }
-  for (const std::uint32_t v : voxels)
-  {
-    if (counted && !(*counted)(v))
+    std::vector<std::uint64_t> own;
+    std::vector<std::vector<std::uint64_t>> taken; ///< per cell, empty until touched
+  };
+  std::vector<Share> shares(workerCount());
+  parallelFor(0, voxels.size(),
+    [&](std::size_t begin, std::size_t end, unsigned w)
     {
-      continue;
-    }
-    const int b = bin(static_cast<double>(values[v]));
-    const std::int64_t cell = static_cast<std::int64_t>(cells[v]);
-    if (b < 0 || cell < 0 || cell >= cellCount)
-    {
-      continue;
-    }
-    own[static_cast<std::size_t>(b)] += 1.0;
-    // Neighbouring voxels mostly share a cell: look its row up once a run.
-    if (cell != rowCell)
-    {
-      rowCell = cell;
-      row = &taken[static_cast<std::size_t>(cell)];
-      if (row->empty())
+      Share& share = shares[w];
+      share.own.assign(nx, 0);
+      share.taken.resize(static_cast<std::size_t>(std::max(0, cellCount)));
+      std::optional<CountedVoxels> counted;
+      if (pieces)
       {
-        row->assign(nx, 0.0);
+        counted.emplace(*pieces, dims);
+      }
+      std::uint64_t* row = nullptr;
+      std::int64_t rowCell = -1;
+      for (std::size_t i = begin; i < end; ++i)
+      {
+        const std::uint32_t v = voxels[i];
+        if (counted && !(*counted)(v))
+        {
+          continue;
+        }
+        const int b = bin(static_cast<double>(values[v]));
+        const std::int64_t cell = static_cast<std::int64_t>(cells[v]);
+        if (b < 0 || cell < 0 || cell >= cellCount)
+        {
+          continue;
+        }
+        ++share.own[static_cast<std::size_t>(b)];
+        // Neighbouring voxels mostly share a cell: look its row up once a run.
+        if (cell != rowCell)
+        {
+          rowCell = cell;
+          auto& r = share.taken[static_cast<std::size_t>(cell)];
+          if (r.empty())
+          {
+            r.assign(nx, 0);
+          }
+          row = r.data();
+        }
+        ++row[static_cast<std::size_t>(b)];
+      }
+    });
+  for (const Share& share : shares)
+  {
+    for (std::size_t b = 0; b < share.own.size(); ++b)
+    {
+      own[b] += static_cast<double>(share.own[b]);
+    }
+    for (std::size_t c = 0; c < share.taken.size(); ++c)
+    {
+      if (share.taken[c].empty())
+      {
+        continue;
+      }
+      if (taken[c].empty())
+      {
+        taken[c].assign(nx, 0.0);
+      }
+      for (std::size_t b = 0; b < nx; ++b)
+      {
+        taken[c][b] += static_cast<double>(share.taken[c][b]);
       }
     }
-    (*row)[static_cast<std::size_t>(b)] += 1.0;
   }
 }
+
+/// Bit masks of a grid's voxels with every row starting on a 64-bit word.
+struct RowBits
+{
+  std::size_t nx;
+  std::size_t count; ///< rows
+  std::size_t perRow = (nx + 63) / 64;
+
+  std::size_t words() const { return count * perRow; }
+  /// Sets the bits of x in [x0, x1) on a row.
+  void set(LargeVector<std::uint64_t>& bits, std::size_t row, std::size_t x0, std::size_t x1) const
+  {
+    std::uint64_t* w = bits.data() + row * perRow;
+    for (std::size_t k = x0 >> 6; x0 < x1 && k <= (x1 - 1) >> 6; ++k)
+    {
+      const std::size_t lo = std::max(x0, k << 6) - (k << 6);
+      const std::size_t hi = std::min(x1, (k + 1) << 6) - (k << 6);
+      w[k] |= (hi == 64 ? ~std::uint64_t(0) : ((std::uint64_t(1) << hi) - 1)) &
+              ~((std::uint64_t(1) << lo) - 1);
+    }
+  }
+  void clear(LargeVector<std::uint64_t>& bits, std::size_t row) const
+  {
+    std::fill_n(bits.data() + row * perRow, perRow, 0);
+  }
+};
 
 } // namespace
 
@@ -155,16 +223,39 @@ VoxelAccess voxelAccess(vtkDataArray* cellIds, const int extent[6], vtkDataArray
 
 void GradientBands::restore(vtkUnsignedShortArray* gradient)
 {
-  if (gradient && !Voxels.empty())
+  if (gradient && Applied)
   {
     std::uint16_t* q = gradient->GetPointer(0);
-    for (std::size_t i = 0; i < Voxels.size(); ++i)
+    std::size_t at = 0;
+    for (const VoxelList& list : Lists)
     {
-      q[Voxels[i]] = Saved[i];
+      const std::uint32_t* voxel = list->data();
+      const std::uint16_t* saved = ListSaved.data() + at;
+      // The lists are disjoint: every worker puts back a share.
+      parallelFor(0, list->size(),
+        [&](std::size_t b, std::size_t e, unsigned)
+        {
+          for (std::size_t i = b; i < e; ++i)
+          {
+            q[voxel[i]] = saved[i];
+          }
+        });
+      at += list->size();
+    }
+    for (std::size_t i = 0; i < ShellVoxels.size(); ++i)
+    {
+      q[ShellVoxels[i]] = ShellSaved[i];
     }
     gradient->Modified();
   }
-  forget();
+  // The buffers' memory stays for the next apply: written again at once,
+  // it is not faulted in again.
+  Applied = false;
+  Key.clear();
+  Lists.clear();
+  ListSaved.clear();
+  ShellVoxels.clear();
+  ShellSaved.clear();
 }
 
 void GradientBands::apply(
@@ -178,65 +269,124 @@ void GradientBands::apply(
   {
     return;
   }
+  if (Applied)
+  {
+    restore(gradient);
+  }
   std::uint16_t* q = gradient->GetPointer(0);
-  // Voxels that are some voxel region's, or already some region's shell.
-  LargeVector<std::uint64_t> claimed((nx * ny * nz + 63) / 64, 0);
   std::size_t inRegions = 0;
   for (const VoxelRegion& r : e.voxelRegions())
   {
     inRegions += r.voxels->size();
   }
-  // The shell of a compact region is a fraction of it; more just regrows.
-  Voxels.reserve(inRegions + inRegions / 2);
-  Saved.reserve(inRegions + inRegions / 2);
-  auto write = [&](std::size_t v, std::uint16_t value)
-  {
-    Voxels.push_back(static_cast<std::uint32_t>(v));
-    Saved.push_back(q[v]);
-    q[v] = value;
-  };
+  // Bit masks whose rows start on a word: a row's words line up with its
+  // neighbour rows', so the shell below ORs whole words.
+  const RowBits rows{ nx, ny * nz };
+  ListSaved.resize(inRegions);
+  Claimed.assign(rows.words(), 0);
+  std::vector<std::vector<VoxelRun>> runs(e.voxelRegions().size());
+  std::size_t at = 0;
   for (std::size_t i = 0; i < e.voxelRegions().size(); ++i)
   {
+    const VoxelList& list = e.voxelRegions()[i].voxels;
+    Lists.push_back(list);
     const std::uint16_t band = bandValue(static_cast<int>(i));
-    for (const std::uint32_t v : *e.voxelRegions()[i].voxels)
+    const std::uint32_t* voxel = list->data();
+    std::uint16_t* saved = ListSaved.data() + at;
+    parallelFor(0, list->size(),
+      [&](std::size_t b, std::size_t end, unsigned)
+      {
+        for (std::size_t j = b; j < end; ++j)
+        {
+          saved[j] = q[voxel[j]];
+          q[voxel[j]] = band;
+        }
+      });
+    at += list->size();
+    runs[i] = runsOfVoxels(*list, dims[0]);
+    for (const VoxelRun& run : runs[i])
     {
-      claimed[v >> 6] |= std::uint64_t(1) << (v & 63);
-      write(v, band);
+      rows.set(Claimed, run.row, run.x0, run.x1);
     }
   }
-  // The shell, run by run: each run [x0, x1) of a region claims
-  // [x0 - 1, x1 + 1) on the nine rows around its own (26-neighbours), a
-  // 64-voxel word at a time.
+  // The shells, region by region (the first region to reach a voxel takes
+  // it): each run widened by one voxel along x on its own row, then every
+  // row near the region takes the union of its nine neighbouring rows
+  // (26-neighbours) less what is claimed.
+  ShellVoxels.clear();
+  ShellSaved.clear();
+  // (Reserved, not written: a compact region's edge is a fraction of it.)
+  ShellVoxels.reserve(inRegions / 2);
+  ShellSaved.reserve(inRegions / 2);
+  // (All zero between applies: the rows written are cleared after use.)
+  if (Widened.size() != rows.words())
+  {
+    Widened.assign(rows.words(), 0);
+  }
+  LargeVector<std::uint64_t>& widened = Widened;
+  std::vector<std::uint8_t> isTarget(rows.count, 0);
   for (std::size_t i = 0; i < e.voxelRegions().size(); ++i)
   {
-    const std::uint16_t shell = bandShellValue(static_cast<int>(i));
-    for (const VoxelRun& run : runsOfVoxels(*e.voxelRegions()[i].voxels, dims[0]))
+    std::vector<std::uint32_t> targets;
+    std::size_t lastRow = SIZE_MAX;
+    for (const VoxelRun& run : runs[i])
     {
+      rows.set(
+        widened, run.row, run.x0 > 0 ? run.x0 - 1 : 0, std::min<std::size_t>(run.x1 + 1, nx));
+      if (run.row == lastRow)
+      {
+        continue; // (the runs are in scan order: a row's nine targets once)
+      }
+      lastRow = run.row;
       const std::size_t y = run.row % ny, z = run.row / ny;
-      const std::size_t a = run.x0 > 0 ? run.x0 - 1 : 0, b = std::min<std::size_t>(run.x1 + 1, nx);
       for (std::size_t cz = z > 0 ? z - 1 : 0; cz <= std::min(z + 1, nz - 1); ++cz)
       {
         for (std::size_t cy = y > 0 ? y - 1 : 0; cy <= std::min(y + 1, ny - 1); ++cy)
         {
-          const std::size_t first = (cz * ny + cy) * nx + a, last = (cz * ny + cy) * nx + b;
-          for (std::size_t w = first >> 6; w <= (last - 1) >> 6; ++w)
+          const std::size_t r = cz * ny + cy;
+          if (!isTarget[r])
           {
-            const std::size_t lo = std::max(first, w << 6) - (w << 6);
-            const std::size_t hi = std::min(last, (w + 1) << 6) - (w << 6);
-            const std::uint64_t mask =
-              (hi == 64 ? ~std::uint64_t(0) : ((std::uint64_t(1) << hi) - 1)) &
-              ~((std::uint64_t(1) << lo) - 1);
-            std::uint64_t fresh = mask & ~claimed[w];
-            claimed[w] |= mask;
-            while (fresh)
-            {
-              const int bit = __builtin_ctzll(fresh);
-              write((w << 6) + static_cast<std::size_t>(bit), shell);
-              fresh &= fresh - 1;
-            }
+            isTarget[r] = 1;
+            targets.push_back(static_cast<std::uint32_t>(r));
           }
         }
       }
+    }
+    std::sort(targets.begin(), targets.end());
+    const std::uint16_t shell = bandShellValue(static_cast<int>(i));
+    for (const std::uint32_t r : targets)
+    {
+      const std::size_t y = r % ny, z = r / ny;
+      std::uint64_t* claimed = Claimed.data() + r * rows.perRow;
+      for (std::size_t k = 0; k < rows.perRow; ++k)
+      {
+        std::uint64_t near = 0;
+        for (std::size_t sz = z > 0 ? z - 1 : 0; sz <= std::min(z + 1, nz - 1); ++sz)
+        {
+          for (std::size_t sy = y > 0 ? y - 1 : 0; sy <= std::min(y + 1, ny - 1); ++sy)
+          {
+            near |= widened[(sz * ny + sy) * rows.perRow + k];
+          }
+        }
+        std::uint64_t fresh = near & ~claimed[k];
+        claimed[k] |= fresh;
+        while (fresh)
+        {
+          const std::size_t v = r * nx + k * 64 + static_cast<std::size_t>(__builtin_ctzll(fresh));
+          ShellVoxels.push_back(static_cast<std::uint32_t>(v));
+          ShellSaved.push_back(q[v]);
+          q[v] = shell;
+          fresh &= fresh - 1;
+        }
+      }
+    }
+    for (const VoxelRun& run : runs[i])
+    {
+      rows.clear(widened, run.row);
+    }
+    for (const std::uint32_t r : targets)
+    {
+      isTarget[r] = 0;
     }
   }
   Key = e.membershipKey();
@@ -248,10 +398,12 @@ void GradientBands::forget()
 {
   Applied = false;
   Key.clear();
-  Voxels.clear();
-  Saved.clear();
-  Voxels.shrink_to_fit();
-  Saved.shrink_to_fit();
+  Lists = {};
+  ListSaved = {};
+  ShellVoxels = {};
+  ShellSaved = {};
+  Claimed = {};
+  Widened = {};
 }
 
 void writeVoxelRegions(vtkDataArray* regionIds, vtkUnsignedCharArray* rgba, const Exploration& e,
@@ -313,6 +465,7 @@ void VoxelRegionStatistics::update(const Exploration& e, vtkDataArray* regionIds
   // One pass over the labels the volume shows: every region's moments.
   if (readable)
   {
+    vtkLogScopeF(TRACE, "moments");
     switch (x->GetDataType())
     {
       vtkTemplateMacro(
@@ -331,6 +484,7 @@ void VoxelRegionStatistics::update(const Exploration& e, vtkDataArray* regionIds
   // from it (the histogram counts the cell's voxels whoever holds them).
   const BinLookup bin(h.x);
   const std::size_t nx = static_cast<std::size_t>(std::max(0, h.nx()));
+  vtkLogScopeF(TRACE, "value bins");
   OwnBins.assign(e.voxelRegions().size(), std::vector<double>(nx, 0.0));
   TakenBins.assign(static_cast<std::size_t>(e.cellCount()), {});
   for (std::size_t i = 0; readable && (shortCells || intCells) && i < e.voxelRegions().size(); ++i)

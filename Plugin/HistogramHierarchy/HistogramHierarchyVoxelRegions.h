@@ -42,12 +42,13 @@ VoxelAccess voxelAccess(vtkDataArray* cellIds, const int extent[6], vtkDataArray
 class GradientBands
 {
 public:
-  /// Puts the saved gradients back.
+  /// Puts the saved gradients back (keeping the buffers for the next apply).
   void restore(vtkUnsignedShortArray* gradient);
   /// Writes the band of every voxel region into its voxels and their
   /// 26-neighbours that are in no voxel region (the first region to reach
   /// a neighbour takes it).
   void apply(vtkUnsignedShortArray* gradient, const Exploration& e, const std::array<int, 3>& dims);
+  /// Forgets the bands and frees the buffers (the gradient is not touched).
   void forget();
   /// Whether the bands of this membership (Exploration::membershipKey) are
   /// in the array: then an update that only changed colours leaves them.
@@ -57,8 +58,18 @@ public:
 private:
   bool Applied = false;
   std::string Key;
-  LargeVector<std::uint32_t> Voxels;
-  LargeVector<std::uint16_t> Saved;
+  /// The regions' own voxels are their lists' (kept alive here): only the
+  /// values they replaced are saved, in list order, 2 bytes a voxel.
+  std::vector<VoxelList> Lists;
+  LargeVector<std::uint16_t> ListSaved;
+  /// The shell voxels, with the values they replaced.
+  LargeVector<std::uint32_t> ShellVoxels;
+  LargeVector<std::uint16_t> ShellSaved;
+  /// Voxels that are some region's or some region's shell, a bit each, and
+  /// one region's runs widened by a voxel (bit masks whose rows start on a
+  /// word; kept, with their memory, for the next apply).
+  LargeVector<std::uint64_t> Claimed;
+  LargeVector<std::uint64_t> Widened;
 };
 
 /// Writes the voxel regions' ids into RegionId (over the histogram regions

@@ -1512,6 +1512,7 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* sourc
   bool bandsChanged = false;
   if (in.Gradient && !voxelRegions.empty() && !in.Bands.holds(exploration.membershipKey()))
   {
+    vtkLogScopeF(TRACE, "rendering bands");
     in.Bands.restore(in.Gradient);
     in.Bands.apply(in.Gradient, exploration, in.Access.dims);
     bandsChanged = true;
@@ -1519,6 +1520,7 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* sourc
   else if (voxelRegions.empty() && in.Bands.applied())
   {
     in.Bands.restore(in.Gradient);
+    in.Bands.forget(); // (its buffers' memory too, now no region needs it)
     bandsChanged = true;
   }
   if (voxels > 0)

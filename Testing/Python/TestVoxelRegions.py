@@ -80,6 +80,39 @@ t.check(gradient[(ids != piece) & (ids != second)].max() > RESERVED, "the voxels
 t.check(numpy.array_equal(gradient[gradient <= RESERVED], gradient_before[gradient <= RESERVED]),
         "real gradients untouched")
 
+
+def row_centre(j):
+    return int((j + 0.5) * 65535.0 / 1024.0 + 0.5)
+
+
+def dilated(mask):
+    """The 26-neighbour dilation of a boolean volume (no wrap at the edges)."""
+    p = numpy.pad(mask, 1)
+    out = numpy.zeros_like(mask)
+    nz, ny, nx = mask.shape
+    for dz in (0, 1, 2):
+        for dy in (0, 1, 2):
+            for dx in (0, 1, 2):
+                out |= p[dz:dz + nz, dy:dy + ny, dx:dx + nx]
+    return out
+
+
+# The band edge exactly (TransferImage.h): slot i's voxels carry the centre
+# of texel row 965 + 2i, the voxels around them (26-neighbours in no voxel
+# region, the first region in slot order taking a voxel both reach) row
+# 964 + 2i, and every other voxel its true gradient.
+claimed = (ids == piece) | (ids == second)
+expected = gradient_before.copy()
+for slot, rid in enumerate((piece, second)):
+    expected[ids == rid] = row_centre(965 + 2 * slot)
+for slot, rid in enumerate((piece, second)):
+    edge = dilated(ids == rid) & ~claimed
+    t.check(edge.any(), "region %d has an edge" % rid)
+    expected[edge] = row_centre(964 + 2 * slot)
+    claimed |= edge
+t.check_equal(int(numpy.count_nonzero(gradient != expected)), 0,
+              "GradientMagnitude: the bands, their edges and the true gradients, voxel for voxel")
+
 # Refusals: a clear message, and nothing changes.
 ops = list(h.Operations)
 for line, words in (("components %d 1" % piece, "one connected piece"),
