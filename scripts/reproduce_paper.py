@@ -239,7 +239,8 @@ for label, path, structure, make_truth, everywhere, plan in (
          lambda v: largest_piece(v >= 400), False, ["components {best} 1"]),
         ("engine CT", engine, "dense inner metal (>= 200)", lambda v: v >= 200, False, []),
         ("engine CT", engine, "densest part (>= 230)", lambda v: v >= 230, False, ["refine {best} 2"]),
-        ("headsq CT", head, "bone (>= 2000)", lambda v: v >= 2000, True, ["refine {best} 2"])):
+        ("headsq CT", head, "bone (>= 2000)", lambda v: v >= 2000, True,
+         ["components {best} 1", "refine {newest} 2"])):
     if not os.path.exists(path):
         continue
     reader = OpenDataFile(path)
@@ -251,8 +252,14 @@ for label, path, structure, make_truth, everywhere, plan in (
     truth = make_truth(values)
     scored = away_from_borders(truth, everywhere)
     before, region = best_region(h, truth, scored, values.shape)
-    ops = [line.format(best=region) for line in plan]
-    h.Operations = ops
+    # One line at a time: {best} is the best region of the k-cut, {newest}
+    # the region the previous line made last.
+    ops = []
+    for line in plan:
+        newest = max(r["RegionId"] for r in gve.region_table(h))
+        ops.append(line.format(best=region, newest=newest))
+        h.Operations = ops
+        h.UpdatePipeline()
     h.UpdatePipeline()
     after, found = best_region(h, truth, scored, values.shape)
     errors = gve.operation_errors(h)
@@ -298,7 +305,7 @@ if shots:
               "1716 where the truth starts at 2000, and R's value histogram falls smoothly from 1100 to 2500",
               'with no valley a cut could find. An exhaustive search over every sequence of up to three',
               'operations (`split`, `join`, `refine` K 2 and 3, `components` 1) on every region holding at',
-              'least 5 % of the bone, 716 sequences, finds at best F1 0.825 (`components 1 1`, the soft tissue's largest',
+              "least 5 % of the bone, 716 sequences, finds at best F1 0.825 (`components 1 1`, the soft tissue's largest",
               'piece, then `refine` of that piece); `components` on the refined bone',
               'group lowers it to 0.47-0.62 (at this resolution the bone is not one 6-connected piece). Nor',
               "do refine's own settings hide a better cut: `refine 1 2` with only its histogram at 32, 64, 128 or",
