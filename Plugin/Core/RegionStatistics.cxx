@@ -49,9 +49,9 @@ constexpr bool sumsInIntegers()
 /// row) to p: the row is scanned as runs of one cell (long in real volumes:
 /// air, tissue), each summed in registers and added to its cell's moments
 /// once; its index sums follow from the run's ends.
-template<typename T, typename Label, bool Ghosts>
-void addRow(const T* values, const Label* labels, const std::uint8_t* uncounted, int n, int iOrigin,
-  double shift, PartialMoments& p)
+template<typename T, typename Label, bool Ghosts, bool Filtered>
+void addRow(const T* values, const Label* labels, const std::uint8_t* uncounted,
+  const std::uint8_t* wanted, int n, int iOrigin, double shift, PartialMoments& p)
 {
   using Sum = std::conditional_t<sumsInIntegers<T>(), long long, double>;
   const Sum base =
@@ -67,6 +67,13 @@ void addRow(const T* values, const Label* labels, const std::uint8_t* uncounted,
       continue;
     }
     const Label c = labels[i];
+    if (Filtered && !wanted[static_cast<std::size_t>(c)])
+    {
+      for (++i; i < n && labels[i] == c; ++i)
+      {
+      }
+      continue;
+    }
     const int start = i;
     Sum sum = 0, squares = 0;
     T lo = values[i], hi = values[i];
@@ -105,7 +112,7 @@ void addRow(const T* values, const Label* labels, const std::uint8_t* uncounted,
 template<typename T, typename Label>
 std::vector<CellMoments> cellMoments(const Grid& g, const T* values, const Label* labels,
   std::size_t cellCount, const std::array<int, 3>& indexOrigin, double shift,
-  const std::array<int, 6>* box)
+  const std::array<int, 6>* box, const std::vector<std::uint8_t>* wanted)
 {
   // The x range of every row, and which rows: all, or the box's.
   const int x0 = box ? std::max(0, (*box)[0]) : 0;
@@ -138,15 +145,23 @@ std::vector<CellMoments> cellMoments(const Grid& g, const T* values, const Label
         }
         const std::size_t first =
           r * static_cast<std::size_t>(g.dims[0]) + static_cast<std::size_t>(x0);
-        if (g.uncounted)
+        const std::uint8_t* flags =
+          wanted && wanted->size() >= cellCount ? wanted->data() : nullptr;
+        const std::uint8_t* ghosts = g.uncounted ? g.uncounted + first : nullptr;
+        const int n = x1 - x0, i0 = indexOrigin[0] + x0;
+        if (ghosts)
         {
-          addRow<T, Label, true>(values + first, labels + first, g.uncounted + first, x1 - x0,
-            indexOrigin[0] + x0, shift, p);
+          flags ? addRow<T, Label, true, true>(
+                    values + first, labels + first, ghosts, flags, n, i0, shift, p)
+                : addRow<T, Label, true, false>(
+                    values + first, labels + first, ghosts, nullptr, n, i0, shift, p);
         }
         else
         {
-          addRow<T, Label, false>(
-            values + first, labels + first, nullptr, x1 - x0, indexOrigin[0] + x0, shift, p);
+          flags ? addRow<T, Label, false, true>(
+                    values + first, labels + first, nullptr, flags, n, i0, shift, p)
+                : addRow<T, Label, false, false>(
+                    values + first, labels + first, nullptr, nullptr, n, i0, shift, p);
         }
         // j and k (constant on a row) once per cell the row touched.
         const double j =
@@ -183,10 +198,10 @@ std::vector<CellMoments> cellMoments(const Grid& g, const T* values, const Label
 #define GVE_INSTANTIATE(T)                                                                         \
   template std::vector<CellMoments> cellMoments<T, std::int16_t>(const Grid&, const T*,            \
     const std::int16_t*, std::size_t, const std::array<int, 3>&, double,                           \
-    const std::array<int, 6>*);                                                                    \
+    const std::array<int, 6>*, const std::vector<std::uint8_t>*);                                  \
   template std::vector<CellMoments> cellMoments<T, std::int32_t>(const Grid&, const T*,            \
     const std::int32_t*, std::size_t, const std::array<int, 3>&, double,                           \
-    const std::array<int, 6>*);
+    const std::array<int, 6>*, const std::vector<std::uint8_t>*);
 GVE_INSTANTIATE(std::int8_t)
 GVE_INSTANTIATE(std::uint8_t)
 GVE_INSTANTIATE(std::int16_t)

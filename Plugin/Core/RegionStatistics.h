@@ -35,10 +35,13 @@ struct CellMoments
 /// data, e.g. the middle of the range) keeps the sums of squares precise.
 /// box, when given, limits them to the voxels [lo, hi) along x, y and z of
 /// the grid (an MPI piece's counted voxels, with no per-voxel mask).
+/// wanted, when given (one flag per label), limits them to the labels
+/// flagged: the others' moments stay empty and their voxels are only
+/// skipped.
 template<typename T, typename Label>
 std::vector<CellMoments> cellMoments(const Grid& g, const T* values, const Label* labels,
   std::size_t cellCount, const std::array<int, 3>& indexOrigin, double shift,
-  const std::array<int, 6>* box = nullptr);
+  const std::array<int, 6>* box = nullptr, const std::vector<std::uint8_t>* wanted = nullptr);
 
 /// What a user reads about one region, 3D Slicer's Segment Statistics and
 /// more: voxel count, value min / max / mean / standard deviation

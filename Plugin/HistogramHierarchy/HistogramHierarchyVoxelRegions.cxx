@@ -433,8 +433,8 @@ void writeVoxelRegions(vtkDataArray* regionIds, vtkUnsignedCharArray* rgba, cons
 
 void VoxelRegionStatistics::update(const Exploration& e, vtkDataArray* regionIds,
   vtkDataArray* cellIds, vtkImageData* input, vtkDataArray* scalars, int component,
-  const Histogram2D& h, double shift, const VoxelPieces* pieces,
-  vtkMultiProcessController* controller)
+  const Histogram2D& h, double shift, const std::vector<CellMoments>& cells,
+  const VoxelPieces* pieces, vtkMultiProcessController* controller)
 {
   if (!Moments.empty() && Key == e.membershipKey())
   {
@@ -462,7 +462,27 @@ void VoxelRegionStatistics::update(const Exploration& e, vtkDataArray* regionIds
   {
     return;
   }
-  // One pass over the labels the volume shows: every region's moments.
+  // A histogram region no voxel region took voxels from holds exactly its
+  // cells' voxels: its moments are its cells' (merged as when there are no
+  // voxel regions; under MPI already reduced). One pass over the labels the
+  // volume shows gives the others': the voxel regions and the regions they
+  // took from.
+  const std::vector<std::int32_t>& regionOfCell = e.regionOfCell();
+  const bool fromCells =
+    cells.size() == static_cast<std::size_t>(e.cellCount()) && regionOfCell.size() == cells.size();
+  std::vector<std::uint8_t> wanted(ids, fromCells ? 0 : 1);
+  std::fill(wanted.begin() + e.cellCount(), wanted.end(), 1);
+  for (const VoxelRegion& v : e.voxelRegions())
+  {
+    for (const auto& [cell, count] : v.cellVoxels)
+    {
+      if (fromCells && cell >= 0 && cell < e.cellCount() && count > 0 &&
+          regionOfCell[static_cast<std::size_t>(cell)] >= 0)
+      {
+        wanted[static_cast<std::size_t>(regionOfCell[static_cast<std::size_t>(cell)])] = 1;
+      }
+    }
+  }
   if (readable)
   {
     vtkLogScopeF(TRACE, "moments");
@@ -470,8 +490,9 @@ void VoxelRegionStatistics::update(const Exploration& e, vtkDataArray* regionIds
     {
       vtkTemplateMacro(
         const auto* v = static_cast<const VTK_TT*>(x->GetVoidPointer(0));
-        Moments = shortIds ? cellMoments(grid, v, shortIds->GetPointer(0), ids, origin, shift, box)
-                           : cellMoments(grid, v, intIds->GetPointer(0), ids, origin, shift, box));
+        Moments =
+          shortIds ? cellMoments(grid, v, shortIds->GetPointer(0), ids, origin, shift, box, &wanted)
+                   : cellMoments(grid, v, intIds->GetPointer(0), ids, origin, shift, box, &wanted));
     }
   }
   const std::int16_t* shortCells = vtkShortArray::SafeDownCast(cellIds)
@@ -502,6 +523,14 @@ void VoxelRegionStatistics::update(const Exploration& e, vtkDataArray* regionIds
   if (pieces)
   {
     reduceOverPieces(e, *pieces, controller, nx);
+  }
+  for (std::size_t c = 0; fromCells && c < cells.size(); ++c)
+  {
+    const std::int32_t r = regionOfCell[c];
+    if (r >= 0 && !wanted[static_cast<std::size_t>(r)])
+    {
+      Moments[static_cast<std::size_t>(r)].merge(cells[c]);
+    }
   }
 }
 

@@ -85,12 +85,15 @@ void writeVoxelRegions(vtkDataArray* regionIds, vtkUnsignedCharArray* rgba, cons
 class VoxelRegionStatistics
 {
 public:
-  /// Recomputes when e's membership differs from the last call's. With
-  /// pieces (a volume split over MPI ranks; collective), of the voxels each
-  /// rank counts, reduced over the ranks.
+  /// Recomputes when e's membership differs from the last call's. cells:
+  /// the moments of every histogram cell (over all ranks), which give the
+  /// regions no voxel region took from (empty: every region from the
+  /// labels). With pieces (a volume split over MPI ranks; collective), of
+  /// the voxels each rank counts, reduced over the ranks.
   void update(const Exploration& e, vtkDataArray* regionIds, vtkDataArray* cellIds,
     vtkImageData* input, vtkDataArray* scalars, int component, const Histogram2D& h, double shift,
-    const VoxelPieces* pieces = nullptr, vtkMultiProcessController* controller = nullptr);
+    const std::vector<CellMoments>& cells, const VoxelPieces* pieces = nullptr,
+    vtkMultiProcessController* controller = nullptr);
   void forget() { Key.clear(); }
 
   /// One per e.regions() entry.

@@ -1722,7 +1722,7 @@ std::vector<gve::RegionStatistics> vtkHistogramHierarchy::CurrentStatistics(
   }
   vtkLogScopeF(TRACE, "voxel region statistics");
   in.VoxelStatistics.update(e, in.GridRegionIds, in.CellIds, input, arrays.Scalars,
-    this->ScalarsComponent, in.Histogram, in.Statistics.shift,
+    this->ScalarsComponent, in.Histogram, in.Statistics.shift, in.Statistics.moments,
     in.Access.pieces ? &*in.Access.pieces : nullptr,
     vtkMultiProcessController::GetGlobalController());
   return in.VoxelStatistics.statistics(e, in.Histogram, in.Analysis, in.Statistics.shift);

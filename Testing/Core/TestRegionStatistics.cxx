@@ -46,3 +46,48 @@ TEST(RegionStatistics, MergesCellsAndSkipsUncountedVoxels)
   EXPECT_EQ(none.voxels, 0u);
   EXPECT_TRUE(std::isnan(none.mean));
 }
+
+// The filter's pass once voxel regions exist reads only the labels whose
+// moments changed: the flagged labels get exactly the unfiltered moments,
+// the others none, whatever the runs of labels around them.
+TEST(RegionStatistics, WantedLabelsGetTheirMomentsAndTheOthersNone)
+{
+  Grid g;
+  g.dims = { 7, 3, 2 };
+  std::vector<std::int16_t> values(42);
+  std::vector<std::int32_t> labels(42);
+  for (int v = 0; v < 42; ++v)
+  {
+    values[v] = static_cast<std::int16_t>((v * 37) % 101 - 50);
+    labels[v] = (v * 7 + v / 5) % 4 - 1; // -1 (no label), 0, 1, 2, in short runs
+  }
+  for (const bool ghosts : { false, true })
+  {
+    std::vector<std::uint8_t> uncounted(42, 0);
+    for (int v = 2; v < 42; v += 7)
+    {
+      uncounted[v] = ghosts;
+    }
+    g.uncounted = ghosts ? uncounted.data() : nullptr;
+    const auto all = cellMoments(g, values.data(), labels.data(), 3, { { 2, 1, 0 } }, 3.0);
+    const std::vector<std::uint8_t> wanted = { 1, 0, 1 };
+    const auto some =
+      cellMoments(g, values.data(), labels.data(), 3, { { 2, 1, 0 } }, 3.0, nullptr, &wanted);
+    ASSERT_EQ(some.size(), 3u);
+    for (const int c : { 0, 2 })
+    {
+      EXPECT_GT(all[c].count, 0.0);
+      EXPECT_EQ(some[c].count, all[c].count);
+      EXPECT_EQ(some[c].sum, all[c].sum);
+      EXPECT_EQ(some[c].sumSquares, all[c].sumSquares);
+      EXPECT_EQ(some[c].min, all[c].min);
+      EXPECT_EQ(some[c].max, all[c].max);
+      EXPECT_EQ(some[c].indexLow, all[c].indexLow);
+      EXPECT_EQ(some[c].indexHigh, all[c].indexHigh);
+      EXPECT_EQ(some[c].indexSum, all[c].indexSum);
+    }
+    EXPECT_GT(all[1].count, 0.0);
+    EXPECT_EQ(some[1].count, 0.0);
+    EXPECT_EQ(some[1].sum, 0.0);
+  }
+}

@@ -54,11 +54,16 @@ t.check(rows[piece]["VoxelCount"] >= rows[second]["VoxelCount"], "pieces ordered
 t.check_equal(rows[piece]["VoxelCount"] + rows[second]["VoxelCount"] + rows[B]["VoxelCount"],
               bone["VoxelCount"], "the bone's voxels are shared out, none lost")
 ids, gradient = labels()
-for rid in (piece, second, B):
+# Every region's statistics, the pieces, the region they came from and the
+# regions they did not touch (whose moments come from their cells).
+t.check(len(rows) > 3, "regions besides the pieces and the bone")
+for rid in sorted(rows):
     mask = ids == rid
     v = values[mask].astype(numpy.float64)
     r = rows[rid]
     t.check_equal(r["VoxelCount"], int(mask.sum()), "region %d voxels in RegionId" % rid)
+    if not mask.any():
+        continue
     t.check_equal(r["Minimum"], v.min(), "region %d minimum" % rid)
     t.check_equal(r["Maximum"], v.max(), "region %d maximum" % rid)
     t.check(abs(r["Mean"] - v.mean()) < 1e-6 * max(1.0, abs(v.mean())), "region %d mean %r vs numpy %r" % (rid, r["Mean"], v.mean()))
