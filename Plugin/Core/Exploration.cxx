@@ -283,48 +283,6 @@ std::vector<VoxelRun> Exploration::voxelsOfRegion(const State& s, std::int32_t r
 namespace
 {
 
-/// The voxels of the runs of each of the first out.size() components, in
-/// scan order: where each run's voxels go, then every worker writes a share
-/// of the runs (the lists are fresh memory: their first writes are the cost).
-void fillPieces(const std::vector<VoxelRun>& runs, const std::vector<std::uint32_t>& componentOfRun,
-  int nx, std::vector<VoxelIndices>& out)
-{
-  std::vector<std::size_t> start(runs.size(), 0);
-  std::vector<std::size_t> filled(out.size(), 0);
-  for (std::size_t i = 0; i < runs.size(); ++i)
-  {
-    const std::uint32_t c = componentOfRun[i];
-    if (c < out.size())
-    {
-      start[i] = filled[c];
-      filled[c] += runs[i].x1 - runs[i].x0;
-    }
-  }
-  for (std::size_t c = 0; c < out.size(); ++c)
-  {
-    out[c].resize(filled[c]);
-  }
-  parallelFor(0, runs.size(),
-    [&](std::size_t rb, std::size_t re, unsigned)
-    {
-      for (std::size_t i = rb; i < re; ++i)
-      {
-        const std::uint32_t c = componentOfRun[i];
-        if (c >= out.size())
-        {
-          continue;
-        }
-        const VoxelRun& run = runs[i];
-        const std::uint32_t base = run.row * static_cast<std::uint32_t>(nx);
-        std::uint32_t* to = out[c].data() + start[i];
-        for (std::uint32_t x = run.x0; x < run.x1; ++x)
-        {
-          *to++ = base + x;
-        }
-      }
-    });
-}
-
 /// The N largest pieces of a region's runs, or why there are none. With
 /// pieces, of every rank's counted runs (collective): each rank lists the
 /// voxels of its grid that lie in them.
@@ -354,20 +312,18 @@ std::optional<std::string> largestPieces(const std::vector<VoxelRun>& localRuns,
            std::to_string(op.region) + ")";
   }
   std::vector<VoxelIndices> out(static_cast<std::size_t>(op.count));
-  if (distributed)
+  for (std::size_t c = 0; c < out.size() && !distributed; ++c)
   {
-    for (std::size_t i = 0; i < runs.size(); ++i)
-    {
-      const std::uint32_t c = parts.componentOfRun[i];
-      if (c < out.size())
-      {
-        appendHeldVoxels(*distributed, runs[i], access.dims, out[c]);
-      }
-    }
+    out[c].reserve(parts.voxels[c]);
   }
-  else
+  for (std::size_t i = 0; i < runs.size(); ++i)
   {
-    fillPieces(runs, parts.componentOfRun, dims[0], out);
+    const std::uint32_t c = parts.componentOfRun[i];
+    if (c < out.size())
+    {
+      distributed ? appendHeldVoxels(*distributed, runs[i], access.dims, out[c])
+                  : appendVoxelsOfRun(runs[i], dims[0], out[c]);
+    }
   }
   for (auto& v : out)
   {
