@@ -15,7 +15,10 @@ from paraview.simple import *
 
 volume_path, out = sys.argv[1], sys.argv[2]
 os.makedirs(out, exist_ok=True)
-LoadPlugin(os.environ["GVE_PLUGIN"], remote=False, ns=globals())
+# gve-launch puts the plugin on PV_PLUGIN_PATH, which ParaView loads at start:
+# loading it again would make pvbatch print "Plugin load failed".
+if "HistogramHierarchy" not in globals():
+    LoadPlugin(os.environ["GVE_PLUGIN"], remote=False, ns=globals())
 import graph_volume_explorer as gve
 
 timings = []

@@ -15,7 +15,8 @@ import numpy
 from paraview.simple import *
 from paraview import servermanager
 
-LoadPlugin(os.environ["GVE_PLUGIN"], remote=False, ns=globals())
+if "HistogramHierarchy" not in globals():  # (see scripts/demo_batch.py)
+    LoadPlugin(os.environ["GVE_PLUGIN"], remote=False, ns=globals())
 import graph_volume_explorer as gve
 
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))

@@ -30,7 +30,8 @@ import time
 import numpy
 from paraview.simple import *
 
-LoadPlugin(os.environ["GVE_PLUGIN"], remote=False, ns=globals())
+if "HistogramHierarchy" not in globals():  # (see scripts/demo_batch.py)
+    LoadPlugin(os.environ["GVE_PLUGIN"], remote=False, ns=globals())
 import graph_volume_explorer as gve
 
 RUNS = int(sys.argv[1]) if len(sys.argv) > 1 else 5

@@ -26,7 +26,8 @@ import time
 import numpy
 from paraview.simple import *
 
-LoadPlugin(os.environ["GVE_PLUGIN"], remote=False, ns=globals())
+if "HistogramHierarchy" not in globals():  # (see scripts/demo_batch.py)
+    LoadPlugin(os.environ["GVE_PLUGIN"], remote=False, ns=globals())
 import graph_volume_explorer as gve
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from benchmark_filter import synthetic  # noqa: E402
