@@ -127,6 +127,8 @@ std::vector<CellMoments> cellMoments(const Grid& g, const T* values, const Label
     const int z = static_cast<int>(r / static_cast<std::size_t>(g.dims[1]));
     return x0 < x1 && y >= (*box)[2] && y < (*box)[3] && z >= (*box)[4] && z < (*box)[5];
   };
+  // (A table shorter than the labels cannot be read: then every label.)
+  const std::uint8_t* flags = wanted && wanted->size() >= cellCount ? wanted->data() : nullptr;
   const unsigned workers = workerCount();
   std::vector<PartialMoments> partial(workers);
   const std::size_t rows =
@@ -145,8 +147,6 @@ std::vector<CellMoments> cellMoments(const Grid& g, const T* values, const Label
         }
         const std::size_t first =
           r * static_cast<std::size_t>(g.dims[0]) + static_cast<std::size_t>(x0);
-        const std::uint8_t* flags =
-          wanted && wanted->size() >= cellCount ? wanted->data() : nullptr;
         const std::uint8_t* ghosts = g.uncounted ? g.uncounted + first : nullptr;
         const int n = x1 - x0, i0 = indexOrigin[0] + x0;
         if (ghosts)
