@@ -262,10 +262,10 @@ void GradientBands::apply(
   vtkUnsignedShortArray* gradient, const Exploration& e, const std::array<int, 3>& dims)
 {
   static_assert(MaxVoxelRegions <= BandCount, "every voxel region needs a band");
-  const std::size_t nx = static_cast<std::size_t>(dims[0]), ny = static_cast<std::size_t>(dims[1]),
-                    nz = static_cast<std::size_t>(dims[2]);
+  const std::size_t voxels = static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) *
+                             static_cast<std::size_t>(dims[2]);
   if (!gradient || e.voxelRegions().empty() ||
-      static_cast<std::size_t>(gradient->GetNumberOfTuples()) != nx * ny * nz)
+      static_cast<std::size_t>(gradient->GetNumberOfTuples()) != voxels)
   {
     return;
   }
@@ -274,14 +274,34 @@ void GradientBands::apply(
     restore(gradient);
   }
   std::uint16_t* q = gradient->GetPointer(0);
+  const auto runs = writeRegionBands(q, e, dims);
+  // The edges, region by region: the first region to reach a voxel takes it.
+  ShellVoxels.clear();
+  ShellSaved.clear();
+  // (Reserved, not written: a compact region's edge is a fraction of it.)
+  ShellVoxels.reserve(ListSaved.size() / 2);
+  ShellSaved.reserve(ListSaved.size() / 2);
+  for (std::size_t i = 0; i < runs.size(); ++i)
+  {
+    writeEdge(q, runs[i], bandShellValue(static_cast<int>(i)), dims);
+  }
+  Key = e.membershipKey();
+  Applied = true;
+  gradient->Modified();
+}
+
+std::vector<std::vector<VoxelRun>> GradientBands::writeRegionBands(
+  std::uint16_t* q, const Exploration& e, const std::array<int, 3>& dims)
+{
   std::size_t inRegions = 0;
   for (const VoxelRegion& r : e.voxelRegions())
   {
     inRegions += r.voxels->size();
   }
   // Bit masks whose rows start on a word: a row's words line up with its
-  // neighbour rows', so the shell below ORs whole words.
-  const RowBits rows{ nx, ny * nz };
+  // neighbour rows', so writeEdge ORs whole words.
+  const RowBits rows{ static_cast<std::size_t>(dims[0]),
+    static_cast<std::size_t>(dims[1]) * static_cast<std::size_t>(dims[2]) };
   ListSaved.resize(inRegions);
   Claimed.assign(rows.words(), 0);
   std::vector<std::vector<VoxelRun>> runs(e.voxelRegions().size());
@@ -309,89 +329,80 @@ void GradientBands::apply(
       rows.set(Claimed, run.row, run.x0, run.x1);
     }
   }
-  // The shells, region by region (the first region to reach a voxel takes
-  // it): each run widened by one voxel along x on its own row, then every
-  // row near the region takes the union of its nine neighbouring rows
-  // (26-neighbours) less what is claimed.
-  ShellVoxels.clear();
-  ShellSaved.clear();
-  // (Reserved, not written: a compact region's edge is a fraction of it.)
-  ShellVoxels.reserve(inRegions / 2);
-  ShellSaved.reserve(inRegions / 2);
-  // (All zero between applies: the rows written are cleared after use.)
+  return runs;
+}
+
+void GradientBands::writeEdge(std::uint16_t* q, const std::vector<VoxelRun>& runs,
+  std::uint16_t shell, const std::array<int, 3>& dims)
+{
+  const std::size_t nx = static_cast<std::size_t>(dims[0]), ny = static_cast<std::size_t>(dims[1]),
+                    nz = static_cast<std::size_t>(dims[2]);
+  const RowBits rows{ nx, ny * nz };
+  // (All zero between calls: the rows written are cleared after use.)
   if (Widened.size() != rows.words())
   {
     Widened.assign(rows.words(), 0);
   }
-  LargeVector<std::uint64_t>& widened = Widened;
+  // Each run widened by one voxel along x on its own row; the rows within
+  // one row and one plane of a run's (26-neighbours) are the targets.
   std::vector<std::uint8_t> isTarget(rows.count, 0);
-  for (std::size_t i = 0; i < e.voxelRegions().size(); ++i)
+  std::vector<std::uint32_t> targets;
+  std::size_t lastRow = SIZE_MAX;
+  for (const VoxelRun& run : runs)
   {
-    std::vector<std::uint32_t> targets;
-    std::size_t lastRow = SIZE_MAX;
-    for (const VoxelRun& run : runs[i])
+    rows.set(Widened, run.row, run.x0 > 0 ? run.x0 - 1 : 0, std::min<std::size_t>(run.x1 + 1, nx));
+    if (run.row == lastRow)
     {
-      rows.set(
-        widened, run.row, run.x0 > 0 ? run.x0 - 1 : 0, std::min<std::size_t>(run.x1 + 1, nx));
-      if (run.row == lastRow)
+      continue; // (the runs are in scan order: a row's nine targets once)
+    }
+    lastRow = run.row;
+    const std::size_t y = run.row % ny, z = run.row / ny;
+    for (std::size_t cz = z > 0 ? z - 1 : 0; cz <= std::min(z + 1, nz - 1); ++cz)
+    {
+      for (std::size_t cy = y > 0 ? y - 1 : 0; cy <= std::min(y + 1, ny - 1); ++cy)
       {
-        continue; // (the runs are in scan order: a row's nine targets once)
-      }
-      lastRow = run.row;
-      const std::size_t y = run.row % ny, z = run.row / ny;
-      for (std::size_t cz = z > 0 ? z - 1 : 0; cz <= std::min(z + 1, nz - 1); ++cz)
-      {
-        for (std::size_t cy = y > 0 ? y - 1 : 0; cy <= std::min(y + 1, ny - 1); ++cy)
+        const std::size_t r = cz * ny + cy;
+        if (!isTarget[r])
         {
-          const std::size_t r = cz * ny + cy;
-          if (!isTarget[r])
-          {
-            isTarget[r] = 1;
-            targets.push_back(static_cast<std::uint32_t>(r));
-          }
+          isTarget[r] = 1;
+          targets.push_back(static_cast<std::uint32_t>(r));
         }
       }
-    }
-    std::sort(targets.begin(), targets.end());
-    const std::uint16_t shell = bandShellValue(static_cast<int>(i));
-    for (const std::uint32_t r : targets)
-    {
-      const std::size_t y = r % ny, z = r / ny;
-      std::uint64_t* claimed = Claimed.data() + r * rows.perRow;
-      for (std::size_t k = 0; k < rows.perRow; ++k)
-      {
-        std::uint64_t near = 0;
-        for (std::size_t sz = z > 0 ? z - 1 : 0; sz <= std::min(z + 1, nz - 1); ++sz)
-        {
-          for (std::size_t sy = y > 0 ? y - 1 : 0; sy <= std::min(y + 1, ny - 1); ++sy)
-          {
-            near |= widened[(sz * ny + sy) * rows.perRow + k];
-          }
-        }
-        std::uint64_t fresh = near & ~claimed[k];
-        claimed[k] |= fresh;
-        while (fresh)
-        {
-          const std::size_t v = r * nx + k * 64 + static_cast<std::size_t>(__builtin_ctzll(fresh));
-          ShellVoxels.push_back(static_cast<std::uint32_t>(v));
-          ShellSaved.push_back(q[v]);
-          q[v] = shell;
-          fresh &= fresh - 1;
-        }
-      }
-    }
-    for (const VoxelRun& run : runs[i])
-    {
-      rows.clear(widened, run.row);
-    }
-    for (const std::uint32_t r : targets)
-    {
-      isTarget[r] = 0;
     }
   }
-  Key = e.membershipKey();
-  Applied = true;
-  gradient->Modified();
+  std::sort(targets.begin(), targets.end());
+  // Every target row takes the union of its nine neighbour rows' widened
+  // runs, less what is claimed, a word at a time.
+  for (const std::uint32_t r : targets)
+  {
+    const std::size_t y = r % ny, z = r / ny;
+    std::uint64_t* claimed = Claimed.data() + r * rows.perRow;
+    for (std::size_t k = 0; k < rows.perRow; ++k)
+    {
+      std::uint64_t near = 0;
+      for (std::size_t sz = z > 0 ? z - 1 : 0; sz <= std::min(z + 1, nz - 1); ++sz)
+      {
+        for (std::size_t sy = y > 0 ? y - 1 : 0; sy <= std::min(y + 1, ny - 1); ++sy)
+        {
+          near |= Widened[(sz * ny + sy) * rows.perRow + k];
+        }
+      }
+      std::uint64_t fresh = near & ~claimed[k];
+      claimed[k] |= fresh;
+      while (fresh)
+      {
+        const std::size_t v = r * nx + k * 64 + static_cast<std::size_t>(__builtin_ctzll(fresh));
+        ShellVoxels.push_back(static_cast<std::uint32_t>(v));
+        ShellSaved.push_back(q[v]);
+        q[v] = shell;
+        fresh &= fresh - 1;
+      }
+    }
+  }
+  for (const VoxelRun& run : runs)
+  {
+    rows.clear(Widened, run.row);
+  }
 }
 
 void GradientBands::forget()

@@ -56,6 +56,14 @@ public:
   bool applied() const { return Applied; }
 
 private:
+  /// Each region's band into its voxels (their old values saved, the
+  /// voxels claimed); returns each region's runs.
+  std::vector<std::vector<VoxelRun>> writeRegionBands(
+    std::uint16_t* q, const Exploration& e, const std::array<int, 3>& dims);
+  /// One region's edge: its 26-neighbours nothing has claimed yet.
+  void writeEdge(std::uint16_t* q, const std::vector<VoxelRun>& runs, std::uint16_t shell,
+    const std::array<int, 3>& dims);
+
   bool Applied = false;
   std::string Key;
   /// The regions' own voxels are their lists' (kept alive here): only the
