@@ -102,21 +102,30 @@ def dilated(mask):
     return out
 
 
-# The band edge exactly (TransferImage.h): slot i's voxels carry the centre
-# of texel row 965 + 2i, the voxels around them (26-neighbours in no voxel
-# region, the first region in slot order taking a voxel both reach) row
-# 964 + 2i, and every other voxel its true gradient.
-claimed = (ids == piece) | (ids == second)
-expected = gradient_before.copy()
-for slot, rid in enumerate((piece, second)):
-    expected[ids == rid] = row_centre(965 + 2 * slot)
-for slot, rid in enumerate((piece, second)):
-    edge = dilated(ids == rid) & ~claimed
-    t.check(edge.any(), "region %d has an edge" % rid)
-    expected[edge] = row_centre(964 + 2 * slot)
-    claimed |= edge
-t.check_equal(int(numpy.count_nonzero(gradient != expected)), 0,
-              "GradientMagnitude: the bands, their edges and the true gradients, voxel for voxel")
+def check_bands(ids, gradient, slots, when):
+    """GradientMagnitude exactly (TransferImage.h): slot i's voxels carry the
+    centre of texel row 965 + 2i, the voxels around them (26-neighbours in
+    no voxel region, the first region in slot order taking a voxel several
+    reach) row 964 + 2i, and every other voxel its true gradient. Returns
+    how many edge voxels more than one region reached."""
+    claimed = numpy.isin(ids, slots)
+    expected = gradient_before.copy()
+    for slot, rid in enumerate(slots):
+        expected[ids == rid] = row_centre(965 + 2 * slot)
+    reached = numpy.zeros(ids.shape, dtype=numpy.int32)
+    for slot, rid in enumerate(slots):
+        near = dilated(ids == rid) & ~numpy.isin(ids, slots)
+        reached += near
+        edge = near & ~claimed
+        t.check(edge.any() or not near.any(), "%s: region %d has an edge" % (when, rid))
+        expected[edge] = row_centre(964 + 2 * slot)
+        claimed |= edge
+    t.check_equal(int(numpy.count_nonzero(gradient != expected)), 0,
+                  "%s: GradientMagnitude (bands, their edges, true gradients), voxel for voxel" % when)
+    return int((reached > 1).sum())
+
+
+check_bands(ids, gradient, [piece, second], "after components")
 
 # Refusals: a clear message, and nothing changes.
 ops = list(h.Operations)
@@ -138,6 +147,10 @@ soft = max((r for r in gve.region_table(h) if r["Origin"] == "histogram"), key=l
 t.check_equal(gve.refine(h, soft["RegionId"], 3), [], "refine the largest visible region")
 made = [r for r in gve.region_table(h) if r["Origin"] == "refine"]
 t.check(len(made) == 2 and all(r["Parent"] == soft["RegionId"] for r in made), "refine 3 makes two regions: %r" % made)
+# Refine's groups interleave with each other and the pieces: edge voxels
+# that several regions reach go to the first in slot order.
+shared = check_bands(*labels(), [piece, second] + [r["RegionId"] for r in made], "after refine")
+t.check(shared > 0, "some edge voxels are reached by several regions (%d)" % shared)
 t.check_equal(gve.apply_operations(h, "color %d 0 0.5 1" % piece, "opacity %d 0.25" % piece, "delete %d" % second), [],
               "colour, opacity and delete apply to pieces")
 rows = {r["RegionId"]: r for r in gve.region_table(h)}
