@@ -120,6 +120,24 @@ void valueBins(const T* values, const Label* cells, const VoxelIndices& voxels,
   }
 }
 
+/// Per histogram cell, whether some voxel region holds voxels of it (from
+/// the regions' cellVoxels: the same on every MPI rank).
+std::vector<std::uint8_t> cellsTakenFrom(const Exploration& e)
+{
+  std::vector<std::uint8_t> taken(static_cast<std::size_t>(std::max(0, e.cellCount())), 0);
+  for (const VoxelRegion& v : e.voxelRegions())
+  {
+    for (const auto& [cell, count] : v.cellVoxels)
+    {
+      if (cell >= 0 && static_cast<std::size_t>(cell) < taken.size() && count > 0)
+      {
+        taken[static_cast<std::size_t>(cell)] = 1;
+      }
+    }
+  }
+  return taken;
+}
+
 /// Bit masks of a grid's voxels with every row starting on a 64-bit word.
 struct RowBits
 {
@@ -264,14 +282,11 @@ void GradientBands::apply(
   static_assert(MaxVoxelRegions <= BandCount, "every voxel region needs a band");
   const std::size_t voxels = static_cast<std::size_t>(dims[0]) * static_cast<std::size_t>(dims[1]) *
                              static_cast<std::size_t>(dims[2]);
+  restore(gradient); // the previous bands, if any
   if (!gradient || e.voxelRegions().empty() ||
       static_cast<std::size_t>(gradient->GetNumberOfTuples()) != voxels)
   {
     return;
-  }
-  if (Applied)
-  {
-    restore(gradient);
   }
   std::uint16_t* q = gradient->GetPointer(0);
   const auto runs = writeRegionBands(q, e, dims);
@@ -483,15 +498,12 @@ void VoxelRegionStatistics::update(const Exploration& e, vtkDataArray* regionIds
     cells.size() == static_cast<std::size_t>(e.cellCount()) && regionOfCell.size() == cells.size();
   std::vector<std::uint8_t> wanted(ids, fromCells ? 0 : 1);
   std::fill(wanted.begin() + e.cellCount(), wanted.end(), 1);
-  for (const VoxelRegion& v : e.voxelRegions())
+  const std::vector<std::uint8_t> taken = cellsTakenFrom(e);
+  for (std::size_t c = 0; fromCells && c < taken.size(); ++c)
   {
-    for (const auto& [cell, count] : v.cellVoxels)
+    if (taken[c] && regionOfCell[c] >= 0)
     {
-      if (fromCells && cell >= 0 && cell < e.cellCount() && count > 0 &&
-          regionOfCell[static_cast<std::size_t>(cell)] >= 0)
-      {
-        wanted[static_cast<std::size_t>(regionOfCell[static_cast<std::size_t>(cell)])] = 1;
-      }
+      wanted[static_cast<std::size_t>(regionOfCell[c])] = 1;
     }
   }
   if (readable)
@@ -552,17 +564,8 @@ void VoxelRegionStatistics::reduceOverPieces(const Exploration& e, const VoxelPi
   // The value bins are voxel counts: summed as integers. The cells voxel
   // regions took from are the same on every rank (their cellVoxels are
   // reduced), so only those cells' rows travel.
-  std::vector<std::uint8_t> touched(TakenBins.size(), 0);
-  for (const VoxelRegion& v : e.voxelRegions())
-  {
-    for (const auto& [cell, count] : v.cellVoxels)
-    {
-      if (cell >= 0 && static_cast<std::size_t>(cell) < touched.size() && count > 0)
-      {
-        touched[static_cast<std::size_t>(cell)] = 1;
-      }
-    }
-  }
+  std::vector<std::uint8_t> touched = cellsTakenFrom(e);
+  touched.resize(TakenBins.size(), 0);
   std::vector<std::uint64_t> bins;
   for (const auto& row : OwnBins)
   {

@@ -1513,8 +1513,7 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* sourc
   if (in.Gradient && !voxelRegions.empty() && !in.Bands.holds(exploration.membershipKey()))
   {
     vtkLogScopeF(TRACE, "rendering bands");
-    in.Bands.restore(in.Gradient);
-    in.Bands.apply(in.Gradient, exploration, in.Access.dims);
+    in.Bands.apply(in.Gradient, exploration, in.Access.dims); // (puts the previous ones back first)
     bandsChanged = true;
   }
   else if (voxelRegions.empty() && in.Bands.applied())
