@@ -126,12 +126,13 @@
                          label="Initial Opacities"
                          command="SetInitialOpacities"
                          number_of_elements="1"
-                         default_values="1">
+                         default_values="2">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Opaque"/>
           <Entry value="1" text="Suggested"/>
+          <Entry value="2" text="Materials"/>
         </EnumerationDomain>
-        <Documentation>How the k regions look before any operation. Suggested: the background (the region with the lowest peak value among those holding at least 10 % of the voxels, e.g. the air of a CT) starts deleted, and every other region gets the opacity at which its typical depth (cube root of its voxels) absorbs 50 % (lowest peak value) up to 99.5 % (highest), so a large soft region is a veil and a small dense one nearly opaque. Opaque: the paper's start, every region visible at opacity 1. Changing it does not recompute the hierarchy.</Documentation>
+        <Documentation>How the regions look before any operation. Materials (the default): the background (the region with the lowest peak value among those holding at least 10 % of the voxels, e.g. the air of a CT) is hidden only when it is one material: parts of it above the air's value range (a thin wall, an object's rim joined to the air across the partial-volume arc) become regions of their own first; every visible region gets the opacity at which a ray crossing its mean chord (voxels along the axes) takes an equal share of the picture, the lowest-value region outermost and the densest opaque. Suggested: the earlier rule, the k-cut with the background hidden and depths taken as the cube root of the voxels (50 % up to 99.5 % absorbed). Opaque: the paper's start, the k-cut with every region visible at opacity 1. Changing it does not recompute the hierarchy.</Documentation>
       </IntVectorProperty>
 
       <IntVectorProperty name="OutputRegionColors"

@@ -120,7 +120,9 @@ table = ["## Figs 20-21: splits needed with and without the weight factors", "",
          "|---|---|---|---|---|---|---|---|"]
 for label, path, window, material, camera in cases:
     reader = OpenDataFile(path)
-    h = HistogramHierarchy(Input=reader)
+    # The plans below were measured on the k = 6 cut of the landed start
+    # (the Materials start opens more regions: docs/first-picture.md).
+    h = HistogramHierarchy(Input=reader, InitialOpacities="Suggested")
     h.UpdatePipeline()
     rows = gve.region_table(h)
     background = max(rows, key=lambda r: r["VoxelCount"])
@@ -245,7 +247,9 @@ for label, path, structure, make_truth, everywhere, plan in (
     if not os.path.exists(path):
         continue
     reader = OpenDataFile(path)
-    h = HistogramHierarchy(Input=reader)
+    # The plans below were measured on the k = 6 cut of the landed start
+    # (the Materials start opens more regions: docs/first-picture.md).
+    h = HistogramHierarchy(Input=reader, InitialOpacities="Suggested")
     h.UpdatePipeline()
     image = servermanager.Fetch(reader)
     nx, ny, nz = image.GetDimensions()

@@ -17,6 +17,7 @@ add_library(GraphVolumeExplorerCore STATIC
   Parallel.cxx
   RegionStatistics.cxx
   Segmentation.cxx
+  MaterialStart.cxx
   Suggestion.cxx
   TransferImage.cxx
   VoxelPieces.cxx

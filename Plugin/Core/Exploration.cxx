@@ -30,6 +30,15 @@ Exploration::Exploration(const Hierarchy& hierarchy, std::int32_t k, const Start
   State& s = Initial;
   s.Applied.assign(hierarchy.joins.size(), 0);
   std::fill(s.Applied.begin(), s.Applied.begin() + CutJoins, 1);
+  std::string open;
+  for (const std::int32_t j : start.openJoins)
+  {
+    if (j >= 0 && j < CutJoins && s.Applied[j])
+    {
+      s.Applied[j] = 0;
+      open += " " + std::to_string(j);
+    }
+  }
   s.Deleted.assign(n, 0);
   s.HasColor.assign(n, 0);
   s.Colors.assign(n, Color{ { 0.5, 0.5, 0.5 } });
@@ -54,7 +63,8 @@ Exploration::Exploration(const Hierarchy& hierarchy, std::int32_t k, const Start
     }
   }
   // The cut decides which cells form which region: part of every key.
-  s.Key = s.MembershipKey = "k " + std::to_string(K) + "\n";
+  s.Key = s.MembershipKey =
+    "k " + std::to_string(K) + "\n" + (open.empty() ? "" : "open" + open + "\n");
   Current = Initial;
 }
 

@@ -32,6 +32,10 @@ struct StartAppearance
 {
   std::vector<double> opacity;       ///< per cell, in [0, 1]
   std::vector<std::uint8_t> deleted; ///< per cell
+  /// Joins of the k-cut left undone at the start (materialStartPlan): the
+  /// start then has k + openJoins.size() regions. Part of the membership
+  /// key, so caches and replays tell the two starts apart.
+  std::vector<std::int32_t> openJoins;
 };
 
 /// The user's view of the hierarchy (paper Sec. 5): which joins are in

@@ -11,6 +11,7 @@
 #include "HistogramHierarchyVoxelRegions.h"
 #include "Labeling.h"
 #include "LargeBuffer.h"
+#include "MaterialStart.h"
 #include "Suggestion.h"
 #include "TransferImage.h"
 
@@ -162,6 +163,11 @@ struct vtkHistogramHierarchy::Internals
   std::array<int, 6> CountedBox{ { 0, 0, 0, 0, 0, 0 } };
   GradientBands Bands;
   VoxelRegionStatistics VoxelStatistics;
+  /// The start appearance and what it was made for (analysis count, k,
+  /// mode): the Materials start reads every voxel once per analysis, not
+  /// at every update.
+  gve::StartAppearance Start;
+  std::array<int, 3> StartKey{ { -1, -1, -1 } };
 };
 
 namespace
@@ -1300,10 +1306,14 @@ void vtkHistogramHierarchy::Explore(int rank, vtkImageData* input, const Arrays&
   {
     vtkWarningMacro("Number Of Regions " << this->NumberOfRegions << " is below 1; using 1.");
   }
-  const auto start = gve::suggestStart(in.Analysis.hierarchy, seg.cells, in.Histogram.nx(), k,
-    this->InitialOpacities == SUGGESTED ? gve::StartMode::Suggested : gve::StartMode::Opaque);
-  in.Explored = std::make_unique<gve::Exploration>(in.Analysis.hierarchy, k, start);
   this->PrepareVoxelAccess(input, arrays);
+  const std::array<int, 3> startKey{ { this->AnalysisCount, k, this->InitialOpacities } };
+  if (in.StartKey != startKey)
+  {
+    in.Start = this->StartAppearance(input, k);
+    in.StartKey = startKey;
+  }
+  in.Explored = std::make_unique<gve::Exploration>(in.Analysis.hierarchy, k, in.Start);
   in.Explored->setVoxelAccess(&in.Access);
   const auto errors = in.Explored->applyLines(in.Operations);
   in.Errors->Reset();
@@ -1324,6 +1334,64 @@ void vtkHistogramHierarchy::Explore(int rank, vtkImageData* input, const Arrays&
     vtkErrorMacro("Operation" << (errors.size() > 1 ? "s" : "") << " not applied:" << all);
   }
   in.ReportedOperations = in.Operations;
+}
+
+//------------------------------------------------------------------------------
+/// How the regions look before any operation (InitialOpacities). The
+/// Materials start counts each region's runs along the axes over the voxels
+/// this rank counts; the ranks then agree on the counts (summed over the
+/// pieces of a parallel reader, rank 0's when it holds the whole volume), so
+/// every rank starts from the same regions and opacities.
+gve::StartAppearance vtkHistogramHierarchy::StartAppearance(vtkImageData* input, int k)
+{
+  Internals& in = *this->Internal;
+  const auto& seg = in.Analysis.segmentation;
+  const int nx = in.Histogram.nx();
+  if (this->InitialOpacities != MATERIALS)
+  {
+    return gve::suggestStart(in.Analysis.hierarchy, seg.cells, nx, k,
+      this->InitialOpacities == SUGGESTED ? gve::StartMode::Suggested : gve::StartMode::Opaque);
+  }
+  vtkLogScopeF(TRACE, "HistogramHierarchy: start");
+  const auto plan = gve::planMaterialStart(
+    in.Analysis.hierarchy, seg.cells, in.Histogram.counts, seg.cellOfBin, nx, k);
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  const int ranks = controller ? controller->GetNumberOfProcesses() : 1;
+  const bool inPieces = ranks > 1 && in.Layout.volumeInPieces;
+  const auto& d = in.Access.dims;
+  const std::array<int, 6> counted =
+    inPieces ? in.CountedBox : std::array<int, 6>{ { 0, d[0], 0, d[1], 0, d[2] } };
+  std::vector<std::uint64_t> starts = gve::countRunStarts(in.Access, plan.regionOfCell, counted);
+  if (ranks > 1 && !starts.empty())
+  {
+    static_assert(sizeof(vtkTypeUInt64) == sizeof(std::uint64_t), "64-bit counts");
+    auto* data = reinterpret_cast<vtkTypeUInt64*>(starts.data());
+    const vtkIdType count = static_cast<vtkIdType>(starts.size());
+    if (inPieces)
+    {
+      std::vector<std::uint64_t> mine(starts);
+      controller->AllReduce(
+        reinterpret_cast<vtkTypeUInt64*>(mine.data()), data, count, vtkCommunicator::SUM_OP);
+    }
+    else
+    {
+      controller->Broadcast(data, count, 0);
+    }
+  }
+  double spacing[3];
+  input->GetSpacing(spacing);
+  double smallest = 0.0;
+  for (const double s : spacing)
+  {
+    smallest =
+      (std::abs(s) > 0.0 && (smallest == 0.0 || std::abs(s) < smallest)) ? std::abs(s) : smallest;
+  }
+  std::array<double, 3> ratio{ { 1.0, 1.0, 1.0 } };
+  for (int a = 0; a < 3 && smallest > 0.0; ++a)
+  {
+    ratio[a] = std::abs(spacing[a]) > 0.0 ? std::abs(spacing[a]) / smallest : 1.0;
+  }
+  return gve::materialStart(plan, seg.cells, nx, starts, ratio);
 }
 
 //------------------------------------------------------------------------------

@@ -36,6 +36,7 @@ namespace gve
 class Exploration;
 struct Grid;
 struct RegionStatistics;
+struct StartAppearance;
 struct ValueRange;
 struct TransferSource;
 struct WeightOptions;
@@ -127,7 +128,8 @@ public:
   enum InitialOpacityModes
   {
     OPAQUE_REGIONS = 0, ///< the paper: every region visible at opacity 1
-    SUGGESTED = 1       ///< background hidden, the others translucent (gve::suggestStart)
+    SUGGESTED = 1,      ///< the k-cut, background hidden, depth cbrt(voxels) (gve::suggestStart)
+    MATERIALS = 2       ///< materials kept from the background, chords, equal shares (gve::materialStart)
   };
 
   ///@{
@@ -135,7 +137,7 @@ public:
   /// k; below 1 is reported and taken as 1 (scripts and state files can set anything).
   vtkSetMacro(NumberOfRegions, int);
   vtkGetMacro(NumberOfRegions, int);
-  vtkSetClampMacro(InitialOpacities, int, OPAQUE_REGIONS, SUGGESTED);
+  vtkSetClampMacro(InitialOpacities, int, OPAQUE_REGIONS, MATERIALS);
   vtkGetMacro(InitialOpacities, int);
   /// Also write the per-voxel RGBA array RegionColor (4 bytes a voxel), for
   /// the "Flat regions" rendering; the default rendering, a 2D transfer
@@ -219,7 +221,7 @@ protected:
   bool UseAreaFactor = false;
   bool UseDistanceFactor = true;
   int NumberOfRegions = 6;
-  int InitialOpacities = SUGGESTED;
+  int InitialOpacities = MATERIALS;
   bool OutputRegionColors = false;
   int AnalysisCount = 0;
   char* ScalarsUsed = nullptr;
@@ -243,6 +245,7 @@ private:
   double CheckedAnalysisProperties(const Arrays& arrays);
   void ReleaseLabels();
   void Explore(int rank, vtkImageData* input, const Arrays& arrays);
+  gve::StartAppearance StartAppearance(vtkImageData* input, int k);
   void PrepareVoxelAccess(vtkImageData* input, const Arrays& arrays);
   void ShareVoxelPieces(vtkImageData* input, const Arrays& arrays, const std::string& refused);
   bool BinVoxels(const gve::Grid& grid, vtkDataArray* xArray, vtkDataArray* yArray,

@@ -10,7 +10,7 @@ cranium="${GVE_CRANIUM:-/usr/share/doc/invesalius-examples/examples/Cranium.inv3
 # the test times out).
 [ -f "$cranium" ] || { echo "missing $cranium: install the Debian package invesalius-examples"; exit 1; }
 mkdir -p "$dir"
-cp "$here/CheckNativeBehaviour.py" "$dir/"
+cp "$here/CheckNativeBehaviour.py" "$here/UseSuggestedStart.py" "$dir/"
 # A colleague's exploration, as the Python module's save_exploration writes
 # it (enumerations by name), for the dock's Load Exploration.
 cat > "$dir/colleague.json" <<'JSON'

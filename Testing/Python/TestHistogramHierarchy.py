@@ -16,16 +16,29 @@ h.UpdatePipeline()
 h.UpdatePropertyInformation()
 t.check_equal(h.GetProperty("ScalarsUsed").GetElement(0), "HU", "the active scalars are used")
 
-# The defaults: a suggested start (background hidden, the rest translucent)
-# and no per-voxel RGBA (the shaded rendering reads the scalars and the
-# 16-bit gradient magnitude instead).
+# The defaults: the Materials start (the air hidden, every material kept
+# out of it, the rest translucent) and no per-voxel RGBA (the shaded
+# rendering reads the scalars and the 16-bit gradient magnitude instead).
 default_rows = gve.region_table(h)
 hidden = [r for r in default_rows if not r["Visible"]]
 t.check_equal(len(hidden), 1, "one region starts hidden")
 t.check(hidden and hidden[0]["MaxValue"][0] < -900, "the hidden one is the air: %r" % hidden)
+t.check(len(default_rows) >= 6, "at least the k regions: %d" % len(default_rows))
 shown = sorted((r for r in default_rows if r["Visible"]), key=lambda r: r["MaxValue"][0])
 t.check(all(0 < r["Opacity"] < 1 for r in shown), "shown regions translucent")
-t.check(shown[-1]["Opacity"] > 5 * shown[0]["Opacity"], "the densest region is the most opaque")
+# The landed rule one option away: the k-cut, depth cbrt(voxels).
+h.InitialOpacities = "Suggested"
+h.UpdatePipeline()
+suggested_rows = gve.region_table(h)
+t.check_equal(len(suggested_rows), 6, "Suggested: the k-cut")
+t.check_equal(len([r for r in suggested_rows if not r["Visible"]]), 1, "Suggested: one region hidden")
+shown = sorted((r for r in suggested_rows if r["Visible"]), key=lambda r: r["MaxValue"][0])
+t.check(all(0 < r["Opacity"] < 1 for r in shown), "Suggested: shown regions translucent")
+t.check(shown[-1]["Opacity"] > 5 * shown[0]["Opacity"], "Suggested: the densest region is the most opaque")
+h.InitialOpacities = "Materials"
+h.UpdatePipeline()
+t.check_equal(gve.region_table(h), default_rows, "Materials again: the same start")
+
 v0 = gve.fetch(h, 0)
 t.check(v0.GetPointData().GetArray("RegionColor") is None, "no RegionColor unless asked for")
 g = v0.GetPointData().GetArray("GradientMagnitude")
@@ -168,7 +181,7 @@ h.UpdatePipeline()
 t.check_equal(analysis_count(), count_before + 1, "bins change recomputes")
 
 # Deterministic: a second filter gives the same labels.
-h2 = HistogramHierarchy(Input=reader)
+h2 = HistogramHierarchy(Input=reader, InitialOpacities="Opaque")
 h2.UpdatePipeline()
 t.check(numpy.array_equal(t.array(gve.fetch(h2, 0), "RegionId"), initial), "deterministic labels")
 
