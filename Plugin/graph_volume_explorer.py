@@ -214,8 +214,10 @@ def show_regions(hierarchy, view=None, mode=SHADED, border_smoothing=1.0, shade=
         # switch of mode gets a new representation.
         servermanager.ParaViewPipelineController().UnRegisterProxy(existing)
     display = simple.Show(hierarchy, view)
-    # The legend of whatever it was coloured by gives way to the regions.
-    display.SetScalarBarVisibility(view, False)
+    # The legend of whatever it was coloured by gives way to the regions
+    # (the filter is first shown as a plain outline, with none).
+    if display.LookupTable is not None:
+        display.SetScalarBarVisibility(view, False)
     display.SetRepresentationType("Volume")
     spacing = voxel_size(hierarchy, smallest=True)
     if mode == FLAT:

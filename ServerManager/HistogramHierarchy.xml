@@ -280,11 +280,16 @@
              the Python module's save_exploration / load_exploration both
              read this list. -->
         <ExplorationFile properties="Scalars ScalarsComponent SecondAxis SecondArray NumberOfBins HeightScale SmoothingSigma NumberOfRegions InitialOpacities HierarchyRules RepresentativeSaddle NoiseFraction NoisePeakCount UseHeightFactor UseAreaFactor UseDistanceFactor"/>
-        <!-- Apply shows the labelled volume as a volume; the histogram image
-             and the two tables are read by the Histogram Explorer dock and
-             the Python module, so they open no view of their own (a user
-             can still show them with the eye icon). -->
-        <RepresentationType view="RenderView" type="Volume" port="0"/>
+        <!-- Apply shows the labelled volume as an outline, drawn at once:
+             the Histogram Explorer dock then switches it to the region
+             rendering (pqRegionRendering), and the Python module's
+             show_regions does the same. As a Volume, ParaView first drew it
+             coloured by CellId with a legend, 4-5 s on a software renderer,
+             before the regions replaced it. The histogram image and the two
+             tables are read by the dock and the Python module, so they open
+             no view of their own (a user can still show them with the eye
+             icon). -->
+        <RepresentationType view="RenderView" type="Outline" port="0"/>
         <View type="None" port="1"/>
         <View type="None" port="2"/>
         <View type="None" port="3"/>

@@ -134,8 +134,12 @@ void pqRegionRendering::setUp(pqPipelineSource* hierarchy, pqView* view, Mode mo
   }
   vtkSMProxy* tf = pqRegionRendering::transferFunction(hierarchy);
   // Whatever ParaView coloured by at Apply (and the legend it showed for it)
-  // gives way to the region rendering.
-  vtkSMPVRepresentationProxy::SetScalarBarVisibility(repr, viewProxy, false);
+  // gives way to the region rendering; the filter is first shown as a plain
+  // outline, which has none.
+  if (vtkSMPropertyHelper(repr, "LookupTable").GetAsProxy())
+  {
+    vtkSMPVRepresentationProxy::SetScalarBarVisibility(repr, viewProxy, false);
+  }
   vtkSMRepresentationProxy::SetRepresentationType(repr, "Volume");
   vtkPVDataInformation* info = hierarchy->getOutputPort(0)->getDataInformation();
   if (mode == Flat)

@@ -6,6 +6,12 @@
 
 namespace gve
 {
+namespace
+{
+/// Colours lighter than this are drawn more saturated (see shade()).
+constexpr double LightLuminance = 0.6;
+constexpr double Saturate = 1.8;
+} // namespace
 
 HistogramShading HistogramShading::forCounts(const std::vector<std::uint64_t>& counts)
 {
@@ -52,6 +58,19 @@ std::array<std::uint8_t, 3> HistogramShading::shade(
   {
     const double g = deletedGrey(color);
     c = { { g, g, g } };
+  }
+  // The palette is light, so a translucent region stands out against a
+  // render view's dark background; on the histogram's white a light colour
+  // would wash out. The histogram therefore draws it more saturated, moved
+  // away from white along the line from white through it (the same hue, its
+  // brightest channel kept), fading back to white as bins get sparse.
+  const double luminance = 0.2126 * c[0] + 0.7152 * c[1] + 0.0722 * c[2];
+  if (visible && luminance > LightLuminance)
+  {
+    for (double& channel : c)
+    {
+      channel = 1.0 - (1.0 - channel) * Saturate;
+    }
   }
   std::array<std::uint8_t, 3> rgb{};
   for (int k = 0; k < 3; ++k)

@@ -14,7 +14,8 @@ namespace gve
 /// the filter's Histogram output (its Display array) and the Python
 /// module's PNG share: the region's colour, stronger where log(1 + count)
 /// is higher; sparse bins fade towards white (not black) so a few stray
-/// voxels do not darken the cells; deleted regions grey; empty bins white.
+/// voxels do not darken the cells; a light colour (the palette's) is drawn
+/// more saturated in its hue; deleted regions grey; empty bins white.
 struct HistogramShading
 {
   double maxLogCount = 0.0; ///< log1p of the largest count

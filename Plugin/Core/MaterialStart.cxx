@@ -297,13 +297,23 @@ MaterialStartPlan planMaterialStart(const Hierarchy& hierarchy, const std::vecto
   plan.regionOfCell = cut.regionOfCell;
   plan.background = background;
   // Below the air there is only what the scanner did not see (padding
-  // outside its field of view): hidden with it.
+  // outside its field of view), and a region (nearly) all within the air's
+  // value range is more air (a pocket inside a container, the k-cut's
+  // second air region): hidden with the background.
+  std::vector<double> regionAbove(n, 0.0), regionAll(n, 0.0);
   for (std::size_t c = 0; c < n; ++c)
   {
-    if (plan.regionOfCell[c] == static_cast<std::int32_t>(c) &&
-        cells[c].maximumBin % nx < cells[background].maximumBin % nx)
+    regionAbove[plan.regionOfCell[c]] += above[c];
+    regionAll[plan.regionOfCell[c]] += above[c] + within[c];
+  }
+  for (std::size_t c = 0; c < n; ++c)
+  {
+    const auto r = static_cast<std::int32_t>(c);
+    if (plan.regionOfCell[c] == r && r != background &&
+        (cells[c].maximumBin % nx < cells[background].maximumBin % nx ||
+          regionAbove[c] <= AboveAirTolerance * regionAll[c]))
     {
-      plan.belowBackground.push_back(static_cast<std::int32_t>(c));
+      plan.alsoHidden.push_back(r);
     }
   }
   return plan;

@@ -22,7 +22,8 @@ namespace gve
 ///    candidate (the largest region holding >= 10 % of the voxels whose
 ///    peak value lies below Otsu's threshold of the value histogram) is
 ///    hidden only when it is one material, and with it the regions whose
-///    peak lies below its own (padding outside a scanner's field of view). In value x gradient the
+///    peak lies below its own (padding outside a scanner's field of view) or
+///    that lie within the air's value range (more air). In value x gradient the
 ///    partial-volume arc from the air to a material is a ridge the hierarchy
 ///    joins early, so the k-cut's lowest region can hold the air and a thin
 ///    wall and an object's rim above it (a pot on foam, measured: 79 % of the
@@ -55,16 +56,16 @@ struct MaterialStartPlan
   std::vector<std::int32_t> openJoins;    ///< joins of the k-cut left undone
   std::vector<std::int32_t> regionOfCell; ///< the start's region of each cell
   std::int32_t background = -1;           ///< the region hidden at start, or -1
-  /// Regions whose peak value lies below the background's (a scanner's
-  /// padding outside its field of view): hidden with it.
-  std::vector<std::int32_t> belowBackground;
+  /// Regions hidden with the background: those whose peak value lies below
+  /// its own (a scanner's padding outside its field of view) and those with
+  /// at most 0.5 % of their voxels above the air's range (more air).
+  std::vector<std::int32_t> alsoHidden;
   int airTopBin = -1; ///< the top of the air's value range (bins)
 
   bool hides(std::int32_t region) const
   {
-    return region >= 0 &&
-           (region == background || std::find(belowBackground.begin(), belowBackground.end(),
-                                      region) != belowBackground.end());
+    return region >= 0 && (region == background || std::find(alsoHidden.begin(), alsoHidden.end(),
+                                                     region) != alsoHidden.end());
   }
 };
 

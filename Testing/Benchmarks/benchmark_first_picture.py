@@ -137,8 +137,15 @@ def visibility_shares(h, camera_direction):
         share += numpy.bincount(plane.ravel(), weights=contribution.ravel(), minlength=top)
         transmit *= 1.0 - a
     total = share.sum()
-    return {r["RegionId"]: (share[r["RegionId"] + 1] / total if total > 0 else 0.0)
-            for r in rows if r["Visible"]}, labels, rows
+    shares = {r["RegionId"]: (share[r["RegionId"] + 1] / total if total > 0 else 0.0)
+              for r in rows if r["Visible"]}
+    # A region's footprint: the share of the rays through anything visible
+    # that cross it at all. Its share of the accumulated opacity cannot
+    # much exceed this, whatever the opacities: a small region's bound.
+    seen = alpha[lab] > 0
+    rays = max(1, int(seen.any(axis=0).sum()))
+    footprint = {r: float((lab == r + 1).any(axis=0).sum()) / rays for r in shares}
+    return shares, footprint, labels, rows
 
 
 def hidden_foreground(values, labels, rows):
@@ -188,20 +195,21 @@ def measure(label, path, table):
     pv_contrast, pv_visible = picture_measures(pv_rgb, background)
     contrast, visible = picture_measures(ours_rgb, background)
     direction = numpy.array(pv_view.CameraFocalPoint) - numpy.array(pv_view.CameraPosition)
-    shares, labels, rows = visibility_shares(h, direction)
+    shares, footprint, labels, rows = visibility_shares(h, direction)
     hidden, threshold = hidden_foreground(values, labels, rows)
     t_pv, t_ours = frame_times([pv_view, ours_view])
     smallest = min(shares.values()) if shares else 0.0
-    row = (label, hidden, contrast, pv_contrast, visible, pv_visible, smallest, len(shares),
-           len(rows), t_ours, t_pv)
+    weakest = min(shares, key=shares.get) if shares else None
+    row = (label, hidden, contrast, pv_contrast, visible, pv_visible, smallest,
+           footprint[weakest] if weakest is not None else 0.0, len(shares), len(rows), t_ours, t_pv)
     table.append(row)
     print("%-18s hidden %5.1f %% (Otsu %.0f) | contrast %.3f / %.3f = %.2fx | visible %.3f / %.3f = %.2fx"
           " | min share %.1f %% of %d shown (%d regions) | frame %.2f / %.2f s = %.2fx"
           % (label, 100 * hidden, threshold, contrast, pv_contrast, contrast / max(pv_contrast, 1e-9),
              visible, pv_visible, visible / max(pv_visible, 1e-9), 100 * smallest, len(shares),
              len(rows), t_ours, t_pv, t_ours / t_pv), flush=True)
-    print("    shares: " + ", ".join("%d: %.1f %%" % (r, 100 * s) for r, s in sorted(shares.items())),
-          flush=True)
+    print("    shares (footprint): " + ", ".join("%d: %.1f %% (%.1f %%)" % (r, 100 * s, 100 * footprint[r])
+                                            for r, s in sorted(shares.items())), flush=True)
     for v in (pv_view, ours_view):
         Delete(v)
     Delete(h)
@@ -213,9 +221,11 @@ for label, path in volumes():
     measure(label, path, table)
 with open(os.path.join(out, "first-picture.md"), "w") as f:
     f.write("| volume | hidden above Otsu | contrast (ours / ParaView) | clearly visible pixels (ours / ParaView)"
-            " | smallest visible region's share | frame (ours / ParaView) |\n|---|---|---|---|---|---|\n")
-    for (label, hidden, c, pc, v, pv, smallest, shown, regions, t, tp) in table:
-        f.write("| %s | %.1f %% | %.3f / %.3f = %.2fx | %.3f / %.3f = %.2fx | %.1f %% (%d of %d shown) | %.2f / %.2f s = %.2fx |\n"
+            " | smallest visible region's share (its footprint; regions shown) | frame (ours / ParaView) |\n"
+            "|---|---|---|---|---|---|\n")
+    for (label, hidden, c, pc, v, pv, smallest, foot, shown, regions, t, tp) in table:
+        f.write("| %s | %.1f %% | %.3f / %.3f = %.2fx | %.3f / %.3f = %.2fx | %.1f %% (%.1f %%; %d of %d) |"
+                " %.2f / %.2f s = %.2fx |\n"
                 % (label, 100 * hidden, c, pc, c / max(pc, 1e-9), v, pv, v / max(pv, 1e-9), 100 * smallest,
-                   shown, regions, t, tp, t / tp))
+                   100 * foot, shown, regions, t, tp, t / tp))
 print("table: " + os.path.join(out, "first-picture.md"))

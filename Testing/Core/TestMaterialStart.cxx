@@ -19,7 +19,7 @@ constexpr int NX = 64, NY = 16;
 /// The container case in value x gradient: a huge air peak, a wall just
 /// above it and an object a little higher, joined to the air by a
 /// partial-volume ridge at higher gradients, and a dense support apart.
-Histogram2D containerHistogram()
+Histogram2D containerHistogram(bool padding = false)
 {
   Histogram2D h;
   h.x.bins = NX;
@@ -30,6 +30,12 @@ Histogram2D containerHistogram()
   for (int x = 6; x < 18; x += 2)
   {
     bumps.push_back({ static_cast<double>(x), 6.0, 400.0, 1.5 });
+  }
+  if (padding)
+  {
+    // Zeros outside a scanner's field of view, at higher gradients where
+    // they meet the air: lower than the air and smaller.
+    bumps.push_back({ 0, 8, 60000, 1.5 });
   }
   const auto heights = sumOfGaussians(NX, NY, bumps);
   h.counts.resize(heights.size());
@@ -187,4 +193,22 @@ TEST(MaterialStart, InconsistentInputsGiveTheKCutWithNothingHidden)
   EXPECT_TRUE(plan.openJoins.empty());
   EXPECT_EQ(plan.regionOfCell, Exploration(a.hierarchy, 3).regionOfCell());
   EXPECT_TRUE(materialStart(plan, s.cells, 0, {}, { { 1, 1, 1 } }).opacity.empty());
+}
+
+TEST(MaterialStart, TheAirIsTheBackgroundAndWhatLiesBelowItIsHiddenWithIt)
+{
+  const Histogram2D h = containerHistogram(true);
+  const Analysis a = analyzeHistogram(h, HeightOptions{ HeightScale::Log, 0.0 }, WeightOptions{});
+  const auto& s = a.segmentation;
+  for (std::int32_t k = 3; k <= 6; ++k)
+  {
+    const auto plan = planMaterialStart(a.hierarchy, s.cells, h.counts, s.cellOfBin, NX, k);
+    const auto air = plan.regionOfCell[s.cellOfBin[1 * NX + 5]];
+    const auto padding = plan.regionOfCell[s.cellOfBin[8 * NX + 0]];
+    EXPECT_EQ(plan.background, air) << "k " << k << ": the largest low region, not the lowest";
+    EXPECT_TRUE(plan.hides(padding)) << "k " << k;
+    EXPECT_FALSE(plan.hides(plan.regionOfCell[s.cellOfBin[1 * NX + 48]])) << "k " << k;
+    const auto start = materialStart(plan, s.cells, NX, {}, { { 1.0, 1.0, 1.0 } });
+    EXPECT_EQ(start.deleted[s.cellOfBin[8 * NX + 0]], 1) << "k " << k;
+  }
 }

@@ -29,8 +29,8 @@ TEST(TransferImage, EveryBinIsReachedIn2D)
   {
     EXPECT_TRUE(c == 2 || c == 5);
   }
-  EXPECT_EQ(nearest[8 * 16], 2);  // column 0: chessboard distance 8 to both, tie -> 2
-  EXPECT_EQ(nearest[15], 5);      // (15, 0): 15 from cell 2, 8 from cell 5
+  EXPECT_EQ(nearest[8 * 16], 2); // column 0: chessboard distance 8 to both, tie -> 2
+  EXPECT_EQ(nearest[15], 5);     // (15, 0): 15 from cell 2, 8 from cell 5
 }
 
 namespace
@@ -50,7 +50,8 @@ TransferSource twoRegions()
     for (int i = 0; i < 4; ++i)
     {
       const bool left = i < 2;
-      s.binRgba.insert(s.binRgba.end(), { left ? 1.0f : 0.0f, 0.0f, left ? 0.0f : 1.0f, left ? 0.5f : 1.0f });
+      s.binRgba.insert(
+        s.binRgba.end(), { left ? 1.0f : 0.0f, 0.0f, left ? 0.0f : 1.0f, left ? 0.5f : 1.0f });
     }
   }
   return s;
@@ -168,4 +169,47 @@ TEST(HistogramShading, DenseBinsCarryTheColourSparseFadeToWhiteDeletedGrey)
   EXPECT_EQ(deleted[1], deleted[2]);
   const auto dimmed = shading.shade(1000.0, red, true, true);
   EXPECT_GT(dimmed[1], dense[1]) << "unselected regions fade while others are selected";
+}
+
+#include "Palette.h"
+
+TEST(HistogramShading, ThePaletteShowsOnTheViewAndTheHistogramBackgrounds)
+{
+  auto luminance = [](double r, double g, double b)
+  { return 0.2126 * r + 0.7152 * g + 0.0722 * b; };
+  // ParaView 5.11's default render view background.
+  const double view = luminance(0.32, 0.34, 0.43);
+  const auto shading = HistogramShading::forCounts(std::vector<std::uint64_t>{ 1, 1000 });
+  for (std::size_t i = 0; i < paletteSize(); ++i)
+  {
+    const Color c = paletteColor(i);
+    EXPECT_GE(luminance(c[0], c[1], c[2]), view + 0.3) << "colour " << i << " reads on the view";
+    const auto dense = shading.shade(1000.0, c, true);
+    double fromWhite = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      fromWhite += (1.0 - dense[k] / 255.0) * (1.0 - dense[k] / 255.0);
+    }
+    EXPECT_GE(std::sqrt(fromWhite), 0.6)
+      << "colour " << i << " stands out on the histogram's white";
+    // The same hue: the channels keep their order.
+    for (int a = 0; a < 3; ++a)
+    {
+      for (int b = 0; b < 3; ++b)
+      {
+        if (c[a] > c[b] + 0.05)
+        {
+          EXPECT_GT(dense[a], dense[b]) << "colour " << i;
+        }
+      }
+    }
+    for (std::size_t j = 0; j < i; ++j)
+    {
+      const Color d = paletteColor(j);
+      const double distance =
+        std::sqrt((c[0] - d[0]) * (c[0] - d[0]) + (c[1] - d[1]) * (c[1] - d[1]) +
+                  (c[2] - d[2]) * (c[2] - d[2]));
+      EXPECT_GT(distance, 0.15) << "colours " << j << " and " << i << " apart";
+    }
+  }
 }

@@ -52,7 +52,12 @@ t.check(share <= 0.05, "at most 5 %% of the foreground hidden: %.3f" % share)
 t.check(hidden[core].mean() <= 0.15, "the object is not background: %.3f hidden" % hidden[core].mean())
 t.check(hidden[truth == 0].mean() >= 0.95, "the air is: %.3f hidden" % hidden[truth == 0].mean())
 t.check(6 <= len(rows) <= 6 + 8, "the k regions and at most 8 more: %d" % len(rows))
-t.check(len([r for r in rows if not r["Visible"]]) == 1, "one region hidden")
+# Hidden: the background and the regions of more air (pockets of it the
+# k-cut gave regions of their own), nothing else.
+t.check(len([r for r in rows if not r["Visible"]]) >= 1, "the background hidden")
+air_or_wall = numpy.isin(truth, [0, 1])
+t.check(air_or_wall[hidden].mean() >= 0.97,
+        "what is hidden is air (or the wall inside its noise): %.3f" % air_or_wall[hidden].mean())
 
 # The landed rule, one option away, still hides the object with the air.
 h.InitialOpacities = "Suggested"

@@ -55,6 +55,12 @@ view.OrientationAxesVisibility = 0
 view.Background = [0, 0, 0]
 view.UseColorPaletteForBackground = 0
 
+# Showing the filter as ParaView's Apply does gives a cheap outline (no
+# CellId-coloured volume drawn before the regions); show_regions makes it
+# the region volume.
+first = Show(h, view)
+t.check_equal(first.Representation, "Outline", "the filter is first shown as an outline")
+
 
 def pixels(path):
     from vtkmodules.vtkIOImage import vtkPNGReader
