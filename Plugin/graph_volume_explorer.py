@@ -7,6 +7,7 @@ Importable in pvpython and pvbatch once the plugin is loaded::
     import graph_volume_explorer as gve
 """
 
+import math
 import os
 
 from paraview import simple, servermanager
@@ -364,9 +365,13 @@ def export_segmentation(hierarchy, path):
     hierarchy.UpdatePipeline()
     if not any(r["Visible"] for r in region_table(hierarchy)):
         raise ValueError("no region is visible: there is nothing to export")
-    writer = simple.CreateWriter(path, proxy=simple.OutputPort(hierarchy, VOLUME_PORT))
+    # ParaView picks the writer by a case-sensitive extension ("REGIONS.MHA"
+    # found none): pick it by the lower-case name, then give it the real one
+    # (the writer reads the extension in any case).
+    writer = simple.CreateWriter(path.lower(), proxy=simple.OutputPort(hierarchy, VOLUME_PORT))
     if writer is None or writer.GetXMLName() != "RegionLabelMapWriter":
         raise RuntimeError("ParaView picked no Region Label Map writer for %r (is the plugin loaded on the server?)" % path)
+    writer.FileName = path
     try:
         writer.UpdatePipeline()
         writer.UpdatePropertyInformation()
@@ -377,11 +382,62 @@ def export_segmentation(hierarchy, path):
         raise OSError("%s not written: %s" % (path, error))
 
 
+def _replace_atomically(path, write, minimum_bytes=1):
+    """Writes a file of this machine whole or not at all: write(temporary)
+    writes it beside the target (same folder and extension), and only a
+    complete file replaces the target. Raises OSError naming the file and
+    the cause; leaves no temporary and an existing target as it was."""
+    import tempfile
+    folder = os.path.dirname(os.path.abspath(path)) or "."
+    name = os.path.basename(path)
+    if os.path.isdir(path):
+        raise OSError("%s not written: it is a directory" % path)
+    if not os.path.isdir(folder):
+        raise OSError("%s not written: no folder %s" % (path, folder))
+    # In lower case: VTK's writers choose the format by it, case-sensitively.
+    extension = name[name.find(".", 1):].lower() if name.find(".", 1) > 0 else ""
+    try:
+        handle, temporary = tempfile.mkstemp(prefix="." + name + ".", suffix=".tmp" + extension, dir=folder)
+        os.close(handle)
+    except OSError as e:
+        raise OSError("%s not written: %s" % (path, e.strerror or e))
+    try:
+        error = write(temporary)
+        size = os.path.getsize(temporary)
+        if error:
+            raise OSError("%s not written: %s" % (path, error))
+        if size < minimum_bytes:
+            raise OSError("%s not written: it stopped at %d of at least %d bytes (disk full?)"
+                          % (path, size, minimum_bytes))
+        os.replace(temporary, path)
+    except OSError as e:
+        if os.path.exists(temporary):
+            os.remove(temporary)
+        if str(e).startswith(path):
+            raise
+        raise OSError("%s not written: %s" % (path, e.strerror or e))
+
+
 def save_statistics(hierarchy, path):
     """The Regions table, statistics included, as CSV through ParaView's own
     writer (one row per histogram cell; the rows with Active = 1 are the
-    current regions)."""
-    simple.SaveData(path, proxy=simple.OutputPort(hierarchy, REGIONS_PORT), FieldAssociation="Row Data")
+    current regions). Written whole or not at all; raises OSError naming the
+    file and the cause (a missing folder, a full or read-only disk)."""
+    if not path.lower().endswith(".csv"):
+        raise ValueError("save_statistics writes .csv, not %r" % path)
+    hierarchy.UpdatePipeline()
+    rows = fetch(hierarchy, REGIONS_PORT).GetNumberOfRows()
+    if servermanager.ActiveConnection.IsRemote():
+        # The file is the server's: ParaView's writer writes it there.
+        simple.SaveData(path, proxy=simple.OutputPort(hierarchy, REGIONS_PORT), FieldAssociation="Row Data")
+        return
+
+    def write(temporary):
+        simple.SaveData(temporary, proxy=simple.OutputPort(hierarchy, REGIONS_PORT),
+                        FieldAssociation="Row Data")
+        return ""
+    # A header and a line per row at the least.
+    _replace_atomically(path, write, minimum_bytes=2 * (rows + 1))
 
 
 EXPLORATION_FORMAT = "graph-volume-explorer-exploration"
@@ -422,9 +478,19 @@ def save_exploration(hierarchy, path):
         "properties": {name: _property_value(hierarchy, name) for name in exploration_properties(hierarchy)},
         "operations": list(hierarchy.Operations),
     }
-    with open(path, "w") as f:
-        json.dump(record, f, indent=2)
-        f.write("\n")
+    try:
+        text = json.dumps(record, indent=2, allow_nan=False) + "\n"
+    except ValueError:
+        bad = [name for name, value in record["properties"].items()
+               if isinstance(value, float) and not math.isfinite(value)]
+        raise ValueError("%s not written: %s %s no finite number (JSON has none for it)"
+                         % (path, ", ".join(bad) or "a property", "is" if len(bad) < 2 else "are"))
+
+    def write(temporary):
+        with open(temporary, "w") as f:
+            f.write(text)
+        return ""
+    _replace_atomically(path, write, minimum_bytes=len(text.encode("utf-8")))
 
 
 def load_exploration(hierarchy, path):
@@ -434,9 +500,12 @@ def load_exploration(hierarchy, path):
     raises ValueError for a file that is not an exploration, leaving the
     filter as it was."""
     import json
+    import unicodedata
     try:
         with open(path) as f:
             record = json.load(f)
+    except RecursionError:
+        raise ValueError("%s is not an exploration file: it is nested too deeply" % path)
     except (OSError, ValueError) as e:
         raise ValueError("%s is not a readable exploration file: %s" % (path, e))
     if not isinstance(record, dict) or record.get("format") != EXPLORATION_FORMAT:
@@ -452,12 +521,45 @@ def load_exploration(hierarchy, path):
     unknown = sorted(set(properties) - set(exploration_properties(hierarchy)))
     if unknown:
         raise ValueError("%s: unknown properties %s" % (path, ", ".join(unknown)))
-    messages = []
-    for name, value in properties.items():
+    # Checked before anything changes. A control character in a line would
+    # stay in Operations and make the next state file unloadable.
+    for number, line in enumerate(operations, 1):
+        bad = [c for c in line if unicodedata.category(c) in ("Cc", "Cf", "Zl", "Zp")]
+        if bad:
+            raise ValueError("%s: operation %d %r holds the control character %r" % (path, number, line, bad[0]))
+    for name in ("Scalars", "SecondArray"):
+        value = properties.get(name)
         if value is None:
-            continue  # an array left unchosen: keep the filter's choice
-        setattr(hierarchy, name, value)
-    set_operations(hierarchy, operations)
+            continue
+        if not (isinstance(value, list) and len(value) == 2 and all(isinstance(v, str) for v in value)):
+            raise ValueError("%s: %s must be [association, array name] or null, not %r" % (path, name, value))
+        if name == "SecondArray" and properties.get("SecondAxis", hierarchy.SecondAxis) != "Point Array":
+            continue  # not read: the y axis is the gradient magnitude
+        arrays = _input_point_arrays(hierarchy)
+        if arrays is not None and value[1] not in arrays:
+            raise ValueError("%s: %s names the array %r, which the input does not have (it has %s)"
+                             % (path, name, value[1], ", ".join(sorted(arrays)) or "none"))
+    # All or nothing: a value the filter refuses puts every property back.
+    before = {name: hierarchy.GetPropertyValue(name) for name in properties}
+    before_operations = list(hierarchy.Operations)
+    try:
+        for name, value in properties.items():
+            if value is None:
+                continue  # an array left unchosen: keep the filter's choice
+            try:
+                setattr(hierarchy, name, value)
+            except Exception as e:  # ParaView raises ValueError, TypeError, OverflowError...
+                raise ValueError("%s: property %s = %r is refused: %s" % (path, name, value, e))
+        set_operations(hierarchy, operations)
+    except ValueError:
+        for name, value in before.items():
+            try:
+                setattr(hierarchy, name, value)
+            except Exception:
+                pass
+        hierarchy.Operations = before_operations
+        raise
+    messages = []
     hierarchy.UpdatePipeline()
     volume = record.get("volume", {})
     info = hierarchy.GetDataInformation(VOLUME_PORT)
@@ -467,6 +569,17 @@ def load_exploration(hierarchy, path):
     if volume.get("scalars") and volume["scalars"] != scalars_name(hierarchy):
         messages.append("recorded with scalars %r; this filter uses %r" % (volume["scalars"], scalars_name(hierarchy)))
     return messages + operation_errors(hierarchy)
+
+
+def _input_point_arrays(hierarchy):
+    """The point array names of the filter's input (None if unknown)."""
+    try:
+        source = hierarchy.Input
+        source = source.Proxy if hasattr(source, "Proxy") else source
+        source.UpdatePipeline()
+        return set(source.PointData.keys())
+    except Exception:
+        return None
 
 
 def export_transfer_function(hierarchy, path):
@@ -497,8 +610,12 @@ def export_transfer_function(hierarchy, path):
         from vtkmodules.vtkIOImage import vtkMetaImageWriter
         writer = vtkMetaImageWriter()
         writer.SetCompression(False)
-    writer.SetFileName(path)
     writer.SetInputData(image)
-    writer.Write()  # returns nothing for the MetaImage writer: check the error code
-    if writer.GetErrorCode() != 0 or not os.path.exists(path):
-        raise OSError("could not write %s" % path)
+
+    def write(temporary):
+        writer.SetFileName(temporary)
+        writer.Write()  # returns nothing for the MetaImage writer: check the error code
+        return "the writer failed (error %d)" % writer.GetErrorCode() if writer.GetErrorCode() else ""
+    # VTK's MetaImage writer reports success on a full disk: the RGBA floats
+    # must all be there.
+    _replace_atomically(path, write, minimum_bytes=16 * image.GetNumberOfPoints() if lower.endswith(".mha") else 1)

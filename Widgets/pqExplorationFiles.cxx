@@ -21,6 +21,7 @@
 #include "vtkSmartPointer.h"
 
 #include <QFile>
+#include <QSaveFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -177,13 +178,20 @@ QString saveExploration(pqPipelineSource* hierarchy, const QString& path)
     { "scalars", QString(vtkSMPropertyHelper(proxy, "ScalarsUsed").GetAsString()) } };
   const QJsonObject record{ { "format", Format }, { "version", 1 }, { "volume", volume },
     { "properties", properties }, { "operations", operations } };
-  QFile file(path);
-  if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate))
+  // Whole or not at all: QSaveFile writes a temporary beside the target and
+  // renames it over the target on commit, so a full disk leaves the old
+  // exploration as it was.
+  QSaveFile file(path);
+  if (!file.open(QIODevice::WriteOnly))
   {
     return QObject::tr("cannot write '%1': %2").arg(path, file.errorString());
   }
-  file.write(QJsonDocument(record).toJson(QJsonDocument::Indented));
-  return file.error() == QFile::NoError ? QString() : file.errorString();
+  const QByteArray text = QJsonDocument(record).toJson(QJsonDocument::Indented);
+  if (file.write(text) != text.size() || !file.commit())
+  {
+    return QObject::tr("'%1' not written: %2").arg(path, file.errorString());
+  }
+  return QString();
 }
 
 bool loadExploration(

@@ -1,6 +1,7 @@
 # The algorithm core: plain C++17, no VTK, no Qt.
 add_library(GraphVolumeExplorerCore STATIC
   Analysis.cxx
+  AtomicFile.cxx
   Evaluation.cxx
   Binning.cxx
   CellGraph.cxx

@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "LabelMapFile.h"
 
+#include <cerrno>
+#include <cstring>
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -152,7 +155,7 @@ std::string writeNrrdLabelMap(
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out)
   {
-    return "cannot open '" + path + "' for writing";
+    return "cannot open '" + path + "' for writing: " + std::strerror(errno);
   }
   const std::string header = h.str();
   out.write(header.data(), static_cast<std::streamsize>(header.size()));
@@ -182,7 +185,7 @@ std::string writeSegmentsJson(const std::string& path, const std::vector<Segment
   std::ofstream out(path, std::ios::trunc);
   if (!out)
   {
-    return "cannot open '" + path + "' for writing";
+    return "cannot open '" + path + "' for writing: " + std::strerror(errno);
   }
   out << "{\n  \"format\": \"graph-volume-explorer-segments\",\n  \"version\": 1,\n"
       << "  \"background\": 0,\n  \"segments\": [";

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRegionLabelMapWriter.h"
 
+#include "AtomicFile.h"
 #include "LabelMapFile.h"
 
 #include "vtkDataArray.h"
@@ -28,11 +29,12 @@ namespace
 
 constexpr int PieceTag = 48213;
 
+/// Whether s ends in the lower-case tail, in any case ("REGIONS.MHA" too).
 bool endsWith(const std::string& s, const std::string& tail)
 {
   return s.size() >= tail.size() &&
     std::equal(tail.rbegin(), tail.rend(), s.rbegin(),
-      [](char a, char b) { return std::tolower(static_cast<unsigned char>(a)) == b; });
+      [](char t, char c) { return t == std::tolower(static_cast<unsigned char>(c)); });
 }
 
 /// out[v] = the label of region ids[v] (0 where none: deleted, excluded).
@@ -246,36 +248,46 @@ void vtkRegionLabelMapWriter::WriteData()
     s.extent = boxes[static_cast<std::size_t>(s.label)];
   }
 
-  if (mha)
+  // The label map and its .regions.json are written whole or not at all
+  // (temporaries beside them, renamed when both are complete): a failed
+  // export leaves no partial file and an earlier export of the same name
+  // as it was.
+  std::vector<std::string> targets{ path };
+  if (!slicer)
   {
-    vtkNew<vtkImageData> out;
-    out->SetDimensions(map.dims.data());
-    out->SetSpacing(map.spacing.data());
-    out->SetOrigin(map.origin.data());
-    vtkNew<vtkShortArray> values;
-    values->SetName("Labels");
-    values->SetNumberOfValues(static_cast<vtkIdType>(map.labels.size()));
-    std::copy(map.labels.begin(), map.labels.end(), values->GetPointer(0));
-    out->GetPointData()->SetScalars(values);
-    vtkNew<vtkMetaImageWriter> writer;
-    writer->SetFileName(path.c_str());
-    writer->SetCompression(false);
-    writer->SetInputData(out);
-    writer->Write();
-    if (writer->GetErrorCode() != 0)
+    targets.push_back(path.substr(0, path.size() - (mha ? 4 : 5)) + ".regions.json");
+  }
+  // VTK's MetaImage writer reports success on a full disk: check the size.
+  const unsigned long long labelBytes = map.labels.size() * (mha ? 2ULL : 1ULL);
+  error = gve::writeFilesAtomically(
+    targets,
+    [&](std::size_t i, const std::string& file) -> std::string
     {
-      error = "cannot write '" + path + "'";
-    }
-  }
-  else
-  {
-    error = gve::writeNrrdLabelMap(path, map, segments, slicer);
-  }
-  if (error.empty() && !slicer)
-  {
-    const std::string stem = path.substr(0, path.size() - (mha ? 4 : 5));
-    error = gve::writeSegmentsJson(stem + ".regions.json", segments);
-  }
+      if (i == 1)
+      {
+        return gve::writeSegmentsJson(file, segments);
+      }
+      if (!mha)
+      {
+        return gve::writeNrrdLabelMap(file, map, segments, slicer);
+      }
+      vtkNew<vtkImageData> out;
+      out->SetDimensions(map.dims.data());
+      out->SetSpacing(map.spacing.data());
+      out->SetOrigin(map.origin.data());
+      vtkNew<vtkShortArray> values;
+      values->SetName("Labels");
+      values->SetNumberOfValues(static_cast<vtkIdType>(map.labels.size()));
+      std::copy(map.labels.begin(), map.labels.end(), values->GetPointer(0));
+      out->GetPointData()->SetScalars(values);
+      vtkNew<vtkMetaImageWriter> writer;
+      writer->SetFileName(file.c_str());
+      writer->SetCompression(false);
+      writer->SetInputData(out);
+      writer->Write();
+      return writer->GetErrorCode() != 0 ? "cannot write '" + file + "'" : std::string();
+    },
+    { labelBytes });
   if (!error.empty())
   {
     this->LastError = error;

@@ -10,6 +10,7 @@ add_executable(GraphVolumeExplorerCoreTests
   TestSegmentation.cxx
   TestHierarchy.cxx
   TestExploration.cxx
+  TestAtomicFile.cxx
   TestMaterialStart.cxx
   TestSuggestion.cxx
   TestTransferImage.cxx

@@ -197,7 +197,7 @@ try:
     gve.export_segmentation(h, os.path.join(out, "no-such-folder", "x.seg.nrrd"))
     t.check(False, "an unwritable path is refused")
 except OSError as e:
-    t.check("cannot open" in str(e), "the message names the path problem: %s" % e)
+    t.check("no folder" in str(e) and "no-such-folder" in str(e), "the message names the path problem: %s" % e)
 h.Operations = ["delete %d" % r["RegionId"] for r in gve.region_table(h)]
 h.UpdatePipeline()
 try:
