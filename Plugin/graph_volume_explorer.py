@@ -26,8 +26,20 @@ def fetch(hierarchy, port):
     process's in serial, under MPI and against a pvserver."""
     hierarchy.UpdatePipeline()
     if port != VOLUME_PORT:
-        return servermanager.Fetch(hierarchy, 0, idx=port)
+        return _snapshot(servermanager.Fetch(hierarchy, 0, idx=port))
     return fetch_image(hierarchy, port)
+
+
+def _snapshot(data):
+    """A copy the caller owns. In a built-in session ParaView's Fetch hands
+    back the pipeline's own arrays, which the filter rewrites in place at
+    the next operation (an earlier fetch then silently held the new labels,
+    and after a re-analysis a numpy view of it read freed memory)."""
+    if data is None or servermanager.ActiveConnection.IsRemote():
+        return data  # already a copy sent over the connection
+    copy = data.NewInstance()
+    copy.DeepCopy(data)
+    return copy
 
 
 def fetch_image(proxy, port=0):
@@ -38,11 +50,11 @@ def fetch_image(proxy, port=0):
     proxy.UpdatePipeline()
     ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
     if ranks < 2:
-        return servermanager.Fetch(proxy, 0, idx=port)
+        return _snapshot(servermanager.Fetch(proxy, 0, idx=port))
     pieces = [servermanager.Fetch(proxy, rank, idx=port) for rank in range(ranks)]
     pieces = [p for p in pieces if p.GetNumberOfPoints() > 0]
     if len(pieces) < 2:
-        return pieces[0] if pieces else servermanager.Fetch(proxy, 0, idx=port)
+        return _snapshot(pieces[0] if pieces else servermanager.Fetch(proxy, 0, idx=port))
     return _assemble(pieces)
 
 
@@ -82,7 +94,10 @@ def _assemble(pieces):
     if first.GetScalars() is not None and first.GetScalars().GetName():
         image.GetPointData().SetActiveScalars(first.GetScalars().GetName())
     for i in range(pieces[0].GetFieldData().GetNumberOfArrays()):
-        image.GetFieldData().AddArray(pieces[0].GetFieldData().GetAbstractArray(i))
+        field = pieces[0].GetFieldData().GetAbstractArray(i)
+        copy = field.NewInstance()
+        copy.DeepCopy(field)
+        image.GetFieldData().AddArray(copy)
     return image
 
 

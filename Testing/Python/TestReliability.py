@@ -34,6 +34,24 @@ def folder_entries(folder):
     return sorted(os.listdir(folder))
 
 
+# What Python is handed is a snapshot: a later operation or a re-analysis
+# does not change (or free) an earlier fetch.
+earlier = gve.fetch(h, gve.VOLUME_PORT)
+labels_before = t.array(earlier, "RegionId")
+view_before = __import__("vtkmodules.util.numpy_support", fromlist=["x"]).vtk_to_numpy(
+    earlier.GetPointData().GetArray("RegionId"))
+gve.apply_operations(h, "join 0")
+t.check(not (t.array(gve.fetch(h, gve.VOLUME_PORT), "RegionId") == labels_before).all(),
+        "the join changed the filter's labels")
+t.check((view_before == labels_before).all(), "an earlier fetch keeps its labels after an operation")
+h.NumberOfBins = [128, 128]
+h.UpdatePipeline()
+t.check((view_before == labels_before).all(), "and after a re-analysis")
+t.check_equal(len(view_before), 32 ** 3, "and its memory")
+h.NumberOfBins = [256, 256]
+h.Operations = ["split 0"]
+h.UpdatePipeline()
+
 # Unwritable places: a missing folder, a directory of the file's name.
 missing = os.path.join(work, "no-such-folder")
 for name, call in (("statistics", lambda p: gve.save_statistics(h, p + ".csv")),
