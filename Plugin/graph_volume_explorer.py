@@ -478,6 +478,12 @@ def _property_value(hierarchy, name):
     return list(value) if hasattr(value, "__iter__") and not isinstance(value, str) else value
 
 
+def _extent_voxels(extent):
+    """The voxels of an extent (0 for an empty one)."""
+    counts = [extent[2 * a + 1] - extent[2 * a] + 1 for a in range(3)]
+    return counts[0] * counts[1] * counts[2] if min(counts) > 0 else 0
+
+
 def save_exploration(hierarchy, path):
     """Writes the exploration (the operations, k and every analysis
     property, and what the volume looked like) as a small JSON file that
@@ -488,7 +494,9 @@ def save_exploration(hierarchy, path):
     record = {
         "format": EXPLORATION_FORMAT,
         "version": 1,
-        "volume": {"extent": list(info.GetExtent()), "voxels": info.GetNumberOfPoints(),
+        # Voxels from the whole extent: under MPI the data information adds
+        # up the ranks' pieces, which share their border planes.
+        "volume": {"extent": list(info.GetExtent()), "voxels": _extent_voxels(info.GetExtent()),
                    "scalars": scalars_name(hierarchy)},
         "properties": {name: _property_value(hierarchy, name) for name in exploration_properties(hierarchy)},
         "operations": list(hierarchy.Operations),

@@ -20,6 +20,8 @@
 #include "vtkSMWriterProxy.h"
 #include "vtkSmartPointer.h"
 
+#include <algorithm>
+
 #include <QFile>
 #include <QSaveFile>
 #include <QJsonArray>
@@ -172,9 +174,20 @@ QString saveExploration(pqPipelineSource* hierarchy, const QString& path)
   {
     operations.append(QString::fromUtf8(ops.GetAsString(i)));
   }
+  // Voxels from the whole extent: under MPI the data information adds up
+  // the ranks' pieces, which share their border planes.
   vtkPVDataInformation* info = hierarchy->getOutputPort(0)->getDataInformation();
-  QJsonObject volume{ { "extent", extentOf(hierarchy) },
-    { "voxels", static_cast<double>(info ? info->GetNumberOfPoints() : 0) },
+  double voxels = 0.0;
+  if (info)
+  {
+    const int* e = info->GetExtent();
+    voxels = 1.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      voxels *= std::max(0, e[2 * a + 1] - e[2 * a] + 1);
+    }
+  }
+  QJsonObject volume{ { "extent", extentOf(hierarchy) }, { "voxels", voxels },
     { "scalars", QString(vtkSMPropertyHelper(proxy, "ScalarsUsed").GetAsString()) } };
   const QJsonObject record{ { "format", Format }, { "version", 1 }, { "volume", volume },
     { "properties", properties }, { "operations", operations } };

@@ -112,6 +112,13 @@ for volume in volumes:
     t.check(numpy.array_equal(absorbed, reference["absorbed"]), "%s: same hierarchy" % name)
     t.check_equal(voxel_total, expected.size, "%s: voxel counts sum to the voxels, once each" % name)
     same_statistics(statistics, reference["statistics"], name)
+    # The exploration file records the volume's voxels once each too (the
+    # data information adds up the pieces' shared border planes).
+    saved = os.path.join(directory, name + "-exploration.json")
+    gve.save_exploration(h, saved)
+    import json
+    t.check_equal(json.load(open(saved))["volume"]["voxels"], expected.size,
+                  "%s: the exploration's voxels under MPI" % name)
 
     # Each rank's piece, placed by its extent: pieces share their border
     # planes, and every copy must agree with the serial run.
