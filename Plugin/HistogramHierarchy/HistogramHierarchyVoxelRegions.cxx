@@ -167,8 +167,8 @@ struct RowBits
 } // namespace
 
 VoxelAccess voxelAccess(vtkDataArray* cellIds, const int extent[6], vtkDataArray* scalars,
-  int component, vtkUnsignedShortArray* gradient, const ValueRange& gradientRange,
-  const std::string& unavailable)
+  int component, double valueOrigin, vtkUnsignedShortArray* gradient,
+  const ValueRange& gradientRange, const std::string& unavailable)
 {
   VoxelAccess a;
   a.dims = { { extent[1] - extent[0] + 1, extent[3] - extent[2] + 1, extent[5] - extent[4] + 1 } };
@@ -201,7 +201,13 @@ VoxelAccess voxelAccess(vtkDataArray* cellIds, const int extent[6], vtkDataArray
   vtkSmartPointer<vtkUnsignedShortArray> g = gradient;
   const double g0 = gradientRange.min;
   const double gScale = (gradientRange.max - gradientRange.min) / RealGradientTop;
-  a.sample = [x, g, component, g0, gScale](
+  // Samples are single precision, relative to the volume's lowest value:
+  // refine bins them by their own range, so a shift changes nothing, while
+  // a float of the absolute value loses an int32 at 2^24 + 1 or a float at
+  // 1e4 + 1e-4 (17 % of a phantom's voxels moved with an offset of 2^24).
+  // An integer origin keeps integer values integer.
+  const double x0 = std::isfinite(valueOrigin) ? valueOrigin : 0.0;
+  a.sample = [x, g, component, g0, gScale, x0](
                const VoxelIndices& voxels, VoxelSamples& xs, VoxelSamples& ys)
   {
     xs.resize(voxels.size());
@@ -222,7 +228,9 @@ VoxelAccess voxelAccess(vtkDataArray* cellIds, const int extent[6], vtkDataArray
           {
             vtkTemplateMacro(
               const auto* p = static_cast<const VTK_TT*>(x->GetVoidPointer(0));
-              for (std::size_t i = b; i < e; ++i) { xs[i] = static_cast<float>(p[voxels[i]]); });
+              for (std::size_t i = b; i < e; ++i) {
+                xs[i] = static_cast<float>(static_cast<double>(p[voxels[i]]) - x0);
+              });
           }
         }
       });
@@ -232,7 +240,7 @@ VoxelAccess voxelAccess(vtkDataArray* cellIds, const int extent[6], vtkDataArray
       // array layout promises thread-safe reads).
       for (std::size_t i = 0; i < voxels.size(); ++i)
       {
-        xs[i] = static_cast<float>(componentValue(x, component, voxels[i]));
+        xs[i] = static_cast<float>(componentValue(x, component, voxels[i]) - x0);
       }
     }
   };

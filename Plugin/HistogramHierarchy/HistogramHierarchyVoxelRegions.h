@@ -28,12 +28,13 @@ namespace vtkhelpers
 
 /// The voxels behind the exploration for gve::Exploration::setVoxelAccess:
 /// the cell ids, and a sampler reading the scalars (component or magnitude,
-/// as the histogram) and the quantised gradient back in data units.
+/// as the histogram, less valueOrigin: the volume's lowest value) and the
+/// quantised gradient back in data units.
 /// `unavailable` says why voxel operations cannot run (then nothing else
 /// is read).
 VoxelAccess voxelAccess(vtkDataArray* cellIds, const int extent[6], vtkDataArray* scalars,
-  int component, vtkUnsignedShortArray* gradient, const ValueRange& gradientRange,
-  const std::string& unavailable);
+  int component, double valueOrigin, vtkUnsignedShortArray* gradient,
+  const ValueRange& gradientRange, const std::string& unavailable);
 
 /// The rendering bands (gve::bandValue, gve::bandShellValue) written into
 /// the GradientMagnitude array for the voxels of voxel regions and the

@@ -1422,8 +1422,8 @@ void vtkHistogramHierarchy::PrepareVoxelAccess(vtkImageData* input, const Arrays
   }
   int extent[6];
   input->GetExtent(extent);
-  in.Access = voxelAccess(in.CellIds, extent, arrays.Scalars, this->ScalarsComponent, in.Gradient,
-    in.SecondRange, unavailable);
+  in.Access = voxelAccess(in.CellIds, extent, arrays.Scalars, this->ScalarsComponent,
+    in.ScalarRange.min, in.Gradient, in.SecondRange, unavailable);
   in.Access.cache = &in.VoxelCache;
   if (inPieces)
   {

@@ -151,4 +151,32 @@ else:
             t.check_equal(folder_entries(full), before, "%s: no temporary left" % name)
     finally:
         subprocess.call(["umount", full])
+# refine is offset-invariant: the same phantom shifted by 2^24 as int32
+# (where a float loses odd values), and as float32 shifted by 1e4, gives the
+# same regions as the unshifted one.
+def refined_labels(values, name):
+    f = HistogramHierarchy(Input=OpenDataFile(t.write_nrrd(values, directory=work, name=name)))
+    f.InitialOpacities = "Opaque"
+    f.UpdatePipeline()
+    largest = max(gve.region_table(f), key=lambda r: r["VoxelCount"])["RegionId"]
+    errors = gve.apply_operations(f, "refine %d 3" % largest)
+    labels = t.array(gve.fetch(f, gve.VOLUME_PORT), "RegionId")
+    Delete(f)
+    return errors, labels
+
+
+import numpy
+# One integer value per bin (a narrow range), and quarters, exact in float32
+# at 1e4 too: any difference is the sampling's.
+base = t.phantom(32, seed=5).astype(numpy.int32)
+floats = (base / 4.0).astype(numpy.float32)
+for name, unshifted, shifted in (("int32 + 2^24", base, base + 2 ** 24),
+                                 ("float32 + 1e4", floats, floats + numpy.float32(1e4))):
+    stem = name.replace(" ", "").replace("^", "").replace("+", "p")
+    errors, plain = refined_labels(unshifted, stem + "-plain")
+    t.check(errors == [], "%s: refine applies: %r" % (name, errors))
+    errors, labels = refined_labels(shifted, stem)
+    moved = int((labels != plain).sum())
+    t.check(errors == [] and moved == 0, "%s: refine gives the unshifted regions (%d voxels moved, %r)"
+            % (name, moved, errors))
 t.finish()

@@ -106,7 +106,8 @@ def write_nrrd(values, spacing=(1.0, 1.0, 1.0), directory=None, name="volume"):
     import numpy
     directory = directory or tempfile.mkdtemp(prefix="gve-")
     values = numpy.ascontiguousarray(values)
-    types = {"uint8": "uint8", "int16": "int16", "uint16": "uint16", "float32": "float", "float64": "double"}
+    types = {"uint8": "uint8", "int16": "int16", "uint16": "uint16", "int32": "int", "float32": "float",
+             "float64": "double"}
     raw = name + ".raw"
     values.tofile(os.path.join(directory, raw))
     header = os.path.join(directory, name + ".nhdr")
