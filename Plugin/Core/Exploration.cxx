@@ -522,16 +522,37 @@ std::optional<std::string> Exploration::apply(const Operation& op)
 std::vector<OperationError> Exploration::applyLines(const std::vector<std::string>& lines)
 {
   std::vector<OperationError> errors;
+  // Regions of voxels are numbered in the order they are made. Once a line
+  // that would make some did not apply (k changed, another volume, other
+  // bins), the ids from there on are not the ones later lines were written
+  // for: those lines are refused, naming the line, rather than acting on
+  // another region ("delete 1920" deleted another piece).
+  std::int32_t unmadeFrom = -1;
+  std::size_t unmadeLine = 0;
   for (std::size_t i = 0; i < lines.size(); ++i)
   {
     std::string reason;
     const auto op = parseOperation(lines[i], reason);
-    if (op)
+    const std::int32_t next = cellCount() + static_cast<std::int32_t>(Current.VoxelRegions.size());
+    if (op && unmadeFrom >= 0 && op->kind != Operation::Kind::None && op->region >= unmadeFrom)
+    {
+      reason = "region " + std::to_string(op->region) + " is numbered after the regions line " +
+        std::to_string(unmadeLine) + " was to make, and that line did not apply";
+    }
+    else if (op)
     {
       if (auto error = apply(*op))
       {
         reason = *error;
       }
+    }
+    const bool makesRegions = op ? op->readsVoxels()
+                                 : (lines[i].find("components") != std::string::npos ||
+                                     lines[i].find("refine") != std::string::npos);
+    if (!reason.empty() && makesRegions && unmadeFrom < 0)
+    {
+      unmadeFrom = next;
+      unmadeLine = i + 1;
     }
     if (!reason.empty())
     {

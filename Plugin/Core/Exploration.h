@@ -61,6 +61,9 @@ public:
   /// Must outlive the exploration's use of it.
   void setVoxelAccess(const VoxelAccess* access) { Voxels = access; }
   /// Parses and applies each line; bad lines are reported and skipped.
+  /// After a components or refine line that did not apply, lines naming a
+  /// voxel region numbered from there on are refused too (their ids would
+  /// name other regions).
   std::vector<OperationError> applyLines(const std::vector<std::string>& lines);
 
   bool undo();

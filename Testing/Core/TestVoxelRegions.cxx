@@ -264,6 +264,26 @@ TEST(VoxelRegions, ComponentsRefusesWhatItCannotDo)
   EXPECT_EQ(parseOperation("refine 7", reason)->toString(), "refine 7 2");
 }
 
+TEST(VoxelRegions, LinesAfterAnUnmadeVoxelRegionNeverActOnAnother)
+{
+  TwoBlobs t;
+  Exploration e(t.analysis.hierarchy, 2);
+  e.setVoxelAccess(&t.access);
+  const std::int32_t first = e.cellCount();
+  // Written when region 9 existed: its components would have made region
+  // `first`, and "components <blob>" the next. Here line 1 does not apply.
+  const auto errors = e.applyLines({ "components 9 1", "components " + std::to_string(t.blobCell) + " 1",
+    "delete " + std::to_string(first), "opacity " + std::to_string(t.blobCell) + " 0.5" });
+  ASSERT_EQ(errors.size(), 2u);
+  EXPECT_EQ(errors[0].line, 1u);
+  EXPECT_EQ(errors[1].line, 3u);
+  EXPECT_NE(errors[1].reason.find("line 1"), std::string::npos) << errors[1].reason;
+  // The piece line 2 made (numbered `first` now) is left alone; the
+  // histogram region's line still applies.
+  EXPECT_TRUE(e.isVisible(first));
+  EXPECT_EQ(e.opacity(t.blobCell), 0.5);
+}
+
 TEST(VoxelRegions, UndoRedoAndReplayAreExact)
 {
   TwoBlobs t;
