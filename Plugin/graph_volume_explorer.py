@@ -594,6 +594,25 @@ def load_exploration(hierarchy, path):
     return messages + operation_errors(hierarchy)
 
 
+def _write_rgba_metaimage(path, image):
+    """A float RGBA image as MetaImage (.mha, data attached), the origin and
+    spacing to the last digit."""
+    import numpy
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    values = numpy.ascontiguousarray(vtk_to_numpy(image.GetPointData().GetScalars()), dtype="<f4")
+    dims = image.GetDimensions()
+    header = ("ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n"
+              "CompressedData = False\nTransformMatrix = 1 0 0 0 1 0 0 0 1\n"
+              "Offset = %s\nElementSpacing = %s\nDimSize = %d %d %d\nElementNumberOfChannels = %d\n"
+              "ElementType = MET_FLOAT\nElementDataFile = LOCAL\n"
+              % (" ".join(repr(float(v)) for v in image.GetOrigin()),
+                 " ".join(repr(float(v)) for v in image.GetSpacing()),
+                 dims[0], dims[1], dims[2], values.shape[1] if values.ndim > 1 else 1))
+    with open(path, "wb") as f:
+        f.write(header.encode("ascii"))
+        f.write(values.tobytes())
+
+
 def _input_point_arrays(hierarchy):
     """The point array names of the filter's input (None if unknown)."""
     try:
@@ -625,20 +644,27 @@ def export_transfer_function(hierarchy, path):
     from vtkmodules.vtkCommonDataModel import vtkImageData
     image = vtkImageData()
     image.CopyStructure(histogram)
+    # The axes from the filter's HistogramAxes, exact doubles: the fetched
+    # image's origin and spacing came through MPI rounded to 6 digits.
+    hierarchy.UpdatePropertyInformation()
+    axes = list(hierarchy.GetProperty("HistogramAxes"))
+    if len(axes) >= 6 and axes[3] > 0 and axes[5] > 0:
+        image.SetOrigin(axes[2] + 0.5 * axes[3], axes[4] + 0.5 * axes[5], 0.0)
+        image.SetSpacing(axes[3], axes[5], 1.0)
     image.GetPointData().SetScalars(rgba)
     if lower.endswith(".vti"):
         from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
         writer = vtkXMLImageDataWriter()
-    else:
-        from vtkmodules.vtkIOImage import vtkMetaImageWriter
-        writer = vtkMetaImageWriter()
-        writer.SetCompression(False)
-    writer.SetInputData(image)
+        writer.SetInputData(image)
 
-    def write(temporary):
-        writer.SetFileName(temporary)
-        writer.Write()  # returns nothing for the MetaImage writer: check the error code
-        return "the writer failed (error %d)" % writer.GetErrorCode() if writer.GetErrorCode() else ""
-    # VTK's MetaImage writer reports success on a full disk: the RGBA floats
-    # must all be there.
+        def write(temporary):
+            writer.SetFileName(temporary)
+            writer.Write()
+            return "the writer failed (error %d)" % writer.GetErrorCode() if writer.GetErrorCode() else ""
+    else:
+        # Written here rather than by VTK's MetaImage writer, which keeps the
+        # spacing in single precision and reports success on a full disk.
+        def write(temporary):
+            _write_rgba_metaimage(temporary, image)
+            return ""
     _replace_atomically(path, write, minimum_bytes=16 * image.GetNumberOfPoints() if lower.endswith(".mha") else 1)

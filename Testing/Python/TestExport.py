@@ -139,6 +139,19 @@ histogram = gve.fetch(h, gve.HISTOGRAM_PORT)
 t.check_equal(tf.GetDimensions(), histogram.GetDimensions(), "transfer function at the histogram's bins")
 t.check(numpy.allclose(tf.GetOrigin()[:2], histogram.GetOrigin()[:2]) and
         numpy.allclose(tf.GetSpacing()[:2], histogram.GetSpacing()[:2]), "axes in data units")
+# To the digit, also under MPI (the fetched histogram's axes came rounded to
+# 6 digits there): the filter's HistogramAxes, first bin centres and widths.
+h.UpdatePropertyInformation()
+axes = list(h.GetProperty("HistogramAxes"))
+from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+vti = vtkXMLImageDataReader()
+vti.SetFileName(os.path.join(out, "regions-tf.vti"))
+vti.Update()
+exact = (axes[2] + 0.5 * axes[3], axes[4] + 0.5 * axes[5], axes[3], axes[5])
+for name, image in (("mha", tf), ("vti", vti.GetOutput())):
+    got = (image.GetOrigin()[0], image.GetOrigin()[1], image.GetSpacing()[0], image.GetSpacing()[1])
+    t.check(all(abs(g - e) <= 1e-12 * max(1.0, abs(e)) for g, e in zip(got, exact)),
+            "%s transfer function axes exact: %r against %r" % (name, got, exact))
 rgba = t.array(tf, tf.GetPointData().GetArrayName(0))
 bin_region = t.array(histogram, "RegionId")
 counts = t.array(histogram, "Count")
