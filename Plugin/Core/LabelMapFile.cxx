@@ -180,6 +180,48 @@ std::string writeNrrdLabelMap(
   return out ? std::string() : "writing '" + path + "' failed (disk full?)";
 }
 
+std::string writeMetaImageLabelMap(const std::string& path, const LabelMap& map)
+{
+  const std::size_t voxels = static_cast<std::size_t>(map.dims[0]) * map.dims[1] * map.dims[2];
+  if (voxels == 0 || map.labels.size() != voxels)
+  {
+    return "the label map has no voxels";
+  }
+  std::ostringstream h;
+  h << "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n"
+    << "CompressedData = False\nTransformMatrix =";
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    // Column `axis` of the direction: where that index steps in space.
+    for (int row = 0; row < 3; ++row)
+    {
+      h << " " << number(map.direction[3 * row + axis]);
+    }
+  }
+  h << "\nOffset = " << number(map.origin[0]) << " " << number(map.origin[1]) << " "
+    << number(map.origin[2]) << "\nElementSpacing = " << number(map.spacing[0]) << " "
+    << number(map.spacing[1]) << " " << number(map.spacing[2]) << "\nDimSize = " << map.dims[0]
+    << " " << map.dims[1] << " " << map.dims[2]
+    << "\nElementType = MET_SHORT\nElementDataFile = LOCAL\n";
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out)
+  {
+    return "cannot open '" + path + "' for writing: " + std::strerror(errno);
+  }
+  const std::string header = h.str();
+  out.write(header.data(), static_cast<std::streamsize>(header.size()));
+  std::vector<unsigned char> b(2 * voxels);
+  for (std::size_t v = 0; v < voxels; ++v)
+  {
+    const auto u = static_cast<std::uint16_t>(map.labels[v]);
+    b[2 * v] = static_cast<unsigned char>(u & 0xff);
+    b[2 * v + 1] = static_cast<unsigned char>(u >> 8);
+  }
+  out.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+  out.close();
+  return out ? std::string() : "writing '" + path + "' failed (disk full?)";
+}
+
 std::string writeSegmentsJson(const std::string& path, const std::vector<Segment>& segments)
 {
   std::ofstream out(path, std::ios::trunc);

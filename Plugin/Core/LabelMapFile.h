@@ -43,6 +43,15 @@ std::string writeNrrdLabelMap(
 /// label map whose format has no place for them.
 std::string writeSegmentsJson(const std::string& path, const std::vector<Segment>& segments);
 
+/// Writes map as MetaImage (.mha, data attached, little-endian short): always
+/// NDims = 3 (a one-slice volume keeps its z origin and spacing), Offset,
+/// ElementSpacing to the last digit and the direction as TransformMatrix,
+/// one axis' direction after another as ITK writes and reads it (VTK's
+/// MetaImage writer dropped the direction, wrote a single slice as 2D and
+/// reported success on a full disk). Returns an empty string, or what went
+/// wrong.
+std::string writeMetaImageLabelMap(const std::string& path, const LabelMap& map);
+
 /// The index box of every label 1..labelCount (empty box: 0 -1 ...).
 std::vector<std::array<int, 6>> labelExtents(const LabelMap& map, int labelCount);
 

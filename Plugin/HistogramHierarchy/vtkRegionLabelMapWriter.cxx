@@ -10,7 +10,6 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMatrix3x3.h"
-#include "vtkMetaImageWriter.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -257,7 +256,7 @@ void vtkRegionLabelMapWriter::WriteData()
   {
     targets.push_back(path.substr(0, path.size() - (mha ? 4 : 5)) + ".regions.json");
   }
-  // VTK's MetaImage writer reports success on a full disk: check the size.
+  // What the label map's data takes at the least: a short file is a failure.
   const unsigned long long labelBytes = map.labels.size() * (mha ? 2ULL : 1ULL);
   error = gve::writeFilesAtomically(
     targets,
@@ -267,25 +266,8 @@ void vtkRegionLabelMapWriter::WriteData()
       {
         return gve::writeSegmentsJson(file, segments);
       }
-      if (!mha)
-      {
-        return gve::writeNrrdLabelMap(file, map, segments, slicer);
-      }
-      vtkNew<vtkImageData> out;
-      out->SetDimensions(map.dims.data());
-      out->SetSpacing(map.spacing.data());
-      out->SetOrigin(map.origin.data());
-      vtkNew<vtkShortArray> values;
-      values->SetName("Labels");
-      values->SetNumberOfValues(static_cast<vtkIdType>(map.labels.size()));
-      std::copy(map.labels.begin(), map.labels.end(), values->GetPointer(0));
-      out->GetPointData()->SetScalars(values);
-      vtkNew<vtkMetaImageWriter> writer;
-      writer->SetFileName(file.c_str());
-      writer->SetCompression(false);
-      writer->SetInputData(out);
-      writer->Write();
-      return writer->GetErrorCode() != 0 ? "cannot write '" + file + "'" : std::string();
+      return mha ? gve::writeMetaImageLabelMap(file, map)
+                 : gve::writeNrrdLabelMap(file, map, segments, slicer);
     },
     { labelBytes });
   if (!error.empty())

@@ -96,3 +96,30 @@ TEST(LabelMapFile, SidecarEscapesNames)
   EXPECT_NE(file.find("\"name\": \"a \\\"quoted\\\"\\\\name\""), std::string::npos) << file;
   std::remove(path.c_str());
 }
+
+TEST(LabelMapFile, MetaImageKeepsOneSliceAndTheDirection)
+{
+  LabelMap m;
+  m.dims = { { 4, 3, 1 } };
+  m.spacing = { { 0.5, 0.25, 2.0000000001 } };
+  m.origin = { { 100.0, -20.5, 7.125 } };
+  // Axis i steps along -y, axis j along +x, axis k along -z (rows of the
+  // matrix are world axes, columns index axes).
+  m.direction = { { 0, 1, 0, -1, 0, 0, 0, 0, -1 } };
+  m.labels.assign(12, 0);
+  m.labels[5] = 300;
+  const std::string path = ::testing::TempDir() + "gve-one-slice.mha";
+  ASSERT_EQ(writeMetaImageLabelMap(path, m), "");
+  std::ifstream in(path, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("NDims = 3\n"), std::string::npos) << "a single slice stays 3D";
+  EXPECT_NE(text.find("DimSize = 4 3 1\n"), std::string::npos);
+  EXPECT_NE(text.find("ElementSpacing = 0.5 0.25 2.0000000001\n"), std::string::npos) << "to the digit";
+  EXPECT_NE(text.find("Offset = 100 -20.5 7.125\n"), std::string::npos);
+  // ITK's order: axis 0's direction (0, -1, 0), then axis 1's, then axis 2's.
+  EXPECT_NE(text.find("TransformMatrix = 0 -1 0 1 0 0 0 0 -1\n"), std::string::npos) << text.substr(0, 300);
+  const std::size_t data = text.find("ElementDataFile = LOCAL\n") + std::string("ElementDataFile = LOCAL\n").size();
+  ASSERT_EQ(text.size() - data, 24u);
+  EXPECT_EQ(static_cast<unsigned char>(text[data + 10]), 300 & 0xff);
+  EXPECT_EQ(static_cast<unsigned char>(text[data + 11]), 300 >> 8);
+}
