@@ -505,11 +505,27 @@ void Exploration::addVoxelRegions(
 
 std::optional<std::string> Exploration::apply(const Operation& op)
 {
-  State next = Current;
-  if (auto error = applyTo(next, op))
+  // Out of memory (components and refine hold lists of voxels) is an
+  // operation refused, not an exception through ParaView that ends the
+  // session; the exploration stays as it was. (Under MPI with the volume in
+  // pieces the other ranks would still wait in the operation's collective.)
+  try
   {
-    return error;
+    State next = Current;
+    if (auto error = applyTo(next, op))
+    {
+      return error;
+    }
+    return commit(op, std::move(next));
   }
+  catch (const std::bad_alloc&)
+  {
+    return "not enough memory for '" + op.toString() + "'";
+  }
+}
+
+std::optional<std::string> Exploration::commit(const Operation& op, State&& next)
+{
   if (op.kind != Operation::Kind::None)
   {
     Current = std::move(next);

@@ -7,6 +7,7 @@
 #include "VoxelRegions.h"
 
 #include <cstdint>
+#include <new>
 #include <optional>
 #include <string>
 #include <vector>
@@ -122,6 +123,8 @@ private:
   };
 
   std::optional<std::string> applyTo(State& s, const Operation& op) const;
+  /// Makes next the current state, op the latest step.
+  std::optional<std::string> commit(const Operation& op, State&& next);
   std::optional<std::string> applyOperation(State& s, const Operation& op) const;
   void updateRegions(State& s) const;
   void giveColor(State& s, std::int32_t cell) const;

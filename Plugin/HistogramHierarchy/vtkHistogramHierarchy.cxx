@@ -41,6 +41,7 @@
 #include "vtkUnsignedShortArray.h"
 
 #include <algorithm>
+#include <new>
 #include <array>
 #include <cmath>
 #include <cstdlib>
@@ -758,6 +759,25 @@ bool vtkHistogramHierarchy::SelectArrays(vtkImageData* input, Arrays& arrays)
 
 //------------------------------------------------------------------------------
 int vtkHistogramHierarchy::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // An allocation that does not fit is an error message and a failed
+  // update, never an exception through ParaView that ends the session.
+  try
+  {
+    return this->RunRequestData(request, inputVector, outputVector);
+  }
+  catch (const std::bad_alloc&)
+  {
+    vtkErrorMacro("Not enough memory for this update of Histogram Hierarchy (operations: "
+      << this->Internal->Operations.size() << " lines); the output is left empty.");
+    this->Internal->HasAnalysis = false;
+    return 0;
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkHistogramHierarchy::RunRequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);

@@ -237,6 +237,8 @@ private:
   struct Internals;
   struct Arrays;
 
+  /// RequestData's body (RequestData turns std::bad_alloc into an error).
+  int RunRequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
   /// The stages of RequestData, in order.
   bool SelectArrays(vtkImageData* input, Arrays& arrays);
   vtkImageData* GrowPiece(

@@ -19,6 +19,7 @@
 
 #include <algorithm>
 #include <map>
+#include <new>
 #include <vector>
 
 vtkStandardNewMacro(vtkRegionLabelMapWriter);
@@ -138,6 +139,21 @@ int vtkRegionLabelMapWriter::FillInputPortInformation(int, vtkInformation* info)
 }
 
 void vtkRegionLabelMapWriter::WriteData()
+{
+  // Out of memory (the gathered labels, the file's bytes) is a failed
+  // export with a message, not an exception through ParaView.
+  try
+  {
+    this->WriteLabelMap();
+  }
+  catch (const std::bad_alloc&)
+  {
+    this->LastError = "not enough memory to export the label map";
+    vtkErrorMacro("Region label map not written: " << this->LastError << ".");
+  }
+}
+
+void vtkRegionLabelMapWriter::WriteLabelMap()
 {
   this->LastError.clear();
   vtkImageData* image = vtkImageData::SafeDownCast(this->GetInput());

@@ -43,6 +43,7 @@ protected:
     vtkInformationVector* outputVector) override;
   int FillInputPortInformation(int port, vtkInformation* info) override;
   void WriteData() override;
+  void WriteLabelMap();
 
 private:
   vtkRegionLabelMapWriter(const vtkRegionLabelMapWriter&) = delete;

@@ -284,6 +284,25 @@ TEST(VoxelRegions, LinesAfterAnUnmadeVoxelRegionNeverActOnAnother)
   EXPECT_EQ(e.opacity(t.blobCell), 0.5);
 }
 
+TEST(VoxelRegions, OutOfMemoryIsARefusedOperation)
+{
+  TwoBlobs t;
+  Exploration e(t.analysis.hierarchy, 2);
+  VoxelAccess starved = t.access;
+  starved.cache = nullptr;
+  starved.sample = [](const VoxelIndices&, VoxelSamples&, VoxelSamples&) { throw std::bad_alloc(); };
+  e.setVoxelAccess(&starved);
+  ASSERT_FALSE(e.apply(Operation{ Operation::Kind::Delete, t.backgroundCell }));
+  Operation refine{ Operation::Kind::Refine, t.blobCell };
+  refine.count = 2;
+  const auto error = e.apply(refine);
+  ASSERT_TRUE(error);
+  EXPECT_NE(error->find("not enough memory for 'refine 1 2'"), std::string::npos) << *error;
+  EXPECT_TRUE(e.voxelRegions().empty());
+  EXPECT_EQ(e.history().size(), 1u) << "the exploration is as it was";
+  EXPECT_FALSE(e.isVisible(t.backgroundCell));
+}
+
 TEST(VoxelRegions, UndoRedoAndReplayAreExact)
 {
   TwoBlobs t;
