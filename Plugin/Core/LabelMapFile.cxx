@@ -71,6 +71,36 @@ std::string jsonString(const std::string& s)
   return out + "\"";
 }
 
+/// A text header, then the labels as bytes or as little-endian shorts
+/// (whatever the host): the NRRD and MetaImage label maps' layout.
+std::string writeHeaderAndLabels(const std::string& path, const std::string& header,
+  const std::vector<std::int16_t>& labels, bool bytes)
+{
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out)
+  {
+    return "cannot open '" + path + "' for writing: " + std::strerror(errno);
+  }
+  out.write(header.data(), static_cast<std::streamsize>(header.size()));
+  std::vector<unsigned char> b(bytes ? labels.size() : 2 * labels.size());
+  for (std::size_t v = 0; v < labels.size(); ++v)
+  {
+    const auto u = static_cast<std::uint16_t>(labels[v]);
+    if (bytes)
+    {
+      b[v] = static_cast<unsigned char>(u);
+    }
+    else
+    {
+      b[2 * v] = static_cast<unsigned char>(u & 0xff);
+      b[2 * v + 1] = static_cast<unsigned char>(u >> 8);
+    }
+  }
+  out.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+  out.close();
+  return out ? std::string() : "writing '" + path + "' failed (disk full?)";
+}
+
 } // namespace
 
 std::vector<std::array<int, 6>> labelExtents(const LabelMap& map, int labelCount)
@@ -104,8 +134,8 @@ std::vector<std::array<int, 6>> labelExtents(const LabelMap& map, int labelCount
   return boxes;
 }
 
-std::string writeNrrdLabelMap(
-  const std::string& path, const LabelMap& map, const std::vector<Segment>& segments, bool slicerFields)
+std::string writeNrrdLabelMap(const std::string& path, const LabelMap& map,
+  const std::vector<Segment>& segments, bool slicerFields)
 {
   const std::size_t voxels = static_cast<std::size_t>(map.dims[0]) * map.dims[1] * map.dims[2];
   if (voxels == 0 || map.labels.size() != voxels)
@@ -152,32 +182,7 @@ std::string writeNrrdLabelMap(
     }
   }
   h << "\n";
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out)
-  {
-    return "cannot open '" + path + "' for writing: " + std::strerror(errno);
-  }
-  const std::string header = h.str();
-  out.write(header.data(), static_cast<std::streamsize>(header.size()));
-  if (bytes)
-  {
-    std::vector<unsigned char> b(map.labels.begin(), map.labels.end());
-    out.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
-  }
-  else
-  {
-    // Little endian on disk (the header says so), whatever the host.
-    std::vector<unsigned char> b(2 * voxels);
-    for (std::size_t v = 0; v < voxels; ++v)
-    {
-      const auto u = static_cast<std::uint16_t>(map.labels[v]);
-      b[2 * v] = static_cast<unsigned char>(u & 0xff);
-      b[2 * v + 1] = static_cast<unsigned char>(u >> 8);
-    }
-    out.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
-  }
-  out.close();
-  return out ? std::string() : "writing '" + path + "' failed (disk full?)";
+  return writeHeaderAndLabels(path, h.str(), map.labels, bytes);
 }
 
 std::string writeMetaImageLabelMap(const std::string& path, const LabelMap& map)
@@ -203,23 +208,7 @@ std::string writeMetaImageLabelMap(const std::string& path, const LabelMap& map)
     << number(map.spacing[1]) << " " << number(map.spacing[2]) << "\nDimSize = " << map.dims[0]
     << " " << map.dims[1] << " " << map.dims[2]
     << "\nElementType = MET_SHORT\nElementDataFile = LOCAL\n";
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out)
-  {
-    return "cannot open '" + path + "' for writing: " + std::strerror(errno);
-  }
-  const std::string header = h.str();
-  out.write(header.data(), static_cast<std::streamsize>(header.size()));
-  std::vector<unsigned char> b(2 * voxels);
-  for (std::size_t v = 0; v < voxels; ++v)
-  {
-    const auto u = static_cast<std::uint16_t>(map.labels[v]);
-    b[2 * v] = static_cast<unsigned char>(u & 0xff);
-    b[2 * v + 1] = static_cast<unsigned char>(u >> 8);
-  }
-  out.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
-  out.close();
-  return out ? std::string() : "writing '" + path + "' failed (disk full?)";
+  return writeHeaderAndLabels(path, h.str(), map.labels, false);
 }
 
 std::string writeSegmentsJson(const std::string& path, const std::vector<Segment>& segments)
@@ -234,9 +223,10 @@ std::string writeSegmentsJson(const std::string& path, const std::vector<Segment
   for (std::size_t s = 0; s < segments.size(); ++s)
   {
     const Segment& g = segments[s];
-    out << (s ? ",\n" : "\n") << "    {\"label\": " << g.label << ", \"name\": " << jsonString(g.name)
-        << ", \"color\": [" << colour(g.color, ", ") << "], \"extent\": [" << g.extent[0] << ", " << g.extent[1] << ", "
-        << g.extent[2] << ", " << g.extent[3] << ", " << g.extent[4] << ", " << g.extent[5] << "]}";
+    out << (s ? ",\n" : "\n") << "    {\"label\": " << g.label
+        << ", \"name\": " << jsonString(g.name) << ", \"color\": [" << colour(g.color, ", ")
+        << "], \"extent\": [" << g.extent[0] << ", " << g.extent[1] << ", " << g.extent[2] << ", "
+        << g.extent[3] << ", " << g.extent[4] << ", " << g.extent[5] << "]}";
   }
   out << "\n  ]\n}\n";
   out.close();
