@@ -1,0 +1,121 @@
+#!/usr/bin/env bash
+# Builds ParaView 5.11 from Debian's source package for headless nodes:
+# Release, no Qt and no X (offscreen rendering through OSMesa), Python and
+# MPI, the RENDERING edition (what the plugin, its Python module and its
+# tests use: image readers, volume rendering, RemotingViews), ccache.
+#
+#   scripts/build-paraview.sh [PREFIX]     build and install into PREFIX
+#   scripts/build-paraview.sh --print-prefix
+#
+# PREFIX defaults to $GVE_PARAVIEW_PREFIX or /opt/gve/paraview-5.11-osmesa.
+# Source, build tree, ccache and logs live in $GVE_PARAVIEW_WORK (default
+# /var/tmp/gve-paraview-5.11), outside the checkout. Re-running resumes: a
+# stage that finished is skipped, and ninja continues an interrupted build
+# (about 15,000 steps, 3.5-5 hours on 2 cores; run it under nohup and stop
+# it with Ctrl+C or kill when the cores are needed). Prints the time each
+# stage took. The Debian packages it needs are listed in
+# scripts/paraview-build-packages.txt.
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+prefix="${GVE_PARAVIEW_PREFIX:-/opt/gve/paraview-5.11-osmesa}"
+if [ "${1:-}" = "--print-prefix" ]; then
+  echo "$prefix"
+  exit 0
+fi
+if [ $# -gt 0 ]; then
+  prefix="$1"
+fi
+work="${GVE_PARAVIEW_WORK:-/var/tmp/gve-paraview-5.11}"
+mkdir -p "$work"
+log="$work/build.log"
+timings="$work/timings.txt"
+say() { printf '[build-paraview] %s\n' "$*" | tee -a "$log" >&2; }
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+
+# stage NAME COMMAND...: runs unless NAME finished before (a stamp file),
+# and records how long it took.
+stage() {
+  local name="$1"
+  shift
+  if [ -f "$work/$name.done" ]; then
+    say "$name: done before ($(cat "$work/$name.done"))"
+    return
+  fi
+  say "$name: starting"
+  local start=$SECONDS
+  "$@" >>"$log" 2>&1 || {
+    say "$name: failed after $((SECONDS - start)) s (see $log)"
+    exit 1
+  }
+  local took=$((SECONDS - start))
+  echo "${took} s on $(date -u +%Y-%m-%dT%H:%M:%SZ)" >"$work/$name.done"
+  printf '%-10s %6d s\n' "$name" "$took" >>"$timings"
+  say "$name: $took s"
+}
+
+packages() {
+  local wanted missing=()
+  wanted=$(grep -v '^#' "$root/scripts/paraview-build-packages.txt" | tr -s ' \n' '\n' | sed '/^$/d')
+  for p in $wanted; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+  $sudo env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends "${missing[@]}"
+}
+
+source_package() {
+  # Debian's source archive for bookworm (Debian's patches are applied on
+  # unpacking): a deb-src entry beside the existing deb one.
+  local list=/etc/apt/sources.list.d/gve-bookworm-src.sources
+  if ! grep -rqs "deb-src" /etc/apt/sources.list /etc/apt/sources.list.d/; then
+    printf 'Types: deb-src\nURIs: http://deb.debian.org/debian\nSuites: bookworm\nComponents: main\nSigned-By: /usr/share/keyrings/debian-archive-keyring.gpg\n' |
+      $sudo tee "$list" >/dev/null
+    $sudo env DEBIAN_FRONTEND=noninteractive apt-get update -qq
+  fi
+  mkdir -p "$work/src"
+  (cd "$work/src" && apt-get source -qq paraview=5.11.0+dfsg-1)
+}
+
+source_dir() {
+  find "$work/src" -maxdepth 1 -type d -name 'paraview-5.11.0*' | head -n 1
+}
+
+configure() {
+  local src
+  src="$(source_dir)"
+  [ -n "$src" ] || { echo "no ParaView source in $work/src"; return 1; }
+  export CCACHE_DIR="$work/ccache"
+  cmake -S "$src" -B "$work/build" -G Ninja \
+    -DCMAKE_BUILD_TYPE=Release \
+    -DCMAKE_INSTALL_PREFIX="$prefix" \
+    -DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
+    -DPython3_EXECUTABLE=/usr/bin/python3 \
+    -DPARAVIEW_BUILD_EDITION=RENDERING \
+    -DPARAVIEW_USE_QT=OFF -DPARAVIEW_USE_PYTHON=ON -DPARAVIEW_USE_MPI=ON \
+    -DVTK_USE_X=OFF -DVTK_OPENGL_HAS_OSMESA=ON -DVTK_DEFAULT_RENDER_WINDOW_OFFSCREEN=ON \
+    -DPARAVIEW_ENABLE_WEB=OFF -DPARAVIEW_BUILD_TESTING=OFF -DPARAVIEW_ENABLE_CATALYST=OFF \
+    -DVTK_SMP_IMPLEMENTATION_TYPE=STDThread \
+    -DVTK_MODULE_USE_EXTERNAL_VTK_expat=OFF
+}
+
+build() {
+  export CCACHE_DIR="$work/ccache"
+  nice -n 10 ninja -C "$work/build" -j "$(nproc)"
+}
+
+install_tree() {
+  $sudo ninja -C "$work/build" install
+}
+
+say "prefix $prefix, work folder $work"
+# Always checked (cheap): the list may have grown since the last run.
+packages >>"$log" 2>&1 || { say "packages: apt-get failed (see $log)"; exit 1; }
+stage source source_package
+stage configure configure
+stage build build
+stage install install_tree
+say "stage timings (also in $timings):"
+cat "$timings" >&2
