@@ -505,10 +505,13 @@ void pqHistogramExplorerDock::updateStatus()
   {
     selected << QString::number(r);
   }
-  this->Status->setText(tr("%1 regions, %2 deleted; %3 operations; selected: %4")
+  // "1 operation", "2 operations" (Qt's %n plurals need a translation file).
+  const QString operationCount =
+    ops.size() == 1 ? tr("1 operation") : tr("%1 operations").arg(ops.size());
+  this->Status->setText(tr("%1 regions, %2 deleted; %3; selected: %4")
                           .arg(regions)
                           .arg(deleted)
-                          .arg(ops.size())
+                          .arg(operationCount)
                           .arg(selected.isEmpty() ? tr("none") : selected.join(" ")));
   this->UndoButton->setEnabled(!ops.isEmpty());
   this->RedoButton->setEnabled(!this->RedoLines.isEmpty());
@@ -786,7 +789,8 @@ void pqHistogramExplorerDock::undo()
     return;
   }
   this->RedoLines.push_back(ops.takeLast());
-  this->commit(ops, tr("Undo Exploration Step"));
+  // (ParaView's Edit menu puts "Undo " / "Redo " before the label.)
+  this->commit(ops, tr("Step Back in the Exploration"));
 }
 
 void pqHistogramExplorerDock::redo()
@@ -797,7 +801,7 @@ void pqHistogramExplorerDock::redo()
   }
   QStringList ops = this->operations();
   ops << this->RedoLines.takeLast();
-  this->commit(ops, tr("Redo Exploration Step"));
+  this->commit(ops, tr("Step Forward in the Exploration"));
 }
 
 void pqHistogramExplorerDock::reset()

@@ -27,7 +27,7 @@
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/DeleteButton" property="enabled" arguments="false" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/RestoreButton" property="enabled" arguments="true" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/RestoreButton" command="activate" arguments="" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 0 deleted; 1 operations; selected: 0" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 0 deleted; 1 operation; selected: 0" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/RestoreButton" property="enabled" arguments="false" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/DeleteButton" command="activate" arguments="" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 2 operations; selected: 0" />
@@ -46,7 +46,7 @@
 
   <!-- The dock's own Undo / Redo walk the operation list; Reset clears it. -->
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/UndoButton" command="activate" arguments="" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 0 deleted; 1 operations; selected: 0 1" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 0 deleted; 1 operation; selected: 0 1" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/RedoButton" command="activate" arguments="" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 2 operations; selected: 0 1" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/ResetButton" command="activate" arguments="" />
@@ -61,7 +61,7 @@
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 0 operations; selected: 6" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/ComponentsButton" property="enabled" arguments="true" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/ComponentsButton" command="activate" arguments="" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="7 regions, 1 deleted; 1 operations; selected: 6" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="7 regions, 1 deleted; 1 operation; selected: 6" />
   <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menu_Edit" />
   <pqevent object="pqClientMainWindow/menubar/menu_Edit" command="activate" arguments="actionEditUndo" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 0 operations; selected: 6" />
@@ -78,7 +78,7 @@
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/ExplorationFilesButton/ExplorationFilesMenu" command="activate" arguments="LoadExplorationAction" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/LoadExplorationDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/colleague.json" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/RegionCountSpinBox" property="value" arguments="7" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="7 regions, 0 deleted; 1 operations; selected: 6" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="7 regions, 0 deleted; 1 operation; selected: 6" />
   <!-- Save it again and export the regions for 3D Slicer; the Python check reads both. -->
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/ExplorationFilesButton/ExplorationFilesMenu" command="activate" arguments="SaveExplorationAction" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/SaveExplorationDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/exploration.json" />
