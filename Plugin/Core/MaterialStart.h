@@ -29,27 +29,24 @@ namespace gve
 ///    wall and an object's rim above it (a pot on foam, measured: 79 % of the
 ///    foreground hidden). The plan undoes, one at a time, the join inside
 ///    that region whose absorbed part holds the most voxels above the air's
-///    value range (less the air voxels it would take along), until at most
-///    0.5 % of the region's voxels lie above that range (at most 8 joins);
-///    each undone join's part becomes a visible region of its own.
+///    value range (less the air voxels it would take along), while more than
+///    0.5 % of the region's voxels lie above that range and such a part takes
+///    at least 0.5 % of them (at most 8 joins); each undone join's part
+///    becomes a visible region of its own. A region still more than 5 %
+///    above the range is a mix, not background: nothing is hidden.
 ///    The air's range: the region's value marginal from its peak to where
-///    it falls below 1 % of the peak (the noise of one material).
+///    it falls below 1 % of the peak (the noise of one material), capped at
+///    Otsu's threshold (a material close above the air keeps it higher).
 /// 2. materialStart, with each region's mean chord (voxels crossed by an
 ///    axis-aligned ray, countRunStarts): every visible region's opacity per
 ///    unit distance makes a ray crossing its chord absorb a share chosen so
 ///    each of the m visible regions, nested by value (the lowest outermost,
 ///    as in CT), takes an equal share of the picture's accumulated opacity:
-///    the i-th lowest absorbs 1 / (m - i), the densest is opaque (0.995).
+///    the i-th lowest absorbs 1 / (m - i), at least 0.55 (equal shares of
+///    many regions left the outer ones a faint veil), the densest 0.995.
 ///    Shells and plates (a skull, a pot's wall) are a few voxels thick, so
 ///    they get a high opacity per voxel; the cube root of the voxel count
 ///    (StartMode::Suggested) took them for blocks and left them faint.
-
-/// A cell's value moments in bin units, from the histogram counts.
-struct CellValues
-{
-  double count = 0.0;
-  double meanX = 0.0;
-};
 
 struct MaterialStartPlan
 {
