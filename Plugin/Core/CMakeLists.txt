@@ -4,6 +4,7 @@ add_library(GraphVolumeExplorerCore STATIC
   AtomicFile.cxx
   Evaluation.cxx
   Binning.cxx
+  CarryOver.cxx
   CellGraph.cxx
   Connectivity.cxx
   Exploration.cxx

@@ -486,11 +486,14 @@ void Exploration::addVoxelRegions(
     parent.voxels = std::make_shared<const VoxelIndices>(std::move(rest));
     parent.cellVoxels = cellsOfVoxels(*Voxels, *parent.voxels, cellCount());
   }
-  for (const VoxelList& l : lists)
+  for (std::size_t i = 0; i < lists.size(); ++i)
   {
+    const VoxelList& l = lists[i];
     VoxelRegion v;
     v.parent = r;
     v.origin = op.kind;
+    v.asked = op.count;
+    v.rank = static_cast<std::int32_t>(i);
     v.voxels = l;
     v.cellVoxels = cellsOfVoxels(*Voxels, *l, cellCount());
     s.VoxelRegions.push_back(std::move(v));
@@ -553,7 +556,7 @@ std::vector<OperationError> Exploration::applyLines(const std::vector<std::strin
     if (op && unmadeFrom >= 0 && op->kind != Operation::Kind::None && op->region >= unmadeFrom)
     {
       reason = "region " + std::to_string(op->region) + " is numbered after the regions line " +
-        std::to_string(unmadeLine) + " was to make, and that line did not apply";
+               std::to_string(unmadeLine) + " was to make, and that line did not apply";
     }
     else if (op)
     {

@@ -40,7 +40,9 @@ struct VoxelRegion
 {
   std::int32_t parent = -1; ///< the region its voxels came from
   Operation::Kind origin = Operation::Kind::Components;
-  VoxelList voxels; ///< ascending linear indices
+  std::int32_t asked = 1; ///< the operation's N (components) or K (refine)
+  std::int32_t rank = 0;  ///< among the regions that operation made, 0 first (the largest)
+  VoxelList voxels;       ///< ascending linear indices
   /// The histogram cells its voxels lie in, ascending, with their counts.
   std::vector<std::pair<std::int32_t, std::uint64_t>> cellVoxels;
 

@@ -12,6 +12,7 @@ add_executable(GraphVolumeExplorerCoreTests
   TestExploration.cxx
   TestAtomicFile.cxx
   TestMaterialStart.cxx
+  TestCarryOver.cxx
   TestSuggestion.cxx
   TestTransferImage.cxx
   TestVoxelRegions.cxx

@@ -47,12 +47,31 @@ void blurAxis(std::vector<double>& v, int n, int axis, const std::vector<double>
 
 Phantom makePhantom(int n, double noise, unsigned seed)
 {
+  return makePhantom(n, noise, seed, PhantomChange{});
+}
+
+PhantomChange phantomStep(int t, int steps)
+{
+  const double f = steps > 1 ? static_cast<double>(t) / (steps - 1) : 0.0;
+  PhantomChange c;
+  c.coreShift = -0.12 * f;
+  c.coreRadius = 0.07 + 0.015 * f;
+  c.coreLevel = 215.0 - 25.0 * f;
+  c.sideRadius = 0.09 + 0.03 * f;
+  c.sideLevel = 125.0 + 15.0 * f;
+  c.interiorLevel = 55.0 + 7.0 * f;
+  return c;
+}
+
+Phantom makePhantom(int n, double noise, unsigned seed, const PhantomChange& change)
+{
   Phantom p;
   p.n = n;
   const std::size_t count = static_cast<std::size_t>(n) * n * n;
   p.truth.assign(count, 0);
   std::vector<double> ideal(count, 20.0);
-  const double levels[] = { 20.0, 95.0, 55.0, 215.0, 160.0, 125.0, 125.0, 72.0 };
+  const double levels[] = { 20.0, 95.0, change.interiorLevel, change.coreLevel, 160.0,
+    change.sideLevel, change.sideLevel, 72.0 + (change.interiorLevel - 55.0) };
   const double c = 0.5 * (n - 1);
   for (int k = 0; k < n; ++k)
     for (int j = 0; j < n; ++j)
@@ -65,18 +84,18 @@ Phantom makePhantom(int n, double noise, unsigned seed)
           label = 1;
         if (r < 0.28)
           label = 2;
-        const double cx = x - 0.08, cy = y + 0.05, cz = z;
-        if (std::sqrt(cx * cx + cy * cy + cz * cz) < 0.07)
+        const double cx = x - 0.08 - change.coreShift, cy = y + 0.05, cz = z;
+        if (std::sqrt(cx * cx + cy * cy + cz * cz) < change.coreRadius)
           label = 3;
         if (r < 0.24 && std::abs(z - 0.12) < 1.6 / n && std::abs(x) < 0.16)
           label = 4;
         const double sx = x + 0.36, sy = y + 0.36, sz = z - 0.3;
-        if (std::sqrt(sx * sx + sy * sy + sz * sz) < 0.09)
+        if (std::sqrt(sx * sx + sy * sy + sz * sz) < change.sideRadius)
           label = 5;
         // The side object's twin: the same material elsewhere, apart from
         // it (only connectivity tells the two apart).
         const double tx = x - 0.36, ty = y + 0.36, tz = z - 0.3;
-        if (std::sqrt(tx * tx + ty * ty + tz * tz) < 0.07)
+        if (std::sqrt(tx * tx + ty * ty + tz * tz) < change.sideRadius - 0.02)
           label = 6;
         // A blob a little denser than the interior it sits in: with noise
         // its values are a shoulder on the interior's peak, not a peak.

@@ -29,4 +29,25 @@ struct Phantom
 /// `noise` grey levels (twice that in the air). Deterministic for a seed.
 Phantom makePhantom(int n, double noise, unsigned seed);
 
+/// What changes along a time series of the phantom (fractions of the side,
+/// grey levels): the dense core moves along x and grows, the side object
+/// and its twin grow and change level, the interior brightens.
+struct PhantomChange
+{
+  double coreShift = 0.0;
+  double coreRadius = 0.07;
+  double coreLevel = 215.0;
+  double sideRadius = 0.09;
+  double sideLevel = 125.0;
+  double interiorLevel = 55.0;
+};
+
+Phantom makePhantom(int n, double noise, unsigned seed, const PhantomChange& change);
+
+/// Step t of a series of `steps`: the change grows linearly from none at
+/// step 0 (makePhantom's volume) to step steps - 1, where the core has
+/// moved by 0.12 of the side, grown to 0.085 and fallen to level 190, the
+/// side object has grown to 0.12 and risen to 140, the interior to 62.
+PhantomChange phantomStep(int t, int steps);
+
 } // namespace gve::testing

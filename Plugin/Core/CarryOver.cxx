@@ -1,0 +1,782 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "CarryOver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <limits>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace gve
+{
+
+namespace
+{
+
+constexpr const char* MapHeader = "graph-volume-explorer-regions 1";
+/// Histogram sides formatRegionMap and parseRegionMap accept (the filter's
+/// NumberOfBins domain).
+constexpr int MaxBins = 1024;
+
+std::string number(double v)
+{
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", v);
+  return text;
+}
+
+const char* originName(Operation::Kind k)
+{
+  return k == Operation::Kind::Components ? "components"
+                                          : (k == Operation::Kind::Refine ? "refine" : "histogram");
+}
+
+/// Fills the bins' ranges and peak of each histogram region.
+void describeBins(const Histogram2D& h, const std::vector<std::int32_t>& labelOfBin,
+  std::vector<RegionSignature>& regions)
+{
+  std::vector<std::uint64_t> peak(regions.size(), 0);
+  std::vector<std::uint8_t> seen(regions.size(), 0);
+  for (int j = 0; j < h.ny(); ++j)
+  {
+    for (int i = 0; i < h.nx(); ++i)
+    {
+      const std::size_t b = static_cast<std::size_t>(j) * h.nx() + i;
+      const std::int32_t l = labelOfBin[b];
+      if (l < 0 || h.counts[b] == 0)
+      {
+        continue;
+      }
+      RegionSignature& r = regions[static_cast<std::size_t>(l)];
+      const double v0 = h.x.lowerEdge(i), v1 = h.x.upperEdge(i);
+      const double g0 = h.y.lowerEdge(j), g1 = h.y.upperEdge(j);
+      if (!seen[l])
+      {
+        r.valueLow = v0, r.valueHigh = v1, r.gradientLow = g0, r.gradientHigh = g1;
+        seen[l] = 1;
+      }
+      r.valueLow = std::min(r.valueLow, v0), r.valueHigh = std::max(r.valueHigh, v1);
+      r.gradientLow = std::min(r.gradientLow, g0), r.gradientHigh = std::max(r.gradientHigh, g1);
+      if (h.counts[b] > peak[l])
+      {
+        peak[l] = h.counts[b];
+        r.valuePeak = h.x.center(i);
+        r.gradientPeak = h.y.center(j);
+      }
+    }
+  }
+}
+
+} // namespace
+
+std::string RegionSignature::describe() const
+{
+  char text[160];
+  std::snprintf(text, sizeof text, "region %d (values %.6g to %.6g, %.3g %% of the voxels%s)", id,
+    valueLow, valueHigh, 100.0 * share,
+    origin == Operation::Kind::None
+      ? ""
+      : (origin == Operation::Kind::Refine ? ", from refine" : ", from components"));
+  return text;
+}
+
+RegionMap describeRegions(const Histogram2D& h, const Segmentation& s, const Exploration& e)
+{
+  RegionMap map;
+  map.x = h.x;
+  map.y = h.y;
+  map.k = e.k();
+  const auto ids = e.regions();
+  const auto voxels = regionVoxelCounts(s.cells, e);
+  std::uint64_t total = 0;
+  for (const std::uint64_t c : h.counts)
+  {
+    total += c;
+  }
+  std::map<std::int32_t, std::int32_t> indexOf;
+  for (const std::int32_t r : ids)
+  {
+    RegionSignature sig;
+    sig.id = r;
+    sig.visible = e.isVisible(r);
+    sig.color = e.color(r);
+    sig.opacity = e.opacity(r);
+    sig.share = total ? static_cast<double>(voxels[static_cast<std::size_t>(r)]) / total : 0.0;
+    if (e.isVoxelRegion(r))
+    {
+      const VoxelRegion& v = e.voxelRegion(r);
+      sig.origin = v.origin;
+      sig.parent = v.parent;
+      sig.count = v.asked;
+      sig.rank = v.rank;
+      // A voxel region's values: those of the cells its voxels lie in.
+      bool first = true;
+      for (const auto& cellAndCount : v.cellVoxels)
+      {
+        const int bin = s.cells[static_cast<std::size_t>(cellAndCount.first)].maximumBin;
+        const double lo = h.x.lowerEdge(bin % h.nx()), hi = h.x.upperEdge(bin % h.nx());
+        sig.valueLow = first ? lo : std::min(sig.valueLow, lo);
+        sig.valueHigh = first ? hi : std::max(sig.valueHigh, hi);
+        first = false;
+      }
+    }
+    indexOf[r] = static_cast<std::int32_t>(map.regions.size());
+    map.regions.push_back(sig);
+  }
+  map.labelOfBin.assign(h.binCount(), -1);
+  for (std::size_t b = 0; b < h.binCount(); ++b)
+  {
+    const std::int32_t cell = s.cellOfBin[b];
+    if (cell >= 0 && h.counts[b] > 0)
+    {
+      map.labelOfBin[b] = indexOf.at(e.regionOfCell()[static_cast<std::size_t>(cell)]);
+    }
+  }
+  describeBins(h, map.labelOfBin, map.regions);
+  return map;
+}
+
+std::string formatRegionMap(const RegionMap& map)
+{
+  std::string out = std::string(MapHeader) + "\n";
+  out += "k " + std::to_string(map.k) + "\n";
+  out += "x " + std::to_string(map.x.bins) + " " + number(map.x.origin) + " " +
+         number(map.x.width) + "\n";
+  out += "y " + std::to_string(map.y.bins) + " " + number(map.y.origin) + " " +
+         number(map.y.width) + "\n";
+  for (const RegionSignature& r : map.regions)
+  {
+    out += "region " + std::to_string(r.id) + " " + (r.visible ? "1" : "0");
+    for (const double v : { r.color[0], r.color[1], r.color[2], r.opacity, r.share, r.valuePeak,
+           r.gradientPeak, r.valueLow, r.valueHigh, r.gradientLow, r.gradientHigh })
+    {
+      out += " " + number(v);
+    }
+    out += std::string(" ") + originName(r.origin);
+    if (r.origin != Operation::Kind::None)
+    {
+      out += " " + std::to_string(r.parent) + " " + std::to_string(r.count) + " " +
+             std::to_string(r.rank);
+    }
+    out += "\n";
+  }
+  // One line per row of bins: runs of "label length".
+  for (int j = 0; j < map.y.bins; ++j)
+  {
+    out += "row " + std::to_string(j);
+    const std::size_t first = static_cast<std::size_t>(j) * map.x.bins;
+    for (int i = 0; i < map.x.bins;)
+    {
+      const std::int32_t l = map.labelOfBin[first + i];
+      int n = 1;
+      while (i + n < map.x.bins && map.labelOfBin[first + i + n] == l)
+      {
+        ++n;
+      }
+      out += " " + std::to_string(l) + " " + std::to_string(n);
+      i += n;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+namespace
+{
+
+bool readAxis(std::istringstream& line, AxisBinning& axis)
+{
+  return static_cast<bool>(line >> axis.bins >> axis.origin >> axis.width) && axis.bins >= 1 &&
+         axis.bins <= MaxBins && std::isfinite(axis.origin) && std::isfinite(axis.width) &&
+         axis.width > 0.0;
+}
+
+std::optional<RegionSignature> readRegion(std::istringstream& line, std::string& error)
+{
+  RegionSignature r;
+  int visible = 0;
+  std::string origin;
+  double* values[] = { &r.color[0], &r.color[1], &r.color[2], &r.opacity, &r.share, &r.valuePeak,
+    &r.gradientPeak, &r.valueLow, &r.valueHigh, &r.gradientLow, &r.gradientHigh };
+  if (!(line >> r.id >> visible) || r.id < 0 || (visible != 0 && visible != 1))
+  {
+    error = "a region line needs an id and a visibility 0 or 1";
+    return std::nullopt;
+  }
+  r.visible = visible != 0;
+  for (double* v : values)
+  {
+    if (!(line >> *v) || !std::isfinite(*v))
+    {
+      error = "region " + std::to_string(r.id) + ": a number is missing or not finite";
+      return std::nullopt;
+    }
+  }
+  for (const double c : { r.color[0], r.color[1], r.color[2], r.opacity, r.share })
+  {
+    if (c < 0.0 || c > 1.0)
+    {
+      error = "region " + std::to_string(r.id) + ": colour, opacity and share must lie in [0, 1]";
+      return std::nullopt;
+    }
+  }
+  if (!(line >> origin))
+  {
+    error = "region " + std::to_string(r.id) + ": no origin (histogram, components or refine)";
+    return std::nullopt;
+  }
+  if (origin == "histogram")
+  {
+    return r;
+  }
+  r.origin = origin == "components"
+               ? Operation::Kind::Components
+               : (origin == "refine" ? Operation::Kind::Refine : Operation::Kind::None);
+  if (r.origin == Operation::Kind::None || !(line >> r.parent >> r.count >> r.rank) ||
+      r.parent < 0 || r.count < 1 || r.count > MaxOperationCount || r.rank < 0 ||
+      r.rank >= MaxOperationCount)
+  {
+    error = "region " + std::to_string(r.id) + ": origin '" + origin +
+            "' needs a parent, an N or K in 1.." + std::to_string(MaxOperationCount) +
+            " and a rank";
+    return std::nullopt;
+  }
+  return r;
+}
+
+bool readRow(
+  std::istringstream& line, RegionMap& map, std::vector<std::uint8_t>& rowSeen, std::string& error)
+{
+  int j = -1;
+  if (!(line >> j) || j < 0 || j >= map.y.bins || rowSeen[static_cast<std::size_t>(j)])
+  {
+    error = "a row line names a row outside the y axis, or one given twice";
+    return false;
+  }
+  rowSeen[static_cast<std::size_t>(j)] = 1;
+  std::int64_t label = 0, length = 0;
+  int i = 0;
+  while (line >> label >> length)
+  {
+    if (label < -1 || label >= static_cast<std::int64_t>(map.regions.size()) || length < 1 ||
+        length > map.x.bins - i)
+    {
+      error = "row " + std::to_string(j) + ": a run names no region or leaves the row";
+      return false;
+    }
+    std::fill_n(map.labelOfBin.begin() + static_cast<std::ptrdiff_t>(j) * map.x.bins + i, length,
+      static_cast<std::int32_t>(label));
+    i += static_cast<int>(length);
+  }
+  if (i != map.x.bins || !line.eof())
+  {
+    error = "row " + std::to_string(j) + ": its runs do not cover the " +
+            std::to_string(map.x.bins) + " bins";
+    return false;
+  }
+  return true;
+}
+
+} // namespace
+
+std::optional<RegionMap> parseRegionMap(const std::string& text, std::string& error)
+{
+  std::istringstream in(text);
+  std::string line;
+  if (!std::getline(in, line) || line != MapHeader)
+  {
+    error = std::string("not a region map (the first line is not '") + MapHeader + "')";
+    return std::nullopt;
+  }
+  RegionMap map;
+  bool hasK = false, hasX = false, hasY = false;
+  std::vector<std::uint8_t> rowSeen;
+  std::size_t rows = 0;
+  int number = 1;
+  while (std::getline(in, line))
+  {
+    ++number;
+    std::istringstream fields(line);
+    std::string word;
+    if (!(fields >> word))
+    {
+      continue;
+    }
+    const std::string at = "line " + std::to_string(number) + ": ";
+    if (word == "k")
+    {
+      hasK = static_cast<bool>(fields >> map.k) && map.k >= 1;
+      if (!hasK)
+      {
+        error = at + "k must be a whole number >= 1";
+        return std::nullopt;
+      }
+    }
+    else if (word == "x" || word == "y")
+    {
+      if (rows > 0 || !readAxis(fields, word == "x" ? map.x : map.y))
+      {
+        error = at + "an axis needs bins in 1.." + std::to_string(MaxBins) +
+                ", a finite origin and a width > 0, before the rows";
+        return std::nullopt;
+      }
+      (word == "x" ? hasX : hasY) = true;
+    }
+    else if (word == "region")
+    {
+      if (rows > 0)
+      {
+        error = at + "the regions come before the rows";
+        return std::nullopt;
+      }
+      auto r = readRegion(fields, error);
+      if (!r)
+      {
+        error = at + error;
+        return std::nullopt;
+      }
+      map.regions.push_back(*r);
+    }
+    else if (word == "row")
+    {
+      if (!hasX || !hasY)
+      {
+        error = at + "a row before both axes";
+        return std::nullopt;
+      }
+      if (rows == 0)
+      {
+        map.labelOfBin.assign(static_cast<std::size_t>(map.x.bins) * map.y.bins, -1);
+        rowSeen.assign(static_cast<std::size_t>(map.y.bins), 0);
+      }
+      if (!readRow(fields, map, rowSeen, error))
+      {
+        error = at + error;
+        return std::nullopt;
+      }
+      ++rows;
+    }
+    else
+    {
+      error = at + "unknown entry '" + word + "'";
+      return std::nullopt;
+    }
+  }
+  if (!hasK || !hasX || !hasY || rows != static_cast<std::size_t>(map.y.bins))
+  {
+    error = "incomplete region map: it needs k, both axes and one row per bin of the y axis";
+    return std::nullopt;
+  }
+  std::set<std::int32_t> ids;
+  for (const RegionSignature& r : map.regions)
+  {
+    if (!ids.insert(r.id).second)
+    {
+      error = "region " + std::to_string(r.id) + " is given twice";
+      return std::nullopt;
+    }
+  }
+  for (const RegionSignature& r : map.regions)
+  {
+    if (r.origin != Operation::Kind::None && (!ids.count(r.parent) || r.parent >= r.id))
+    {
+      error = "region " + std::to_string(r.id) + " names a parent " + std::to_string(r.parent) +
+              " that is not an earlier region of the map";
+      return std::nullopt;
+    }
+  }
+  return map;
+}
+
+namespace
+{
+
+/// The saved labels with each empty bin given the nearest labelled bin
+/// within reach bins (4-neighbour steps): a peak that moved by a few bins
+/// between two volumes still lands in its region.
+std::vector<std::int32_t> reachingLabels(const RegionMap& map, int reach)
+{
+  const int nx = map.x.bins, ny = map.y.bins;
+  std::vector<std::int32_t> label = map.labelOfBin;
+  std::vector<int> distance(label.size(), std::numeric_limits<int>::max());
+  std::deque<std::size_t> queue;
+  for (std::size_t b = 0; b < label.size(); ++b)
+  {
+    if (label[b] >= 0)
+    {
+      distance[b] = 0;
+      queue.push_back(b);
+    }
+  }
+  while (!queue.empty())
+  {
+    const std::size_t b = queue.front();
+    queue.pop_front();
+    if (distance[b] >= reach)
+    {
+      continue;
+    }
+    const int i = static_cast<int>(b % nx), j = static_cast<int>(b / nx);
+    const int steps[4][2] = { { 1, 0 }, { -1, 0 }, { 0, 1 }, { 0, -1 } };
+    for (const auto& d : steps)
+    {
+      const int a = i + d[0], c = j + d[1];
+      if (a < 0 || a >= nx || c < 0 || c >= ny)
+      {
+        continue;
+      }
+      const std::size_t n = static_cast<std::size_t>(c) * nx + a;
+      if (distance[n] > distance[b] + 1)
+      {
+        distance[n] = distance[b] + 1;
+        label[n] = label[b];
+        queue.push_back(n);
+      }
+    }
+  }
+  return label;
+}
+
+/// Per cell of the new histogram, its voxels in each saved region's part
+/// of value x gradient (bins looked up by their centres in data units).
+std::vector<std::vector<double>> cellVotes(
+  const RegionMap& saved, const Histogram2D& h, const Segmentation& s)
+{
+  const int reach =
+    std::max(2, static_cast<int>(std::lround(0.1 * std::max(saved.x.bins, saved.y.bins))));
+  const auto label = reachingLabels(saved, reach);
+  std::vector<std::vector<double>> votes(
+    s.cells.size(), std::vector<double>(saved.regions.size(), 0.0));
+  for (int j = 0; j < h.ny(); ++j)
+  {
+    const int sj = saved.y.binOf(h.y.center(j));
+    for (int i = 0; i < h.nx(); ++i)
+    {
+      const std::size_t b = static_cast<std::size_t>(j) * h.nx() + i;
+      const std::int32_t cell = s.cellOfBin[b];
+      const int si = saved.x.binOf(h.x.center(i));
+      if (cell < 0 || h.counts[b] == 0 || si < 0 || sj < 0)
+      {
+        continue;
+      }
+      const std::int32_t l = label[static_cast<std::size_t>(sj) * saved.x.bins + si];
+      if (l >= 0)
+      {
+        votes[static_cast<std::size_t>(cell)][static_cast<std::size_t>(l)] +=
+          static_cast<double>(h.counts[b]);
+      }
+    }
+  }
+  return votes;
+}
+
+/// The histogram regions of e now (no voxel regions).
+std::vector<std::int32_t> histogramRegions(const Exploration& e)
+{
+  std::vector<std::int32_t> out;
+  for (const std::int32_t r : e.regions())
+  {
+    if (!e.isVoxelRegion(r))
+    {
+      out.push_back(r);
+    }
+  }
+  return out;
+}
+
+struct Carry
+{
+  const RegionMap& saved;
+  Exploration& e;
+  CarryOverResult& result;
+  /// The new regions each saved region (by index) went to.
+  std::vector<std::vector<std::int32_t>> placed;
+
+  void apply(const std::string& line)
+  {
+    std::string error;
+    const auto op = parseOperation(line, error);
+    if (op && !e.apply(*op))
+    {
+      result.lines.push_back(line);
+    }
+  }
+
+  /// Gives region r the saved region's appearance.
+  void dress(std::int32_t r, std::size_t savedIndex)
+  {
+    const RegionSignature& sig = saved.regions[savedIndex];
+    const Color& c = sig.color;
+    apply(
+      "color " + std::to_string(r) + " " + number(c[0]) + " " + number(c[1]) + " " + number(c[2]));
+    apply("opacity " + std::to_string(r) + " " + number(sig.opacity));
+    if (sig.visible != e.isVisible(r))
+    {
+      apply(std::string(sig.visible ? "restore " : "delete ") + std::to_string(r));
+    }
+    placed[savedIndex].push_back(r);
+    result.matches.emplace_back(sig.id, r);
+  }
+};
+
+/// Saved regions that look alike (deleted ones all alike; visible ones by
+/// colour and opacity) form one class: a new region mixing them needs no
+/// split, since it looks the same whichever it takes.
+std::vector<std::size_t> appearanceClasses(const RegionMap& saved)
+{
+  std::vector<std::size_t> cls(saved.regions.size());
+  for (std::size_t i = 0; i < saved.regions.size(); ++i)
+  {
+    cls[i] = i;
+    for (std::size_t j = 0; j < i; ++j)
+    {
+      const RegionSignature& a = saved.regions[i];
+      const RegionSignature& b = saved.regions[j];
+      if (a.visible == b.visible && (!a.visible || (a.color == b.color && a.opacity == b.opacity)))
+      {
+        cls[i] = cls[j];
+        break;
+      }
+    }
+  }
+  return cls;
+}
+
+/// Splits the regions of e until each is (nearly) one saved class's, and
+/// returns the saved region (index) each went to, -1 for none; `mass`
+/// gets, per saved region, its votes in the new regions of its class.
+std::map<std::int32_t, std::int32_t> splitToSaved(
+  Carry& carry, const std::vector<std::vector<double>>& votes, std::vector<double>& mass)
+{
+  Exploration& e = carry.e;
+  std::map<std::int32_t, std::int32_t> owner;
+  std::deque<std::int32_t> queue;
+  for (const std::int32_t r : histogramRegions(e))
+  {
+    queue.push_back(r);
+  }
+  const std::size_t savedCount = carry.saved.regions.size();
+  const auto cls = appearanceClasses(carry.saved);
+  mass.assign(savedCount, 0.0);
+  while (!queue.empty())
+  {
+    const std::int32_t r = queue.front();
+    queue.pop_front();
+    std::vector<double> sum(savedCount, 0.0), byClass(savedCount, 0.0);
+    double all = 0.0;
+    for (std::size_t c = 0; c < votes.size(); ++c)
+    {
+      if (e.regionOfCell()[c] == r)
+      {
+        for (std::size_t l = 0; l < savedCount; ++l)
+        {
+          sum[l] += votes[c][l];
+          byClass[cls[l]] += votes[c][l];
+          all += votes[c][l];
+        }
+      }
+    }
+    const auto bestClass = std::max_element(byClass.begin(), byClass.end());
+    if (all > 0.0 && *bestClass < CarryOverPurity * all && e.canSplit(r))
+    {
+      const auto before = histogramRegions(e);
+      carry.apply("split " + std::to_string(r));
+      for (const std::int32_t n : histogramRegions(e))
+      {
+        if (!std::binary_search(before.begin(), before.end(), n))
+        {
+          queue.push_back(n);
+        }
+      }
+      queue.push_back(r);
+      continue;
+    }
+    if (all <= 0.0)
+    {
+      owner[r] = -1;
+      continue;
+    }
+    // Within the best class, the saved region holding most of it.
+    const std::size_t c = static_cast<std::size_t>(bestClass - byClass.begin());
+    std::size_t best = savedCount;
+    for (std::size_t l = 0; l < savedCount; ++l)
+    {
+      if (cls[l] == c)
+      {
+        mass[l] += sum[l];
+        best = best == savedCount || sum[l] > sum[best] ? l : best;
+      }
+    }
+    owner[r] = static_cast<std::int32_t>(best);
+  }
+  return owner;
+}
+
+/// Re-runs the saved components and refine operations on the regions
+/// their saved parents went to; their pieces take the saved pieces' looks.
+void carryVoxelRegions(Carry& carry, const Segmentation& s)
+{
+  const RegionMap& saved = carry.saved;
+  Exploration& e = carry.e;
+  std::map<std::int32_t, std::size_t> indexOf;
+  for (std::size_t i = 0; i < saved.regions.size(); ++i)
+  {
+    indexOf[saved.regions[i].id] = i;
+  }
+  for (std::size_t i = 0; i < saved.regions.size(); ++i)
+  {
+    const RegionSignature& first = saved.regions[i];
+    if (first.origin == Operation::Kind::None || first.rank != 0)
+    {
+      continue;
+    }
+    // The pieces one operation made: consecutive, ranks 0, 1, ...
+    std::vector<std::size_t> pieces{ i };
+    while (pieces.back() + 1 < saved.regions.size() &&
+           saved.regions[pieces.back() + 1].rank == static_cast<std::int32_t>(pieces.size()) &&
+           saved.regions[pieces.back() + 1].parent == first.parent &&
+           saved.regions[pieces.back() + 1].origin == first.origin)
+    {
+      pieces.push_back(pieces.back() + 1);
+    }
+    const auto& targets = carry.placed[indexOf.at(first.parent)];
+    std::string why = "its parent region " + std::to_string(first.parent) + " was not found";
+    if (!targets.empty())
+    {
+      const auto voxels = regionVoxelCounts(s.cells, e);
+      const std::int32_t parent = *std::max_element(targets.begin(), targets.end(),
+        [&](std::int32_t a, std::int32_t b) { return voxels[a] < voxels[b]; });
+      const std::size_t made = e.voxelRegions().size();
+      Operation op;
+      op.kind = first.origin;
+      op.region = parent;
+      op.count = first.count;
+      if (const auto error = e.apply(op))
+      {
+        why = "'" + op.toString() + "' does not apply here: " + *error;
+      }
+      else
+      {
+        carry.result.lines.push_back(op.toString());
+        why = "'" + op.toString() + "' made fewer pieces here";
+      }
+      const std::size_t now = e.voxelRegions().size();
+      const auto after = regionVoxelCounts(s.cells, e);
+      double total = 0.0;
+      for (const Cell& c : s.cells)
+      {
+        total += static_cast<double>(c.voxelCount);
+      }
+      for (std::size_t p = 0; p < pieces.size() && made + p < now; ++p)
+      {
+        // A piece far from the saved one's size is another structure (the
+        // parent's material without it holds only small pieces): named,
+        // not dressed.
+        const std::int32_t r = e.cellCount() + static_cast<std::int32_t>(made + p);
+        const double share = total > 0.0 ? after[static_cast<std::size_t>(r)] / total : 0.0;
+        const double was = saved.regions[pieces[p]].share;
+        if (share < was / CarryOverSizeRatio || share > was * CarryOverSizeRatio)
+        {
+          char text[96];
+          std::snprintf(text, sizeof text,
+            "its piece here holds %.3g %% of the voxels, against %.3g %%", 100.0 * share,
+            100.0 * was);
+          carry.result.unmatched.push_back(saved.regions[pieces[p]].describe() + ": " + text);
+          continue;
+        }
+        carry.dress(r, pieces[p]);
+      }
+    }
+    for (const std::size_t p : pieces)
+    {
+      const std::string& id = std::to_string(saved.regions[p].id);
+      const bool named = std::any_of(carry.result.unmatched.begin(), carry.result.unmatched.end(),
+        [&](const std::string& m) { return m.rfind("region " + id + " ", 0) == 0; });
+      if (carry.placed[p].empty() && !named)
+      {
+        carry.result.unmatched.push_back(saved.regions[p].describe() + ": " + why);
+      }
+    }
+  }
+}
+
+} // namespace
+
+CarryOverResult carryOver(
+  const RegionMap& saved, const Histogram2D& h, const Segmentation& s, Exploration& e)
+{
+  CarryOverResult result;
+  Carry carry{ saved, e, result, std::vector<std::vector<std::int32_t>>(saved.regions.size()) };
+  auto votes = cellVotes(saved, h, s);
+  // A saved region whose part of value x gradient holds far fewer voxels
+  // here than it held (CarryOverSizeRatio) is not here: its votes go, so
+  // that no region of this volume takes its look.
+  std::vector<double> total(saved.regions.size(), 0.0);
+  double voxels = 0.0;
+  for (const auto& cell : votes)
+  {
+    for (std::size_t l = 0; l < cell.size(); ++l)
+    {
+      total[l] += cell[l];
+    }
+  }
+  for (const Cell& c : s.cells)
+  {
+    voxels += static_cast<double>(c.voxelCount);
+  }
+  for (std::size_t l = 0; l < saved.regions.size(); ++l)
+  {
+    const RegionSignature& sig = saved.regions[l];
+    const double here = voxels > 0.0 ? total[l] / voxels : 0.0;
+    if (sig.origin != Operation::Kind::None || here * CarryOverSizeRatio >= sig.share)
+    {
+      continue;
+    }
+    char text[120];
+    std::snprintf(text, sizeof text,
+      "this volume has %.3g %% of its voxels where it lay in value x gradient, against %.3g %%",
+      100.0 * here, 100.0 * sig.share);
+    result.unmatched.push_back(sig.describe() + ": " + text);
+    for (auto& cell : votes)
+    {
+      cell[l] = 0.0;
+    }
+    total[l] = -1.0; // reported
+  }
+  std::vector<double> mass;
+  const auto owner = splitToSaved(carry, votes, mass);
+  for (const auto& [r, l] : owner)
+  {
+    if (l < 0)
+    {
+      result.unclaimed.push_back(r);
+    }
+    else
+    {
+      carry.dress(r, static_cast<std::size_t>(l));
+    }
+  }
+  // A saved region is found when most of its part of value x gradient here
+  // went to regions that look as it looked.
+  for (std::size_t i = 0; i < saved.regions.size(); ++i)
+  {
+    if (saved.regions[i].origin != Operation::Kind::None || total[i] < 0.0)
+    {
+      continue;
+    }
+    if (mass[i] < 0.5 * total[i])
+    {
+      char share[16];
+      std::snprintf(share, sizeof share, "%.0f", 100.0 * mass[i] / total[i]);
+      result.unmatched.push_back(saved.regions[i].describe() + ": only " + share +
+                                 " % of this volume's voxels where it lay could be given its look");
+    }
+  }
+  carryVoxelRegions(carry, s);
+  return result;
+}
+
+} // namespace gve

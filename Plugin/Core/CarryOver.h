@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include "Exploration.h"
+#include "Histogram.h"
+#include "Segmentation.h"
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gve
+{
+
+/// A region described by what it is rather than by its id, so that it can
+/// be found again in the histogram of another time step or another scan.
+/// Values and gradients are in data units.
+struct RegionSignature
+{
+  std::int32_t id = -1; ///< in the exploration it was described in
+  bool visible = true;
+  Color color{ { 0.0, 0.0, 0.0 } };
+  double opacity = 1.0;
+  double share = 0.0;        ///< of the binned voxels
+  double valuePeak = 0.0;    ///< centre of its fullest bin
+  double gradientPeak = 0.0; ///< (the y axis: gradient magnitude or the second array)
+  double valueLow = 0.0, valueHigh = 0.0;
+  double gradientLow = 0.0, gradientHigh = 0.0;
+  /// How it was made: Kind::None for a region of the histogram's
+  /// hierarchy; Components or Refine for a voxel region, with the region it
+  /// was taken from, the operation's N or K, and its rank among the regions
+  /// that operation made (0: the largest).
+  Operation::Kind origin = Operation::Kind::None;
+  std::int32_t parent = -1;
+  std::int32_t count = 0;
+  std::int32_t rank = 0;
+
+  /// "region 4 (values 120-180, 12.5 % of the voxels)"
+  std::string describe() const;
+};
+
+/// An exploration as a classification of value x gradient: the regions'
+/// signatures and, per bin of the histogram they were made on, which
+/// region holds it (an index into regions; -1 for empty bins). Voxel
+/// regions (components, refine) hold no bins of their own.
+struct RegionMap
+{
+  AxisBinning x, y;
+  std::int32_t k = 0;
+  std::vector<std::int32_t> labelOfBin;
+  std::vector<RegionSignature> regions;
+};
+
+/// The regions of exploration e over the histogram h it was made on.
+RegionMap describeRegions(const Histogram2D& h, const Segmentation& s, const Exploration& e);
+
+/// The map as text (one line per region, one per histogram row, run-length
+/// coded): what the exploration file and the filter's properties carry.
+std::string formatRegionMap(const RegionMap& map);
+/// Reads formatRegionMap's text; checks every number and count (the text
+/// comes from files and scripts), and on failure returns nothing and says
+/// why in error.
+std::optional<RegionMap> parseRegionMap(const std::string& text, std::string& error);
+
+/// What a carry-over did.
+struct CarryOverResult
+{
+  /// The operation lines it applied to the exploration, in order.
+  std::vector<std::string> lines;
+  /// (id in the saved exploration, region of this one): every region the
+  /// saved region's appearance went to.
+  std::vector<std::pair<std::int32_t, std::int32_t>> matches;
+  /// Saved regions found nowhere here, each with the reason.
+  std::vector<std::string> unmatched;
+  /// Regions here with no counterpart in the saved exploration (they keep
+  /// their start appearance).
+  std::vector<std::int32_t> unclaimed;
+};
+
+/// Purity below which a region of the new hierarchy is split further: a
+/// region whose histogram voxels lie at least this much in one saved
+/// region's part of value x gradient takes that region's appearance.
+constexpr double CarryOverPurity = 0.9;
+
+/// How much larger or smaller than the saved one (share of the voxels) a
+/// piece that components or refine makes again may be and still take its
+/// look.
+constexpr double CarryOverSizeRatio = 4.0;
+
+/// Carries a saved exploration to another volume's histogram: every bin of
+/// h is looked up, by its centre in data units, in the saved map (empty
+/// saved bins take the nearest saved region within a few bins, so a peak
+/// that moved a little is still found); each region of e is split while it
+/// holds a mix of saved regions (below CarryOverPurity) and can still be
+/// split; each region then takes the colour, opacity and visibility of the
+/// saved region that holds most of it. Components and refine are re-run,
+/// with their N or K, on the region matched to their saved parent (the
+/// largest if several), and their pieces take the saved pieces'
+/// appearance by rank. e must be fresh (no operations); the result's lines
+/// are applied to it. Saved regions left without a region are named in
+/// unmatched: nothing is re-targeted silently.
+CarryOverResult carryOver(
+  const RegionMap& saved, const Histogram2D& h, const Segmentation& s, Exploration& e);
+
+} // namespace gve

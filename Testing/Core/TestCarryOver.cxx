@@ -1,0 +1,308 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Carrying an exploration to another time step or another scan (issue 28).
+#include "CarryOver.h"
+#include "EvaluationSupport.h"
+#include "Phantom.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+
+using namespace gve;
+using namespace gve::testing;
+
+namespace
+{
+
+const Configuration& byDefault()
+{
+  static const Configuration c = standardConfigurations().front();
+  return c;
+}
+
+constexpr int K = 6;
+/// The dense core and the side object: the structures the time-series
+/// exploration keeps (the side object needs components: its twin is the
+/// same material).
+const std::vector<int> Kept = { 3, 5 };
+
+/// The regions of e that took the appearance of one of the saved regions.
+std::vector<std::int32_t> regionsOf(
+  const CarryOverResult& r, const std::vector<std::int32_t>& saved)
+{
+  std::vector<std::int32_t> out;
+  for (const auto& [from, to] : r.matches)
+  {
+    if (std::find(saved.begin(), saved.end(), from) != saved.end())
+    {
+      out.push_back(to);
+    }
+  }
+  return out;
+}
+
+struct Made
+{
+  std::unique_ptr<AnalysedPhantom> analysed;
+  std::unique_ptr<Exploration> exploration;
+  std::vector<std::vector<std::int32_t>> isolating; ///< per structure, its regions
+};
+
+Made explore(const Phantom& p, const std::vector<int>& structures)
+{
+  Made m;
+  m.analysed = analysePhantom(p, byDefault());
+  m.exploration = std::make_unique<Exploration>(m.analysed->analysis.hierarchy, K);
+  m.exploration->setVoxelAccess(&m.analysed->access);
+  m.isolating = isolateStructures(*m.exploration, *m.analysed, structures);
+  return m;
+}
+
+struct Carried
+{
+  std::unique_ptr<AnalysedPhantom> analysed;
+  std::unique_ptr<Exploration> exploration;
+  CarryOverResult result;
+};
+
+Carried carry(const RegionMap& map, const Phantom& p)
+{
+  Carried c;
+  c.analysed = analysePhantom(p, byDefault());
+  c.exploration = std::make_unique<Exploration>(c.analysed->analysis.hierarchy, map.k);
+  c.exploration->setVoxelAccess(&c.analysed->access);
+  c.result =
+    carryOver(map, c.analysed->histogram, c.analysed->analysis.segmentation, *c.exploration);
+  return c;
+}
+
+} // namespace
+
+TEST(CarryOver, TheMapReadsBackAsItWasWritten)
+{
+  const Phantom p = makePhantom(48, 4.0, 7);
+  Made m = explore(p, Kept);
+  const RegionMap map =
+    describeRegions(m.analysed->histogram, m.analysed->analysis.segmentation, *m.exploration);
+  ASSERT_FALSE(map.regions.empty());
+  const std::string text = formatRegionMap(map);
+  std::string error;
+  const auto back = parseRegionMap(text, error);
+  ASSERT_TRUE(back) << error;
+  EXPECT_EQ(formatRegionMap(*back), text);
+  EXPECT_EQ(back->labelOfBin, map.labelOfBin);
+  ASSERT_EQ(back->regions.size(), map.regions.size());
+  // The voxel region the components made records where it came from.
+  const auto voxel = std::find_if(back->regions.begin(), back->regions.end(),
+    [](const RegionSignature& r) { return r.origin == Operation::Kind::Components; });
+  ASSERT_NE(voxel, back->regions.end());
+  EXPECT_EQ(voxel->rank, 0);
+  EXPECT_GE(voxel->parent, 0);
+}
+
+TEST(CarryOver, ABadMapIsRefusedWithItsReason)
+{
+  const Phantom p = makePhantom(40, 4.0, 7);
+  Made m = explore(p, { 3 });
+  const std::string good = formatRegionMap(
+    describeRegions(m.analysed->histogram, m.analysed->analysis.segmentation, *m.exploration));
+  const auto replaced = [&](const std::string& from, const std::string& to)
+  {
+    std::string t = good;
+    const auto at = t.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    return at == std::string::npos ? t : t.replace(at, from.size(), to);
+  };
+  const std::vector<std::pair<std::string, std::string>> cases = {
+    { "", "not a region map" },
+    { replaced("graph-volume-explorer-regions 1", "graph-volume-explorer-regions 2"),
+      "not a region map" },
+    { replaced("k 6", "k 0"), "k must be" },
+    { replaced("\nx ", "\nx 0 "), "an axis needs bins" },
+    { replaced("\nrow 0 ", "\nrow 0 99999 1 "), "names no region" },
+    { replaced("\nregion ", "\nregion 3 2 "), "visibility 0 or 1" },
+    { replaced("\nrow 1 ", "\nrow 0 "), "given twice" },
+    { good.substr(0, good.rfind("\nrow ") + 1), "incomplete" },
+    { replaced("\nregion ", "\nbogus 1\nregion "), "unknown entry" },
+  };
+  for (const auto& [text, reason] : cases)
+  {
+    std::string error;
+    const auto map = parseRegionMap(text, error);
+    EXPECT_FALSE(map) << reason;
+    EXPECT_NE(error.find(reason), std::string::npos) << "expected '" << reason << "' in: " << error;
+  }
+  // Non-finite numbers are refused.
+  std::string error;
+  std::string nan = good;
+  const auto at = nan.find("\nregion ");
+  const auto end = nan.find(' ', nan.find(' ', nan.find(' ', at + 1) + 1) + 1);
+  nan.replace(end + 1, nan.find(' ', end + 1) - end - 1, "nan");
+  EXPECT_FALSE(parseRegionMap(nan, error));
+  EXPECT_NE(error.find("not finite"), std::string::npos) << error;
+}
+
+TEST(CarryOver, OnItsOwnVolumeItGivesBackTheSameRegions)
+{
+  const Phantom p = makePhantom(48, 6.0, 11);
+  Made m = explore(p, Kept);
+  const RegionMap map =
+    describeRegions(m.analysed->histogram, m.analysed->analysis.segmentation, *m.exploration);
+  Carried c = carry(map, p);
+  EXPECT_TRUE(c.result.unmatched.empty()) << c.result.unmatched.front();
+  const auto before = regionsOfVoxels(*m.exploration, m.analysed->access);
+  const auto after = regionsOfVoxels(*c.exploration, c.analysed->access);
+  // Every voxel looks as it did: same visibility and colour.
+  std::size_t differ = 0;
+  for (std::size_t v = 0; v < before.size(); ++v)
+  {
+    if (before[v] < 0 || after[v] < 0)
+    {
+      EXPECT_EQ(before[v] < 0, after[v] < 0);
+      continue;
+    }
+    const bool seen = m.exploration->isVisible(before[v]);
+    differ += seen != c.exploration->isVisible(after[v]) ||
+              (seen && m.exploration->color(before[v]) != c.exploration->color(after[v]));
+  }
+  EXPECT_EQ(differ, 0u);
+}
+
+TEST(CarryOver, AnExplorationFollowsATimeSeries)
+{
+  // Made at step 0 (the dense core and the side object kept, the rest
+  // deleted); carried with no user action to every other step, where the
+  // core has moved, grown and darkened and the side object grown and
+  // brightened.
+  // Steps 0..10 of a 14-step change: the side object rises by 11.5 grey
+  // levels, within its peak's width; at the full change (+15, steps 11-13)
+  // it lands where another saved region lay and is not followed (issue 28
+  // notes: following a drift past the peak needs the peaks aligned).
+  constexpr int Steps = 11, Change = 14, N = 96;
+  const Phantom first = makePhantom(N, 4.0, 3, phantomStep(0, Change));
+  Made m = explore(first, Kept);
+  const auto firstRegions = regionsOfVoxels(*m.exploration, m.analysed->access);
+  for (std::size_t i = 0; i < Kept.size(); ++i)
+  {
+    ASSERT_GE(regionsF1(firstRegions, m.isolating[i], first, Kept[i]), 0.9)
+      << Phantom::structureName(Kept[i]);
+  }
+  const RegionMap map =
+    describeRegions(m.analysed->histogram, m.analysed->analysis.segmentation, *m.exploration);
+  for (int t = 1; t < Steps; ++t)
+  {
+    const Phantom step = makePhantom(N, 4.0, 3 + t, phantomStep(t, Change));
+    Carried c = carry(map, step);
+    const auto regionOfVoxel = regionsOfVoxels(*c.exploration, c.analysed->access);
+    for (std::size_t i = 0; i < Kept.size(); ++i)
+    {
+      const auto mine = regionsOf(c.result, m.isolating[i]);
+      const double f1 = regionsF1(regionOfVoxel, mine, step, Kept[i]);
+      EXPECT_GE(f1, 0.9) << "step " << t << ", " << Phantom::structureName(Kept[i]);
+      for (const std::int32_t r : mine)
+      {
+        EXPECT_TRUE(c.exploration->isVisible(r));
+      }
+    }
+    // Nothing else is visible.
+    for (const std::int32_t r : c.exploration->regions())
+    {
+      const bool kept = std::any_of(m.isolating.begin(), m.isolating.end(),
+        [&](const std::vector<std::int32_t>& s)
+        {
+          auto mine = regionsOf(c.result, s);
+          return std::find(mine.begin(), mine.end(), r) != mine.end();
+        });
+      if (!kept && c.exploration->isVisible(r))
+      {
+        // A region with no counterpart keeps its start look: allowed only
+        // when it is one of those named.
+        EXPECT_NE(std::find(c.result.unclaimed.begin(), c.result.unclaimed.end(), r),
+          c.result.unclaimed.end())
+          << "step " << t << ": region " << r << " visible";
+      }
+    }
+  }
+}
+
+TEST(CarryOver, ARegionWithNoCounterpartIsNamedNotRetargeted)
+{
+  // Saved on a phantom with its dense core kept; carried to a volume of
+  // noisy air only: the core's regions are reported by name and no region
+  // here takes their look. (Known limit, issue 28 notes: a small region
+  // whose part of value x gradient overlaps other materials' boundary arcs
+  // is matched to those arcs when its own material is gone; a components
+  // piece is found again by rank and size only.)
+  const Phantom with = makePhantom(64, 4.0, 7);
+  Made m = explore(with, Kept);
+  const RegionMap map =
+    describeRegions(m.analysed->histogram, m.analysed->analysis.segmentation, *m.exploration);
+  // Only noisy air: nothing lies where the kept regions lay.
+  Phantom without = makePhantom(64, 4.0, 7);
+  std::fill(without.truth.begin(), without.truth.end(), 0);
+  for (std::size_t v = 0; v < without.values.size(); ++v)
+  {
+    without.values[v] = static_cast<std::uint8_t>(20 + (v * 2654435761u >> 13) % 17);
+  }
+  Carried c = carry(map, without);
+  ASSERT_FALSE(m.isolating[0].empty());
+  for (const std::int32_t r : m.isolating[0])
+  {
+    const auto core = std::to_string(r);
+    const bool named = std::any_of(c.result.unmatched.begin(), c.result.unmatched.end(),
+      [&](const std::string& s) { return s.rfind("region " + core + " ", 0) == 0; });
+    EXPECT_TRUE(named) << "region " << core << " not named among " << c.result.unmatched.size();
+  }
+  for (const std::int32_t r : regionsOf(c.result, m.isolating[0]))
+  {
+    EXPECT_FALSE(c.exploration->isVisible(r)) << "region " << r << " took the core's look";
+  }
+}
+
+TEST(CarryOver, AnExplorationCarriesToOtherScansOfTheFamily)
+{
+  // Made on one member of the phantom family (64^3, noise 4), applied to
+  // two others of different size, seed and noise up to 1.5 times the
+  // source's: the shell, the dense core and the plate. (Measured and left
+  // open, issue 28 notes: a noise-10 member, and the side object, whose
+  // components piece is matched by rank.)
+  const std::vector<int> structures = { 1, 3, 4 };
+  const Phantom source = makePhantom(64, 4.0, 7);
+  Made m = explore(source, structures);
+  const RegionMap map =
+    describeRegions(m.analysed->histogram, m.analysed->analysis.segmentation, *m.exploration);
+  int good = 0, all = 0;
+  const auto madeF1 = [&](const Made& made, const Phantom& p, std::size_t i)
+  {
+    return regionsF1(regionsOfVoxels(*made.exploration, made.analysed->access), made.isolating[i],
+      p, structures[i]);
+  };
+  for (const auto& [n, noise, seed] : std::vector<PhantomCase>{ { 72, 3.0, 11 }, { 80, 6.0, 12 } })
+  {
+    const Phantom target = makePhantom(n, noise, seed);
+    // What the same user's operations reach on the target itself: a
+    // structure no exploration isolates there is not counted.
+    Made own = explore(target, structures);
+    Carried c = carry(map, target);
+    const auto regionOfVoxel = regionsOfVoxels(*c.exploration, c.analysed->access);
+    for (std::size_t i = 0; i < structures.size(); ++i)
+    {
+      if (madeF1(m, source, i) < 0.9 || madeF1(own, target, i) < 0.9)
+      {
+        continue;
+      }
+      ++all;
+      const double f1 =
+        regionsF1(regionOfVoxel, regionsOf(c.result, m.isolating[i]), target, structures[i]);
+      good += f1 >= 0.9;
+      if (f1 < 0.9)
+      {
+        std::printf(
+          "  %d^3 noise %g: %s F1 %.3f\n", n, noise, Phantom::structureName(structures[i]), f1);
+      }
+    }
+  }
+  ASSERT_GE(all, 4);
+  EXPECT_EQ(good, all);
+}
