@@ -23,8 +23,9 @@ def fetch(hierarchy, port):
     pvserver of several ranks): each rank's piece is fetched and placed by
     its extent into one image of the whole extent (pieces share their
     border planes, which hold the same labels), so the result is the one
-    process's in serial, under MPI and against a pvserver."""
-    hierarchy.UpdatePipeline()
+    process's in serial, under MPI and against a pvserver. It is the output
+    at the time the views show (the time keeper's), as for a time series."""
+    hierarchy.UpdatePipeline(simple.GetTimeKeeper().Time)
     if port != VOLUME_PORT:
         return _snapshot(servermanager.Fetch(hierarchy, 0, idx=port))
     return fetch_image(hierarchy, port)
@@ -47,7 +48,7 @@ def fetch_image(proxy, port=0):
     filter) on the client: under MPI each rank's piece placed by its extent
     (ParaView's own Fetch returns one rank's piece, or merges pieces into
     an unstructured grid)."""
-    proxy.UpdatePipeline()
+    proxy.UpdatePipeline(simple.GetTimeKeeper().Time)
     ranks = servermanager.ActiveConnection.GetNumberOfDataPartitions()
     if ranks < 2:
         return _snapshot(servermanager.Fetch(proxy, 0, idx=port))
@@ -500,6 +501,12 @@ def save_exploration(hierarchy, path):
                    "scalars": scalars_name(hierarchy)},
         "properties": {name: _property_value(hierarchy, name) for name in exploration_properties(hierarchy)},
         "operations": list(hierarchy.Operations),
+        # The regions by what they are (peaks, ranges, looks, and which bins
+        # of value x gradient each holds): what apply_exploration carries
+        # to another volume or time step.
+        "region_map": _information_lines(hierarchy, "RegionMap"),
+        # The map the operations were made after (apply_exploration), if any.
+        "carried_regions": list(hierarchy.CarriedRegions),
     }
     try:
         text = json.dumps(record, indent=2, allow_nan=False) + "\n"
@@ -516,12 +523,16 @@ def save_exploration(hierarchy, path):
     _replace_atomically(path, write, minimum_bytes=len(text.encode("utf-8")))
 
 
-def load_exploration(hierarchy, path):
-    """Replays an exploration file on this filter: sets its properties and
-    operations and updates. Returns the messages about what no longer
-    applies (a different volume, operation lines the new hierarchy refuses);
-    raises ValueError for a file that is not an exploration, leaving the
-    filter as it was."""
+def _information_lines(hierarchy, name):
+    """A string list the filter keeps beside its Regions table (RegionMap,
+    CarryOverReport: internal properties, kept out of state files)."""
+    lines = fetch(hierarchy, REGIONS_PORT).GetFieldData().GetAbstractArray(name)
+    return [] if lines is None else [lines.GetValue(i) for i in range(lines.GetNumberOfValues())]
+
+
+def _read_exploration(hierarchy, path):
+    """The record, properties and operations of an exploration file, every
+    part checked before anything changes; ValueError names what is wrong."""
     import json
     import unicodedata
     try:
@@ -541,15 +552,79 @@ def load_exploration(hierarchy, path):
     if not isinstance(properties, dict) or not isinstance(operations, list) or \
             not all(isinstance(line, str) for line in operations):
         raise ValueError("%s: \"properties\" must be an object and \"operations\" a list of strings" % path)
+    region_map = record.get("region_map", [])
+    if not isinstance(region_map, list) or not all(isinstance(line, str) for line in region_map):
+        raise ValueError("%s: \"region_map\" must be a list of strings" % path)
     unknown = sorted(set(properties) - set(exploration_properties(hierarchy)))
     if unknown:
         raise ValueError("%s: unknown properties %s" % (path, ", ".join(unknown)))
     # Checked before anything changes. A control character in a line would
     # stay in Operations and make the next state file unloadable.
-    for number, line in enumerate(operations, 1):
-        bad = [c for c in line if unicodedata.category(c) in ("Cc", "Cf", "Zl", "Zp")]
-        if bad:
-            raise ValueError("%s: operation %d %r holds the control character %r" % (path, number, line, bad[0]))
+    for what, lines in (("operation", operations), ("region map line", region_map)):
+        for number, line in enumerate(lines, 1):
+            bad = [c for c in line if unicodedata.category(c) in ("Cc", "Cf", "Zl", "Zp")]
+            if bad:
+                raise ValueError("%s: %s %d %r holds the control character %r" % (path, what, number, line, bad[0]))
+    return record, properties, operations, region_map
+
+
+def _set_exploration(hierarchy, path, properties, operations, carried):
+    """Sets the properties, CarriedRegions and Operations, all or nothing:
+    a value the filter refuses puts every one back (ValueError)."""
+    if not isinstance(carried, list) or not all(isinstance(line, str) for line in carried):
+        raise ValueError("%s: \"carried_regions\" must be a list of strings" % path)
+    before = {name: hierarchy.GetPropertyValue(name) for name in properties}
+    before_operations = list(hierarchy.Operations)
+    before_carried = list(hierarchy.CarriedRegions)
+    try:
+        for name, value in properties.items():
+            if value is None:
+                continue  # an array left unchosen: keep the filter's choice
+            try:
+                setattr(hierarchy, name, value)
+            except Exception as e:  # ParaView raises ValueError, TypeError, OverflowError...
+                raise ValueError("%s: property %s = %r is refused: %s" % (path, name, value, e))
+        hierarchy.CarriedRegions = list(carried)
+        set_operations(hierarchy, operations)
+    except ValueError:
+        for name, value in before.items():
+            try:
+                setattr(hierarchy, name, value)
+            except Exception:
+                pass
+        hierarchy.CarriedRegions = before_carried
+        hierarchy.Operations = before_operations
+        raise
+
+
+def apply_exploration(hierarchy, path):
+    """Carries an exploration file to this volume (another scan of the same
+    kind, or a volume whose histogram changed): the file's analysis
+    properties are set (not its arrays: this filter keeps its own), its
+    regions are found in this volume's value x gradient histogram by their
+    region map and take their colours, opacities and deletions, and its
+    components / refine are re-run on the matched regions. Unlike
+    load_exploration it does not replay region ids. Returns the saved
+    regions that were not found, each with the reason (none: every one was);
+    raises ValueError for a file that is not an exploration or has no region
+    map, leaving the filter as it was."""
+    record, properties, operations, region_map = _read_exploration(hierarchy, path)
+    if not region_map:
+        raise ValueError("%s has no region map (written before carry-over existed): "
+                         "load_exploration replays it on the volume it was made on" % path)
+    properties = {name: value for name, value in properties.items() if name not in ("Scalars", "SecondArray")}
+    _set_exploration(hierarchy, path, properties, [], region_map)
+    hierarchy.UpdatePipeline()
+    return _information_lines(hierarchy, "CarryOverReport") + operation_errors(hierarchy)
+
+
+def load_exploration(hierarchy, path):
+    """Replays an exploration file on this filter: sets its properties and
+    operations and updates. Returns the messages about what no longer
+    applies (a different volume, operation lines the new hierarchy refuses);
+    raises ValueError for a file that is not an exploration, leaving the
+    filter as it was."""
+    record, properties, operations, _ = _read_exploration(hierarchy, path)
     for name in ("Scalars", "SecondArray"):
         value = properties.get(name)
         if value is None:
@@ -562,26 +637,7 @@ def load_exploration(hierarchy, path):
         if arrays is not None and value[1] not in arrays:
             raise ValueError("%s: %s names the array %r, which the input does not have (it has %s)"
                              % (path, name, value[1], ", ".join(sorted(arrays)) or "none"))
-    # All or nothing: a value the filter refuses puts every property back.
-    before = {name: hierarchy.GetPropertyValue(name) for name in properties}
-    before_operations = list(hierarchy.Operations)
-    try:
-        for name, value in properties.items():
-            if value is None:
-                continue  # an array left unchosen: keep the filter's choice
-            try:
-                setattr(hierarchy, name, value)
-            except Exception as e:  # ParaView raises ValueError, TypeError, OverflowError...
-                raise ValueError("%s: property %s = %r is refused: %s" % (path, name, value, e))
-        set_operations(hierarchy, operations)
-    except ValueError:
-        for name, value in before.items():
-            try:
-                setattr(hierarchy, name, value)
-            except Exception:
-                pass
-        hierarchy.Operations = before_operations
-        raise
+    _set_exploration(hierarchy, path, properties, operations, record.get("carried_regions", []))
     messages = []
     hierarchy.UpdatePipeline()
     volume = record.get("volume", {})

@@ -227,6 +227,41 @@
         <Documentation>The exploration, one operation a line, applied in order from the initial k regions: "split R", "join R", "delete R", "restore R", "color R r g b", "opacity R a" (R a region id, colour and opacity in [0, 1]), and beyond the histogram "components R [N]" (the N largest 3D connected pieces of R become regions of their own, default 1) and "refine R [K]" (R's own histogram cut into K regions, default 2; the largest keeps R). A line that cannot be applied is reported with its number and skipped; the others still apply.</Documentation>
       </StringVectorProperty>
 
+      <StringVectorProperty name="CarriedRegions"
+                            command="AddCarriedRegionsLine"
+                            clean_command="ClearCarriedRegions"
+                            repeat_command="1"
+                            number_of_elements_per_command="1"
+                            number_of_elements="0"
+                            panel_visibility="never">
+        <Documentation>A saved exploration's region map (graph_volume_explorer.apply_exploration sets it from an exploration file): its regions are found in this volume's value x gradient histogram and take their colours, opacities and deletions before Operations apply. Regions it cannot find are listed in CarryOverReport. Empty: none.</Documentation>
+      </StringVectorProperty>
+
+      <IntVectorProperty name="FollowRegions"
+                         label="Follow Regions"
+                         command="SetFollowRegions"
+                         number_of_elements="1"
+                         default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>For inputs with time steps: the operations apply as written at the step they were made on, and at every other step the regions they made are found again in that step's histogram, so the same structures keep their colours while time changes (one analysis per step). Off: the operations apply as written at every step (region ids follow each step's own histogram).</Documentation>
+      </IntVectorProperty>
+
+      <StringVectorProperty name="RegionMap"
+                            command="GetRegionMap"
+                            information_only="1"
+                            is_internal="1">
+        <StringArrayHelper/>
+        <Documentation>The current regions described by what they are (peaks, value and gradient ranges, share, look, how made) and which bins of value x gradient each holds: what an exploration file keeps to be carried to another volume.</Documentation>
+      </StringVectorProperty>
+
+      <StringVectorProperty name="CarryOverReport"
+                            command="GetCarryOverReport"
+                            information_only="1"
+                            is_internal="1">
+        <StringArrayHelper/>
+        <Documentation>The saved regions the last carry-over could not find in this volume, each with the reason.</Documentation>
+      </StringVectorProperty>
+
       <StringVectorProperty name="OperationErrors"
                             command="GetOperationErrors"
                             information_only="1">

@@ -5,6 +5,7 @@ add_library(GraphVolumeExplorerCore STATIC
   Evaluation.cxx
   Binning.cxx
   CarryOver.cxx
+  Following.cxx
   CellGraph.cxx
   Connectivity.cxx
   Exploration.cxx

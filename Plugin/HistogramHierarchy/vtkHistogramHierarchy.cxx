@@ -3,6 +3,7 @@
 
 #include "Analysis.h"
 #include "Exploration.h"
+#include "Following.h"
 #include "Histogram.h"
 #include "HistogramHierarchyArrays.h"
 #include "HistogramHierarchyHalo.h"
@@ -17,6 +18,7 @@
 
 #include "vtkCommunicator.h"
 #include "vtkDataArray.h"
+#include "vtkDataObject.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkExtentTranslator.h"
@@ -41,12 +43,12 @@
 #include "vtkUnsignedShortArray.h"
 
 #include <algorithm>
-#include <new>
 #include <array>
 #include <cmath>
 #include <cstdlib>
 #include <initializer_list>
 #include <limits>
+#include <new>
 #include <numeric>
 #include <optional>
 
@@ -113,6 +115,11 @@ struct InputKey
 struct vtkHistogramHierarchy::Internals
 {
   std::vector<std::string> Operations;
+  std::vector<std::string> CarriedRegions;
+  gve::RegionFollower Follower;
+  vtkNew<vtkStringArray> RegionMap;
+  vtkNew<vtkStringArray> CarryOverReport;
+  std::optional<std::vector<std::string>> ReportedCarryOver;
   std::vector<int> Highlight;
   vtkNew<vtkStringArray> Errors;
   vtkNew<vtkDoubleArray> HistogramAxes;
@@ -444,6 +451,8 @@ vtkHistogramHierarchy::vtkHistogramHierarchy()
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
   this->Internal->Errors->SetName("OperationErrors");
+  this->Internal->RegionMap->SetName("RegionMap");
+  this->Internal->CarryOverReport->SetName("CarryOverReport");
   this->Internal->AnalysisChanged.Modified();
 }
 
@@ -538,6 +547,31 @@ const char* vtkHistogramHierarchy::GetOperation(int index) const
 vtkStringArray* vtkHistogramHierarchy::GetOperationErrors()
 {
   return this->Internal->Errors;
+}
+
+void vtkHistogramHierarchy::AddCarriedRegionsLine(const char* line)
+{
+  this->Internal->CarriedRegions.emplace_back(line ? line : "");
+  this->Modified();
+}
+
+void vtkHistogramHierarchy::ClearCarriedRegions()
+{
+  if (!this->Internal->CarriedRegions.empty())
+  {
+    this->Internal->CarriedRegions.clear();
+    this->Modified();
+  }
+}
+
+vtkStringArray* vtkHistogramHierarchy::GetRegionMap()
+{
+  return this->Internal->RegionMap;
+}
+
+vtkStringArray* vtkHistogramHierarchy::GetCarryOverReport()
+{
+  return this->Internal->CarryOverReport;
 }
 
 void vtkHistogramHierarchy::AddHighlightRegion(int region)
@@ -770,7 +804,7 @@ int vtkHistogramHierarchy::RequestData(
   catch (const std::bad_alloc&)
   {
     vtkErrorMacro("Not enough memory for this update of Histogram Hierarchy (operations: "
-      << this->Internal->Operations.size() << " lines); the output is left empty.");
+                  << this->Internal->Operations.size() << " lines); the output is left empty.");
     this->Internal->HasAnalysis = false;
     return 0;
   }
@@ -904,6 +938,8 @@ int vtkHistogramHierarchy::RunRequestData(
     fillHierarchy(joins, in.Analysis);
   }
   regions->GetFieldData()->AddArray(in.Errors);
+  regions->GetFieldData()->AddArray(in.RegionMap);
+  regions->GetFieldData()->AddArray(in.CarryOverReport);
   vtkLogEndScope("HistogramHierarchy: tables");
   this->UpdateProgress(1.0);
   return 1;
@@ -1335,12 +1371,36 @@ void vtkHistogramHierarchy::Explore(int rank, vtkImageData* input, const Arrays&
   }
   in.Explored = std::make_unique<gve::Exploration>(in.Analysis.hierarchy, k, in.Start);
   in.Explored->setVoxelAccess(&in.Access);
-  const auto errors = in.Explored->applyLines(in.Operations);
+  const auto followed = in.Follower.explore(*in.Explored, in.Histogram, seg, in.CarriedRegions,
+    in.Operations, this->FollowedTime(input), this->AnalysisCount);
+  const auto& errors = followed.errors;
   in.Errors->Reset();
   for (const auto& e : errors)
   {
     in.Errors->InsertNextValue(e.describe());
   }
+  in.RegionMap->Reset();
+  for (std::size_t b = 0, e = 0; b < followed.map.size(); b = e + 1)
+  {
+    e = followed.map.find('\n', b);
+    e = e == std::string::npos ? followed.map.size() : e;
+    in.RegionMap->InsertNextValue(followed.map.substr(b, e - b));
+  }
+  in.CarryOverReport->Reset();
+  for (const auto& line : followed.report)
+  {
+    in.CarryOverReport->InsertNextValue(line);
+  }
+  if (rank == 0 && !followed.report.empty() && in.ReportedCarryOver != followed.report)
+  {
+    std::string all;
+    for (const auto& line : followed.report)
+    {
+      all += "\n  " + line;
+    }
+    vtkWarningMacro("Carried regions not found in this volume:" << all);
+  }
+  in.ReportedCarryOver = followed.report;
   // Report the bad lines once per change of the list, not at every update
   // (a highlight or a render would repeat them).
   if (rank == 0 && !errors.empty() &&
@@ -1354,6 +1414,22 @@ void vtkHistogramHierarchy::Explore(int rank, vtkImageData* input, const Arrays&
     vtkErrorMacro("Operation" << (errors.size() > 1 ? "s" : "") << " not applied:" << all);
   }
   in.ReportedOperations = in.Operations;
+}
+
+//------------------------------------------------------------------------------
+/// The time step the input holds, when regions follow time (FollowRegions
+/// and an input with time steps); nothing otherwise.
+std::optional<double> vtkHistogramHierarchy::FollowedTime(vtkImageData* input)
+{
+  vtkInformation* inInfo = this->GetInputInformation(0, 0);
+  vtkInformation* data = input->GetInformation();
+  if (!this->FollowRegions || !inInfo ||
+      !inInfo->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()) || !data ||
+      !data->Has(vtkDataObject::DATA_TIME_STEP()))
+  {
+    return std::nullopt;
+  }
+  return data->Get(vtkDataObject::DATA_TIME_STEP());
 }
 
 //------------------------------------------------------------------------------

@@ -25,11 +25,12 @@
 #include "vtkHistogramHierarchyModule.h" // for export macro
 #include "vtkImageAlgorithm.h"
 
-#include <array>   // for std::array
-#include <cstdint> // for std::int32_t
-#include <memory>  // for std::unique_ptr
-#include <string>  // for std::string
-#include <vector>  // for std::vector
+#include <array>    // for std::array
+#include <cstdint>  // for std::int32_t
+#include <memory>   // for std::unique_ptr
+#include <optional> // for std::optional
+#include <string>   // for std::string
+#include <vector>   // for std::vector
 
 namespace gve
 {
@@ -129,7 +130,7 @@ public:
   {
     OPAQUE_REGIONS = 0, ///< the paper: every region visible at opacity 1
     SUGGESTED = 1,      ///< the k-cut, background hidden, depth cbrt(voxels) (gve::suggestStart)
-    MATERIALS = 2       ///< materials kept from the background, chords, equal shares (gve::materialStart)
+    MATERIALS = 2 ///< materials kept from the background, chords, equal shares (gve::materialStart)
   };
 
   ///@{
@@ -149,6 +150,18 @@ public:
   void SetOperations(const std::vector<std::string>& lines);
   int GetNumberOfOperations() const;
   const char* GetOperation(int index) const;
+  /// A saved exploration's region map (lines of gve::formatRegionMap, as
+  /// save_exploration writes them): its regions are found in this volume's
+  /// histogram and take their looks before Operations apply (carry-over to
+  /// another scan). Empty: none.
+  void AddCarriedRegionsLine(const char* line);
+  void ClearCarriedRegions();
+  /// For inputs with time steps: carry the exploration from the step its
+  /// operations were made on to every other step (gve::RegionFollower), so
+  /// the same structures keep their looks while time changes. Off: the
+  /// operations apply as written at every step.
+  vtkSetMacro(FollowRegions, bool);
+  vtkGetMacro(FollowRegions, bool);
   ///@}
 
   ///@{
@@ -165,6 +178,12 @@ public:
 
   /// Messages of the operation lines the last update could not apply.
   vtkStringArray* GetOperationErrors();
+  /// The current regions as a region map (gve::formatRegionMap lines): what
+  /// an exploration file keeps so that it can be carried to another volume.
+  vtkStringArray* GetRegionMap();
+  /// What the last carry-over (CarriedRegions, or FollowRegions at a step
+  /// other than the one the operations were made on) could not find.
+  vtkStringArray* GetCarryOverReport();
 
   ///@{
   /// Small summaries for client-side widgets (information-only properties,
@@ -223,6 +242,7 @@ protected:
   int NumberOfRegions = 6;
   int InitialOpacities = MATERIALS;
   bool OutputRegionColors = false;
+  bool FollowRegions = true;
   int AnalysisCount = 0;
   char* ScalarsUsed = nullptr;
   vtkSetStringMacro(ScalarsUsed);
@@ -248,6 +268,7 @@ private:
   void ReleaseLabels();
   void Explore(int rank, vtkImageData* input, const Arrays& arrays);
   gve::StartAppearance StartAppearance(vtkImageData* input, int k);
+  std::optional<double> FollowedTime(vtkImageData* input);
   void PrepareVoxelAccess(vtkImageData* input, const Arrays& arrays);
   void ShareVoxelPieces(vtkImageData* input, const Arrays& arrays, const std::string& refused);
   bool BinVoxels(const gve::Grid& grid, vtkDataArray* xArray, vtkDataArray* yArray,

@@ -2,6 +2,7 @@
 // Carrying an exploration to another time step or another scan (issue 28).
 #include "CarryOver.h"
 #include "EvaluationSupport.h"
+#include "Following.h"
 #include "Phantom.h"
 
 #include <gtest/gtest.h>
@@ -305,4 +306,83 @@ TEST(CarryOver, AnExplorationCarriesToOtherScansOfTheFamily)
   }
   ASSERT_GE(all, 4);
   EXPECT_EQ(good, all);
+}
+
+TEST(RegionFollower, OperationsMadeAtOneStepFollowToTheOthersAndUndoComesBack)
+{
+  constexpr int Change = 14, N = 96;
+  const Phantom p0 = makePhantom(N, 4.0, 3, phantomStep(0, Change));
+  const Phantom p6 = makePhantom(N, 4.0, 9, phantomStep(6, Change));
+  Made m = explore(p0, { 3 });
+  std::vector<std::string> lines;
+  for (const Operation& op : m.exploration->history())
+  {
+    lines.push_back(op.toString());
+  }
+  auto a0 = analysePhantom(p0, byDefault());
+  auto a6 = analysePhantom(p6, byDefault());
+  RegionFollower follower;
+  const auto at =
+    [&](AnalysedPhantom& a, double time, const std::vector<std::string>& ops, std::int64_t analysis)
+  {
+    auto e = std::make_unique<Exploration>(a.analysis.hierarchy, K);
+    e->setVoxelAccess(&a.access);
+    const FollowResult r =
+      follower.explore(*e, a.histogram, a.analysis.segmentation, {}, ops, time, analysis);
+    EXPECT_TRUE(r.errors.empty()) << r.errors.front().describe();
+    return std::make_pair(std::move(e), r);
+  };
+  // Made at time 0: exactly the lines.
+  auto [e0, r0] = at(*a0, 0.0, lines, 1);
+  EXPECT_FALSE(r0.carried);
+  EXPECT_EQ(r0.map, formatRegionMap(describeRegions(
+                      m.analysed->histogram, m.analysed->analysis.segmentation, *m.exploration)));
+  // At time 6: carried, the core isolated.
+  auto [e6, r6] = at(*a6, 6.0, lines, 2);
+  EXPECT_TRUE(r6.carried);
+  std::vector<std::int32_t> visible;
+  for (const std::int32_t r : e6->regions())
+  {
+    if (e6->isVisible(r))
+    {
+      visible.push_back(r);
+    }
+  }
+  EXPECT_GE(regionsF1(regionsOfVoxels(*e6, a6->access), visible, p6, 3), 0.9);
+  // An operation added at time 6 acts on time 6's regions, then time 0
+  // follows time 6.
+  ASSERT_FALSE(visible.empty());
+  auto more = lines;
+  more.push_back("delete " + std::to_string(visible.front()));
+  auto [e6b, r6b] = at(*a6, 6.0, more, 2);
+  EXPECT_FALSE(e6b->isVisible(visible.front()));
+  EXPECT_EQ(follower.depth(), 2u);
+  auto [e0b, r0b] = at(*a0, 0.0, more, 1);
+  EXPECT_TRUE(r0b.carried);
+  // Taking the operation back at time 0 gives time 0's own regions again.
+  auto [e0c, r0c] = at(*a0, 0.0, lines, 1);
+  EXPECT_EQ(r0c.map, r0.map);
+  EXPECT_EQ(follower.depth(), 1u);
+  // Not following (no time): the lines as written.
+  auto [ez, rz] = at(*a0, 0.0, lines, 1);
+  (void)ez;
+  RegionFollower fresh;
+  auto e = std::make_unique<Exploration>(a6->analysis.hierarchy, K);
+  const FollowResult plain =
+    fresh.explore(*e, a6->histogram, a6->analysis.segmentation, {}, lines, std::nullopt, 2);
+  EXPECT_FALSE(plain.carried);
+  EXPECT_EQ(fresh.depth(), 0u);
+}
+
+TEST(RegionFollower, ABadCarriedMapIsReportedAndTheOperationsStillApply)
+{
+  const Phantom p = makePhantom(40, 4.0, 7);
+  auto a = analysePhantom(p, byDefault());
+  Exploration e(a->analysis.hierarchy, K);
+  RegionFollower follower;
+  const FollowResult r = follower.explore(e, a->histogram, a->analysis.segmentation,
+    { "graph-volume-explorer-regions 1", "k 6", "x 0 0 1" }, { "delete 0" }, std::nullopt, 1);
+  ASSERT_EQ(r.report.size(), 1u);
+  EXPECT_NE(r.report.front().find("not used"), std::string::npos) << r.report.front();
+  EXPECT_FALSE(e.isVisible(0));
 }

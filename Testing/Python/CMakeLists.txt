@@ -48,6 +48,8 @@ gve_add_python_test(Reliability
   COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestReliability.py)
 gve_add_python_test(FirstPicture
   COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestFirstPicture.py)
+gve_add_python_test(CarryOver
+  COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestCarryOver.py)
 gve_add_python_test(Statistics
   COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestStatistics.py)
 gve_add_python_test(VoxelRegions
