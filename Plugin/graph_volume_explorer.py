@@ -142,11 +142,7 @@ def region_table(hierarchy):
 
 def operation_errors(hierarchy):
     """Messages for the operation lines the last update could not apply."""
-    table = fetch(hierarchy, REGIONS_PORT)
-    errors = table.GetFieldData().GetAbstractArray("OperationErrors")
-    if errors is None:
-        return []
-    return [errors.GetValue(i) for i in range(errors.GetNumberOfValues())]
+    return _information_lines(hierarchy, "OperationErrors")
 
 
 def voxel_size(hierarchy, smallest=False):
@@ -524,8 +520,9 @@ def save_exploration(hierarchy, path):
 
 
 def _information_lines(hierarchy, name):
-    """A string list the filter keeps beside its Regions table (RegionMap,
-    CarryOverReport: internal properties, kept out of state files)."""
+    """A string list the filter keeps in its Regions table's field data
+    (OperationErrors, RegionMap, CarryOverReport): shipped with the table,
+    never saved in state files."""
     lines = fetch(hierarchy, REGIONS_PORT).GetFieldData().GetAbstractArray(name)
     return [] if lines is None else [lines.GetValue(i) for i in range(lines.GetNumberOfValues())]
 

@@ -246,22 +246,6 @@
         <Documentation>For inputs with time steps: the operations apply as written at the step they were made on, and at every other step the regions they made are found again in that step's histogram, so the same structures keep their colours while time changes (one analysis per step). Off: the operations apply as written at every step (region ids follow each step's own histogram).</Documentation>
       </IntVectorProperty>
 
-      <StringVectorProperty name="RegionMap"
-                            command="GetRegionMap"
-                            information_only="1"
-                            is_internal="1">
-        <StringArrayHelper/>
-        <Documentation>The current regions described by what they are (peaks, value and gradient ranges, share, look, how made) and which bins of value x gradient each holds: what an exploration file keeps to be carried to another volume.</Documentation>
-      </StringVectorProperty>
-
-      <StringVectorProperty name="CarryOverReport"
-                            command="GetCarryOverReport"
-                            information_only="1"
-                            is_internal="1">
-        <StringArrayHelper/>
-        <Documentation>The saved regions the last carry-over could not find in this volume, each with the reason.</Documentation>
-      </StringVectorProperty>
-
       <StringVectorProperty name="OperationErrors"
                             command="GetOperationErrors"
                             information_only="1">

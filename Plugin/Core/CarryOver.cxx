@@ -492,6 +492,7 @@ struct Carry
   const RegionMap& saved;
   Exploration& e;
   CarryOverResult& result;
+  double voxels; ///< binned voxels of the new volume
   /// The new regions each saved region (by index) went to.
   std::vector<std::vector<std::int32_t>> placed;
 
@@ -642,6 +643,7 @@ void carryVoxelRegions(Carry& carry, const Segmentation& s)
     {
       pieces.push_back(pieces.back() + 1);
     }
+    std::vector<std::uint8_t> named(pieces.size(), 0); ///< reported with a reason of its own
     const auto& targets = carry.placed[indexOf.at(first.parent)];
     std::string why = "its parent region " + std::to_string(first.parent) + " was not found";
     if (!targets.empty())
@@ -665,18 +667,16 @@ void carryVoxelRegions(Carry& carry, const Segmentation& s)
       }
       const std::size_t now = e.voxelRegions().size();
       const auto after = regionVoxelCounts(s.cells, e);
-      double total = 0.0;
-      for (const Cell& c : s.cells)
-      {
-        total += static_cast<double>(c.voxelCount);
-      }
       for (std::size_t p = 0; p < pieces.size() && made + p < now; ++p)
       {
         // A piece far from the saved one's size is another structure (the
         // parent's material without it holds only small pieces): named,
         // not dressed.
         const std::int32_t r = e.cellCount() + static_cast<std::int32_t>(made + p);
-        const double share = total > 0.0 ? after[static_cast<std::size_t>(r)] / total : 0.0;
+        const double share =
+          carry.voxels > 0.0
+            ? static_cast<double>(after[static_cast<std::size_t>(r)]) / carry.voxels
+            : 0.0;
         const double was = saved.regions[pieces[p]].share;
         if (share < was / CarryOverSizeRatio || share > was * CarryOverSizeRatio)
         {
@@ -685,19 +685,17 @@ void carryVoxelRegions(Carry& carry, const Segmentation& s)
             "its piece here holds %.3g %% of the voxels, against %.3g %%", 100.0 * share,
             100.0 * was);
           carry.result.unmatched.push_back(saved.regions[pieces[p]].describe() + ": " + text);
+          named[p] = 1;
           continue;
         }
         carry.dress(r, pieces[p]);
       }
     }
-    for (const std::size_t p : pieces)
+    for (std::size_t p = 0; p < pieces.size(); ++p)
     {
-      const std::string& id = std::to_string(saved.regions[p].id);
-      const bool named = std::any_of(carry.result.unmatched.begin(), carry.result.unmatched.end(),
-        [&](const std::string& m) { return m.rfind("region " + id + " ", 0) == 0; });
-      if (carry.placed[p].empty() && !named)
+      if (carry.placed[pieces[p]].empty() && !named[p])
       {
-        carry.result.unmatched.push_back(saved.regions[p].describe() + ": " + why);
+        carry.result.unmatched.push_back(saved.regions[pieces[p]].describe() + ": " + why);
       }
     }
   }
@@ -709,23 +707,24 @@ CarryOverResult carryOver(
   const RegionMap& saved, const Histogram2D& h, const Segmentation& s, Exploration& e)
 {
   CarryOverResult result;
-  Carry carry{ saved, e, result, std::vector<std::vector<std::int32_t>>(saved.regions.size()) };
+  double voxels = 0.0;
+  for (const Cell& c : s.cells)
+  {
+    voxels += static_cast<double>(c.voxelCount);
+  }
+  Carry carry{ saved, e, result, voxels,
+    std::vector<std::vector<std::int32_t>>(saved.regions.size()) };
   auto votes = cellVotes(saved, h, s);
   // A saved region whose part of value x gradient holds far fewer voxels
   // here than it held (CarryOverSizeRatio) is not here: its votes go, so
   // that no region of this volume takes its look.
   std::vector<double> total(saved.regions.size(), 0.0);
-  double voxels = 0.0;
   for (const auto& cell : votes)
   {
     for (std::size_t l = 0; l < cell.size(); ++l)
     {
       total[l] += cell[l];
     }
-  }
-  for (const Cell& c : s.cells)
-  {
-    voxels += static_cast<double>(c.voxelCount);
   }
   for (std::size_t l = 0; l < saved.regions.size(); ++l)
   {

@@ -564,16 +564,6 @@ void vtkHistogramHierarchy::ClearCarriedRegions()
   }
 }
 
-vtkStringArray* vtkHistogramHierarchy::GetRegionMap()
-{
-  return this->Internal->RegionMap;
-}
-
-vtkStringArray* vtkHistogramHierarchy::GetCarryOverReport()
-{
-  return this->Internal->CarryOverReport;
-}
-
 void vtkHistogramHierarchy::AddHighlightRegion(int region)
 {
   this->Internal->Highlight.push_back(region);

@@ -178,12 +178,12 @@ public:
 
   /// Messages of the operation lines the last update could not apply.
   vtkStringArray* GetOperationErrors();
-  /// The current regions as a region map (gve::formatRegionMap lines): what
-  /// an exploration file keeps so that it can be carried to another volume.
-  vtkStringArray* GetRegionMap();
-  /// What the last carry-over (CarriedRegions, or FollowRegions at a step
-  /// other than the one the operations were made on) could not find.
-  vtkStringArray* GetCarryOverReport();
+  // Beside OperationErrors, the Regions output's field data holds two
+  // string arrays: RegionMap, the current regions as a region map
+  // (gve::formatRegionMap lines, what an exploration file keeps to carry it
+  // to another volume), and CarryOverReport, what the last carry-over
+  // (CarriedRegions, or FollowRegions at a step other than the one the
+  // operations were made on) could not find.
 
   ///@{
   /// Small summaries for client-side widgets (information-only properties,

@@ -64,30 +64,12 @@ std::vector<PhantomCase> phantomFamily()
     { 160, 4.0, 17 }, { 160, 10.0, 18 } };
 }
 
-namespace
-{
-
-/// The phantom's analysis under c and the cell of every voxel.
-Analysis analysePhantom(const Phantom& p, const Configuration& c, std::vector<std::int32_t>& cells)
-{
-  Grid g;
-  g.dims = { p.n, p.n, p.n };
-  cells.resize(p.values.size());
-  VoxelTally tally;
-  const auto h = buildHistogram<std::uint8_t>(
-    g, p.values.data(), nullptr, HistogramOptions{}, cells.data(), tally);
-  Analysis a = analyzeHistogram(h, c.heights, c.weights);
-  relabelInPlace(cells.data(), cells.size(), a.segmentation.cellOfBin);
-  return a;
-}
-
-} // namespace
-
 std::vector<StructureScore> evaluatePhantom(
   const Phantom& p, const Configuration& c, int k, std::vector<double>* reachable)
 {
-  std::vector<std::int32_t> cells;
-  const Analysis a = analysePhantom(p, c, cells);
+  const auto analysed = analysePhantom(p, c);
+  const Analysis& a = analysed->analysis;
+  const std::vector<std::int32_t>& cells = analysed->cells;
   if (reachable)
   {
     *reachable = reachableF1(a.hierarchy.cellCount, cells.data(), p.truth.data(), p.scored.data(),
