@@ -5,6 +5,7 @@ add_library(GraphVolumeExplorerCore STATIC
   Evaluation.cxx
   Binning.cxx
   CarryOver.cxx
+  ValueAlignment.cxx
   Following.cxx
   CellGraph.cxx
   Connectivity.cxx

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CarryOver.h"
 
+#include "ValueAlignment.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -105,6 +107,7 @@ RegionMap describeRegions(const Histogram2D& h, const Segmentation& s, const Exp
     sig.color = e.color(r);
     sig.opacity = e.opacity(r);
     sig.share = total ? static_cast<double>(voxels[static_cast<std::size_t>(r)]) / total : 0.0;
+    sig.footprint = sig.share;
     if (e.isVoxelRegion(r))
     {
       const VoxelRegion& v = e.voxelRegion(r);
@@ -126,6 +129,24 @@ RegionMap describeRegions(const Histogram2D& h, const Segmentation& s, const Exp
     indexOf[r] = static_cast<std::int32_t>(map.regions.size());
     map.regions.push_back(sig);
   }
+  if (total > 0)
+  {
+    std::vector<double> inBins(static_cast<std::size_t>(e.cellCount()), 0.0);
+    for (std::size_t c = 0; c < s.cells.size(); ++c)
+    {
+      inBins[static_cast<std::size_t>(e.regionOfCell()[c])] +=
+        static_cast<double>(s.cells[c].voxelCount);
+    }
+    for (RegionSignature& sig : map.regions)
+    {
+      if (!e.isVoxelRegion(sig.id))
+      {
+        sig.footprint = inBins[static_cast<std::size_t>(sig.id)] / static_cast<double>(total);
+      }
+    }
+  }
+  map.marginal = valueMarginal(h);
+  map.gradientMarginal = gradientMarginal(h);
   map.labelOfBin.assign(h.binCount(), -1);
   for (std::size_t b = 0; b < h.binCount(); ++b)
   {
@@ -147,11 +168,24 @@ std::string formatRegionMap(const RegionMap& map)
          number(map.x.width) + "\n";
   out += "y " + std::to_string(map.y.bins) + " " + number(map.y.origin) + " " +
          number(map.y.width) + "\n";
+  for (const auto& [name, counts] : { std::make_pair("marginal", &map.marginal),
+         std::make_pair("gradient-marginal", &map.gradientMarginal) })
+  {
+    if (!counts->empty())
+    {
+      out += name;
+      for (const double c : *counts)
+      {
+        out += " " + number(c);
+      }
+      out += "\n";
+    }
+  }
   for (const RegionSignature& r : map.regions)
   {
     out += "region " + std::to_string(r.id) + " " + (r.visible ? "1" : "0");
-    for (const double v : { r.color[0], r.color[1], r.color[2], r.opacity, r.share, r.valuePeak,
-           r.gradientPeak, r.valueLow, r.valueHigh, r.gradientLow, r.gradientHigh })
+    for (const double v : { r.color[0], r.color[1], r.color[2], r.opacity, r.share, r.footprint,
+           r.valuePeak, r.gradientPeak, r.valueLow, r.valueHigh, r.gradientLow, r.gradientHigh })
     {
       out += " " + number(v);
     }
@@ -194,13 +228,28 @@ bool readAxis(std::istringstream& line, AxisBinning& axis)
          axis.width > 0.0;
 }
 
+/// A marginal's counts: one finite count >= 0 per bin of its axis.
+bool readMarginal(
+  std::istringstream& line, const AxisBinning& axis, bool axesRead, std::vector<double>& counts)
+{
+  counts.clear();
+  double c = 0.0;
+  while (line >> c)
+  {
+    counts.push_back(c);
+  }
+  return axesRead && line.eof() && counts.size() == static_cast<std::size_t>(axis.bins) &&
+         std::all_of(
+           counts.begin(), counts.end(), [](double v) { return std::isfinite(v) && v >= 0.0; });
+}
+
 std::optional<RegionSignature> readRegion(std::istringstream& line, std::string& error)
 {
   RegionSignature r;
   int visible = 0;
   std::string origin;
-  double* values[] = { &r.color[0], &r.color[1], &r.color[2], &r.opacity, &r.share, &r.valuePeak,
-    &r.gradientPeak, &r.valueLow, &r.valueHigh, &r.gradientLow, &r.gradientHigh };
+  double* values[] = { &r.color[0], &r.color[1], &r.color[2], &r.opacity, &r.share, &r.footprint,
+    &r.valuePeak, &r.gradientPeak, &r.valueLow, &r.valueHigh, &r.gradientLow, &r.gradientHigh };
   if (!(line >> r.id >> visible) || r.id < 0 || (visible != 0 && visible != 1))
   {
     error = "a region line needs an id and a visibility 0 or 1";
@@ -215,11 +264,11 @@ std::optional<RegionSignature> readRegion(std::istringstream& line, std::string&
       return std::nullopt;
     }
   }
-  for (const double c : { r.color[0], r.color[1], r.color[2], r.opacity, r.share })
+  for (const double c : { r.color[0], r.color[1], r.color[2], r.opacity, r.share, r.footprint })
   {
     if (c < 0.0 || c > 1.0)
     {
-      error = "region " + std::to_string(r.id) + ": colour, opacity and share must lie in [0, 1]";
+      error = "region " + std::to_string(r.id) + ": colour, opacity and shares must lie in [0, 1]";
       return std::nullopt;
     }
   }
@@ -324,6 +373,17 @@ std::optional<RegionMap> parseRegionMap(const std::string& text, std::string& er
         return std::nullopt;
       }
       (word == "x" ? hasX : hasY) = true;
+    }
+    else if (word == "marginal" || word == "gradient-marginal")
+    {
+      const bool values = word == "marginal";
+      if (!readMarginal(fields, values ? map.x : map.y, hasX && hasY,
+            values ? map.marginal : map.gradientMarginal))
+      {
+        error =
+          at + "a " + word + " needs one finite count >= 0 per bin of its axis, after the axes";
+        return std::nullopt;
+      }
     }
     else if (word == "region")
     {
@@ -442,22 +502,27 @@ std::vector<std::int32_t> reachingLabels(const RegionMap& map, int reach)
 
 /// Per cell of the new histogram, its voxels in each saved region's part
 /// of value x gradient (bins looked up by their centres in data units).
-std::vector<std::vector<double>> cellVotes(
-  const RegionMap& saved, const Histogram2D& h, const Segmentation& s)
+std::vector<std::vector<double>> cellVotes(const RegionMap& saved, const Histogram2D& h,
+  const Segmentation& s, const ValueWarp& drift, double gradientScale)
 {
   const int reach =
     std::max(2, static_cast<int>(std::lround(0.1 * std::max(saved.x.bins, saved.y.bins))));
   const auto label = reachingLabels(saved, reach);
   std::vector<std::vector<double>> votes(
     s.cells.size(), std::vector<double>(saved.regions.size(), 0.0));
+  std::vector<int> savedColumn(static_cast<std::size_t>(h.nx()));
+  for (int i = 0; i < h.nx(); ++i)
+  {
+    savedColumn[static_cast<std::size_t>(i)] = saved.x.binOf(drift(h.x.center(i)));
+  }
   for (int j = 0; j < h.ny(); ++j)
   {
-    const int sj = saved.y.binOf(h.y.center(j));
+    const int sj = saved.y.binOf(h.y.center(j) * gradientScale);
     for (int i = 0; i < h.nx(); ++i)
     {
       const std::size_t b = static_cast<std::size_t>(j) * h.nx() + i;
       const std::int32_t cell = s.cellOfBin[b];
-      const int si = saved.x.binOf(h.x.center(i));
+      const int si = savedColumn[static_cast<std::size_t>(i)];
       if (cell < 0 || h.counts[b] == 0 || si < 0 || sj < 0)
       {
         continue;
@@ -714,7 +779,19 @@ CarryOverResult carryOver(
   }
   Carry carry{ saved, e, result, voxels,
     std::vector<std::vector<std::int32_t>>(saved.regions.size()) };
-  auto votes = cellVotes(saved, h, s);
+  // The materials' drift: this volume's value peaks paired with the saved.
+  const ValueWarp drift =
+    saved.marginal.empty()
+      ? ValueWarp{}
+      : alignPeaks(marginalPeaks(valueMarginal(h), h.x), marginalPeaks(saved.marginal, saved.x),
+          CarryOverMaxDrift * saved.x.bins * saved.x.width);
+  // Gradients scale with noise and blur: the ratio of the two gradient
+  // medians maps this volume's gradients onto the saved ones.
+  const double newMedian = marginalMedian(gradientMarginal(h), h.y);
+  const double gradientScale = saved.gradientMarginal.empty() || !(newMedian > 0.0)
+                                 ? 1.0
+                                 : marginalMedian(saved.gradientMarginal, saved.y) / newMedian;
+  auto votes = cellVotes(saved, h, s, drift, gradientScale > 0.0 ? gradientScale : 1.0);
   // A saved region whose part of value x gradient holds far fewer voxels
   // here than it held (CarryOverSizeRatio) is not here: its votes go, so
   // that no region of this volume takes its look.
@@ -730,14 +807,14 @@ CarryOverResult carryOver(
   {
     const RegionSignature& sig = saved.regions[l];
     const double here = voxels > 0.0 ? total[l] / voxels : 0.0;
-    if (sig.origin != Operation::Kind::None || here * CarryOverSizeRatio >= sig.share)
+    if (sig.origin != Operation::Kind::None || here * CarryOverSizeRatio >= sig.footprint)
     {
       continue;
     }
     char text[120];
     std::snprintf(text, sizeof text,
       "this volume has %.3g %% of its voxels where it lay in value x gradient, against %.3g %%",
-      100.0 * here, 100.0 * sig.share);
+      100.0 * here, 100.0 * sig.footprint);
     result.unmatched.push_back(sig.describe() + ": " + text);
     for (auto& cell : votes)
     {

@@ -22,7 +22,10 @@ struct RegionSignature
   bool visible = true;
   Color color{ { 0.0, 0.0, 0.0 } };
   double opacity = 1.0;
-  double share = 0.0;        ///< of the binned voxels
+  double share = 0.0; ///< of the binned voxels
+  /// Of the binned voxels, those in its bins, with those components and
+  /// refine took from it (a voxel region: its share).
+  double footprint = 0.0;
   double valuePeak = 0.0;    ///< centre of its fullest bin
   double gradientPeak = 0.0; ///< (the y axis: gradient magnitude or the second array)
   double valueLow = 0.0, valueHigh = 0.0;
@@ -50,6 +53,12 @@ struct RegionMap
   std::int32_t k = 0;
   std::vector<std::int32_t> labelOfBin;
   std::vector<RegionSignature> regions;
+  /// Voxels per value bin of the histogram it was made on: its materials'
+  /// peaks, to follow them when they drift (empty: not known, no drift).
+  std::vector<double> marginal;
+  /// Voxels per gradient (y) bin: how the gradients scale between volumes
+  /// (noise, blur), to follow materials whose spread changed.
+  std::vector<double> gradientMarginal;
 };
 
 /// The regions of exploration e over the histogram h it was made on.
@@ -88,8 +97,14 @@ constexpr double CarryOverPurity = 0.9;
 /// look.
 constexpr double CarryOverSizeRatio = 4.0;
 
+/// How far (a share of the saved value range) a material's peak may have
+/// drifted and still be paired with its saved peak (alignPeaks).
+constexpr double CarryOverMaxDrift = 0.15;
+
 /// Carries a saved exploration to another volume's histogram: every bin of
-/// h is looked up, by its centre in data units, in the saved map (empty
+/// h is looked up, by its centre in data units moved by the drift of the
+/// materials' peaks (the saved and the new value marginal's peaks paired
+/// in order, alignPeaks), in the saved map (empty
 /// saved bins take the nearest saved region within a few bins, so a peak
 /// that moved a little is still found); each region of e is split while it
 /// holds a mix of saved regions (below CarryOverPurity) and can still be

@@ -5,13 +5,18 @@
 //   gve-evaluate [VOLUME ...]
 //   gve-evaluate --labels VOLUME LABELS   # any volume with a label map
 //                                         # (uint8, 0 = background, 1..N)
+//   gve-evaluate --carry-over [--no-alignment]
+//                                         # each family member's exploration
+//                                         # carried to the other eleven
 #include "Analysis.h"
+#include "CarryOver.h"
 #include "EvaluationSupport.h"
 #include "Labeling.h"
 #include "VolumeFile.h"
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include <cstdio>
@@ -97,8 +102,122 @@ int evaluateLabelled(const std::string& volumePath, const std::string& labelPath
 
 } // namespace
 
+namespace
+{
+
+/// Per family member, an exploration isolating every structure (splits
+/// and components as isolateStructures makes them), carried to each other
+/// member; a structure counts where both the source's and the target's own
+/// explorations isolate it (F1 >= 0.9), and passes where the carried
+/// regions reach F1 >= 0.9 too.
+int evaluateCarryOver(bool align)
+{
+  const std::vector<int> structures = { 1, 2, 3, 4, 5, 6, 7 };
+  const Configuration& config = standardConfigurations().front();
+  struct Member
+  {
+    Phantom phantom;
+    std::unique_ptr<AnalysedPhantom> analysed;
+    std::unique_ptr<gve::Exploration> exploration;
+    std::vector<std::vector<std::int32_t>> kept;
+    std::vector<double> f1;
+  };
+  std::vector<Member> family;
+  for (const auto& c : phantomFamily())
+  {
+    Member m;
+    m.phantom = makePhantom(c.n, c.noise, c.seed);
+    family.push_back(std::move(m));
+  }
+  for (Member& m : family)
+  {
+    m.analysed = analysePhantom(m.phantom, config);
+    m.exploration = std::make_unique<gve::Exploration>(m.analysed->analysis.hierarchy, 6);
+    m.exploration->setVoxelAccess(&m.analysed->access);
+    m.kept = isolateStructures(*m.exploration, *m.analysed, structures);
+    const auto regions = gve::regionsOfVoxels(*m.exploration, m.analysed->access);
+    for (std::size_t i = 0; i < structures.size(); ++i)
+    {
+      m.f1.push_back(regionsF1(regions, m.kept[i], m.phantom, structures[i]));
+    }
+  }
+  std::printf("| source | carried F1 >= 0.9 / counted |");
+  for (const int s : structures)
+  {
+    std::printf(" %s |", Phantom::structureName(s));
+  }
+  std::printf("\n|---|---|");
+  for (std::size_t i = 0; i < structures.size(); ++i)
+  {
+    std::printf("---|");
+  }
+  std::printf("\n");
+  int allGood = 0, allCounted = 0;
+  const auto cases = phantomFamily();
+  for (std::size_t a = 0; a < family.size(); ++a)
+  {
+    const Member& source = family[a];
+    const auto map = gve::describeRegions(
+      source.analysed->histogram, source.analysed->analysis.segmentation, *source.exploration);
+    std::vector<int> good(structures.size(), 0), counted(structures.size(), 0);
+    for (std::size_t b = 0; b < family.size(); ++b)
+    {
+      if (a == b)
+      {
+        continue;
+      }
+      const Member& target = family[b];
+      gve::Exploration e(target.analysed->analysis.hierarchy, map.k);
+      e.setVoxelAccess(&target.analysed->access);
+      const auto result =
+        gve::carryOver(map, target.analysed->histogram, target.analysed->analysis.segmentation, e);
+      const auto regions = gve::regionsOfVoxels(e, target.analysed->access);
+      for (std::size_t i = 0; i < structures.size(); ++i)
+      {
+        if (source.f1[i] < 0.9 || target.f1[i] < 0.9)
+        {
+          continue;
+        }
+        std::vector<std::int32_t> mine;
+        for (const auto& [from, to] : result.matches)
+        {
+          if (std::find(source.kept[i].begin(), source.kept[i].end(), from) != source.kept[i].end())
+          {
+            mine.push_back(to);
+          }
+        }
+        ++counted[i];
+        const double f1 = regionsF1(regions, mine, target.phantom, structures[i]);
+        good[i] += f1 >= 0.9;
+      }
+    }
+    int g = 0, c = 0;
+    for (std::size_t i = 0; i < structures.size(); ++i)
+    {
+      g += good[i], c += counted[i];
+    }
+    allGood += g, allCounted += c;
+    std::printf(
+      "| %d^3, noise %g, seed %u | %d / %d |", cases[a].n, cases[a].noise, cases[a].seed, g, c);
+    for (std::size_t i = 0; i < structures.size(); ++i)
+    {
+      std::printf(" %d / %d |", good[i], counted[i]);
+    }
+    std::printf("\n");
+  }
+  std::printf("\nAll sources: %d of %d carried structures with F1 >= 0.9 (%.0f %%).\n", allGood,
+    allCounted, allCounted ? 100.0 * allGood / allCounted : 0.0);
+  return 0;
+}
+
+} // namespace
+
 int main(int argc, char** argv)
 {
+  if (argc >= 2 && std::string(argv[1]) == "--carry-over")
+  {
+    return evaluateCarryOver(!(argc == 3 && std::string(argv[2]) == "--no-alignment"));
+  }
   if (argc == 4 && std::string(argv[1]) == "--labels")
   {
     return evaluateLabelled(argv[2], argv[3]);
@@ -149,7 +268,8 @@ int main(int argc, char** argv)
         perStructure[s] += cell;
       }
     }
-    std::printf("| %s | %d | %d | %d | %d |", config.name.c_str(), found, withinOne, splits, deletes);
+    std::printf(
+      "| %s | %d | %d | %d | %d |", config.name.c_str(), found, withinOne, splits, deletes);
     for (const auto& s : perStructure)
     {
       std::printf(" %s |", s.c_str());
@@ -158,9 +278,11 @@ int main(int argc, char** argv)
   }
   // Operations of any kind (split, components, refine): what a user can
   // reach with the whole grammar, not only the hierarchy.
-  std::printf("\nWith every operation (split, components R 1-2, refine R 2-3; beam search, at most 3):\n\n");
-  printStructureTableHeader("| configuration | found (of %d) | within one operation | total operations |",
-    4, static_cast<int>(phantoms.size()) * Phantom::StructureCount);
+  std::printf(
+    "\nWith every operation (split, components R 1-2, refine R 2-3; beam search, at most 3):\n\n");
+  printStructureTableHeader(
+    "| configuration | found (of %d) | within one operation | total operations |", 4,
+    static_cast<int>(phantoms.size()) * Phantom::StructureCount);
   const auto configs = standardConfigurations();
   for (const auto* config : { &configs[0], &configs[1] })
   {
@@ -176,7 +298,7 @@ int main(int argc, char** argv)
         withinOne += sc.operations >= 0 && sc.operations <= 1;
         operations += std::max(0, sc.operations);
         perStructure[s] += (perStructure[s].empty() ? "" : " ") +
-          (sc.operations >= 0 ? std::to_string(sc.operations) : std::string("-"));
+                           (sc.operations >= 0 ? std::to_string(sc.operations) : std::string("-"));
       }
     }
     std::printf("| %s | %d | %d | %d |", config->name.c_str(), found, withinOne, operations);
@@ -188,8 +310,9 @@ int main(int argc, char** argv)
   }
   if (argc > 1)
   {
-    std::printf("\n| volume | configuration | cells | tree height (splits) | mean splits to a cell | "
-                "log2(cells) |\n|---|---|---|---|---|---|\n");
+    std::printf(
+      "\n| volume | configuration | cells | tree height (splits) | mean splits to a cell | "
+      "log2(cells) |\n|---|---|---|---|---|---|\n");
   }
   for (int i = 1; i < argc; ++i)
   {
@@ -223,15 +346,16 @@ int main(int argc, char** argv)
       const auto a = gve::analyzeHistogram(h, config->heights, config->weights);
       const auto shape = gve::hierarchyShape(a.hierarchy);
       std::printf("| %s | %s | %d | %d | %.1f | %.1f |\n",
-        path.substr(path.find_last_of('/') + 1).c_str(), config == &configs[0] ? "default" : "paper",
-        a.hierarchy.cellCount, shape.height, shape.meanLeafDepth,
-        std::log2(std::max(1, a.hierarchy.cellCount)));
+        path.substr(path.find_last_of('/') + 1).c_str(),
+        config == &configs[0] ? "default" : "paper", a.hierarchy.cellCount, shape.height,
+        shape.meanLeafDepth, std::log2(std::max(1, a.hierarchy.cellCount)));
     }
   }
   std::printf("\nPer structure: splits for each phantom (");
   for (const auto& c : phantomFamily())
   {
-    std::printf("%d^3 noise %g seed %u%s", c.n, c.noise, c.seed, &c == &phantomFamily().back() ? "" : ", ");
+    std::printf(
+      "%d^3 noise %g seed %u%s", c.n, c.noise, c.seed, &c == &phantomFamily().back() ? "" : ", ");
   }
   std::printf("; '-': no region reaches F1 0.9).\n");
   return 0;

@@ -194,14 +194,14 @@ std::vector<std::int32_t> bestUnion(const std::vector<std::int32_t>& regionOfVox
   return chosen;
 }
 
+} // namespace
+
 double unionF1(const std::vector<std::int32_t>& regionOfVoxel, const Phantom& p, int s)
 {
   double f1 = 0.0;
   bestUnion(regionOfVoxel, p, s, &f1);
   return f1;
 }
-
-} // namespace
 
 std::vector<std::vector<std::int32_t>> isolateStructures(
   Exploration& e, const AnalysedPhantom& a, const std::vector<int>& structures)

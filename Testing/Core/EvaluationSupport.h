@@ -58,6 +58,10 @@ std::unique_ptr<AnalysedPhantom> analysePhantom(const Phantom& p, const Configur
 std::vector<std::vector<std::int32_t>> isolateStructures(
   Exploration& e, const AnalysedPhantom& a, const std::vector<int>& structures);
 
+/// The best F1 any union of the regions reaches for one structure (scored
+/// voxels only): what a partition into regions allows at most.
+double unionF1(const std::vector<std::int32_t>& regionOfVoxel, const Phantom& p, int s);
+
 /// F1 of a set of regions against one structure (scored voxels only).
 double regionsF1(const std::vector<std::int32_t>& regionOfVoxel,
   const std::vector<std::int32_t>& regions, const Phantom& p, int structure);

@@ -4,10 +4,12 @@
 #include "EvaluationSupport.h"
 #include "Following.h"
 #include "Phantom.h"
+#include "ValueAlignment.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 using namespace gve;
@@ -124,6 +126,8 @@ TEST(CarryOver, ABadMapIsRefusedWithItsReason)
     { replaced("\nrow 0 ", "\nrow 0 99999 1 "), "names no region" },
     { replaced("\nregion ", "\nregion 3 2 "), "visibility 0 or 1" },
     { replaced("\nrow 1 ", "\nrow 0 "), "given twice" },
+    { replaced("\nmarginal ", "\nmarginal 1 "), "needs one finite count" },
+    { replaced("\ngradient-marginal ", "\ngradient-marginal -1 "), "needs one finite count" },
     { good.substr(0, good.rfind("\nrow ") + 1), "incomplete" },
     { replaced("\nregion ", "\nbogus 1\nregion "), "unknown entry" },
   };
@@ -176,11 +180,10 @@ TEST(CarryOver, AnExplorationFollowsATimeSeries)
   // deleted); carried with no user action to every other step, where the
   // core has moved, grown and darkened and the side object grown and
   // brightened.
-  // Steps 0..10 of a 14-step change: the side object rises by 11.5 grey
-  // levels, within its peak's width; at the full change (+15, steps 11-13)
-  // it lands where another saved region lay and is not followed (issue 28
-  // notes: following a drift past the peak needs the peaks aligned).
-  constexpr int Steps = 11, Change = 14, N = 96;
+  // The full change: the side object rises by 15 grey levels, past its
+  // peak's width (at noise 4), into where no saved region of its own lay:
+  // followed by the drift of its peak (alignPeaks).
+  constexpr int Steps = 11, Change = 11, N = 96;
   const Phantom first = makePhantom(N, 4.0, 3, phantomStep(0, Change));
   Made m = explore(first, Kept);
   const auto firstRegions = regionsOfVoxels(*m.exploration, m.analysed->access);
@@ -385,4 +388,46 @@ TEST(RegionFollower, ABadCarriedMapIsReportedAndTheOperationsStillApply)
   ASSERT_EQ(r.report.size(), 1u);
   EXPECT_NE(r.report.front().find("not used"), std::string::npos) << r.report.front();
   EXPECT_FALSE(e.isVisible(0));
+}
+
+TEST(ValueAlignment, MaterialsThatDriftArePairedInOrder)
+{
+  // Three materials at 20, 100, 180 (in 256 one-value bins), then at 24,
+  // 112, 165 with other proportions.
+  AxisBinning x;
+  x.bins = 256;
+  const auto marginal = [&](std::vector<std::pair<double, double>> peaks)
+  {
+    std::vector<double> m(256, 0.0);
+    for (int i = 0; i < 256; ++i)
+    {
+      for (const auto& [at, height] : peaks)
+      {
+        m[static_cast<std::size_t>(i)] +=
+          height * std::exp(-0.5 * std::pow((i + 0.5 - at) / 4.0, 2));
+      }
+    }
+    return m;
+  };
+  const auto before = marginalPeaks(marginal({ { 20, 1e6 }, { 100, 1e5 }, { 180, 1e4 } }), x);
+  const auto after = marginalPeaks(marginal({ { 24, 3e5 }, { 112, 2e5 }, { 165, 3e4 } }), x);
+  ASSERT_EQ(before.size(), 3u);
+  ASSERT_EQ(after.size(), 3u);
+  const ValueWarp w = alignPeaks(after, before, 0.15 * 256);
+  ASSERT_EQ(w.knots.size(), 3u);
+  EXPECT_NEAR(w(24.5), 20.5, 1.0);
+  EXPECT_NEAR(w(112.5), 100.5, 1.0);
+  EXPECT_NEAR(w(165.5), 180.5, 1.0);
+  EXPECT_NEAR(w(68.5), 60.5, 1.5);   // between knots: linear
+  EXPECT_NEAR(w(250.0), 265.0, 1.0); // beyond: the last knot's shift
+  // Peaks that moved further than the allowed drift are left unpaired.
+  const ValueWarp tight = alignPeaks(after, before, 10.0);
+  EXPECT_EQ(tight.knots.size(), 1u); // only 24 -> 20 (12 and 15 are too far)
+  // The same marginal: the identity.
+  const ValueWarp same = alignPeaks(before, before, 0.15 * 256);
+  for (const double v : { 0.5, 50.5, 140.5, 255.5 })
+  {
+    EXPECT_DOUBLE_EQ(same(v), v);
+  }
+  EXPECT_DOUBLE_EQ(ValueWarp{}(7.0), 7.0);
 }

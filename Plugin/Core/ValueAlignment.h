@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include "Binning.h"
+#include "Histogram.h"
+
+#include <utility>
+#include <vector>
+
+namespace gve
+{
+
+/// A material's peak in a value histogram.
+struct MarginalPeak
+{
+  double value = 0.0;     ///< data units
+  double logHeight = 0.0; ///< log(1 + count) of the smoothed marginal there
+};
+
+/// The histogram's voxels per value bin (summed over the y axis).
+std::vector<double> valueMarginal(const Histogram2D& h);
+
+/// The histogram's voxels per y bin (summed over the values).
+std::vector<double> gradientMarginal(const Histogram2D& h);
+
+/// The median of a marginal, in data units (0 for an empty one).
+double marginalMedian(const std::vector<double>& counts, const AxisBinning& axis);
+
+/// The peaks of a value marginal: maxima of log(1 + counts) smoothed over
+/// 1.5 % of the bins that stand at least 0.5 above the deeper of the two
+/// valleys beside them (a factor of 1.65 in counts), so noise wiggles on a
+/// material's slope are no peaks.
+std::vector<MarginalPeak> marginalPeaks(const std::vector<double>& counts, const AxisBinning& x);
+
+/// A monotone piecewise-linear map of values through knots (from, to),
+/// shifted by the nearest knot's offset outside them; the identity without
+/// knots.
+struct ValueWarp
+{
+  std::vector<std::pair<double, double>> knots; ///< ascending in both
+
+  double operator()(double v) const;
+};
+
+/// Pairs the peaks of two marginals in value order (an edit distance:
+/// a pair costs its shift over maxShift squared plus a tenth of its log
+/// height difference squared, a peak left unpaired costs 1, no pair
+/// shifts by more than maxShift) and returns the map from `from`'s values
+/// to `to`'s through the pairs: the drift of each material between two
+/// time steps or two scans, however the materials' proportions changed.
+ValueWarp alignPeaks(
+  const std::vector<MarginalPeak>& from, const std::vector<MarginalPeak>& to, double maxShift);
+
+} // namespace gve
