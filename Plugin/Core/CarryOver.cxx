@@ -783,7 +783,7 @@ CarryOverResult carryOver(
   const ValueWarp drift =
     saved.marginal.empty()
       ? ValueWarp{}
-      : alignPeaks(marginalPeaks(valueMarginal(h), h.x), marginalPeaks(saved.marginal, saved.x),
+      : alignPeaksWithOffset(marginalPeaks(valueMarginal(h), h.x), marginalPeaks(saved.marginal, saved.x),
           CarryOverMaxDrift * saved.x.bins * saved.x.width);
   // Gradients scale with noise and blur: the ratio of the two gradient
   // medians maps this volume's gradients onto the saved ones.

@@ -104,7 +104,9 @@ constexpr double CarryOverMaxDrift = 0.15;
 /// Carries a saved exploration to another volume's histogram: every bin of
 /// h is looked up, by its centre in data units moved by the drift of the
 /// materials' peaks (the saved and the new value marginal's peaks paired
-/// in order, alignPeaks), in the saved map (empty
+/// in order after a common calibration offset, alignPeaksWithOffset; the
+/// gradients scaled by the ratio of the two gradient medians), in the
+/// saved map (empty
 /// saved bins take the nearest saved region within a few bins, so a peak
 /// that moved a little is still found); each region of e is split while it
 /// holds a mix of saved regions (below CarryOverPurity) and can still be

@@ -140,13 +140,22 @@ double ValueWarp::operator()(double v) const
   return lo->second + t * (hi->second - lo->second);
 }
 
-ValueWarp alignPeaks(
-  const std::vector<MarginalPeak>& from, const std::vector<MarginalPeak>& to, double maxShift)
+namespace
+{
+
+/// The edit-distance pairing of alignPeaks with from's values moved by
+/// offset; its cost in *cost.
+ValueWarp pairPeaks(const std::vector<MarginalPeak>& from, const std::vector<MarginalPeak>& to,
+  double maxShift, double offset, double* total)
 {
   ValueWarp warp;
   const std::size_t n = from.size(), m = to.size();
   if (n == 0 || m == 0 || !(maxShift > 0.0))
   {
+    if (total)
+    {
+      *total = static_cast<double>(n + m); // every peak unpaired
+    }
     return warp;
   }
   constexpr double Skip = 1.0;
@@ -174,7 +183,7 @@ ValueWarp alignPeaks(
       }
       if (i < n && j < m)
       {
-        const double shift = std::abs(to[j].value - from[i].value);
+        const double shift = std::abs(to[j].value - from[i].value - offset);
         const double height = from[i].logHeight - to[j].logHeight;
         const double pair =
           shift <= maxShift ? std::pow(shift / maxShift, 2) + 0.1 * height * height : Infinite;
@@ -203,7 +212,49 @@ ValueWarp alignPeaks(
     }
   }
   std::reverse(warp.knots.begin(), warp.knots.end());
+  if (total)
+  {
+    *total = cost[n][m];
+  }
   return warp;
+}
+
+} // namespace
+
+ValueWarp alignPeaks(
+  const std::vector<MarginalPeak>& from, const std::vector<MarginalPeak>& to, double maxShift)
+{
+  return pairPeaks(from, to, maxShift, 0.0, nullptr);
+}
+
+ValueWarp alignPeaksWithOffset(
+  const std::vector<MarginalPeak>& from, const std::vector<MarginalPeak>& to, double maxShift)
+{
+  double cost = 0.0;
+  ValueWarp same = pairPeaks(from, to, maxShift, 0.0, &cost);
+  ValueWarp best;
+  double bestCost = 0.0, bestOffset = 0.0;
+  for (const MarginalPeak& f : from)
+  {
+    for (const MarginalPeak& t : to)
+    {
+      const double o = t.value - f.value;
+      ValueWarp w = pairPeaks(from, to, maxShift, o, &cost);
+      if (w.knots.size() > best.knots.size() ||
+          (w.knots.size() == best.knots.size() &&
+            (cost < bestCost || (cost == bestCost && std::abs(o) < std::abs(bestOffset)))))
+      {
+        best = std::move(w), bestCost = cost, bestOffset = o;
+      }
+    }
+  }
+  // Another calibration only when it explains clearly more: two peaks
+  // more, or the volumes' own scale pairs fewer than two (noise alone
+  // moves a peak or two, and an offset would then pair them wrongly).
+  return best.knots.size() >= same.knots.size() + 2 ||
+             (same.knots.size() < 2 && best.knots.size() >= 2)
+           ? best
+           : same;
 }
 
 } // namespace gve

@@ -51,4 +51,14 @@ struct ValueWarp
 ValueWarp alignPeaks(
   const std::vector<MarginalPeak>& from, const std::vector<MarginalPeak>& to, double maxShift);
 
+/// alignPeaks, or alignPeaks after a calibration offset when that pairs
+/// clearly more peaks (two more, or two where no offset pairs fewer than
+/// two): every difference between a peak of `from` and one of `to` is
+/// tried, the pairing that pairs the most peaks (then the cheapest, then
+/// the smallest offset) wins. Two scans whose values differ by a constant
+/// (CT in Hounsfield units against raw units = HU + 1024) are then paired
+/// material by material.
+ValueWarp alignPeaksWithOffset(
+  const std::vector<MarginalPeak>& from, const std::vector<MarginalPeak>& to, double maxShift);
+
 } // namespace gve

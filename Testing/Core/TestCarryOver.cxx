@@ -430,4 +430,36 @@ TEST(ValueAlignment, MaterialsThatDriftArePairedInOrder)
     EXPECT_DOUBLE_EQ(same(v), v);
   }
   EXPECT_DOUBLE_EQ(ValueWarp{}(7.0), 7.0);
+  // Another calibration: the same materials 1000 units up (raw CT units
+  // against Hounsfield), two of them drifted too: paired after the offset.
+  AxisBinning wide;
+  wide.bins = 512;
+  wide.origin = 900.0;
+  wide.width = 1.0;
+  const auto raw = marginalPeaks(
+    [&]
+    {
+      std::vector<double> m(256, 0.0);
+      for (int i = 0; i < 256; ++i)
+      {
+        for (const auto& [at, height] :
+          std::vector<std::pair<double, double>>{ { 1020, 3e5 }, { 1112, 2e5 }, { 1165, 3e4 } })
+        {
+          m[static_cast<std::size_t>(i)] +=
+            height * std::exp(-0.5 * std::pow((wide.center(i) - at) / 8.0, 2));
+        }
+      }
+      return m;
+    }(),
+    wide);
+  ASSERT_EQ(raw.size(), 3u);
+  EXPECT_EQ(alignPeaks(raw, before, 0.15 * 256).knots.size(), 0u);
+  const ValueWarp calibrated = alignPeaksWithOffset(raw, before, 0.15 * 256);
+  ASSERT_EQ(calibrated.knots.size(), 3u);
+  // (within 10: the smoothing over 1.5 % of 512 bins moves the small peaks)
+  EXPECT_NEAR(calibrated(1024.5), 20.5, 10.0);
+  EXPECT_NEAR(calibrated(1112.5), 100.5, 10.0);
+  EXPECT_NEAR(calibrated(1165.5), 180.5, 10.0);
+  // Drift alone is not taken for another calibration.
+  EXPECT_EQ(alignPeaksWithOffset(after, before, 0.15 * 256).knots, w.knots);
 }
