@@ -5,7 +5,10 @@
 #include "pqPipelineSource.h"
 #include "pqUndoStack.h"
 
+#include "vtkAbstractArray.h"
+#include "vtkAlgorithm.h"
 #include "vtkDataObject.h"
+#include "vtkFieldData.h"
 #include "vtkPVDataInformation.h"
 #include "vtkPVXMLElement.h"
 #include "vtkSMDomain.h"
@@ -13,20 +16,22 @@
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMPropertyIterator.h"
 #include "vtkSMProxyManager.h"
+#include "vtkSMSessionProxyManager.h"
 #include "vtkSMSourceProxy.h"
 #include "vtkSMStringVectorProperty.h"
 #include "vtkSMVectorProperty.h"
 #include "vtkSMWriterFactory.h"
 #include "vtkSMWriterProxy.h"
 #include "vtkSmartPointer.h"
+#include "vtkType.h"
 
 #include <algorithm>
 
 #include <QFile>
-#include <QSaveFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QSaveFile>
 
 namespace
 {
@@ -38,8 +43,8 @@ QStringList recordedProperties(vtkSMProxy* proxy)
   vtkPVXMLElement* hints = proxy->GetHints();
   vtkPVXMLElement* e = hints ? hints->FindNestedElementByName("ExplorationFile") : nullptr;
   return e && e->GetAttribute("properties")
-    ? QString(e->GetAttribute("properties")).split(' ', Qt::SkipEmptyParts)
-    : QStringList();
+           ? QString(e->GetAttribute("properties")).split(' ', Qt::SkipEmptyParts)
+           : QStringList();
 }
 
 bool isArraySelection(vtkSMProperty* p)
@@ -126,6 +131,91 @@ bool restore(vtkSMProxy* proxy, const char* name, const QJsonValue& value)
   return true;
 }
 
+/// A string array of the filter's Regions table's field data (RegionMap,
+/// CarryOverReport), brought to this client from rank 0 the way
+/// graph_volume_explorer.fetch brings it (servermanager.Fetch: a reduction
+/// to rank 0, then a move to the client): the region map is too large for
+/// an information property, which ParaView would copy into state files.
+QStringList regionsFieldLines(pqPipelineSource* hierarchy, const char* name)
+{
+  constexpr unsigned int RegionsPort = 2;
+  vtkSMProxy* proxy = hierarchy->getProxy();
+  vtkSMSessionProxyManager* pxm = proxy->GetSessionProxyManager();
+  vtkSmartPointer<vtkSMSourceProxy> reducer;
+  reducer.TakeReference(
+    vtkSMSourceProxy::SafeDownCast(pxm->NewProxy("filters", "ReductionFilter")));
+  vtkSmartPointer<vtkSMSourceProxy> mover;
+  mover.TakeReference(
+    vtkSMSourceProxy::SafeDownCast(pxm->NewProxy("filters", "ClientServerMoveData")));
+  if (!reducer || !mover)
+  {
+    return {};
+  }
+  vtkSMPropertyHelper(reducer, "Input").Set(proxy, RegionsPort);
+  vtkSMPropertyHelper(reducer, "PassThrough").Set(0);
+  reducer->UpdateVTKObjects();
+  reducer->UpdatePipeline();
+  vtkSMPropertyHelper(mover, "Input").Set(reducer);
+  vtkSMPropertyHelper(mover, "OutputDataType").Set(VTK_TABLE);
+  mover->UpdateVTKObjects();
+  mover->UpdatePipeline();
+  auto* algorithm = vtkAlgorithm::SafeDownCast(mover->GetClientSideObject());
+  vtkDataObject* table = algorithm ? algorithm->GetOutputDataObject(0) : nullptr;
+  vtkAbstractArray* lines = table ? table->GetFieldData()->GetAbstractArray(name) : nullptr;
+  QStringList out;
+  for (vtkIdType i = 0; lines && i < lines->GetNumberOfValues(); ++i)
+  {
+    out.append(QString::fromStdString(lines->GetVariantValue(i).ToString()));
+  }
+  return out;
+}
+
+QJsonArray toJson(const QStringList& lines)
+{
+  QJsonArray a;
+  for (const QString& l : lines)
+  {
+    a.append(l);
+  }
+  return a;
+}
+
+QStringList stringValues(vtkSMProxy* proxy, const char* name)
+{
+  vtkSMPropertyHelper helper(proxy, name);
+  QStringList out;
+  for (unsigned int i = 0; i < helper.GetNumberOfElements(); ++i)
+  {
+    out.append(QString::fromUtf8(helper.GetAsString(i)));
+  }
+  return out;
+}
+
+void setStringValues(vtkSMProxy* proxy, const char* name, const QJsonArray& values)
+{
+  vtkSMPropertyHelper helper(proxy, name);
+  helper.SetNumberOfElements(static_cast<unsigned int>(values.size()));
+  for (int i = 0; i < values.size(); ++i)
+  {
+    helper.Set(static_cast<unsigned int>(i), values[i].toString().toUtf8().data());
+  }
+}
+
+/// Whether value is a list of strings (or absent).
+bool isStringList(const QJsonValue& value)
+{
+  if (value.isUndefined())
+  {
+    return true;
+  }
+  if (!value.isArray())
+  {
+    return false;
+  }
+  const QJsonArray a = value.toArray();
+  return std::all_of(a.begin(), a.end(), [](const QJsonValue& v) { return v.isString(); });
+}
+
 QJsonArray extentOf(pqPipelineSource* source)
 {
   vtkPVDataInformation* info = source->getOutputPort(0)->getDataInformation();
@@ -168,12 +258,7 @@ QString saveExploration(pqPipelineSource* hierarchy, const QString& path)
   {
     properties[name] = recorded(proxy, name.toUtf8().data());
   }
-  QJsonArray operations;
-  vtkSMPropertyHelper ops(proxy, "Operations");
-  for (unsigned int i = 0; i < ops.GetNumberOfElements(); ++i)
-  {
-    operations.append(QString::fromUtf8(ops.GetAsString(i)));
-  }
+  const QJsonArray operations = toJson(stringValues(proxy, "Operations"));
   // Voxels from the whole extent: under MPI the data information adds up
   // the ranks' pieces, which share their border planes.
   vtkPVDataInformation* info = hierarchy->getOutputPort(0)->getDataInformation();
@@ -189,8 +274,12 @@ QString saveExploration(pqPipelineSource* hierarchy, const QString& path)
   }
   QJsonObject volume{ { "extent", extentOf(hierarchy) }, { "voxels", voxels },
     { "scalars", QString(vtkSMPropertyHelper(proxy, "ScalarsUsed").GetAsString()) } };
+  // As save_exploration: the regions by what they are, for Apply Exploration
+  // on another volume, and the map the operations were made after.
   const QJsonObject record{ { "format", Format }, { "version", 1 }, { "volume", volume },
-    { "properties", properties }, { "operations", operations } };
+    { "properties", properties }, { "operations", operations },
+    { "region_map", toJson(regionsFieldLines(hierarchy, "RegionMap")) },
+    { "carried_regions", toJson(stringValues(proxy, "CarriedRegions")) } };
   // Whole or not at all: QSaveFile writes a temporary beside the target and
   // renames it over the target on commit, so a full disk leaves the old
   // exploration as it was.
@@ -207,8 +296,13 @@ QString saveExploration(pqPipelineSource* hierarchy, const QString& path)
   return QString();
 }
 
-bool loadExploration(
-  pqPipelineSource* hierarchy, const QString& path, QString* error, QStringList* notes)
+namespace
+{
+
+/// The exploration file's record, every part checked before anything
+/// changes; false with *error naming what is wrong.
+bool readExploration(
+  pqPipelineSource* hierarchy, const QString& path, QJsonObject* record, QString* error)
 {
   QFile file(path);
   if (!file.open(QIODevice::ReadOnly))
@@ -218,22 +312,21 @@ bool loadExploration(
   }
   QJsonParseError parse;
   const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &parse);
-  const QJsonObject record = doc.object();
-  if (parse.error != QJsonParseError::NoError || record.value("format").toString() != Format)
+  *record = doc.object();
+  if (parse.error != QJsonParseError::NoError || record->value("format").toString() != Format)
   {
     *error = QObject::tr("'%1' is not a Graph Volume Explorer exploration (no \"format\": \"%2\")")
                .arg(path, Format);
     return false;
   }
-  if (record.value("version").toInt() != 1)
+  if (record->value("version").toInt() != 1)
   {
     *error = QObject::tr("'%1' has exploration version %2; this plugin reads version 1")
                .arg(path)
-               .arg(record.value("version").toVariant().toString());
+               .arg(record->value("version").toVariant().toString());
     return false;
   }
-  const QJsonObject properties = record.value("properties").toObject();
-  const QJsonArray operations = record.value("operations").toArray();
+  const QJsonObject properties = record->value("properties").toObject();
   const QStringList known = recordedProperties(hierarchy->getProxy());
   for (auto it = properties.begin(); it != properties.end(); ++it)
   {
@@ -243,44 +336,94 @@ bool loadExploration(
       return false;
     }
   }
-  for (const QJsonValue& line : operations)
+  for (const char* list : { "operations", "region_map", "carried_regions" })
   {
-    if (!line.isString())
+    if (!isStringList(record->value(list)))
     {
-      *error = QObject::tr("'%1': \"operations\" must be a list of strings").arg(path);
+      *error = QObject::tr("'%1': \"%2\" must be a list of strings").arg(path, list);
       return false;
     }
   }
+  return true;
+}
+
+/// Sets the recorded properties (arrays too, or not), CarriedRegions and
+/// Operations as one undo step, and updates.
+void setExploration(pqPipelineSource* hierarchy, const QJsonObject& properties, bool arrays,
+  const QJsonArray& carried, const QJsonArray& operations, const QString& undoName,
+  QStringList* notes)
+{
   vtkSMProxy* proxy = hierarchy->getProxy();
-  BEGIN_UNDO_SET(QObject::tr("Load Exploration"));
+  BEGIN_UNDO_SET(undoName);
   for (auto it = properties.begin(); it != properties.end(); ++it)
   {
+    if (!arrays && isArraySelection(proxy->GetProperty(it.key().toUtf8().data())))
+    {
+      continue; // this filter keeps its own array
+    }
     if (!restore(proxy, it.key().toUtf8().data(), it.value()))
     {
-      notes->append(QObject::tr("property %1: the recorded value does not fit, kept the current one")
-                      .arg(it.key()));
+      notes->append(
+        QObject::tr("property %1: the recorded value does not fit, kept the current one")
+          .arg(it.key()));
     }
   }
-  vtkSMPropertyHelper ops(proxy, "Operations");
-  ops.SetNumberOfElements(static_cast<unsigned int>(operations.size()));
-  for (int i = 0; i < operations.size(); ++i)
-  {
-    ops.Set(static_cast<unsigned int>(i), operations[i].toString().toUtf8().data());
-  }
+  setStringValues(proxy, "CarriedRegions", carried);
+  setStringValues(proxy, "Operations", operations);
   proxy->UpdateVTKObjects();
   END_UNDO_SET();
   hierarchy->updatePipeline();
+}
+
+QStringList operationErrors(vtkSMProxy* proxy)
+{
+  proxy->UpdatePropertyInformation();
+  return stringValues(proxy, "OperationErrors");
+}
+
+} // namespace
+
+bool loadExploration(
+  pqPipelineSource* hierarchy, const QString& path, QString* error, QStringList* notes)
+{
+  QJsonObject record;
+  if (!readExploration(hierarchy, path, &record, error))
+  {
+    return false;
+  }
+  setExploration(hierarchy, record.value("properties").toObject(), true,
+    record.value("carried_regions").toArray(), record.value("operations").toArray(),
+    QObject::tr("Load Exploration"), notes);
   const QJsonArray recordedExtent = record.value("volume").toObject().value("extent").toArray();
   if (!recordedExtent.isEmpty() && recordedExtent != extentOf(hierarchy))
   {
-    notes->append(QObject::tr("recorded on a volume of another extent: operations may mean other regions"));
+    notes->append(
+      QObject::tr("recorded on a volume of another extent: operations may mean other regions"));
   }
-  proxy->UpdatePropertyInformation();
-  vtkSMPropertyHelper errors(proxy, "OperationErrors");
-  for (unsigned int i = 0; i < errors.GetNumberOfElements(); ++i)
+  *notes += operationErrors(hierarchy->getProxy());
+  return true;
+}
+
+bool applyExploration(
+  pqPipelineSource* hierarchy, const QString& path, QString* error, QStringList* notes)
+{
+  QJsonObject record;
+  if (!readExploration(hierarchy, path, &record, error))
   {
-    notes->append(QString::fromUtf8(errors.GetAsString(i)));
+    return false;
   }
+  const QJsonArray map = record.value("region_map").toArray();
+  if (map.isEmpty())
+  {
+    *error = QObject::tr("'%1' has no region map (written before carry-over existed): Load "
+                         "Exploration replays it on the volume it was made on")
+               .arg(path);
+    return false;
+  }
+  setExploration(hierarchy, record.value("properties").toObject(), false, map, QJsonArray(),
+    QObject::tr("Apply Exploration"), notes);
+  *notes += regionsFieldLines(hierarchy, "CarryOverReport");
+  *notes += operationErrors(hierarchy->getProxy());
   return true;
 }
 

@@ -27,4 +27,13 @@ QString saveExploration(pqPipelineSource* hierarchy, const QString& path);
 bool loadExploration(
   pqPipelineSource* hierarchy, const QString& path, QString* error, QStringList* notes);
 
+/// Carries an exploration file to this volume (docs/carry-over.md): the
+/// file's analysis properties (not its arrays), its region map as
+/// CarriedRegions, no operations (one undo step). Returns false with
+/// *error set, changing nothing, for a file that is not an exploration or
+/// has no region map; else true, with *notes naming the saved regions this
+/// volume does not have.
+bool applyExploration(
+  pqPipelineSource* hierarchy, const QString& path, QString* error, QStringList* notes);
+
 } // namespace pqExplorationFiles

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pqHistogramExplorerDock.h"
 
-#include "pqHistogramCellsView.h"
 #include "pqExplorationFiles.h"
+#include "pqHistogramCellsView.h"
 #include "pqHistogramHierarchySnapshot.h"
 #include "pqRegionRendering.h"
 
@@ -110,11 +110,10 @@ void pqHistogramExplorerDock::build()
   this->RegionTable->setHorizontalHeaderLabels(
     { tr("Colour"), tr("Region"), tr("Visible"), tr("Opacity"), tr("Voxels"), tr("Share"),
       tr("Volume"), tr("Mean"), tr("Std dev"), tr("Median"), tr("Min - max"), tr("Centroid") });
-  const QStringList headerTips = { tr("The region's colour, here and in the volume"), tr("Region id"),
-    tr("Shown in the volume"), tr("Opacity per voxel"), tr("Voxels in the region"),
+  const QStringList headerTips = { tr("The region's colour, here and in the volume"),
+    tr("Region id"), tr("Shown in the volume"), tr("Opacity per voxel"), tr("Voxels in the region"),
     tr("Share of the counted voxels"), tr("Voxels times the spacing cubed (e.g. mm^3)"),
-    tr("Mean of the scalar over the region"),
-    tr("Standard deviation of the scalar (population)"),
+    tr("Mean of the scalar over the region"), tr("Standard deviation of the scalar (population)"),
     tr("Median of the scalar, interpolated within its histogram bin"),
     tr("Smallest and largest scalar value in the region"),
     tr("Centre of the region's voxels in world coordinates (the tooltip gives its bounding box)") };
@@ -147,9 +146,9 @@ void pqHistogramExplorerDock::build()
     tr("Undo the latest join into each selected region: a region that the hierarchy had "
        "joined into it appears in a colour of its own"),
     0, 0, &pqHistogramExplorerDock::splitSelected);
-  this->JoinButton = addButton("JoinButton", tr("Join"),
-    tr("Redo the latest split of each selected region"), 0, 1,
-    &pqHistogramExplorerDock::joinSelected);
+  this->JoinButton =
+    addButton("JoinButton", tr("Join"), tr("Redo the latest split of each selected region"), 0, 1,
+      &pqHistogramExplorerDock::joinSelected);
   this->DeleteButton = addButton("DeleteButton", tr("Delete"),
     tr("Hide the selected regions in the volume (they stay grey in the histogram)"), 0, 2,
     &pqHistogramExplorerDock::deleteSelected);
@@ -238,6 +237,13 @@ void pqHistogramExplorerDock::build()
   this->LoadExplorationAction = addAction("LoadExplorationAction", tr("Load Exploration..."),
     tr("Replay a saved exploration on this filter (Edit > Undo takes it back)"),
     &pqHistogramExplorerDock::loadExploration);
+  this->ApplyExplorationAction = addAction("ApplyExplorationAction",
+    tr("Apply Exploration to This Volume..."),
+    tr(
+      "Find a saved exploration's regions in this volume (another scan of the same kind, another "
+      "time step) and give them their colours, opacities and deletions; regions it cannot find are "
+      "named (Edit > Undo takes it back)"),
+    &pqHistogramExplorerDock::applyExploration);
   files->setMenu(menu);
   kRow->addWidget(files);
   this->FlatButton = new QCheckBox(tr("Flat regions"), body);
@@ -246,8 +252,8 @@ void pqHistogramExplorerDock::build()
     tr("Show each voxel in its region's flat colour (fast on slow CPUs, blocky) instead of the "
        "shaded rendering of the original scalars through the regions' 2D transfer function"));
   kRow->addWidget(this->FlatButton);
-  QObject::connect(this->FlatButton, &QCheckBox::toggled, this,
-    &pqHistogramExplorerDock::setFlatRendering);
+  QObject::connect(
+    this->FlatButton, &QCheckBox::toggled, this, &pqHistogramExplorerDock::setFlatRendering);
   layout->addLayout(kRow);
   QObject::connect(this->RegionCount, QOverload<int>::of(&QSpinBox::valueChanged), this,
     &pqHistogramExplorerDock::onNumberOfRegionsEdited);
@@ -423,8 +429,10 @@ void pqHistogramExplorerDock::rebuildRegionTable()
     if (r.Origin != 0)
     {
       // Regions made of voxels: say where they came from.
-      idItem->setText(QString("%1 (%2)").arg(r.Id).arg(r.Origin == 1 ? tr("piece") : tr("refined")));
-      idItem->setToolTip(r.Origin == 1
+      idItem->setText(
+        QString("%1 (%2)").arg(r.Id).arg(r.Origin == 1 ? tr("piece") : tr("refined")));
+      idItem->setToolTip(
+        r.Origin == 1
           ? tr("A 3D connected piece of region %1 (components): not part of the hierarchy, so "
                "it cannot be split or joined; it shares histogram cells with region %1, drawn "
                "in stripes")
@@ -445,7 +453,8 @@ void pqHistogramExplorerDock::rebuildRegionTable()
     // small (per voxel), so the slider gives them most of its travel.
     slider->setRange(0, 1000);
     slider->setValue(static_cast<int>(std::lround(std::sqrt(r.Opacity) * 1000)));
-    slider->setToolTip(tr("Opacity of region %1: %2 per voxel").arg(r.Id).arg(r.Opacity, 0, 'g', 3));
+    slider->setToolTip(
+      tr("Opacity of region %1: %2 per voxel").arg(r.Id).arg(r.Opacity, 0, 'g', 3));
     QObject::connect(slider, &QSlider::sliderReleased, this,
       [this, id, slider]()
       {
@@ -460,22 +469,28 @@ void pqHistogramExplorerDock::rebuildRegionTable()
       snapshot.TotalVoxels > 0 ? 100.0 * r.VoxelCount / snapshot.TotalVoxels : 0.0;
     table->setItem(row, ShareColumn,
       new QTableWidgetItem(QString::number(share, 'f', share < 1 ? 2 : 1) + " %"));
-    const auto value = [](double v) { return std::isfinite(v) ? QString::number(v, 'g', 5) : QString("-"); };
+    const auto value = [](double v)
+    { return std::isfinite(v) ? QString::number(v, 'g', 5) : QString("-"); };
     table->setItem(row, VolumeColumn, new QTableWidgetItem(value(r.Volume)));
     table->setItem(row, MeanColumn, new QTableWidgetItem(value(r.Mean)));
     table->setItem(row, DeviationColumn, new QTableWidgetItem(value(r.StandardDeviation)));
     table->setItem(row, MedianColumn, new QTableWidgetItem(value(r.Median)));
     table->setItem(row, RangeColumn,
       new QTableWidgetItem(value(r.Minimum) + QString::fromUtf8(" \u2013 ") + value(r.Maximum)));
-    auto* centroid = new QTableWidgetItem(r.VoxelCount > 0
-        ? QString("%1, %2, %3").arg(value(r.Centroid[0]), value(r.Centroid[1]), value(r.Centroid[2]))
-        : QString("-"));
+    auto* centroid = new QTableWidgetItem(
+      r.VoxelCount > 0 ? QString("%1, %2, %3")
+                           .arg(value(r.Centroid[0]), value(r.Centroid[1]), value(r.Centroid[2]))
+                       : QString("-"));
     if (r.VoxelCount > 0)
     {
       centroid->setToolTip(tr("Bounding box: index i %1-%2, j %3-%4, k %5-%6; world x %7 to %8, "
                               "y %9 to %10, z %11 to %12")
-                             .arg(r.IndexBox[0]).arg(r.IndexBox[1]).arg(r.IndexBox[2])
-                             .arg(r.IndexBox[3]).arg(r.IndexBox[4]).arg(r.IndexBox[5])
+                             .arg(r.IndexBox[0])
+                             .arg(r.IndexBox[1])
+                             .arg(r.IndexBox[2])
+                             .arg(r.IndexBox[3])
+                             .arg(r.IndexBox[4])
+                             .arg(r.IndexBox[5])
                              .arg(value(r.Bounds[0]), value(r.Bounds[1]), value(r.Bounds[2]),
                                value(r.Bounds[3]), value(r.Bounds[4]), value(r.Bounds[5])));
     }
@@ -531,7 +546,8 @@ void pqHistogramExplorerDock::updateStatus()
   this->ExportAction->setEnabled(this->Hierarchy && anyVisible);
   this->SaveExplorationAction->setEnabled(this->Hierarchy != nullptr);
   this->LoadExplorationAction->setEnabled(this->Hierarchy != nullptr);
-  this->HighlightButton->setEnabled(this->HighlightButton->isChecked() || !this->Selection.isEmpty());
+  this->HighlightButton->setEnabled(
+    this->HighlightButton->isChecked() || !this->Selection.isEmpty());
 }
 
 QList<int> pqHistogramExplorerDock::applicable(const QString& verb) const
@@ -544,10 +560,10 @@ QList<int> pqHistogramExplorerDock::applicable(const QString& verb) const
     {
       continue;
     }
-    const bool applies = verb == "split" ? r->CanSplit
-      : verb == "join"                   ? r->CanJoin
-      : verb == "delete"                 ? r->Visible
-                                         : !r->Visible;
+    const bool applies = verb == "split"    ? r->CanSplit
+                         : verb == "join"   ? r->CanJoin
+                         : verb == "delete" ? r->Visible
+                                            : !r->Visible;
     if (applies)
     {
       regions.push_back(id);
@@ -895,8 +911,8 @@ QString askForFile(QWidget* parent, pqServer* server, const QString& title, cons
   dialog.setObjectName(name);
   dialog.setFileMode(mode);
   return dialog.exec() == QDialog::Accepted && !dialog.getSelectedFiles().isEmpty()
-    ? dialog.getSelectedFiles()[0]
-    : QString();
+           ? dialog.getSelectedFiles()[0]
+           : QString();
 }
 } // namespace
 
@@ -910,7 +926,8 @@ void pqHistogramExplorerDock::exportRegions()
   const QString path = askForFile(this, this->Hierarchy->getServer(), tr("Export Regions"),
     tr("3D Slicer segmentation (*.seg.nrrd);;NRRD label map (*.nrrd);;MetaImage label map (*.mha)"),
     "ExportRegionsDialog", pqFileDialog::AnyFile);
-  const QString error = path.isEmpty() ? QString() : pqExplorationFiles::exportRegions(this->Hierarchy, path);
+  const QString error =
+    path.isEmpty() ? QString() : pqExplorationFiles::exportRegions(this->Hierarchy, path);
   if (!error.isEmpty())
   {
     QMessageBox::warning(this, tr("Export Regions"), error);
@@ -924,8 +941,10 @@ void pqHistogramExplorerDock::saveExploration()
     return;
   }
   const QString path = askForFile(this, nullptr, tr("Save Exploration"),
-    tr("Graph Volume Explorer exploration (*.json)"), "SaveExplorationDialog", pqFileDialog::AnyFile);
-  const QString error = path.isEmpty() ? QString() : pqExplorationFiles::saveExploration(this->Hierarchy, path);
+    tr("Graph Volume Explorer exploration (*.json)"), "SaveExplorationDialog",
+    pqFileDialog::AnyFile);
+  const QString error =
+    path.isEmpty() ? QString() : pqExplorationFiles::saveExploration(this->Hierarchy, path);
   if (!error.isEmpty())
   {
     QMessageBox::warning(this, tr("Save Exploration"), error);
@@ -934,22 +953,36 @@ void pqHistogramExplorerDock::saveExploration()
 
 void pqHistogramExplorerDock::loadExploration()
 {
+  this->readExploration(false);
+}
+
+void pqHistogramExplorerDock::applyExploration()
+{
+  this->readExploration(true);
+}
+
+void pqHistogramExplorerDock::readExploration(bool carry)
+{
   if (!this->Hierarchy)
   {
     return;
   }
-  const QString path = askForFile(this, nullptr, tr("Load Exploration"),
-    tr("Graph Volume Explorer exploration (*.json)"), "LoadExplorationDialog",
-    pqFileDialog::ExistingFile);
+  const QString title = carry ? tr("Apply Exploration") : tr("Load Exploration");
+  const QString path =
+    askForFile(this, nullptr, title, tr("Graph Volume Explorer exploration (*.json)"),
+      carry ? "ApplyExplorationDialog" : "LoadExplorationDialog", pqFileDialog::ExistingFile);
   if (path.isEmpty())
   {
     return;
   }
   QString error;
   QStringList notes;
-  if (!pqExplorationFiles::loadExploration(this->Hierarchy, path, &error, &notes))
+  const bool done = carry
+                      ? pqExplorationFiles::applyExploration(this->Hierarchy, path, &error, &notes)
+                      : pqExplorationFiles::loadExploration(this->Hierarchy, path, &error, &notes);
+  if (!done)
   {
-    QMessageBox::warning(this, tr("Load Exploration"), error);
+    QMessageBox::warning(this, title, error);
     return;
   }
   this->RedoLines.clear();
@@ -957,8 +990,10 @@ void pqHistogramExplorerDock::loadExploration()
   if (!notes.isEmpty())
   {
     // Said in the status line, not a popup: a replay on another volume is
-    // expected to leave some lines behind.
+    // expected to leave some lines behind, a carry-over some regions.
     this->Status->setToolTip(notes.join("\n"));
-    this->Status->setText(this->Status->text() + tr("; loaded, %n note(s) (see tooltip)", "", notes.size()));
+    this->Status->setText(
+      this->Status->text() + (carry ? tr("; applied, %n note(s) (see tooltip)", "", notes.size())
+                                    : tr("; loaded, %n note(s) (see tooltip)", "", notes.size())));
   }
 }

@@ -62,6 +62,9 @@ public Q_SLOTS:
   /// The exploration as a file on this machine, and back.
   void saveExploration();
   void loadExploration();
+  void applyExploration();
+  /// Load Exploration (replay) or, with carry, Apply Exploration to This Volume.
+  void readExploration(bool carry);
 
 private Q_SLOTS:
   void onActiveSourceChanged(pqPipelineSource* source);
@@ -119,5 +122,6 @@ private:
   QAction* ExportAction = nullptr;
   QAction* SaveExplorationAction = nullptr;
   QAction* LoadExplorationAction = nullptr;
+  QAction* ApplyExplorationAction = nullptr;
   QCheckBox* FlatButton = nullptr;
 };

@@ -72,6 +72,32 @@ void describeBins(const Histogram2D& h, const std::vector<std::int32_t>& labelOf
   }
 }
 
+/// Empty bins between two bins of the same region in a row take that
+/// region: the carry-over reaches them from it anyway (reachingLabels), and
+/// the map's text, which an exploration file and, after a carry-over, a
+/// state file hold, shrinks to a third on a CT (speckled rows of sparse
+/// high-gradient bins).
+void fillGapsInRows(RegionMap& map)
+{
+  for (int j = 0; j < map.y.bins; ++j)
+  {
+    std::int32_t* row = map.labelOfBin.data() + static_cast<std::size_t>(j) * map.x.bins;
+    int last = -1; // the latest labelled bin
+    for (int i = 0; i < map.x.bins; ++i)
+    {
+      if (row[i] < 0)
+      {
+        continue;
+      }
+      if (last >= 0 && last < i - 1 && row[last] == row[i])
+      {
+        std::fill(row + last + 1, row + i, row[i]);
+      }
+      last = i;
+    }
+  }
+}
+
 } // namespace
 
 std::string RegionSignature::describe() const
@@ -157,6 +183,7 @@ RegionMap describeRegions(const Histogram2D& h, const Segmentation& s, const Exp
     }
   }
   describeBins(h, map.labelOfBin, map.regions);
+  fillGapsInRows(map);
   return map;
 }
 

@@ -39,11 +39,15 @@ size = os.path.getsize(state)
 # 170 kB more for any filter's representations, lookup tables and domains;
 # what this plugin adds itself must stay small (its histogram summaries made
 # the file 5.9 MB when they were information properties).
-if size >= 400 * 1024:
-    problems.append("state file is %d bytes (limit 400 kB)" % size)
+# The exploration itself is the user's: after Apply Exploration the filter's
+# CarriedRegions holds the saved region map (about 13 kB here, and ParaView's
+# markup of about 60 bytes a line), counted on top of each limit.
+carried = sum(len(line) + 60 for line in h.CarriedRegions) if h is not None else 0
+if size >= 400 * 1024 + carried:
+    problems.append("state file is %d bytes (limit 400 kB + %d carried)" % (size, carried))
 import re
 text = open(state).read()
-for kind, limit in (("HistogramHierarchy", 20000), ("RegionTransferFunction2D", 10000)):
+for kind, limit in (("HistogramHierarchy", 20000 + carried), ("RegionTransferFunction2D", 10000)):
     m = re.search(r'<Proxy group="[^"]+" type="%s".*?</Proxy>' % kind, text, re.S)
     if m is None:
         problems.append("no %s in the state file" % kind)
@@ -62,6 +66,13 @@ elif h is not None:
     record = json.load(open(exploration))
     if record.get("operations") != ["restore 0"] or record.get("properties", {}).get("NumberOfRegions") != 7:
         problems.append("saved exploration: %r" % record)
+    region_map = record.get("region_map") or []
+    if not region_map or region_map[0] != "graph-volume-explorer-regions 1" or record.get("carried_regions") != []:
+        problems.append("the dock's saved exploration has no region map: %r" % region_map[:2])
+    # The dock's Apply Exploration carried it back onto the same volume.
+    if list(h.CarriedRegions) != region_map or list(h.Operations) != []:
+        problems.append("after Apply Exploration: CarriedRegions %d lines (file %d), Operations %r"
+                        % (len(h.CarriedRegions), len(region_map), list(h.Operations)))
     replay = HistogramHierarchy(registrationName="Replay", Input=h.Input)
     notes = gve.load_exploration(replay, exploration)
     if notes:
@@ -70,7 +81,8 @@ elif h is not None:
     a = vtk_to_numpy(gve.fetch(h, 0).GetPointData().GetArray("RegionId"))
     b = vtk_to_numpy(gve.fetch(replay, 0).GetPointData().GetArray("RegionId"))
     if a.shape != b.shape or (a != b).any():
-        problems.append("the Python replay of the dock's exploration gives other RegionIds")
+        problems.append("the Python replay of the dock's exploration gives other RegionIds than "
+                        "the dock's Apply Exploration of it on the same volume")
     Delete(replay)
 if not os.path.exists(segmentation):
     problems.append("the dock's Export wrote no %s" % segmentation)

@@ -82,6 +82,9 @@
   <!-- Save it again and export the regions for 3D Slicer; the Python check reads both. -->
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/ExplorationFilesButton/ExplorationFilesMenu" command="activate" arguments="SaveExplorationAction" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/SaveExplorationDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/exploration.json" />
+  <!-- Carried back onto the same volume (Apply Exploration): the same regions, no operations. -->
+  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/ExplorationFilesButton/ExplorationFilesMenu" command="activate" arguments="ApplyExplorationAction" />
+  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/ApplyExplorationDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/exploration.json" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/ExplorationFilesButton/ExplorationFilesMenu" command="activate" arguments="ExportAction" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/ExportRegionsDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/regions.seg.nrrd" />
 
