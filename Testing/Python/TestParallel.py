@@ -91,13 +91,31 @@ for volume in volumes:
     voxel_rows = gve.region_table(h)
     voxel_table = numpy.array([(r["RegionId"], r["VoxelCount"]) for r in voxel_rows])
     voxel_statistics = statistics_of(voxel_rows)
+    # Carried over (apply_exploration onto a second filter on the same
+    # volume): the ranks agree on the region map, and the carried regions,
+    # components and refine re-run included, equal the serial ones.
+    import json
+    carry_file = os.path.join(directory, "%s-%s-carry.json" % (name, mode))
+    gve.save_exploration(h, carry_file)
+    region_map = json.load(open(carry_file))["region_map"]
+    carried = HistogramHierarchy(Input=reader)
+    carry_report = gve.apply_exploration(carried, carry_file)
+    carried_labels = t.array(gve.fetch(carried, gve.VOLUME_PORT), "RegionId")
+    Delete(carried)
+    if mode == "reference":
+        with open(os.path.join(directory, name + "-carry.json"), "w") as f:
+            json.dump({"region_map": region_map, "report": carry_report}, f)
+    else:
+        serial_carry = json.load(open(os.path.join(directory, name + "-carry.json")))
+        t.check(region_map == serial_carry["region_map"], "%s: the region map under MPI is the serial one" % name)
+        t.check_equal(carry_report, serial_carry["report"], "%s: the carry-over reports the same under MPI" % name)
     if mode == "reference":
         whole = gve.fetch(h, gve.VOLUME_PORT)
         labels = t.array(whole, "RegionId").reshape(whole.GetDimensions()[::-1])
         gradient = t.array(whole, "GradientMagnitude").reshape(labels.shape)
         t.check(voxel_errors == [], "%s: components and refine apply in one process: %r" % (name, voxel_errors))
         numpy.savez(path, labels=labels, gradient=gradient, counts=counts, absorbed=absorbed, statistics=statistics,
-                    voxel_table=voxel_table, voxel_statistics=voxel_statistics)
+                    voxel_table=voxel_table, voxel_statistics=voxel_statistics, carried_labels=carried_labels)
         t.check_equal(voxel_total, labels.size, "%s: serial voxel counts" % name)
         continue
 
@@ -108,6 +126,9 @@ for volume in volumes:
     t.check(numpy.array_equal(voxel_table, reference["voxel_table"]),
             "%s: the same regions and voxel counts after components and refine as in one process" % name)
     same_statistics(voxel_statistics, reference["voxel_statistics"], "%s after components and refine" % name)
+    t.check(numpy.array_equal(carried_labels, reference["carried_labels"]),
+            "%s: carried regions under MPI equal the serial ones (%d voxels differ)"
+            % (name, int(numpy.count_nonzero(carried_labels != reference["carried_labels"]))))
     t.check(numpy.array_equal(counts, reference["counts"]), "%s: reduced histogram equals the serial one" % name)
     t.check(numpy.array_equal(absorbed, reference["absorbed"]), "%s: same hierarchy" % name)
     t.check_equal(voxel_total, expected.size, "%s: voxel counts sum to the voxels, once each" % name)
