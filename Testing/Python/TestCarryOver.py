@@ -82,10 +82,10 @@ scene = simple.GetAnimationScene()
 scene.UpdateAnimationUsingDataTimeSteps()
 
 
-def region_ids(time):
+def region_ids(time, hierarchy=None):
     # The scene's time, which every update and fetch then uses.
     scene.AnimationTime = time
-    image = gve.fetch(h, 0)
+    image = gve.fetch(hierarchy or h, 0)
     return t.array(image, "RegionId").reshape((N, N, N))
 
 
@@ -108,18 +108,23 @@ def f1_of(ids, visible, mask):
     return 2.0 * numpy.logical_and(shown, truth).sum() / float(shown.sum() + truth.sum())
 
 
-def visible_f1(time, mask):
-    ids = region_ids(time)
-    visible = [r["RegionId"] for r in gve.region_table(h) if r["Visible"]]
+def visible_f1(time, mask, hierarchy=None):
+    ids = region_ids(time, hierarchy)
+    visible = [r["RegionId"] for r in gve.region_table(hierarchy or h) if r["Visible"]]
     return f1_of(ids, visible, mask)
 
 
-# The exploration, made at step 0: keep the region with the densest values,
-# delete every other one.
-region_ids(0.0)
-rows = gve.region_table(h)
-core_region = builtins.max(rows, key=lambda r: r["Mean"] if r["VoxelCount"] > 50 else -1)["RegionId"]
-gve.set_operations(h, ["delete %d" % r["RegionId"] for r in rows if r["RegionId"] != core_region and r["Visible"]])
+def keep_densest(hierarchy):
+    """The exploration, made at step 0: keep the region with the densest
+    values, delete every other one."""
+    region_ids(0.0, hierarchy)
+    rows = gve.region_table(hierarchy)
+    core_region = builtins.max(rows, key=lambda r: r["Mean"] if r["VoxelCount"] > 50 else -1)["RegionId"]
+    gve.set_operations(hierarchy, ["delete %d" % r["RegionId"] for r in rows
+                                   if r["RegionId"] != core_region and r["Visible"]])
+
+
+keep_densest(h)
 _, core0 = step_volume(0)
 f1 = visible_f1(0.0, core0)
 t.check(f1 >= 0.9, "step 0: the kept region is the core (F1 %.3f)" % f1)
@@ -138,6 +143,20 @@ t.check_equal(h.GetPropertyValue("AnalysisCount") - analyses, 3, "one analysis p
 # Back at step 0: the operations as written, the same region kept.
 f1 = visible_f1(0.0, core0)
 t.check(f1 >= 0.9, "back at step 0: the core again (F1 %.3f)" % f1)
+
+# The same series as MetaImage files, which ParaView reads as a file series
+# with time steps: followed the same way.
+series_dir = tempfile.mkdtemp(prefix="gve-series-")
+files = [t.write_mha(step_volume(s)[0], directory=series_dir, name="phantom_%02d" % s) for s in range(STEPS)]
+series = simple.OpenDataFile(files)
+t.check_equal(list(series.TimestepValues), [float(s) for s in range(STEPS)], "the file series has time steps")
+from_files = HistogramHierarchy(Input=series)
+keep_densest(from_files)
+for step in (0, 5, 10):
+    f1 = visible_f1(float(step), step_volume(step)[1], from_files)
+    t.check(f1 >= 0.9, "file series, step %d: the core kept at step 0 (F1 %.3f)" % (step, f1))
+simple.Delete(from_files)
+simple.Delete(series)
 
 # Not following: at step 10 the lines apply to step 10's own ids.
 h.FollowRegions = 0
