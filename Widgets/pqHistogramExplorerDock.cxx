@@ -42,6 +42,17 @@
 
 namespace
 {
+
+std::vector<std::string> toLines(const QStringList& operations)
+{
+  std::vector<std::string> lines;
+  for (const QString& line : operations)
+  {
+    lines.push_back(line.toStdString());
+  }
+  return lines;
+}
+
 enum Columns
 {
   ColorColumn,
@@ -207,6 +218,30 @@ void pqHistogramExplorerDock::build()
   this->RegionCount->setToolTip(tr("Changing k restarts the exploration from the new k regions"));
   kRow->addWidget(this->RegionCount);
   kRow->addStretch(1);
+  // Choosing regions by the others (a menu in this row: a row of buttons
+  // would shrink the histogram).
+  auto* select = new QToolButton(body);
+  select->setObjectName("SelectionButton");
+  select->setText(tr("Select"));
+  select->setToolTip(tr("Show only the selected regions, or select the others"));
+  select->setPopupMode(QToolButton::InstantPopup);
+  auto* selectMenu = new QMenu(select);
+  selectMenu->setObjectName("SelectionMenu");
+  this->OnlySelectedAction = selectMenu->addAction(tr("Show Only Selected"));
+  this->OnlySelectedAction->setObjectName("OnlySelectedAction");
+  this->OnlySelectedAction->setToolTip(
+    tr("Every other region is deleted and the selected deleted ones restored, in one step (Undo "
+       "brings everything back)"));
+  QObject::connect(this->OnlySelectedAction, &QAction::triggered, this,
+    &pqHistogramExplorerDock::showOnlySelected);
+  this->InvertSelectionAction = selectMenu->addAction(tr("Invert Selection"));
+  this->InvertSelectionAction->setObjectName("InvertSelectionAction");
+  this->InvertSelectionAction->setToolTip(
+    tr("Select every region that is not selected, and none of those that are"));
+  QObject::connect(this->InvertSelectionAction, &QAction::triggered, this,
+    &pqHistogramExplorerDock::invertSelection);
+  select->setMenu(selectMenu);
+  kRow->addWidget(select);
   // The results that leave the plugin, in one menu (a row of buttons would
   // shrink the histogram).
   auto* files = new QToolButton(body);
@@ -359,7 +394,9 @@ void pqHistogramExplorerDock::setHierarchy(pqPipelineSource* source)
   }
   this->Hierarchy = source;
   this->Selection.clear();
-  this->RedoLines.clear();
+  this->RedoSteps.clear();
+  // Operations it already has (a state file, a script) are a step each.
+  this->Steps.restart(toLines(this->operations()));
   if (source)
   {
     QObject::connect(source, QOverload<pqPipelineSource*>::of(&pqPipelineSource::dataUpdated), this,
@@ -529,7 +566,12 @@ void pqHistogramExplorerDock::updateStatus()
                           .arg(operationCount)
                           .arg(selected.isEmpty() ? tr("none") : selected.join(" ")));
   this->UndoButton->setEnabled(!ops.isEmpty());
-  this->RedoButton->setEnabled(!this->RedoLines.isEmpty());
+  this->RedoButton->setEnabled(!this->RedoSteps.isEmpty());
+  this->OnlySelectedAction->setEnabled(
+    !this->Selection.isEmpty() &&
+    std::any_of(this->Snapshot.RegionList.begin(), this->Snapshot.RegionList.end(),
+      [this](const auto& r) { return r.Visible != this->Selection.contains(r.Id); }));
+  this->InvertSelectionAction->setEnabled(!this->Snapshot.RegionList.empty());
   this->ResetButton->setEnabled(!ops.isEmpty());
   // A button is enabled only when it applies to some selected region, so
   // a click never ends in an error message.
@@ -682,6 +724,7 @@ void pqHistogramExplorerDock::commit(
     }
     proxy->UpdateVTKObjects();
   }
+  this->followSteps();
   // Exploration changes take effect at once; no Apply needed.
   this->Hierarchy->updatePipeline();
   this->Hierarchy->setModifiedState(pqProxy::UNMODIFIED);
@@ -709,7 +752,7 @@ void pqHistogramExplorerDock::applyToSelection(const QString& verb, const QStrin
   {
     ops << QString("%1 %2").arg(verb).arg(r);
   }
-  this->RedoLines.clear();
+  this->RedoSteps.clear();
   this->commit(ops, undoLabel);
 }
 
@@ -763,7 +806,7 @@ void pqHistogramExplorerDock::applyVoxelOperation(
     this->Status->setText(tr("Not applied: %1").arg(refused.join("; ")));
     return;
   }
-  this->RedoLines.clear();
+  this->RedoSteps.clear();
   this->commit(after, undoLabel);
 }
 
@@ -797,32 +840,79 @@ void pqHistogramExplorerDock::restoreSelected()
   this->applyToSelection("restore", tr("Restore Region"));
 }
 
+void pqHistogramExplorerDock::followSteps()
+{
+  this->Steps.follow(toLines(this->operations()));
+}
+
 void pqHistogramExplorerDock::undo()
 {
+  // The list may have changed elsewhere (Edit > Undo, the Python shell).
+  this->followSteps();
   QStringList ops = this->operations();
-  if (ops.isEmpty())
+  const int n =
+    std::min(static_cast<int>(this->Steps.lastStepSize()), static_cast<int>(ops.size()));
+  if (n == 0)
   {
     return;
   }
-  this->RedoLines.push_back(ops.takeLast());
+  // One step: every line of the last action.
+  this->RedoSteps.push_back(ops.mid(ops.size() - n));
+  ops = ops.mid(0, ops.size() - n);
   // (ParaView's Edit menu puts "Undo " / "Redo " before the label.)
   this->commit(ops, tr("Step Back in the Exploration"));
 }
 
 void pqHistogramExplorerDock::redo()
 {
-  if (this->RedoLines.isEmpty())
+  if (this->RedoSteps.isEmpty())
   {
     return;
   }
+  this->followSteps();
   QStringList ops = this->operations();
-  ops << this->RedoLines.takeLast();
+  ops << this->RedoSteps.takeLast();
   this->commit(ops, tr("Step Forward in the Exploration"));
+}
+
+void pqHistogramExplorerDock::showOnlySelected()
+{
+  QStringList lines;
+  for (const auto& r : this->Snapshot.RegionList)
+  {
+    if (r.Visible && !this->Selection.contains(r.Id))
+    {
+      lines << QString("delete %1").arg(r.Id);
+    }
+    else if (!r.Visible && this->Selection.contains(r.Id))
+    {
+      lines << QString("restore %1").arg(r.Id);
+    }
+  }
+  if (lines.isEmpty())
+  {
+    return;
+  }
+  this->RedoSteps.clear();
+  this->commit(this->operations() + lines, tr("Show Only Selected Regions"));
+}
+
+void pqHistogramExplorerDock::invertSelection()
+{
+  QSet<int> inverted;
+  for (const auto& r : this->Snapshot.RegionList)
+  {
+    if (!this->Selection.contains(r.Id))
+    {
+      inverted.insert(r.Id);
+    }
+  }
+  this->setSelectedRegions(inverted);
 }
 
 void pqHistogramExplorerDock::reset()
 {
-  this->RedoLines.clear();
+  this->RedoSteps.clear();
   this->commit(QStringList(), tr("Reset Exploration"));
 }
 
@@ -838,7 +928,7 @@ void pqHistogramExplorerDock::onNumberOfRegionsEdited()
     return;
   }
   // Operations name regions of the old k-cut, so a new k starts afresh.
-  this->RedoLines.clear();
+  this->RedoSteps.clear();
   this->commit(QStringList(), tr("Change Number Of Regions"), k);
 }
 
@@ -857,7 +947,7 @@ void pqHistogramExplorerDock::chooseColor(int region)
            .arg(color.redF(), 0, 'g', 4)
            .arg(color.greenF(), 0, 'g', 4)
            .arg(color.blueF(), 0, 'g', 4);
-  this->RedoLines.clear();
+  this->RedoSteps.clear();
   this->commit(ops, tr("Change Region Colour"));
 }
 
@@ -865,7 +955,7 @@ void pqHistogramExplorerDock::setOpacity(int region, double opacity)
 {
   QStringList ops = this->operations();
   ops << QString("opacity %1 %2").arg(region).arg(opacity, 0, 'g', 3);
-  this->RedoLines.clear();
+  this->RedoSteps.clear();
   this->commit(ops, tr("Change Region Opacity"));
 }
 
@@ -985,7 +1075,7 @@ void pqHistogramExplorerDock::readExploration(bool carry)
     QMessageBox::warning(this, title, error);
     return;
   }
-  this->RedoLines.clear();
+  this->RedoSteps.clear();
   this->refresh();
   if (!notes.isEmpty())
   {

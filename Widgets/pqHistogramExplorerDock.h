@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include "OperationSteps.h"
 #include "pqHistogramHierarchySnapshot.h"
 
 #include <QDockWidget>
@@ -46,6 +47,11 @@ public Q_SLOTS:
   void joinSelected();
   void deleteSelected();
   void restoreSelected();
+  /// Only the selected regions visible: the others deleted, the selected
+  /// deleted ones restored (one step).
+  void showOnlySelected();
+  /// Every other current region selected instead.
+  void invertSelection();
   /// Beyond the histogram: the selected region's N largest 3D connected
   /// pieces become regions (components R N), or its own histogram is cut
   /// into K regions (refine R K). A line the filter refuses is taken back
@@ -80,6 +86,8 @@ private:
   /// Sets Operations (and optionally k) as one undoable, traced change,
   /// then updates the filter and the views.
   void commit(const QStringList& operations, const QString& undoLabel, int numberOfRegions = -1);
+  /// Brings Steps in line with the Operations property (changed here or elsewhere).
+  void followSteps();
   void applyToSelection(const QString& verb, const QString& undoLabel);
   void applyVoxelOperation(const QString& verb, int count, const QString& undoLabel);
   /// Sets Operations and updates, outside any undo set.
@@ -99,7 +107,10 @@ private:
   pqHistogramHierarchySnapshot Snapshot;
   QList<QPointer<pqPipelineSource>> AwaitingFirstUpdate;
   QSet<int> Selection;
-  QStringList RedoLines;
+  /// Steps the dock's Undo took back, newest last (each the lines of one action).
+  QList<QStringList> RedoSteps;
+  /// How the Operations list divides into the user's actions.
+  gve::OperationSteps Steps;
   bool Updating = false;
 
   pqHistogramCellsView* CellsView = nullptr;
@@ -122,6 +133,8 @@ private:
   QAction* ExportAction = nullptr;
   QAction* SaveExplorationAction = nullptr;
   QAction* LoadExplorationAction = nullptr;
+  QAction* OnlySelectedAction = nullptr;
+  QAction* InvertSelectionAction = nullptr;
   QAction* ApplyExplorationAction = nullptr;
   QCheckBox* FlatButton = nullptr;
 };

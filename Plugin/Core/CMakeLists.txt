@@ -17,6 +17,7 @@ add_library(GraphVolumeExplorerCore STATIC
   LargeBuffer.cxx
   Labeling.cxx
   Operation.cxx
+  OperationSteps.cxx
   Palette.cxx
   Parallel.cxx
   RegionStatistics.cxx

@@ -13,6 +13,7 @@ add_executable(GraphVolumeExplorerCoreTests
   TestAtomicFile.cxx
   TestMaterialStart.cxx
   TestCarryOver.cxx
+  TestOperationSteps.cxx
   TestSuggestion.cxx
   TestTransferImage.cxx
   TestVoxelRegions.cxx

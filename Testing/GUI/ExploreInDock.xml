@@ -38,6 +38,11 @@
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 2 operations; selected: 0 1" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/SplitButton" command="activate" arguments="" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="8 regions, 2 deleted; 4 operations; selected: 0 1" />
+  <!-- The dock's Undo takes back the whole click (both splits), Redo redoes both. -->
+  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/UndoButton" command="activate" arguments="" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 2 operations; selected: 0 1" />
+  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/RedoButton" command="activate" arguments="" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="8 regions, 2 deleted; 4 operations; selected: 0 1" />
 
   <!-- ParaView's own Edit > Undo takes the split back. -->
   <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menu_Edit" />
@@ -52,6 +57,14 @@
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/ResetButton" command="activate" arguments="" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 0 operations; selected: 0 1" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/ResetButton" property="enabled" arguments="false" />
+
+  <!-- Only Selected (air and soft tissue) in one step, Invert Selection, and one Undo back. -->
+  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/SelectionButton/SelectionMenu" command="activate" arguments="OnlySelectedAction" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 4 deleted; 5 operations; selected: 0 1" />
+  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/SelectionButton/SelectionMenu" command="activate" arguments="InvertSelectionAction" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 4 deleted; 5 operations; selected: 4 6 7 97" />
+  <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/UndoButton" command="activate" arguments="" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 0 operations; selected: 4 6 7 97" />
 
   <!-- Beyond the histogram: the bone (region 6, about 550 HU) into its 3D
        pieces; the largest becomes region 1919 (the skull without the
