@@ -218,40 +218,22 @@ void pqHistogramExplorerDock::build()
   this->RegionCount->setToolTip(tr("Changing k restarts the exploration from the new k regions"));
   kRow->addWidget(this->RegionCount);
   kRow->addStretch(1);
-  // Choosing regions by the others (a menu in this row: a row of buttons
-  // would shrink the histogram).
-  auto* select = new QToolButton(body);
-  select->setObjectName("SelectionButton");
-  select->setText(tr("Select"));
-  select->setToolTip(tr("Show only the selected regions, or select the others"));
-  select->setPopupMode(QToolButton::InstantPopup);
-  auto* selectMenu = new QMenu(select);
-  selectMenu->setObjectName("SelectionMenu");
-  this->OnlySelectedAction = selectMenu->addAction(tr("Show Only Selected"));
-  this->OnlySelectedAction->setObjectName("OnlySelectedAction");
-  this->OnlySelectedAction->setToolTip(
-    tr("Every other region is deleted and the selected deleted ones restored, in one step (Undo "
-       "brings everything back)"));
-  QObject::connect(this->OnlySelectedAction, &QAction::triggered, this,
-    &pqHistogramExplorerDock::showOnlySelected);
-  this->InvertSelectionAction = selectMenu->addAction(tr("Invert Selection"));
-  this->InvertSelectionAction->setObjectName("InvertSelectionAction");
-  this->InvertSelectionAction->setToolTip(
-    tr("Select every region that is not selected, and none of those that are"));
-  QObject::connect(this->InvertSelectionAction, &QAction::triggered, this,
-    &pqHistogramExplorerDock::invertSelection);
-  select->setMenu(selectMenu);
-  kRow->addWidget(select);
-  // The results that leave the plugin, in one menu (a row of buttons would
-  // shrink the histogram).
-  auto* files = new QToolButton(body);
-  files->setObjectName("ExplorationFilesButton");
-  files->setText(tr("Files"));
-  files->setToolTip(tr("Export the regions as a label map; save or load the exploration"));
-  files->setPopupMode(QToolButton::InstantPopup);
-  auto* menu = new QMenu(files);
-  menu->setObjectName("ExplorationFilesMenu");
-  auto addAction = [&](const QString& name, const QString& text, const QString& tip,
+  // Menus in this row: a row of buttons would shrink the histogram.
+  auto menuButton =
+    [&](const QString& name, const QString& text, const QString& tip, const QString& menuName)
+  {
+    auto* button = new QToolButton(body);
+    button->setObjectName(name);
+    button->setText(text);
+    button->setToolTip(tip);
+    button->setPopupMode(QToolButton::InstantPopup);
+    auto* m = new QMenu(button);
+    m->setObjectName(menuName);
+    button->setMenu(m);
+    kRow->addWidget(button);
+    return m;
+  };
+  auto addAction = [&](QMenu* menu, const QString& name, const QString& text, const QString& tip,
                      void (pqHistogramExplorerDock::*slot)())
   {
     QAction* a = menu->addAction(text);
@@ -261,26 +243,39 @@ void pqHistogramExplorerDock::build()
     QObject::connect(a, &QAction::triggered, this, slot);
     return a;
   };
-  this->ExportAction = addAction("ExportAction", tr("Export Regions..."),
+  // Choosing regions by the others.
+  QMenu* selectMenu = menuButton("SelectionButton", tr("Select"),
+    tr("Show only the selected regions, or select the others"), "SelectionMenu");
+  this->OnlySelectedAction = addAction(selectMenu, "OnlySelectedAction", tr("Show Only Selected"),
+    tr("Every other region is deleted and the selected deleted ones restored, in one step (Undo "
+       "brings everything back)"),
+    &pqHistogramExplorerDock::showOnlySelected);
+  this->InvertSelectionAction =
+    addAction(selectMenu, "InvertSelectionAction", tr("Invert Selection"),
+      tr("Select every region that is not selected, and none of those that are"),
+      &pqHistogramExplorerDock::invertSelection);
+  // The results that leave the plugin.
+  QMenu* menu = menuButton("ExplorationFilesButton", tr("Files"),
+    tr("Export the regions as a label map; save, load or apply the exploration"),
+    "ExplorationFilesMenu");
+  this->ExportAction = addAction(menu, "ExportAction", tr("Export Regions..."),
     tr("Write the visible regions as a label map: .seg.nrrd opens in 3D Slicer (File > Add "
        "Data), .nrrd and .mha come with a .regions.json naming labels and colours"),
     &pqHistogramExplorerDock::exportRegions);
-  this->SaveExplorationAction = addAction("SaveExplorationAction", tr("Save Exploration..."),
+  this->SaveExplorationAction = addAction(menu, "SaveExplorationAction", tr("Save Exploration..."),
     tr("Save the operations, k and every analysis property as a small JSON file a colleague can "
        "replay on the same volume"),
     &pqHistogramExplorerDock::saveExploration);
-  this->LoadExplorationAction = addAction("LoadExplorationAction", tr("Load Exploration..."),
+  this->LoadExplorationAction = addAction(menu, "LoadExplorationAction", tr("Load Exploration..."),
     tr("Replay a saved exploration on this filter (Edit > Undo takes it back)"),
     &pqHistogramExplorerDock::loadExploration);
-  this->ApplyExplorationAction = addAction("ApplyExplorationAction",
+  this->ApplyExplorationAction = addAction(menu, "ApplyExplorationAction",
     tr("Apply Exploration to This Volume..."),
     tr(
       "Find a saved exploration's regions in this volume (another scan of the same kind, another "
       "time step) and give them their colours, opacities and deletions; regions it cannot find are "
       "named (Edit > Undo takes it back)"),
     &pqHistogramExplorerDock::applyExploration);
-  files->setMenu(menu);
-  kRow->addWidget(files);
   this->FlatButton = new QCheckBox(tr("Flat regions"), body);
   this->FlatButton->setObjectName("FlatRegionsCheckBox");
   this->FlatButton->setToolTip(
