@@ -296,8 +296,10 @@ def apply_operations(hierarchy, *lines):
     first_new = len(hierarchy.Operations) + 1
     set_operations(hierarchy, list(hierarchy.Operations) + list(lines))
     hierarchy.UpdatePipeline()
-    # Each message starts "line N (...)", N counting from 1 over the whole list.
-    return [e for e in operation_errors(hierarchy) if int(e.split()[1]) >= first_new]
+    hierarchy.UpdatePropertyInformation()
+    # The filter gives each message's line number (from 1 over the whole list).
+    numbers = list(hierarchy.GetProperty("OperationErrorLines"))
+    return [e for e, n in zip(operation_errors(hierarchy), numbers) if n >= first_new]
 
 
 def components(hierarchy, region, n=1):

@@ -253,6 +253,13 @@
         <Documentation>The lines of Operations the last update could not apply, with the reason.</Documentation>
       </StringVectorProperty>
 
+      <IntVectorProperty name="OperationErrorLines"
+                         command="GetOperationErrorLines"
+                         information_only="1">
+        <IntArrayInformationHelper/>
+        <Documentation>The line number (1-based, over the whole Operations list) of each of OperationErrors, in the same order.</Documentation>
+      </IntVectorProperty>
+
       <IntVectorProperty name="HighlightRegions"
                          label="Highlight Regions"
                          command="AddHighlightRegion"

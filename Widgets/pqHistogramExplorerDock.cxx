@@ -783,14 +783,12 @@ void pqHistogramExplorerDock::applyVoxelOperation(
   proxy->UpdatePropertyInformation();
   QStringList refused;
   vtkSMPropertyHelper errors(proxy, "OperationErrors");
-  for (unsigned int i = 0; i < errors.GetNumberOfElements(); ++i)
+  vtkSMPropertyHelper lines(proxy, "OperationErrorLines"); // from 1, over the whole list
+  for (unsigned int i = 0; i < errors.GetNumberOfElements() && i < lines.GetNumberOfElements(); ++i)
   {
-    const QString e = QString::fromStdString(errors.GetAsString(i));
-    // "line N ('...'): reason", N counting from 1.
-    const int line = e.section(' ', 1, 1).toInt();
-    if (line > before.size())
+    if (lines.GetAsInt(i) > before.size())
     {
-      refused << e;
+      refused << QString::fromStdString(errors.GetAsString(i));
     }
   }
   this->setOperationsQuietly(before);

@@ -122,6 +122,7 @@ struct vtkHistogramHierarchy::Internals
   std::optional<std::vector<std::string>> ReportedCarryOver;
   std::vector<int> Highlight;
   vtkNew<vtkStringArray> Errors;
+  vtkNew<vtkIntArray> ErrorLines; ///< Errors' line numbers
   vtkNew<vtkDoubleArray> HistogramAxes;
   vtkNew<vtkDoubleArray> RegionSummary;
 
@@ -547,6 +548,11 @@ const char* vtkHistogramHierarchy::GetOperation(int index) const
 vtkStringArray* vtkHistogramHierarchy::GetOperationErrors()
 {
   return this->Internal->Errors;
+}
+
+vtkIntArray* vtkHistogramHierarchy::GetOperationErrorLines()
+{
+  return this->Internal->ErrorLines;
 }
 
 void vtkHistogramHierarchy::AddCarriedRegionsLine(const char* line)
@@ -1365,9 +1371,11 @@ void vtkHistogramHierarchy::Explore(int rank, vtkImageData* input, const Arrays&
     in.Operations, this->FollowedTime(input), this->AnalysisCount);
   const auto& errors = followed.errors;
   in.Errors->Reset();
+  in.ErrorLines->Reset();
   for (const auto& e : errors)
   {
     in.Errors->InsertNextValue(e.describe());
+    in.ErrorLines->InsertNextValue(static_cast<int>(e.line));
   }
   in.RegionMap->Reset();
   for (std::size_t b = 0, e = 0; b < followed.map.size(); b = e + 1)

@@ -178,6 +178,9 @@ public:
 
   /// Messages of the operation lines the last update could not apply.
   vtkStringArray* GetOperationErrors();
+  /// The line number (1-based, over the whole Operations list) of each of
+  /// them, in the same order: the number as data, not text to parse.
+  vtkIntArray* GetOperationErrorLines();
   // Beside OperationErrors, the Regions output's field data holds two
   // string arrays: RegionMap, the current regions as a region map
   // (gve::formatRegionMap lines, what an exploration file keeps to carry it

@@ -160,6 +160,7 @@ t.check(len(errors) > 1 and errors[1].startswith("line 3"), "error names line 3"
 t.check(not [r for r in gve.region_table(h) if r["RegionId"] == victim][0]["Visible"], "good line applied")
 h.UpdatePropertyInformation()
 t.check_equal(len(h.GetProperty("OperationErrors")), 2, "OperationErrors information property")
+t.check_equal(list(h.GetProperty("OperationErrorLines")), [1, 3], "the bad lines' numbers, as data")
 
 # apply_operations reports only the errors of the lines it adds.
 h.Operations = ["split 999999"]
