@@ -442,16 +442,35 @@ def save_statistics(hierarchy, path):
     hierarchy.UpdatePipeline()
     rows = fetch(hierarchy, REGIONS_PORT).GetNumberOfRows()
     if servermanager.ActiveConnection.IsRemote():
-        # The file is the server's: ParaView's writer writes it there.
+        # The file is the server's: ParaView's writer writes it there (a
+        # server of several ranks writes the columns sorted by name).
         simple.SaveData(path, proxy=simple.OutputPort(hierarchy, REGIONS_PORT), FieldAssociation="Row Data")
         return
 
+    table = fetch(hierarchy, REGIONS_PORT)
+
     def write(temporary):
-        simple.SaveData(temporary, proxy=simple.OutputPort(hierarchy, REGIONS_PORT),
-                        FieldAssociation="Row Data")
+        _write_csv(table, temporary)
         return ""
     # A header and a line per row at the least.
     _replace_atomically(path, write, minimum_bytes=2 * (rows + 1))
+
+
+def _write_csv(table, path):
+    """A table as ParaView's CSV writer writes it in one process, with the
+    writer proxy's own settings: under MPI ParaView's writer intersects the
+    ranks' columns and writes them sorted by name, so the fetched table is
+    written here, in the same columns and bytes as a serial run."""
+    from paraview.modules.vtkPVVTKExtensionsIOCore import vtkCSVWriter
+    proxy = servermanager.writers.CSVWriter()
+    writer = vtkCSVWriter()
+    writer.SetController(None)
+    for name in ("Precision", "UseScientificNotation", "FieldDelimiter", "AddMetaData"):
+        getattr(writer, "Set" + name)(proxy.GetProperty(name).GetData())
+    writer.SetInputData(table)
+    writer.SetFileName(path)
+    if not writer.Write() or writer.GetErrorCode():
+        raise OSError("%s not written by the CSV writer (VTK error code %d)" % (path, writer.GetErrorCode()))
 
 
 EXPLORATION_FORMAT = "graph-volume-explorer-exploration"

@@ -102,6 +102,13 @@ for volume in volumes:
     carry_report = gve.apply_exploration(carried, carry_file)
     carried_labels = t.array(gve.fetch(carried, gve.VOLUME_PORT), "RegionId")
     Delete(carried)
+    # The statistics CSV: the same columns, in the same order, and bytes.
+    csv = os.path.join(directory, "%s-%s.csv" % (name, mode))
+    gve.save_statistics(h, csv)
+    if mode == "compare":
+        t.check(open(csv).read() == open(os.path.join(directory, name + "-reference.csv")).read(),
+                "%s: the statistics CSV under MPI is the serial one (header %s)"
+                % (name, open(csv).readline()[:60]))
     if mode == "reference":
         with open(os.path.join(directory, name + "-carry.json"), "w") as f:
             json.dump({"region_map": region_map, "report": carry_report}, f)
