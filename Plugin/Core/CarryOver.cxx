@@ -719,6 +719,7 @@ void carryVoxelRegions(Carry& carry, const Segmentation& s)
   {
     indexOf[saved.regions[i].id] = i;
   }
+  std::map<std::int32_t, std::int32_t> parentHere; ///< saved parent -> the region here
   for (std::size_t i = 0; i < saved.regions.size(); ++i)
   {
     const RegionSignature& first = saved.regions[i];
@@ -740,9 +741,20 @@ void carryVoxelRegions(Carry& carry, const Segmentation& s)
     std::string why = "its parent region " + std::to_string(first.parent) + " was not found";
     if (!targets.empty())
     {
-      const auto voxels = regionVoxelCounts(s.cells, e);
-      const std::int32_t parent = *std::max_element(targets.begin(), targets.end(),
-        [&](std::int32_t a, std::int32_t b) { return voxels[a] < voxels[b]; });
+      // One region per saved parent, chosen at its first operation: the
+      // next components of the same parent take its next largest piece,
+      // as they did where it was made.
+      auto chosen = parentHere.find(first.parent);
+      if (chosen == parentHere.end())
+      {
+        const auto voxels = regionVoxelCounts(s.cells, e);
+        chosen = parentHere
+                   .emplace(first.parent,
+                     *std::max_element(targets.begin(), targets.end(),
+                       [&](std::int32_t a, std::int32_t b) { return voxels[a] < voxels[b]; }))
+                   .first;
+      }
+      const std::int32_t parent = chosen->second;
       const std::size_t made = e.voxelRegions().size();
       Operation op;
       op.kind = first.origin;
@@ -810,8 +822,8 @@ CarryOverResult carryOver(
   const ValueWarp drift =
     saved.marginal.empty()
       ? ValueWarp{}
-      : alignPeaksWithOffset(marginalPeaks(valueMarginal(h), h.x), marginalPeaks(saved.marginal, saved.x),
-          CarryOverMaxDrift * saved.x.bins * saved.x.width);
+      : alignPeaksWithOffset(marginalPeaks(valueMarginal(h), h.x),
+          marginalPeaks(saved.marginal, saved.x), CarryOverMaxDrift * saved.x.bins * saved.x.width);
   // Gradients scale with noise and blur: the ratio of the two gradient
   // medians maps this volume's gradients onto the saved ones.
   const double newMedian = marginalMedian(gradientMarginal(h), h.y);

@@ -89,8 +89,10 @@ struct CarryOverResult
 
 /// Purity below which a region of the new hierarchy is split further: a
 /// region whose histogram voxels lie at least this much in one saved
-/// region's part of value x gradient takes that region's appearance.
-constexpr double CarryOverPurity = 0.9;
+/// look's part of value x gradient takes that look. Chosen on the phantom
+/// family (0.80, 0.90, 0.95, 0.98: 114, 114, 119, 102 of 296 structures
+/// carried), checked on Cranium <-> headsq (docs/carry-over.md).
+constexpr double CarryOverPurity = 0.95;
 
 /// How much larger or smaller than the saved one (share of the voxels) a
 /// piece that components or refine makes again may be and still take its
