@@ -22,6 +22,9 @@ constexpr const char* MapHeader = "graph-volume-explorer-regions 1";
 /// Histogram sides formatRegionMap and parseRegionMap accept (the filter's
 /// NumberOfBins domain).
 constexpr int MaxBins = 1024;
+/// Regions a map may hold: the carry-over keeps a vote per new cell and
+/// saved region, so a map from a script cannot ask for gigabytes.
+constexpr std::size_t MaxMapRegions = 4096;
 
 std::string number(double v)
 {
@@ -419,6 +422,11 @@ std::optional<RegionMap> parseRegionMap(const std::string& text, std::string& er
         error = at + "the regions come before the rows";
         return std::nullopt;
       }
+      if (map.regions.size() >= MaxMapRegions)
+      {
+        error = at + "more than " + std::to_string(MaxMapRegions) + " regions";
+        return std::nullopt;
+      }
       auto r = readRegion(fields, error);
       if (!r)
       {
@@ -463,6 +471,15 @@ std::optional<RegionMap> parseRegionMap(const std::string& text, std::string& er
     if (!ids.insert(r.id).second)
     {
       error = "region " + std::to_string(r.id) + " is given twice";
+      return std::nullopt;
+    }
+  }
+  for (const std::int32_t l : map.labelOfBin)
+  {
+    if (l >= 0 && map.regions[static_cast<std::size_t>(l)].origin != Operation::Kind::None)
+    {
+      error = "a bin names region " + std::to_string(map.regions[static_cast<std::size_t>(l)].id) +
+              ", which components or refine made: only histogram regions hold bins";
       return std::nullopt;
     }
   }

@@ -117,7 +117,7 @@ TEST(CarryOver, ABadMapIsRefusedWithItsReason)
     EXPECT_NE(at, std::string::npos) << from;
     return at == std::string::npos ? t : t.replace(at, from.size(), to);
   };
-  const std::vector<std::pair<std::string, std::string>> cases = {
+  std::vector<std::pair<std::string, std::string>> cases = {
     { "", "not a region map" },
     { replaced("graph-volume-explorer-regions 1", "graph-volume-explorer-regions 2"),
       "not a region map" },
@@ -131,6 +131,28 @@ TEST(CarryOver, ABadMapIsRefusedWithItsReason)
     { good.substr(0, good.rfind("\nrow ") + 1), "incomplete" },
     { replaced("\nregion ", "\nbogus 1\nregion "), "unknown entry" },
   };
+  {
+    // A bin held by a region components made (from a map with one).
+    const Phantom withPieces = makePhantom(48, 4.0, 7);
+    Made pieces = explore(withPieces, Kept);
+    RegionMap map = describeRegions(
+      pieces.analysed->histogram, pieces.analysed->analysis.segmentation, *pieces.exploration);
+    const auto voxel = std::find_if(map.regions.begin(), map.regions.end(),
+      [](const RegionSignature& r) { return r.origin == Operation::Kind::Components; });
+    ASSERT_NE(voxel, map.regions.end());
+    map.labelOfBin.front() = static_cast<std::int32_t>(voxel - map.regions.begin());
+    cases.push_back({ formatRegionMap(map), "only histogram regions hold bins" });
+    // More regions than a map may hold.
+    map = describeRegions(
+      pieces.analysed->histogram, pieces.analysed->analysis.segmentation, *pieces.exploration);
+    map.regions.resize(4097, map.regions.front());
+    for (std::size_t i = 0; i < map.regions.size(); ++i)
+    {
+      map.regions[i].id = static_cast<std::int32_t>(i);
+      map.regions[i].origin = Operation::Kind::None;
+    }
+    cases.push_back({ formatRegionMap(map), "more than 4096 regions" });
+  }
   for (const auto& [text, reason] : cases)
   {
     std::string error;
