@@ -41,7 +41,17 @@ gve_build() {
   cmake --build "$GVE_BUILD" --parallel "$(nproc)"
 }
 
+# The .deb of scripts/package.sh makes every ParaView program load the
+# installed plugin at start, before the one built here.
+gve_warn_installed_package() {
+  if dpkg-query -W -f='${Status}' graph-volume-explorer 2>/dev/null | grep -q "install ok installed"; then
+    gve_log "warning: the graph-volume-explorer package is installed; ParaView loads its plugin" \
+      "before this build's (sudo apt remove graph-volume-explorer)"
+  fi
+}
+
 gve_setup() {
   gve_install_packages
+  gve_warn_installed_package
   gve_build "$@"
 }
