@@ -67,7 +67,8 @@ cp /usr/bin/pvbatch3.11 "$bin/pvbatch"
 cp /usr/bin/pvserver "$bin/pvserver"
 cp /usr/bin/paraview "$bin/paraview"
 mkdir -p "$work/home"
-clean=(env -i "HOME=$work/home" "PATH=/usr/bin:/bin" "DISPLAY=${DISPLAY:-}" "XAUTHORITY=${XAUTHORITY:-}"
+# A program that hangs fails the test with its log instead of stalling it.
+clean=(timeout 180 env -i "HOME=$work/home" "PATH=/usr/bin:/bin" "DISPLAY=${DISPLAY:-}" "XAUTHORITY=${XAUTHORITY:-}"
   OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1)
 pdir="$root/$plugins/GraphVolumeExplorer"
 check="$here/check_installed.py"
@@ -82,7 +83,7 @@ expect_ok "pvpython" "$work/pvpython.log"
 expect_ok "pvbatch" "$work/pvbatch.log"
 
 port=$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-(cd "$work" && exec "${clean[@]}" "$bin/pvserver" --server-port="$port") >"$work/pvserver.log" 2>&1 &
+(cd "$work" && exec "${clean[@]:2}" "$bin/pvserver" --server-port="$port") >"$work/pvserver.log" 2>&1 &
 server=$!
 for _ in $(seq 1 120); do
   grep -q "Accepting connection" "$work/pvserver.log" && break
@@ -100,7 +101,7 @@ server=""
 result="$work/gui-result.txt"
 printf 'import sys\nsys.argv = ["check_installed.py", "gui", %s, %s]\nexec(open(%s).read())\n' \
   "'$pdir'" "'$result'" "'$check'" >"$work/gui.py"
-(cd "$work" && exec "${clean[@]}" "$bin/paraview" --script="$work/gui.py") >"$work/paraview.log" 2>&1 &
+(cd "$work" && exec "${clean[@]:2}" "$bin/paraview" --script="$work/gui.py") >"$work/paraview.log" 2>&1 &
 gui=$!
 for _ in $(seq 1 240); do
   [ -f "$result" ] && break
