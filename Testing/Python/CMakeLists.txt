@@ -1,10 +1,18 @@
 # pvpython / pvbatch tests of the filter, the Python module and the engines
 # ParaView runs it in (serial, MPI, client-server).
-find_program(GVE_PVPYTHON pvpython REQUIRED)
-find_program(GVE_PVBATCH pvbatch REQUIRED)
-find_program(GVE_PVSERVER pvserver REQUIRED)
-find_program(GVE_XVFB_RUN xvfb-run REQUIRED)
+# The programs of the ParaView the plugin is built against first (its
+# prefix holds lib/cmake/paraview-5.11), then the PATH.
+get_filename_component(gve_paraview_prefix "${ParaView_DIR}/../../.." ABSOLUTE)
+find_program(GVE_PVPYTHON pvpython HINTS "${gve_paraview_prefix}/bin" REQUIRED)
+find_program(GVE_PVBATCH pvbatch HINTS "${gve_paraview_prefix}/bin" REQUIRED)
+find_program(GVE_PVSERVER pvserver HINTS "${gve_paraview_prefix}/bin" REQUIRED)
 find_program(GVE_MPIEXEC mpiexec REQUIRED)
+option(GVE_TEST_XVFB
+  "Run the tests that render under Xvfb (a ParaView that renders through X, as Debian's); OFF for an offscreen ParaView (OSMesa, EGL), whose tests then need no X server"
+  ON)
+if (GVE_TEST_XVFB)
+  find_program(GVE_XVFB_RUN xvfb-run REQUIRED)
+endif ()
 
 # Every test below reads only the Debian-packaged Cranium CT and volumes it
 # generates, so a bare clone passes. The shared real volumes (a CI checkout
@@ -27,7 +35,8 @@ set(gve_env
   "PYTHONPATH=${CMAKE_CURRENT_SOURCE_DIR}"
   "OMPI_ALLOW_RUN_AS_ROOT=1"
   "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
-  "OMPI_MCA_rmaps_base_oversubscribe=1")
+  "OMPI_MCA_rmaps_base_oversubscribe=1"
+  "GVE_TEST_XVFB=$<BOOL:${GVE_TEST_XVFB}>")
 # Under its own Xvfb, retried only when ParaView cannot connect to it.
 set(gve_xvfb ${PROJECT_SOURCE_DIR}/Testing/run_with_xvfb.sh)
 
@@ -35,7 +44,7 @@ set(gve_xvfb ${PROJECT_SOURCE_DIR}/Testing/run_with_xvfb.sh)
 function (gve_add_python_test name)
   cmake_parse_arguments(arg "RENDER" "" "COMMAND" ${ARGN})
   set(command ${arg_COMMAND})
-  if (arg_RENDER)
+  if (arg_RENDER AND GVE_TEST_XVFB)
     set(command ${gve_xvfb} ${command})
   endif ()
   add_test(NAME "pv.${name}" COMMAND ${command})

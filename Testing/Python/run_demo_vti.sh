@@ -29,7 +29,10 @@ PY
 [ -s "$work/phantom.vti" ] || { echo "ParaView wrote no .vti"; exit 1; }
 # Without the shim ParaView 5.11 on this Debian reads nothing from it; through
 # the launcher the demo must get the whole volume.
-"$root/Testing/run_with_xvfb.sh" "$root/scripts/gve-launch" pvbatch --force-offscreen-rendering \
+# (An offscreen ParaView, GVE_TEST_XVFB=0, renders without an X server.)
+xvfb=("$root/Testing/run_with_xvfb.sh")
+[ "${GVE_TEST_XVFB:-1}" = 1 ] || xvfb=()
+"${xvfb[@]}" "$root/scripts/gve-launch" pvbatch --force-offscreen-rendering \
   "$root/scripts/demo_batch.py" "$work/phantom.vti" "$work/out" | tee "$work/log.txt"
 grep -q "64000 voxels" "$work/log.txt" || { echo "the demo did not read the 40^3 .vti"; exit 1; }
 for f in 01-initial-volume.png 02-noise-removed-volume.png 03-dense-structures-histogram.png regions.csv operations.txt; do
