@@ -366,13 +366,15 @@ def save_histogram_png(hierarchy, path, scale=2):
     writer.Write()
 
 
-def export_segmentation(hierarchy, path):
+def export_segmentation(hierarchy, path, compress=True):
     """Writes the visible regions as a label map with ParaView's SaveData
     (so it runs where the data is, also on a pvserver): ``.seg.nrrd`` for 3D
     Slicer (File > Add Data), ``.nrrd`` or ``.mha`` with a ``.regions.json``
     beside it. Label n is the n-th visible region of region_table(); 0 is
-    deleted or background. Raises ValueError when nothing is visible or the
-    extension is not one of those."""
+    deleted or background. A NRRD's labels are gzip-compressed as 3D Slicer
+    writes them; compress=False writes them raw (.mha is always raw).
+    Raises ValueError when nothing is visible or the extension is not one of
+    those."""
     lower = path.lower()
     if not (lower.endswith(".nrrd") or lower.endswith(".mha")):
         raise ValueError("export_segmentation writes .seg.nrrd, .nrrd or .mha, not %r" % path)
@@ -386,6 +388,7 @@ def export_segmentation(hierarchy, path):
     if writer is None or writer.GetXMLName() != "RegionLabelMapWriter":
         raise RuntimeError("ParaView picked no Region Label Map writer for %r (is the plugin loaded on the server?)" % path)
     writer.FileName = path
+    writer.Compression = "Gzip" if compress else "Raw"
     try:
         writer.UpdatePipeline()
         writer.UpdatePropertyInformation()

@@ -27,6 +27,16 @@
                             panel_visibility="never">
         <Documentation>The file to write (.seg.nrrd, .nrrd or .mha).</Documentation>
       </StringVectorProperty>
+      <IntVectorProperty name="Compression"
+                         command="SetCompression"
+                         number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Raw"/>
+          <Entry value="1" text="Gzip"/>
+        </EnumerationDomain>
+        <Documentation>How a .seg.nrrd or .nrrd stores its labels: Gzip (as 3D Slicer writes segmentations) or Raw (larger, faster to write). A .mha is always raw.</Documentation>
+      </IntVectorProperty>
       <StringVectorProperty name="LastError"
                             command="GetLastError"
                             information_only="1">

@@ -35,6 +35,9 @@ target_include_directories(GraphVolumeExplorerCore PUBLIC
 set_target_properties(GraphVolumeExplorerCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 find_package(Threads REQUIRED)
 target_link_libraries(GraphVolumeExplorerCore PUBLIC Threads::Threads)
+# gzip-encoded NRRD label maps (LabelMapFile.cxx), as 3D Slicer writes them.
+find_package(ZLIB REQUIRED)
+target_link_libraries(GraphVolumeExplorerCore PRIVATE ZLIB::ZLIB)
 # The per-voxel loops of Histogram.h (instantiated by every user of the core)
 # vectorise only when sqrt need not set errno; results do not change (IEEE
 # square roots are correctly rounded either way, and the core never reads

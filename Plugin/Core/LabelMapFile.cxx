@@ -10,6 +10,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <zlib.h>
+
 namespace gve
 {
 namespace
@@ -71,21 +73,15 @@ std::string jsonString(const std::string& s)
   return out + "\"";
 }
 
-/// A text header, then the labels as bytes or as little-endian shorts
-/// (whatever the host): the NRRD and MetaImage label maps' layout.
-std::string writeHeaderAndLabels(const std::string& path, const std::string& header,
-  const std::vector<std::int16_t>& labels, bool bytes)
+/// Labels [first, first + count) as bytes or as little-endian shorts
+/// (whatever the host).
+void encodeLabels(const std::vector<std::int16_t>& labels, std::size_t first, std::size_t count,
+  bool bytes, std::vector<unsigned char>& b)
 {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out)
+  b.resize(bytes ? count : 2 * count);
+  for (std::size_t v = 0; v < count; ++v)
   {
-    return "cannot open '" + path + "' for writing: " + std::strerror(errno);
-  }
-  out.write(header.data(), static_cast<std::streamsize>(header.size()));
-  std::vector<unsigned char> b(bytes ? labels.size() : 2 * labels.size());
-  for (std::size_t v = 0; v < labels.size(); ++v)
-  {
-    const auto u = static_cast<std::uint16_t>(labels[v]);
+    const auto u = static_cast<std::uint16_t>(labels[first + v]);
     if (bytes)
     {
       b[v] = static_cast<unsigned char>(u);
@@ -96,7 +92,87 @@ std::string writeHeaderAndLabels(const std::string& path, const std::string& hea
       b[2 * v + 1] = static_cast<unsigned char>(u >> 8);
     }
   }
-  out.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+}
+
+/// The labels through zlib as one gzip stream, a slab at a time (the
+/// compressed copy never needs the whole volume twice in memory).
+std::string writeGzipLabels(std::ofstream& out, const std::string& path,
+  const std::vector<std::int16_t>& labels, bool bytes)
+{
+  z_stream z{};
+  // 15 + 16: a gzip header and trailer around the deflate data, which
+  // NRRD's "encoding: gzip" means (teem and ITK read it with gzread).
+  // Level 1: on the Cranium's labels (7.1 MB raw) zlib took 0.019 s for
+  // 0.49 MB, its default level 6 0.072 s for 0.34 MB (3.8x the time for a
+  // 1.4x smaller file; the engine CT alike: 0.018 s / 0.37 MB against
+  // 0.050 s / 0.25 MB), and an export of a 512^3 volume would wait ~1 s more.
+  if (deflateInit2(&z, 1, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+  {
+    return "zlib could not start compressing '" + path + "'";
+  }
+  const std::size_t slab = 1 << 20;
+  std::vector<unsigned char> in;
+  std::vector<unsigned char> buffer(1 << 18);
+  std::string error;
+  for (std::size_t first = 0; error.empty() && first <= labels.size(); first += slab)
+  {
+    const std::size_t count = std::min(slab, labels.size() - std::min(first, labels.size()));
+    const bool last = first + count >= labels.size();
+    encodeLabels(labels, first, count, bytes, in);
+    z.next_in = in.data();
+    z.avail_in = static_cast<uInt>(in.size());
+    int status = Z_OK;
+    do
+    {
+      z.next_out = buffer.data();
+      z.avail_out = static_cast<uInt>(buffer.size());
+      status = deflate(&z, last ? Z_FINISH : Z_NO_FLUSH);
+      if (status == Z_STREAM_ERROR)
+      {
+        error = "zlib failed while compressing '" + path + "'";
+        break;
+      }
+      out.write(reinterpret_cast<const char*>(buffer.data()),
+        static_cast<std::streamsize>(buffer.size() - z.avail_out));
+    } while (z.avail_out == 0);
+    if (last)
+    {
+      if (error.empty() && status != Z_STREAM_END)
+      {
+        error = "zlib did not finish compressing '" + path + "'";
+      }
+      break;
+    }
+  }
+  deflateEnd(&z);
+  return error;
+}
+
+/// A text header, then the labels as bytes or as little-endian shorts,
+/// raw or as a gzip stream: the NRRD and MetaImage label maps' layout.
+std::string writeHeaderAndLabels(const std::string& path, const std::string& header,
+  const std::vector<std::int16_t>& labels, bool bytes, bool gzip = false)
+{
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out)
+  {
+    return "cannot open '" + path + "' for writing: " + std::strerror(errno);
+  }
+  out.write(header.data(), static_cast<std::streamsize>(header.size()));
+  if (gzip)
+  {
+    const std::string error = writeGzipLabels(out, path, labels, bytes);
+    if (!error.empty())
+    {
+      return error;
+    }
+  }
+  else
+  {
+    std::vector<unsigned char> b;
+    encodeLabels(labels, 0, labels.size(), bytes, b);
+    out.write(reinterpret_cast<const char*>(b.data()), static_cast<std::streamsize>(b.size()));
+  }
   out.close();
   return out ? std::string() : "writing '" + path + "' failed (disk full?)";
 }
@@ -134,9 +210,19 @@ std::vector<std::array<int, 6>> labelExtents(const LabelMap& map, int labelCount
   return boxes;
 }
 
-std::string writeNrrdLabelMap(const std::string& path, const LabelMap& map,
-  const std::vector<Segment>& segments, bool slicerFields)
+unsigned long long minimumLabelMapBytes(const LabelMap& map, NrrdEncoding encoding, bool shorts)
 {
+  if (encoding == NrrdEncoding::Gzip)
+  {
+    return 18; // a gzip stream's header (10 bytes) and trailer (8)
+  }
+  return static_cast<unsigned long long>(map.labels.size()) * (shorts ? 2ULL : 1ULL);
+}
+
+std::string writeNrrdLabelMap(const std::string& path, const LabelMap& map,
+  const std::vector<Segment>& segments, bool slicerFields, NrrdEncoding encoding)
+{
+  const bool gzip = encoding == NrrdEncoding::Gzip;
   const std::size_t voxels = static_cast<std::size_t>(map.dims[0]) * map.dims[1] * map.dims[2];
   if (voxels == 0 || map.labels.size() != voxels)
   {
@@ -157,7 +243,8 @@ std::string writeNrrdLabelMap(const std::string& path, const LabelMap& map,
       << number(map.direction[3 + c] * map.spacing[c]) << ","
       << number(map.direction[6 + c] * map.spacing[c]) << ")";
   }
-  h << "\nkinds: domain domain domain\nendian: little\nencoding: raw\n";
+  h << "\nkinds: domain domain domain\nendian: little\nencoding: " << (gzip ? "gzip" : "raw")
+    << "\n";
   h << "space origin: (" << number(map.origin[0]) << "," << number(map.origin[1]) << ","
     << number(map.origin[2]) << ")\n";
   if (slicerFields)
@@ -182,7 +269,7 @@ std::string writeNrrdLabelMap(const std::string& path, const LabelMap& map,
     }
   }
   h << "\n";
-  return writeHeaderAndLabels(path, h.str(), map.labels, bytes);
+  return writeHeaderAndLabels(path, h.str(), map.labels, bytes, gzip);
 }
 
 std::string writeMetaImageLabelMap(const std::string& path, const LabelMap& map)

@@ -29,15 +29,29 @@ struct Segment
   std::array<int, 6> extent{ { 0, -1, 0, -1, 0, -1 } }; ///< its voxels' index box
 };
 
-/// Writes map as NRRD (attached raw data, little endian; unsigned char when
-/// every label fits, else short). The coordinates are written as they are
+/// How a NRRD label map's data is stored.
+enum class NrrdEncoding
+{
+  Raw,  ///< the bytes as they are
+  Gzip, ///< a gzip stream ("encoding: gzip"), as 3D Slicer writes .seg.nrrd
+};
+
+/// Writes map as NRRD (attached data, little endian; unsigned char when
+/// every label fits, else short; gzip-compressed unless encoding says raw).
+/// The coordinates are written as they are
 /// with "space: left-posterior-superior": VTK's MetaImage and NRRD readers
 /// keep LPS coordinates unchanged, so a volume loaded from such a file and
 /// this label map line up in 3D Slicer. With slicerFields, also the
 /// Segment<N>_* and Segmentation_* fields of a 3D Slicer .seg.nrrd
 /// (one label layer). Returns an empty string, or what went wrong.
-std::string writeNrrdLabelMap(
-  const std::string& path, const LabelMap& map, const std::vector<Segment>& segments, bool slicerFields);
+std::string writeNrrdLabelMap(const std::string& path, const LabelMap& map,
+  const std::vector<Segment>& segments, bool slicerFields,
+  NrrdEncoding encoding = NrrdEncoding::Gzip);
+
+/// The smallest size a label map file written with this encoding can have
+/// when whole (a shorter file is a failed write): the data's bytes when
+/// raw, a gzip stream's header and trailer when compressed.
+unsigned long long minimumLabelMapBytes(const LabelMap& map, NrrdEncoding encoding, bool shorts);
 
 /// The segments as a small JSON file (label, name, colour, extent) beside a
 /// label map whose format has no place for them.

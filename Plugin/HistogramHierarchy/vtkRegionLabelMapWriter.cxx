@@ -169,6 +169,12 @@ void vtkRegionLabelMapWriter::WriteLabelMap()
   {
     error = "the file name must end in .seg.nrrd, .nrrd or .mha (got '" + path + "')";
   }
+  else if (this->Compression != 0 && this->Compression != 1)
+  {
+    error = "Compression must be 0 (raw) or 1 (gzip), not " + std::to_string(this->Compression);
+  }
+  const gve::NrrdEncoding encoding =
+    this->Compression == 0 ? gve::NrrdEncoding::Raw : gve::NrrdEncoding::Gzip;
 
   // The visible regions, in the filter's order, become labels 1..n.
   std::vector<gve::Segment> segments;
@@ -273,7 +279,8 @@ void vtkRegionLabelMapWriter::WriteLabelMap()
     targets.push_back(path.substr(0, path.size() - (mha ? 4 : 5)) + ".regions.json");
   }
   // What the label map's data takes at the least: a short file is a failure.
-  const unsigned long long labelBytes = map.labels.size() * (mha ? 2ULL : 1ULL);
+  const unsigned long long labelBytes =
+    gve::minimumLabelMapBytes(map, mha ? gve::NrrdEncoding::Raw : encoding, mha);
   error = gve::writeFilesAtomically(
     targets,
     [&](std::size_t i, const std::string& file) -> std::string
@@ -283,7 +290,7 @@ void vtkRegionLabelMapWriter::WriteLabelMap()
         return gve::writeSegmentsJson(file, segments);
       }
       return mha ? gve::writeMetaImageLabelMap(file, map)
-                 : gve::writeNrrdLabelMap(file, map, segments, slicer);
+                 : gve::writeNrrdLabelMap(file, map, segments, slicer, encoding);
     },
     { labelBytes });
   if (!error.empty())
@@ -297,4 +304,5 @@ void vtkRegionLabelMapWriter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << this->FileName << "\n";
+  os << indent << "Compression: " << this->Compression << "\n";
 }

@@ -32,6 +32,12 @@ public:
   vtkSetStdStringFromCharMacro(FileName);
   vtkGetCharFromStdStringMacro(FileName);
 
+  /// How a .nrrd / .seg.nrrd stores its labels: 1 (default) a gzip
+  /// stream, as 3D Slicer writes segmentations; 0 raw bytes. .mha is
+  /// always raw. Values outside 0..1 are refused at write time.
+  vtkSetMacro(Compression, int);
+  vtkGetMacro(Compression, int);
+
   /// What the last write reported ("" when it succeeded).
   vtkGetCharFromStdStringMacro(LastError);
 
@@ -51,6 +57,7 @@ private:
 
   std::string FileName;
   std::string LastError;
+  int Compression = 1;
 };
 
 #endif

@@ -29,7 +29,7 @@ add_executable(GraphVolumeExplorerCoreTests
 target_compile_definitions(GraphVolumeExplorerCoreTests PRIVATE
   GVE_QUALITY_MIN_FOUND=33 GVE_QUALITY_MIN_WITHIN_ONE=31 GVE_QUALITY_PAPER_FOUND=19
   GVE_QUALITY_OPERATIONS_FOUND=23 GVE_QUALITY_OPERATIONS_WITHIN_ONE=19)
-target_link_libraries(GraphVolumeExplorerCoreTests PRIVATE GraphVolumeExplorer::Core GTest::gtest GTest::gtest_main)
+target_link_libraries(GraphVolumeExplorerCoreTests PRIVATE GraphVolumeExplorer::Core GTest::gtest GTest::gtest_main ZLIB::ZLIB)
 include(GoogleTest)
 gtest_discover_tests(GraphVolumeExplorerCoreTests TEST_PREFIX "core." DISCOVERY_TIMEOUT 60)
 

@@ -2,6 +2,7 @@
 #include "LabelMapFile.h"
 
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <cstdio>
 #include <fstream>
@@ -44,7 +45,7 @@ TEST(LabelMapFile, SlicerSegmentationHeaderAndVoxels)
   std::vector<Segment> segments(2);
   segments[0] = { 1, "Bone\nof the skull", { { 1.0, 0.5, 0.25 } }, { { 1, 2, 0, 0, 0, 0 } } };
   segments[1] = { 2, "Air", { { 0, 0, 1 } }, { { 2, 2, 1, 1, 0, 1 } } };
-  ASSERT_EQ(writeNrrdLabelMap(path, smallMap(), segments, true), "");
+  ASSERT_EQ(writeNrrdLabelMap(path, smallMap(), segments, true, NrrdEncoding::Raw), "");
   const std::string file = slurp(path);
   const auto end = file.find("\n\n");
   ASSERT_NE(end, std::string::npos);
@@ -69,7 +70,7 @@ TEST(LabelMapFile, ManyLabelsAreShortAndLittleEndian)
   LabelMap m = smallMap();
   m.labels[4] = 300;
   const std::string path = ::testing::TempDir() + "gve-test.nrrd";
-  ASSERT_EQ(writeNrrdLabelMap(path, m, {}, false), "");
+  ASSERT_EQ(writeNrrdLabelMap(path, m, {}, false, NrrdEncoding::Raw), "");
   const std::string file = slurp(path);
   EXPECT_NE(file.find("type: short\n"), std::string::npos);
   EXPECT_EQ(file.find("Segment"), std::string::npos);
@@ -78,6 +79,60 @@ TEST(LabelMapFile, ManyLabelsAreShortAndLittleEndian)
   EXPECT_EQ(static_cast<unsigned char>(voxels[8]), 300 & 0xff);
   EXPECT_EQ(static_cast<unsigned char>(voxels[9]), 300 >> 8);
   std::remove(path.c_str());
+}
+
+/// The data of a gzip-encoded NRRD, inflated (header bytes skipped).
+static std::string inflateGzip(const std::string& data)
+{
+  z_stream z{};
+  EXPECT_EQ(inflateInit2(&z, 15 + 16), Z_OK); // gzip wrapper only, as teem reads it
+  std::string out;
+  char buffer[4096];
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data()));
+  z.avail_in = static_cast<uInt>(data.size());
+  int status = Z_OK;
+  while (status == Z_OK)
+  {
+    z.next_out = reinterpret_cast<Bytef*>(buffer);
+    z.avail_out = sizeof buffer;
+    status = inflate(&z, Z_NO_FLUSH);
+    out.append(buffer, sizeof buffer - z.avail_out);
+  }
+  EXPECT_EQ(status, Z_STREAM_END);
+  EXPECT_EQ(z.avail_in, 0u) << "bytes after the gzip stream";
+  inflateEnd(&z);
+  return out;
+}
+
+TEST(LabelMapFile, GzipIsTheDefaultAndHoldsTheSameVoxels)
+{
+  // Larger than one compression slab (1 Mi voxels), shorts, a pattern that
+  // compresses: the stream must carry every slab and end once.
+  LabelMap m;
+  m.dims = { 128, 128, 70 };
+  m.labels.resize(128u * 128u * 70u);
+  for (std::size_t v = 0; v < m.labels.size(); ++v)
+  {
+    m.labels[v] = static_cast<std::int16_t>((v / 1000) % 7 == 3 ? 300 + v % 5 : v % 3);
+  }
+  const std::string gz = ::testing::TempDir() + "gve-test-gzip.nrrd";
+  const std::string raw = ::testing::TempDir() + "gve-test-raw.nrrd";
+  ASSERT_EQ(writeNrrdLabelMap(gz, m, {}, false), "");
+  ASSERT_EQ(writeNrrdLabelMap(raw, m, {}, false, NrrdEncoding::Raw), "");
+  const std::string zipped = slurp(gz);
+  const std::string plain = slurp(raw);
+  const auto zEnd = zipped.find("\n\n");
+  const auto rEnd = plain.find("\n\n");
+  EXPECT_NE(zipped.substr(0, zEnd).find("encoding: gzip"), std::string::npos);
+  EXPECT_NE(plain.substr(0, rEnd).find("encoding: raw"), std::string::npos);
+  const std::string data = inflateGzip(zipped.substr(zEnd + 2));
+  ASSERT_EQ(data.size(), 2 * m.labels.size());
+  EXPECT_TRUE(data == plain.substr(rEnd + 2)) << "inflated gzip data differ from the raw data";
+  EXPECT_LT(zipped.size(), plain.size() / 4);
+  EXPECT_EQ(minimumLabelMapBytes(m, NrrdEncoding::Raw, false), m.labels.size());
+  EXPECT_LE(minimumLabelMapBytes(m, NrrdEncoding::Gzip, false), zipped.size() - zEnd - 2);
+  std::remove(gz.c_str());
+  std::remove(raw.c_str());
 }
 
 TEST(LabelMapFile, UnwritablePathsAndEmptyMapsAreReported)

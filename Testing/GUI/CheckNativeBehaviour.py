@@ -88,7 +88,8 @@ if not os.path.exists(segmentation):
     problems.append("the dock's Export wrote no %s" % segmentation)
 else:
     header = open(segmentation, "rb").read(4096).split(b"\n\n")[0].decode()
-    for field in ("Segment0_LabelValue:=1", "Segment0_Layer:=0", "space: left-posterior-superior"):
+    for field in ("Segment0_LabelValue:=1", "Segment0_Layer:=0", "space: left-posterior-superior",
+                  "encoding: gzip"):
         if field not in header:
             problems.append("%s lacks %s" % (segmentation, field))
 with open(os.environ["GVE_GUI_CHECKS"], "w") as f:

@@ -6,6 +6,7 @@ and writes where the client reads):
 
     pvpython TestExport.py
     run_client_server.sh 2 TestExport.py"""
+import gzip
 import json
 import os
 import tempfile
@@ -58,7 +59,12 @@ def read_nrrd(path):
         fields[key] = value
     dtype = {"unsigned char": numpy.uint8, "short": "<i2"}[fields["type"]]
     sizes = [int(s) for s in fields["sizes"].split()]
-    voxels = numpy.frombuffer(data[end + 2:], dtype=dtype).reshape(sizes[::-1])
+    body = data[end + 2:]
+    if fields["encoding"] == "gzip":
+        body = gzip.decompress(body)  # Python's zlib, not the plugin's writer
+    else:
+        t.check_equal(fields["encoding"], "raw", "NRRD encoding")
+    voxels = numpy.frombuffer(body, dtype=dtype).reshape(sizes[::-1])
     return fields, voxels
 
 
@@ -74,6 +80,7 @@ t.check(len(visible) >= 2 and len(visible) < len(regions), "some regions visible
 seg = os.path.join(out, "regions.seg.nrrd")
 gve.export_segmentation(h, seg)
 fields, voxels = read_nrrd(seg)
+t.check_equal(fields["encoding"], "gzip", "seg.nrrd is gzip-encoded by default, as 3D Slicer writes it")
 t.check_equal(fields["space"], "left-posterior-superior", "seg.nrrd space")
 t.check_equal(fields["space directions"], "(0.8,0,0) (0,0.6,0) (0,0,1.5)",
               "seg.nrrd space directions carry the spacing")
@@ -103,6 +110,14 @@ read_back = nrrd_reader.GetOutput()
 t.check(numpy.allclose(read_back.GetSpacing(), SPACING), "VTK's NRRD reader: spacing %r" % (read_back.GetSpacing(),))
 t.check(numpy.array_equal(t.array(read_back, read_back.GetPointData().GetArrayName(0)).reshape(values.shape), expected),
         "VTK's NRRD reader: the same labels")
+
+# Raw on request: the same voxels, the data uncompressed.
+raw_seg = os.path.join(out, "regions-raw.seg.nrrd")
+gve.export_segmentation(h, raw_seg, compress=False)
+raw_fields, raw_voxels = read_nrrd(raw_seg)
+t.check_equal(raw_fields["encoding"], "raw", "compress=False writes raw")
+t.check(numpy.array_equal(raw_voxels, voxels), "raw and gzip label maps hold the same voxels")
+t.check(os.path.getsize(raw_seg) > os.path.getsize(seg), "the gzip file is the smaller")
 
 # Plain NRRD and MetaImage with their sidecar.
 for name in ("labels.nrrd", "labels.mha"):
