@@ -127,6 +127,11 @@ gve_add_python_test(RenderingClientServer RENDER
 gve_add_python_test(RenderingClientServerMPI RENDER
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_client_server.sh 2 ${CMAKE_CURRENT_SOURCE_DIR}/TestRendering.py)
 
+# The README's Scripting example, as a reader runs it.
+gve_add_python_test(ReadmeExample RENDER
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_readme_example.sh)
+set_property(TEST pv.ReadmeExample APPEND PROPERTY ENVIRONMENT "GVE_BUILD=${CMAKE_BINARY_DIR}")
+
 # The demo's launcher opens .vti files despite Debian 12's expat (shim).
 gve_add_python_test(DemoVti
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_demo_vti.sh)
