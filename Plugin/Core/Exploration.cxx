@@ -83,11 +83,47 @@ void Exploration::updateRegions(State& s) const
 
 void Exploration::giveColor(State& s, std::int32_t cell) const
 {
-  if (!s.HasColor[cell])
+  if (s.HasColor[cell])
   {
-    s.Colors[cell] = paletteColor(s.NextColor++);
-    s.HasColor[cell] = 1;
+    return; // a region that comes back (split after join) keeps its colour
   }
+  // The next palette colour that no current region shows (split children
+  // and pieces took colours in use once the palette had gone round); when
+  // every colour is in use, the next one.
+  std::vector<std::uint8_t> used(paletteSize(), 0);
+  const auto mark = [&](std::size_t r)
+  {
+    if (r != static_cast<std::size_t>(cell) && s.HasColor[r])
+    {
+      for (std::size_t i = 0; i < paletteSize(); ++i)
+      {
+        used[i] = used[i] || s.Colors[r] == paletteColor(i);
+      }
+    }
+  };
+  for (std::size_t c = 0; c < s.RegionOfCell.size(); ++c)
+  {
+    if (s.RegionOfCell[c] == static_cast<std::int32_t>(c))
+    {
+      mark(c);
+    }
+  }
+  for (std::size_t v = s.RegionOfCell.size(); v < s.Colors.size(); ++v)
+  {
+    mark(v);
+  }
+  std::size_t pick = s.NextColor;
+  for (std::size_t i = 0; i < paletteSize(); ++i)
+  {
+    if (!used[(s.NextColor + i) % paletteSize()])
+    {
+      pick = s.NextColor + i;
+      break;
+    }
+  }
+  s.Colors[cell] = paletteColor(pick);
+  s.HasColor[cell] = 1;
+  s.NextColor = pick + 1;
 }
 
 std::vector<std::int32_t> Exploration::regions() const
@@ -215,6 +251,10 @@ std::optional<std::string> Exploration::applyOperation(State& s, const Operation
       }
       s.Applied[*it] = 0;
       updateRegions(s);
+      // What splits off is shown, also from a deleted region: splitting the
+      // hidden background is how a material inside it comes to light, and a
+      // hidden child changed nothing on screen (issue 24).
+      s.Deleted[static_cast<std::size_t>(Tree->joins[*it].absorbed)] = 0;
       giveColor(s, Tree->joins[*it].absorbed);
       return std::nullopt;
     }
@@ -497,8 +537,9 @@ void Exploration::addVoxelRegions(
     v.voxels = l;
     v.cellVoxels = cellsOfVoxels(*Voxels, *l, cellCount());
     s.VoxelRegions.push_back(std::move(v));
-    // A new region starts as its parent looked, in a colour of its own.
-    s.Deleted.push_back(s.Deleted[static_cast<std::size_t>(r)]);
+    // A new piece is shown (as a split child), with its parent's opacity,
+    // in a colour of its own.
+    s.Deleted.push_back(0);
     s.Opacity.push_back(s.Opacity[static_cast<std::size_t>(r)]);
     s.Colors.push_back(Color{ { 0.5, 0.5, 0.5 } });
     s.HasColor.push_back(0);

@@ -3,10 +3,12 @@
 #include "Exploration.h"
 #include "Labeling.h"
 #include "Operation.h"
+#include "Palette.h"
 #include "TestSupport.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <set>
 
@@ -162,6 +164,68 @@ TEST(Exploration, SplitUndoesTheLatestJoinIntoTheRegion)
   ASSERT_FALSE(e.apply(op(Operation::Kind::Join, last.kept)));
   EXPECT_EQ(e.regionCount(), 6);
   EXPECT_FALSE(e.isRegion(last.absorbed));
+}
+
+TEST(Exploration, WhatASplitGivesIsShownInAColourNoRegionShows)
+{
+  const auto a = sampleAnalysis();
+  // The start hides the background cell by cell, as the Materials start
+  // does: a split of it used to give a hidden child (nothing changed on
+  // screen). Now the child shows, the background stays hidden.
+  Exploration first(a.hierarchy, 9);
+  const std::int32_t background = first.regions()[0];
+  StartAppearance start;
+  start.deleted.assign(first.regionOfCell().size(), 0);
+  for (std::size_t c = 0; c < start.deleted.size(); ++c)
+  {
+    start.deleted[c] = first.regionOfCell()[c] == background ? 1 : 0;
+  }
+  ASSERT_TRUE(first.canSplit(background));
+  Exploration e(a.hierarchy, 9, start);
+  ASSERT_FALSE(e.isVisible(background));
+  const auto before = e.regions();
+  ASSERT_FALSE(e.apply(op(Operation::Kind::Split, background)));
+  std::int32_t child = -1;
+  for (const auto r : e.regions())
+  {
+    if (std::find(before.begin(), before.end(), r) == before.end())
+    {
+      child = r;
+    }
+  }
+  ASSERT_GE(child, 0);
+  EXPECT_TRUE(e.isVisible(child)) << "the split-off part of a hidden region is shown";
+  EXPECT_FALSE(e.isVisible(background)) << "the region split stays hidden";
+
+  // Ten regions now show all ten palette colours. Join the child back (its
+  // colour leaves the screen) and split another region: the new child must
+  // take that free colour, not the next one round the palette (in use).
+  ASSERT_FALSE(e.apply(op(Operation::Kind::Join, background)));
+  std::int32_t other = -1;
+  for (const auto r : e.regions())
+  {
+    if (r != background && e.canSplit(r))
+    {
+      other = r;
+    }
+  }
+  ASSERT_GE(other, 0);
+  std::set<Color> shown;
+  for (const auto r : e.regions())
+  {
+    shown.insert(e.color(r));
+  }
+  ASSERT_LT(shown.size(), paletteSize());
+  const auto old = e.regions();
+  ASSERT_FALSE(e.apply(op(Operation::Kind::Split, other)));
+  for (const auto r : e.regions())
+  {
+    if (std::find(old.begin(), old.end(), r) == old.end())
+    {
+      EXPECT_TRUE(e.isVisible(r));
+      EXPECT_EQ(shown.count(e.color(r)), 0u) << "region " << r << " took a colour in use";
+    }
+  }
 }
 
 TEST(Exploration, InvalidLinesAreReportedByLineAndChangeNothing)

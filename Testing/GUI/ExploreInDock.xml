@@ -32,17 +32,17 @@
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/DeleteButton" command="activate" arguments="" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 2 operations; selected: 0" />
 
-  <!-- Ctrl+click adds region 1 (soft tissue, about 0 HU) to the selection; split both. -->
+  <!-- Ctrl+click adds region 1 (soft tissue, about 0 HU) to the selection; split both: what splits off the deleted air is shown (8 regions, 1 deleted). -->
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/Splitter/HistogramCellsView" command="mousePress" arguments="1,1,67108864,131,232" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/Splitter/HistogramCellsView" command="mouseRelease" arguments="1,0,67108864,131,232" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 2 operations; selected: 0 1" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/SplitButton" command="activate" arguments="" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="8 regions, 2 deleted; 4 operations; selected: 0 1" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="8 regions, 1 deleted; 4 operations; selected: 0 1" />
   <!-- The dock's Undo takes back the whole click (both splits), Redo redoes both. -->
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/UndoButton" command="activate" arguments="" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 2 operations; selected: 0 1" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/RedoButton" command="activate" arguments="" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="8 regions, 2 deleted; 4 operations; selected: 0 1" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="8 regions, 1 deleted; 4 operations; selected: 0 1" />
 
   <!-- ParaView's own Edit > Undo takes the split back. -->
   <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menu_Edit" />

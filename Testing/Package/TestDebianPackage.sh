@@ -17,12 +17,24 @@ work="$(mktemp -d "${TMPDIR:-/tmp}/gve-package-test.XXXXXX")"
 server=""
 gui=""
 cleanup() {
-  [ -z "$server" ] || kill "$server" 2>/dev/null || true
-  [ -z "$gui" ] || kill "$gui" 2>/dev/null || true
+  [ -z "$server" ] || kill -KILL "$server" 2>/dev/null || true
+  [ -z "$gui" ] || kill -KILL "$gui" 2>/dev/null || true
   rm -rf "$work"
 }
 trap cleanup EXIT
 fail() { echo "FAILED: $*"; exit 1; }
+# ParaView's logger catches SIGTERM to print a stack trace and now and then
+# hangs there under load (seen: a paraview asleep for minutes after it):
+# a process that has not ended 5 s after SIGTERM gets SIGKILL.
+stop() {
+  kill "$1" 2>/dev/null || return 0
+  for _ in $(seq 1 10); do
+    kill -0 "$1" 2>/dev/null || break
+    sleep 0.5
+  done
+  kill -KILL "$1" 2>/dev/null || true
+  wait "$1" 2>/dev/null || true
+}
 
 GVE_BUILD="$build" "$src/scripts/package.sh" --no-build "$work" >"$work/package.log" 2>&1 ||
   { cat "$work/package.log"; fail "scripts/package.sh"; }
@@ -93,13 +105,14 @@ grep -q "Accepting connection" "$work/pvserver.log" || { cat "$work/pvserver.log
 (cd "$work" && "${clean[@]}" "$bin/pvpython" "$check" client "$pdir" "localhost:$port") \
   >"$work/client.log" 2>&1 || true
 expect_ok "pvpython against pvserver" "$work/client.log"
-kill "$server" 2>/dev/null || true
-wait "$server" 2>/dev/null || true
+stop "$server"
 server=""
 
 # The GUI's --script does not pass arguments: a wrapper sets them.
 result="$work/gui-result.txt"
-printf 'import sys\nsys.argv = ["check_installed.py", "gui", %s, %s]\nexec(open(%s).read())\n' \
+# It ends the GUI once the result is written (nothing of the session is
+# worth saving).
+printf 'import os, sys\nsys.argv = ["check_installed.py", "gui", %s, %s]\nexec(open(%s).read())\nos._exit(0)\n' \
   "'$pdir'" "'$result'" "'$check'" >"$work/gui.py"
 (cd "$work" && exec "${clean[@]:2}" "$bin/paraview" --script="$work/gui.py") >"$work/paraview.log" 2>&1 &
 gui=$!
@@ -108,8 +121,7 @@ for _ in $(seq 1 240); do
   kill -0 "$gui" 2>/dev/null || break
   sleep 0.5
 done
-kill "$gui" 2>/dev/null || true
-wait "$gui" 2>/dev/null || true
+stop "$gui"
 gui=""
 [ -f "$result" ] || { cat "$work/paraview.log"; fail "paraview wrote no result"; }
 expect_ok "paraview" "$result"
