@@ -83,22 +83,35 @@ source_dir() {
   find "$work/src" -maxdepth 1 -type d -name 'paraview-5.11.0*' | head -n 1
 }
 
+# The configuration. The RENDERING edition leaves out three modules the
+# plugin's users and tests need (all of the CANONICAL edition): ParaView's
+# NRRD and MetaImage reader proxies (ParaView::VTKExtensionsIOImage: without
+# it OpenDataFile finds no reader for .nhdr/.mha), the animation scene and
+# time keeper of time series (ParaView::RemotingAnimation: without it
+# GetAnimationScene() is None) and VTK::FiltersVerdict.
+configure_options=(
+  -DCMAKE_BUILD_TYPE=Release
+  -DCMAKE_INSTALL_PREFIX="$prefix"
+  -DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache
+  -DPython3_EXECUTABLE=/usr/bin/python3
+  -DPARAVIEW_BUILD_EDITION=RENDERING
+  -DVTK_MODULE_ENABLE_ParaView_VTKExtensionsIOImage=YES
+  -DVTK_MODULE_ENABLE_ParaView_RemotingAnimation=YES
+  -DVTK_MODULE_ENABLE_VTK_FiltersVerdict=YES
+  -DPARAVIEW_USE_QT=OFF -DPARAVIEW_USE_PYTHON=ON -DPARAVIEW_USE_MPI=ON
+  -DVTK_USE_X=OFF -DVTK_OPENGL_HAS_OSMESA=ON -DVTK_DEFAULT_RENDER_WINDOW_OFFSCREEN=ON
+  -DPARAVIEW_ENABLE_WEB=OFF -DPARAVIEW_BUILD_TESTING=OFF -DPARAVIEW_ENABLE_CATALYST=OFF
+  -DVTK_SMP_IMPLEMENTATION_TYPE=STDThread
+  -DVTK_MODULE_USE_EXTERNAL_VTK_expat=OFF
+)
+
 configure() {
   local src
   src="$(source_dir)"
   [ -n "$src" ] || { echo "no ParaView source in $work/src"; return 1; }
   export CCACHE_DIR="$work/ccache"
-  cmake -S "$src" -B "$work/build" -G Ninja \
-    -DCMAKE_BUILD_TYPE=Release \
-    -DCMAKE_INSTALL_PREFIX="$prefix" \
-    -DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
-    -DPython3_EXECUTABLE=/usr/bin/python3 \
-    -DPARAVIEW_BUILD_EDITION=RENDERING \
-    -DPARAVIEW_USE_QT=OFF -DPARAVIEW_USE_PYTHON=ON -DPARAVIEW_USE_MPI=ON \
-    -DVTK_USE_X=OFF -DVTK_OPENGL_HAS_OSMESA=ON -DVTK_DEFAULT_RENDER_WINDOW_OFFSCREEN=ON \
-    -DPARAVIEW_ENABLE_WEB=OFF -DPARAVIEW_BUILD_TESTING=OFF -DPARAVIEW_ENABLE_CATALYST=OFF \
-    -DVTK_SMP_IMPLEMENTATION_TYPE=STDThread \
-    -DVTK_MODULE_USE_EXTERNAL_VTK_expat=OFF
+  cmake -S "$src" -B "$work/build" -G Ninja "${configure_options[@]}"
+  printf '%s\n' "${configure_options[@]}" >"$work/configure.options"
 }
 
 build() {
@@ -114,6 +127,13 @@ say "prefix $prefix, work folder $work"
 # Always checked (cheap): the list may have grown since the last run.
 packages >>"$log" 2>&1 || { say "packages: apt-get failed (see $log)"; exit 1; }
 stage source source_package
+# Options changed since the last configure (a newer checkout): configure
+# again, then build (incrementally, ccache behind it) and install again.
+if [ -f "$work/configure.done" ] &&
+  ! printf '%s\n' "${configure_options[@]}" | cmp -s - "$work/configure.options"; then
+  say "configure: the options changed, configuring, building and installing again"
+  rm -f "$work/configure.done" "$work/build.done" "$work/install.done"
+fi
 stage configure configure
 stage build build
 stage install install_tree

@@ -15,7 +15,7 @@ if [ "${1:-}" = "--paraview" ]; then
   [ $# -ge 2 ] || { echo "usage: scripts/test.sh --paraview PREFIX [ctest args]" >&2; exit 2; }
   paraview_prefix="$(cd "$2" && pwd)"
   shift 2
-  [ -f "$paraview_prefix/lib/cmake/paraview-5.11/ParaViewConfig.cmake" ] ||
+  [ -f "$paraview_prefix/lib/cmake/paraview-5.11/paraview-config.cmake" ] ||
     { echo "no ParaView 5.11 in $paraview_prefix (lib/cmake/paraview-5.11 missing)" >&2; exit 1; }
   GVE_BUILD="${GVE_BUILD:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/build-paraview-$(basename "$paraview_prefix")}"
 fi
