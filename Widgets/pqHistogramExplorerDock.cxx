@@ -429,6 +429,18 @@ void pqHistogramExplorerDock::refresh()
       kept.insert(r);
     }
   }
+  if (kept.isEmpty() && !this->Selection.isEmpty())
+  {
+    // The selected regions went (Undo of the split that made them): the
+    // selection they replaced comes back, where its regions still exist.
+    for (int r : this->SelectionBeforeMade)
+    {
+      if (this->Snapshot.region(r))
+      {
+        kept.insert(r);
+      }
+    }
+  }
   this->Selection = kept;
   this->CellsView->setSelection(kept);
   this->rebuildRegionTable();
@@ -709,6 +721,12 @@ void pqHistogramExplorerDock::commit(
     return;
   }
   vtkSMProxy* proxy = this->Hierarchy->getProxy();
+  QSet<int> before;
+  for (const auto& r : this->Snapshot.RegionList)
+  {
+    before.insert(r.Id);
+  }
+  const QSet<int> selected = this->Selection;
   {
     pqScopedUndoSet undo(undoLabel);
     SM_SCOPED_TRACE(PropertiesModified).arg("proxy", proxy);
@@ -725,6 +743,21 @@ void pqHistogramExplorerDock::commit(
   this->Hierarchy->setModifiedState(pqProxy::UNMODIFIED);
   pqApplicationCore::instance()->render();
   this->refresh();
+  // What a split, components or refine made is selected, so the next click
+  // (Delete, Only Selected, a colour) acts on it without finding it first.
+  QSet<int> made;
+  for (const auto& r : this->Snapshot.RegionList)
+  {
+    if (!before.contains(r.Id))
+    {
+      made.insert(r.Id);
+    }
+  }
+  if (!made.isEmpty() && numberOfRegions <= 0) // a new k re-cuts: no action on the selection
+  {
+    this->SelectionBeforeMade = selected;
+    this->setSelectedRegions(made);
+  }
 }
 
 void pqHistogramExplorerDock::applyToSelection(const QString& verb, const QString& undoLabel)

@@ -107,6 +107,9 @@ private:
   pqHistogramHierarchySnapshot Snapshot;
   QList<QPointer<pqPipelineSource>> AwaitingFirstUpdate;
   QSet<int> Selection;
+  /// The selection before an action selected what it made: given back when
+  /// those regions go again (Undo, a join).
+  QSet<int> SelectionBeforeMade;
   /// Steps the dock's Undo took back, newest last (each the lines of one action).
   QList<QStringList> RedoSteps;
   /// How the Operations list divides into the user's actions.

@@ -6,12 +6,14 @@
 #
 #   scripts/build-paraview.sh [PREFIX]     build and install into PREFIX
 #   scripts/build-paraview.sh --print-prefix
+#   scripts/build-paraview.sh --rebuild [PREFIX]   from an empty build tree
 #
 # PREFIX defaults to $GVE_PARAVIEW_PREFIX or /opt/gve/paraview-5.11-osmesa.
 # Source, build tree, ccache and logs live in $GVE_PARAVIEW_WORK (default
 # /var/tmp/gve-paraview-5.11), outside the checkout. Re-running resumes: a
 # stage that finished is skipped, and ninja continues an interrupted build
-# (about 15,000 steps, 3.5-5 hours on 2 cores; run it under nohup and stop
+# (about 15,000 steps: 2.5 hours here on 2 cores, a second build from
+# ccache under 5 minutes; run it under nohup and stop
 # it with Ctrl+C or kill when the cores are needed). Prints the time each
 # stage took. The Debian packages it needs are listed in
 # scripts/paraview-build-packages.txt.
@@ -22,6 +24,13 @@ prefix="${GVE_PARAVIEW_PREFIX:-/opt/gve/paraview-5.11-osmesa}"
 if [ "${1:-}" = "--print-prefix" ]; then
   echo "$prefix"
   exit 0
+fi
+rebuild=0
+if [ "${1:-}" = "--rebuild" ]; then
+  # Configure and build from an empty build tree, keeping the source and
+  # ccache's cache: what a second build costs (ccache's second run).
+  rebuild=1
+  shift
 fi
 if [ $# -gt 0 ]; then
   prefix="$1"
@@ -124,6 +133,10 @@ install_tree() {
 }
 
 say "prefix $prefix, work folder $work"
+if [ "$rebuild" -eq 1 ]; then
+  say "rebuild: removing the build tree (the source and ccache stay)"
+  rm -rf "$work/build" "$work/configure.done" "$work/build.done" "$work/install.done"
+fi
 # Always checked (cheap): the list may have grown since the last run.
 packages >>"$log" 2>&1 || { say "packages: apt-get failed (see $log)"; exit 1; }
 stage source source_package

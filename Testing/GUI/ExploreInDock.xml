@@ -37,12 +37,12 @@
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/Splitter/HistogramCellsView" command="mouseRelease" arguments="1,0,67108864,131,232" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 2 operations; selected: 0 1" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/SplitButton" command="activate" arguments="" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="8 regions, 1 deleted; 4 operations; selected: 0 1" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="8 regions, 1 deleted; 4 operations; selected: 2 87" />
   <!-- The dock's Undo takes back the whole click (both splits), Redo redoes both. -->
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/UndoButton" command="activate" arguments="" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 2 operations; selected: 0 1" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/RedoButton" command="activate" arguments="" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="8 regions, 1 deleted; 4 operations; selected: 0 1" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="8 regions, 1 deleted; 4 operations; selected: 2 87" />
 
   <!-- ParaView's own Edit > Undo takes the split back. -->
   <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menu_Edit" />
@@ -74,7 +74,7 @@
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 0 operations; selected: 6" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/ComponentsButton" property="enabled" arguments="true" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/ComponentsButton" command="activate" arguments="" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="7 regions, 1 deleted; 1 operation; selected: 6" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="7 regions, 1 deleted; 1 operation; selected: 1919" />
   <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menu_Edit" />
   <pqevent object="pqClientMainWindow/menubar/menu_Edit" command="activate" arguments="actionEditUndo" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="6 regions, 1 deleted; 0 operations; selected: 6" />
