@@ -8,6 +8,7 @@
 
 #include "pqActiveObjects.h"
 #include "pqApplicationCore.h"
+#include "pqCoreUtilities.h"
 #include "pqFileDialog.h"
 #include "pqPipelineSource.h"
 #include "pqServer.h"
@@ -26,11 +27,13 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QMainWindow>
 #include <QMenu>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSlider>
 #include <QSpinBox>
+#include <QStatusBar>
 #include <QSplitter>
 #include <QTableWidget>
 #include <QTimer>
@@ -1032,6 +1035,18 @@ QString askForFile(QWidget* parent, pqServer* server, const QString& title, cons
 }
 } // namespace
 
+void pqHistogramExplorerDock::confirmFile(const QString& message)
+{
+  // In ParaView's status bar, where the user looks after a file action,
+  // not in the dock's status line (a longer line wraps and moves the
+  // buttons); kept as the dock's "fileMessage" property for the GUI test.
+  this->setProperty("fileMessage", message);
+  if (auto* window = qobject_cast<QMainWindow*>(pqCoreUtilities::mainWidget()))
+  {
+    window->statusBar()->showMessage(message, 15000);
+  }
+}
+
 void pqHistogramExplorerDock::exportRegions()
 {
   if (!this->Hierarchy)
@@ -1047,6 +1062,15 @@ void pqHistogramExplorerDock::exportRegions()
   if (!error.isEmpty())
   {
     QMessageBox::warning(this, tr("Export Regions"), error);
+  }
+  else if (!path.isEmpty())
+  {
+    int visible = 0;
+    for (const auto& r : this->Snapshot.RegionList)
+    {
+      visible += r.Visible ? 1 : 0;
+    }
+    this->confirmFile(tr("Exported %1 visible regions to %2").arg(visible).arg(path));
   }
 }
 
@@ -1064,6 +1088,13 @@ void pqHistogramExplorerDock::saveExploration()
   if (!error.isEmpty())
   {
     QMessageBox::warning(this, tr("Save Exploration"), error);
+  }
+  else if (!path.isEmpty())
+  {
+    const int n = this->operations().size();
+    this->confirmFile(tr("Saved the exploration (%1) to %2")
+                        .arg(n == 1 ? tr("1 operation") : tr("%1 operations").arg(n))
+                        .arg(path));
   }
 }
 

@@ -95,11 +95,14 @@
   <!-- Save it again and export the regions for 3D Slicer; the Python check reads both. -->
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/ExplorationFilesButton/ExplorationFilesMenu" command="activate" arguments="SaveExplorationAction" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/SaveExplorationDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/exploration.json" />
+  <!-- Each file action says what it wrote, in ParaView's status bar. -->
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock" property="fileMessage" arguments="Saved the exploration (1 operation) to @GUI_DIR@/exploration.json" />
   <!-- Carried back onto the same volume (Apply Exploration): the same regions, no operations. -->
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/ExplorationFilesButton/ExplorationFilesMenu" command="activate" arguments="ApplyExplorationAction" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/ApplyExplorationDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/exploration.json" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/ExplorationFilesButton/ExplorationFilesMenu" command="activate" arguments="ExportAction" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/ExportRegionsDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/regions.seg.nrrd" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock" property="fileMessage" arguments="Exported 7 visible regions to @GUI_DIR@/regions.seg.nrrd" />
 
   <!-- Views, representations and the state file, checked in Python. -->
   <pqevent object="pqClientMainWindow/menubar/menu_View" command="activate" arguments="Python Shell" />

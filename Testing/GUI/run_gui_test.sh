@@ -26,8 +26,11 @@ JSON
 rm -f "$dir/exploration.json" "$dir/regions.seg.nrrd"
 export GVE_GUI_DIR="$dir" GVE_GUI_CHECKS="$dir/checks.txt"
 rm -f "$GVE_GUI_CHECKS"
+# The player expands $PARAVIEW_TEST_ROOT in events only: checks of a path
+# the dock reports name the folder as @GUI_DIR@, filled in here.
+sed "s|@GUI_DIR@|$dir|g" "$here/ExploreInDock.xml" >"$dir/ExploreInDock.xml"
 PARAVIEW_DATA_ROOT="$(dirname "$cranium")" "$here/../run_with_xvfb.sh" \
-  paraview --dr --test-script="$here/ExploreInDock.xml" --test-directory="$dir" --exit
+  paraview --dr --test-script="$dir/ExploreInDock.xml" --test-directory="$dir" --exit
 [ -f "$GVE_GUI_CHECKS" ] || { echo "CheckNativeBehaviour.py did not run"; exit 1; }
 cat "$GVE_GUI_CHECKS"
 grep -qx "ok" "$GVE_GUI_CHECKS"
