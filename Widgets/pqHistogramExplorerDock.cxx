@@ -1133,7 +1133,16 @@ void pqHistogramExplorerDock::readExploration(bool carry)
     return;
   }
   this->RedoSteps.clear();
+  this->Hierarchy->setModifiedState(pqProxy::UNMODIFIED);
+  this->followSteps();
+  // Drawn now: the 3D view stayed as it was until it was dragged.
+  pqApplicationCore::instance()->render();
   this->refresh();
+  const int n = this->operations().size();
+  this->confirmFile(carry ? tr("Applied the exploration from %1 to this volume").arg(path)
+                          : tr("Loaded the exploration (%1) from %2")
+                              .arg(n == 1 ? tr("1 operation") : tr("%1 operations").arg(n))
+                              .arg(path));
   if (!notes.isEmpty())
   {
     // Said in the status line, not a popup: a replay on another volume is

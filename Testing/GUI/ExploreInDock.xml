@@ -92,6 +92,9 @@
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/LoadExplorationDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/colleague.json" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/RegionCountSpinBox" property="value" arguments="7" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="7 regions, 0 deleted; 1 operation; selected: 6" />
+  <!-- Loaded means applied and drawn: nothing left for Apply (the view was stale until dragged). -->
+  <pqcheck object="pqClientMainWindow/propertiesDock/propertiesPanel/Accept" property="enabled" arguments="false" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock" property="fileMessage" arguments="Loaded the exploration (1 operation) from @GUI_DIR@/colleague.json" />
   <!-- Save it again and export the regions for 3D Slicer; the Python check reads both. -->
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/ExplorationFilesButton/ExplorationFilesMenu" command="activate" arguments="SaveExplorationAction" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/SaveExplorationDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/exploration.json" />
@@ -100,6 +103,7 @@
   <!-- Carried back onto the same volume (Apply Exploration): the same regions, no operations. -->
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/ExplorationFilesButton/ExplorationFilesMenu" command="activate" arguments="ApplyExplorationAction" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/ApplyExplorationDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/exploration.json" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock" property="fileMessage" arguments="Applied the exploration from @GUI_DIR@/exploration.json to this volume" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/ExplorationFilesButton/ExplorationFilesMenu" command="activate" arguments="ExportAction" />
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/ExportRegionsDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/regions.seg.nrrd" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock" property="fileMessage" arguments="Exported 7 visible regions to @GUI_DIR@/regions.seg.nrrd" />
