@@ -197,13 +197,27 @@ void pqHistogramCellsView::paintEvent(QPaintEvent*)
     const int y = plot.bottom() - static_cast<int>(f * plot.height());
     painter.drawLine(plot.left() - 4, y, plot.left(), y);
     const QString yl = formatValue(s.YOrigin + f * s.NY * s.YWidth);
-    painter.drawText(QRect(0, y - fm.height() / 2, LeftMargin - 6, fm.height()),
+    // Between the rotated axis title (one line high at the left edge) and
+    // the tick; a label wider than that gap ("340.5") is drawn smaller
+    // rather than over the title. (The margin itself stays: the plot's
+    // position is where the GUI test's clicks land.)
+    const int titleBand = fm.height() + 3;
+    const int gap = LeftMargin - 6 - titleBand;
+    QFont font = painter.font();
+    while (QFontMetrics(font).horizontalAdvance(yl) > gap && font.pointSizeF() > 5.5)
+    {
+      font.setPointSizeF(font.pointSizeF() - 0.5);
+    }
+    painter.save();
+    painter.setFont(font);
+    painter.drawText(QRect(titleBand, y - fm.height() / 2, gap, fm.height()),
       Qt::AlignRight | Qt::AlignVCenter, yl);
+    painter.restore();
   }
   painter.drawText(QRect(plot.left(), this->height() - fm.height() - 2, plot.width(), fm.height()),
     Qt::AlignHCenter, this->XTitle);
   painter.save();
-  painter.translate(fm.height() * 0.2, plot.center().y());
+  painter.translate(1, plot.center().y());
   painter.rotate(-90);
   painter.drawText(
     QRect(-plot.height() / 2, 0, plot.height(), fm.height()), Qt::AlignHCenter, this->YTitle);
