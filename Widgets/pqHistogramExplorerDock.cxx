@@ -27,6 +27,9 @@
 #include <QHBoxLayout>
 #include <QHeaderView>
 #include <QLabel>
+#include <QHelpEvent>
+#include <QToolTip>
+#include <QPainter>
 #include <QMainWindow>
 #include <QMenu>
 #include <QMessageBox>
@@ -42,6 +45,39 @@
 
 #include <algorithm>
 #include <cmath>
+
+namespace
+{
+/// The dock's status line: always one line. A longer text (a refusal, load
+/// notes) is elided, with the whole text as its tooltip, instead of
+/// wrapping: a second line moved the buttons and the histogram by a line's
+/// height under the cursor.
+class StatusLine : public QLabel
+{
+public:
+  using QLabel::QLabel;
+
+protected:
+  void paintEvent(QPaintEvent*) override
+  {
+    QPainter painter(this);
+    const QRect r = this->contentsRect();
+    painter.setPen(this->palette().color(QPalette::WindowText));
+    painter.drawText(r, Qt::AlignLeft | Qt::AlignVCenter,
+      this->fontMetrics().elidedText(this->text(), Qt::ElideRight, r.width()));
+  }
+  bool event(QEvent* e) override
+  {
+    if (e->type() == QEvent::ToolTip && this->toolTip().isEmpty() &&
+      this->fontMetrics().horizontalAdvance(this->text()) > this->contentsRect().width())
+    {
+      QToolTip::showText(static_cast<QHelpEvent*>(e)->globalPos(), this->text(), this);
+      return true;
+    }
+    return QLabel::event(e);
+  }
+};
+} // namespace
 
 namespace
 {
@@ -291,9 +327,9 @@ void pqHistogramExplorerDock::build()
   QObject::connect(this->RegionCount, QOverload<int>::of(&QSpinBox::valueChanged), this,
     &pqHistogramExplorerDock::onNumberOfRegionsEdited);
 
-  this->Status = new QLabel(body);
+  this->Status = new StatusLine(body);
   this->Status->setObjectName("StatusLabel");
-  this->Status->setWordWrap(true);
+  this->Status->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
   layout->addWidget(this->Status);
   this->setWidget(body);
 
