@@ -603,13 +603,10 @@ void pqHistogramExplorerDock::updateStatus()
   {
     selected << QString::number(r);
   }
-  // "1 operation", "2 operations" (Qt's %n plurals need a translation file).
-  const QString operationCount =
-    ops.size() == 1 ? tr("1 operation") : tr("%1 operations").arg(ops.size());
   this->Status->setText(tr("%1 regions, %2 deleted; %3; selected: %4")
                           .arg(regions)
                           .arg(deleted)
-                          .arg(operationCount)
+                          .arg(this->operationCount())
                           .arg(selected.isEmpty() ? tr("none") : selected.join(" ")));
   this->UndoButton->setEnabled(!ops.isEmpty());
   this->RedoButton->setEnabled(!this->RedoSteps.isEmpty());
@@ -1071,6 +1068,13 @@ QString askForFile(QWidget* parent, pqServer* server, const QString& title, cons
 }
 } // namespace
 
+QString pqHistogramExplorerDock::operationCount() const
+{
+  // "1 operation", "2 operations" (Qt's %n plurals need a translation file).
+  const int n = this->operations().size();
+  return n == 1 ? tr("1 operation") : tr("%1 operations").arg(n);
+}
+
 void pqHistogramExplorerDock::confirmFile(const QString& message)
 {
   // In ParaView's status bar, where the user looks after a file action,
@@ -1127,10 +1131,7 @@ void pqHistogramExplorerDock::saveExploration()
   }
   else if (!path.isEmpty())
   {
-    const int n = this->operations().size();
-    this->confirmFile(tr("Saved the exploration (%1) to %2")
-                        .arg(n == 1 ? tr("1 operation") : tr("%1 operations").arg(n))
-                        .arg(path));
+    this->confirmFile(tr("Saved the exploration (%1) to %2").arg(this->operationCount()).arg(path));
   }
 }
 
@@ -1174,10 +1175,9 @@ void pqHistogramExplorerDock::readExploration(bool carry)
   // Drawn now: the 3D view stayed as it was until it was dragged.
   pqApplicationCore::instance()->render();
   this->refresh();
-  const int n = this->operations().size();
   this->confirmFile(carry ? tr("Applied the exploration from %1 to this volume").arg(path)
                           : tr("Loaded the exploration (%1) from %2")
-                              .arg(n == 1 ? tr("1 operation") : tr("%1 operations").arg(n))
+                              .arg(this->operationCount())
                               .arg(path));
   if (!notes.isEmpty())
   {

@@ -89,6 +89,8 @@ private:
   /// Brings Steps in line with the Operations property (changed here or elsewhere).
   void followSteps();
   void applyToSelection(const QString& verb, const QString& undoLabel);
+  /// "1 operation" / "N operations": the current list's length in words.
+  QString operationCount() const;
   /// Says that a file action succeeded (ParaView's status bar).
   void confirmFile(const QString& message);
   void applyVoxelOperation(const QString& verb, int count, const QString& undoLabel);
