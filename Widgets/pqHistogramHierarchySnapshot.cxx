@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pqHistogramHierarchySnapshot.h"
 
+#include "RegionSummary.h"
+
 #include <algorithm>
 
 #include "pqUndoStack.h"
@@ -77,18 +79,20 @@ pqHistogramHierarchySnapshot pqHistogramHierarchySnapshot::fromProxy(vtkSMProxy*
     return s;
   }
   proxy->UpdatePropertyInformation();
-  vtkSMPropertyHelper axes(proxy, "HistogramAxes");
-  if (axes.GetNumberOfElements() < 7)
+  const std::vector<double> axesValues =
+    vtkSMPropertyHelper(proxy, "HistogramAxes").GetArray<double>();
+  const auto axes = gve::HistogramAxesSummary::decode(axesValues.data(), axesValues.size());
+  if (axesValues.size() < gve::HistogramAxesSummary::Width)
   {
     return s;
   }
-  s.NX = axes.GetAsInt(0);
-  s.NY = axes.GetAsInt(1);
-  s.XOrigin = axes.GetAsDouble(2);
-  s.XWidth = axes.GetAsDouble(3);
-  s.YOrigin = axes.GetAsDouble(4);
-  s.YWidth = axes.GetAsDouble(5);
-  s.TotalVoxels = axes.GetAsDouble(6);
+  s.NX = axes.nx;
+  s.NY = axes.ny;
+  s.XOrigin = axes.xOrigin;
+  s.XWidth = axes.xWidth;
+  s.YOrigin = axes.yOrigin;
+  s.YWidth = axes.yWidth;
+  s.TotalVoxels = axes.countedVoxels;
   // The per-bin counts and regions come from the Histogram output port,
   // moved to the client the way ParaView's own 2D-histogram editor does
   // (ClientServerMoveData; rank 0 holds the whole histogram): information
@@ -131,31 +135,27 @@ pqHistogramHierarchySnapshot pqHistogramHierarchySnapshot::fromProxy(vtkSMProxy*
   }
   const std::vector<double> summary =
     vtkSMPropertyHelper(proxy, "RegionSummary").GetArray<double>();
-  // Per region: id, visible, r, g, b, opacity, voxels, can split, can join,
-  // volume, min, max, mean, std, median, index box (6), world bounds (6),
-  // centroid (3), parent, origin (vtkHistogramHierarchy::RegionSummaryWidth).
-  constexpr std::size_t width = 32;
-  for (std::size_t i = 0; i + width <= summary.size(); i += width)
+  for (const gve::RegionSummaryRow& row : gve::decodeRegionSummary(summary.data(), summary.size()))
   {
     Region r;
-    r.Id = static_cast<int>(summary[i]);
-    r.Visible = summary[i + 1] != 0.0;
-    r.Color = QColor::fromRgbF(summary[i + 2], summary[i + 3], summary[i + 4]);
-    r.Opacity = summary[i + 5];
-    r.VoxelCount = summary[i + 6];
-    r.CanSplit = summary[i + 7] != 0.0;
-    r.CanJoin = summary[i + 8] != 0.0;
-    r.Volume = summary[i + 9];
-    r.Minimum = summary[i + 10];
-    r.Maximum = summary[i + 11];
-    r.Mean = summary[i + 12];
-    r.StandardDeviation = summary[i + 13];
-    r.Median = summary[i + 14];
-    std::copy(summary.begin() + i + 15, summary.begin() + i + 21, r.IndexBox);
-    std::copy(summary.begin() + i + 21, summary.begin() + i + 27, r.Bounds);
-    std::copy(summary.begin() + i + 27, summary.begin() + i + 30, r.Centroid);
-    r.Parent = static_cast<int>(summary[i + 30]);
-    r.Origin = static_cast<int>(summary[i + 31]);
+    r.Id = row.id;
+    r.Visible = row.visible;
+    r.Color = QColor::fromRgbF(row.color[0], row.color[1], row.color[2]);
+    r.Opacity = row.opacity;
+    r.VoxelCount = row.voxelCount;
+    r.CanSplit = row.canSplit;
+    r.CanJoin = row.canJoin;
+    r.Volume = row.volume;
+    r.Minimum = row.minimum;
+    r.Maximum = row.maximum;
+    r.Mean = row.mean;
+    r.StandardDeviation = row.standardDeviation;
+    r.Median = row.median;
+    std::copy(row.indexBox.begin(), row.indexBox.end(), r.IndexBox);
+    std::copy(row.bounds.begin(), row.bounds.end(), r.Bounds);
+    std::copy(row.centroid.begin(), row.centroid.end(), r.Centroid);
+    r.Parent = row.parent;
+    r.Origin = row.origin;
     s.RegionList.push_back(r);
   }
   return s;

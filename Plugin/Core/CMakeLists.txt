@@ -8,11 +8,14 @@ add_library(GraphVolumeExplorerCore STATIC
   ValueAlignment.cxx
   Following.cxx
   CellGraph.cxx
+  Communicator.cxx
   Connectivity.cxx
   Exploration.cxx
   Heights.cxx
   HistogramShading.cxx
   Hierarchy.cxx
+  HistogramHierarchySession.cxx
+  ImageGeometry.cxx
   LabelMapFile.cxx
   LargeBuffer.cxx
   Labeling.cxx
@@ -20,7 +23,9 @@ add_library(GraphVolumeExplorerCore STATIC
   OperationSteps.cxx
   Palette.cxx
   Parallel.cxx
+  ParallelReductions.cxx
   RegionStatistics.cxx
+  RegionSummary.cxx
   Segmentation.cxx
   MaterialStart.cxx
   Suggestion.cxx

@@ -2,7 +2,6 @@
 #include "HistogramHierarchyPieces.h"
 
 #include "vtkCellData.h"
-#include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
@@ -11,7 +10,6 @@
 #include "vtkInformation.h"
 #include "vtkInformationDoubleVectorKey.h"
 #include "vtkInformationInformationVectorKey.h"
-#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkUnsignedCharArray.h"
@@ -69,26 +67,6 @@ bool isIntegerType(int vtkType)
   return vtkType != VTK_FLOAT && vtkType != VTK_DOUBLE;
 }
 
-gve::ValueRange reduceRange(vtkMultiProcessController* controller, const gve::ValueRange& local)
-{
-  if (!controller || controller->GetNumberOfProcesses() < 2)
-  {
-    return local;
-  }
-  double mins[1] = { local.valid ? local.min : std::numeric_limits<double>::infinity() };
-  double maxs[1] = { local.valid ? local.max : -std::numeric_limits<double>::infinity() };
-  double gmin[1], gmax[1];
-  controller->AllReduce(mins, gmin, 1, vtkCommunicator::MIN_OP);
-  controller->AllReduce(maxs, gmax, 1, vtkCommunicator::MAX_OP);
-  gve::ValueRange r;
-  if (gmin[0] <= gmax[0])
-  {
-    r.include(gmin[0]);
-    r.include(gmax[0]);
-  }
-  return r;
-}
-
 /// Voxels this piece counts: under MPI, pieces overlap by their ghost
 /// layers and share their boundary planes, so each voxel is counted by the
 /// one piece whose ghost-free extent holds it, the upper plane going to the
@@ -115,53 +93,6 @@ std::array<int, 6> countedBox(
       std::max(box[2 * a], std::min(end, dataExtent[2 * a + 1] + 1) - dataExtent[2 * a]);
   }
   return box;
-}
-
-VoxelPieces voxelPieces(vtkMultiProcessController* controller, const int gridExtent[6],
-  const int wholeExtent[6], const std::array<int, 6>& counted)
-{
-  VoxelPieces p;
-  for (int a = 0; a < 3; ++a)
-  {
-    p.offset[a] = gridExtent[2 * a] - wholeExtent[2 * a];
-    p.wholeDims[a] = wholeExtent[2 * a + 1] - wholeExtent[2 * a] + 1;
-  }
-  p.counted = counted;
-  p.sum = [controller](std::vector<std::uint64_t>& v)
-  {
-    std::vector<unsigned long long> local(v.begin(), v.end()), global(v.size());
-    controller->AllReduce(
-      local.data(), global.data(), static_cast<vtkIdType>(v.size()), vtkCommunicator::SUM_OP);
-    std::copy(global.begin(), global.end(), v.begin());
-  };
-  p.minimum = [controller](std::vector<double>& v)
-  {
-    std::vector<double> global(v.size());
-    controller->AllReduce(
-      v.data(), global.data(), static_cast<vtkIdType>(v.size()), vtkCommunicator::MIN_OP);
-    v = global;
-  };
-  p.gather = [controller](std::vector<std::uint32_t>& v)
-  {
-    const int ranks = controller->GetNumberOfProcesses();
-    const long long mine = static_cast<long long>(v.size());
-    std::vector<long long> sizes(static_cast<std::size_t>(ranks));
-    controller->AllGather(&mine, sizes.data(), 1);
-    std::vector<vtkIdType> lengths(sizes.begin(), sizes.end()), offsets(lengths.size(), 0);
-    for (std::size_t r = 1; r < offsets.size(); ++r)
-    {
-      offsets[r] = offsets[r - 1] + lengths[r - 1];
-    }
-    std::vector<std::uint32_t> all(static_cast<std::size_t>(offsets.back() + lengths.back()));
-    static_assert(sizeof(unsigned int) == sizeof(std::uint32_t), "32-bit words");
-    // (A rank with nothing to send still passes a valid pointer.)
-    std::uint32_t none = 0;
-    std::uint32_t dummy = 0;
-    controller->AllGatherV(v.empty() ? &none : v.data(), all.empty() ? &dummy : all.data(),
-      static_cast<vtkIdType>(v.size()), lengths.data(), offsets.data());
-    v.swap(all);
-  };
-  return p;
 }
 
 std::vector<std::uint8_t> uncountedVoxels(
@@ -241,60 +172,6 @@ std::vector<std::uint8_t> ghostFlags(vtkDataArray* ghosts, int flag)
 std::vector<std::uint8_t> hiddenVoxels(vtkDataArray* ghosts)
 {
   return ghostFlags(ghosts, vtkDataSetAttributes::HIDDENPOINT);
-}
-
-void reduceCounts(
-  vtkMultiProcessController* controller, std::vector<std::uint64_t>& counts, VoxelTally& tally)
-{
-  std::vector<unsigned long long> local(counts.begin(), counts.end()), global(counts.size());
-  controller->AllReduce(
-    local.data(), global.data(), static_cast<vtkIdType>(local.size()), vtkCommunicator::SUM_OP);
-  std::copy(global.begin(), global.end(), counts.begin());
-  unsigned long long t[4] = { tally.binned, tally.nonFinite, tally.excluded, tally.outOfRange },
-                     gt[4];
-  controller->AllReduce(t, gt, 4, vtkCommunicator::SUM_OP);
-  tally.binned = gt[0];
-  tally.nonFinite = gt[1];
-  tally.excluded = gt[2];
-  tally.outOfRange = gt[3];
-}
-
-void reduceMoments(vtkMultiProcessController* controller, std::vector<CellMoments>& moments)
-{
-  const std::size_t n = moments.size();
-  std::vector<double> sums(6 * n), lows(4 * n), highs(4 * n);
-  for (std::size_t c = 0; c < n; ++c)
-  {
-    const CellMoments& m = moments[c];
-    const double s[6] = { m.count, m.sum, m.sumSquares, m.indexSum[0], m.indexSum[1],
-      m.indexSum[2] };
-    const double lo[4] = { m.min, m.indexLow[0], m.indexLow[1], m.indexLow[2] };
-    const double hi[4] = { m.max, m.indexHigh[0], m.indexHigh[1], m.indexHigh[2] };
-    std::copy(s, s + 6, sums.begin() + 6 * c);
-    std::copy(lo, lo + 4, lows.begin() + 4 * c);
-    std::copy(hi, hi + 4, highs.begin() + 4 * c);
-  }
-  std::vector<double> sumsAll(sums.size()), lowsAll(lows.size()), highsAll(highs.size());
-  const vtkIdType ns = static_cast<vtkIdType>(sums.size()),
-                  nb = static_cast<vtkIdType>(lows.size());
-  controller->AllReduce(sums.data(), sumsAll.data(), ns, vtkCommunicator::SUM_OP);
-  controller->AllReduce(lows.data(), lowsAll.data(), nb, vtkCommunicator::MIN_OP);
-  controller->AllReduce(highs.data(), highsAll.data(), nb, vtkCommunicator::MAX_OP);
-  for (std::size_t c = 0; c < n; ++c)
-  {
-    CellMoments& m = moments[c];
-    m.count = sumsAll[6 * c];
-    m.sum = sumsAll[6 * c + 1];
-    m.sumSquares = sumsAll[6 * c + 2];
-    m.min = lowsAll[4 * c];
-    m.max = highsAll[4 * c];
-    for (int a = 0; a < 3; ++a)
-    {
-      m.indexSum[a] = sumsAll[6 * c + 3 + a];
-      m.indexLow[a] = lowsAll[4 * c + 1 + a];
-      m.indexHigh[a] = highsAll[4 * c + 1 + a];
-    }
-  }
 }
 
 namespace

@@ -15,7 +15,6 @@
 
 class vtkDataArray;
 class vtkImageData;
-class vtkMultiProcessController;
 
 namespace gve
 {
@@ -33,20 +32,11 @@ double componentValue(vtkDataArray* array, int component, vtkIdType tuple);
 
 bool isIntegerType(int vtkType);
 
-/// The range over all ranks (min and max reduced).
-ValueRange reduceRange(vtkMultiProcessController* controller, const ValueRange& local);
-
 /// The box [lo, hi) of grid indices along x, y and z (the grid covering
 /// dataExtent) whose voxels the piece counts: its ghost-free extent, the
 /// upper plane going to the next piece unless it is the whole extent's.
 std::array<int, 6> countedBox(
   const int dataExtent[6], const int wholeExtent[6], int piece, int pieces);
-
-/// This rank's piece for components and refine (gve::VoxelPieces): where
-/// the grid over gridExtent lies in the whole extent, the box it counts,
-/// and the collectives through the controller.
-VoxelPieces voxelPieces(vtkMultiProcessController* controller, const int gridExtent[6],
-  const int wholeExtent[6], const std::array<int, 6>& counted);
 
 /// Voxels this piece counts: under MPI, pieces overlap by their ghost
 /// layers and share their boundary planes, so each voxel is counted by the
@@ -63,13 +53,6 @@ std::vector<std::uint8_t> hiddenVoxels(vtkDataArray* ghosts);
 /// (vtkDataSetAttributes' DUPLICATEPOINT, HIDDENPOINT...); empty when no
 /// voxel has it, so the core takes its unmasked path.
 std::vector<std::uint8_t> ghostFlags(vtkDataArray* ghosts, int flag);
-
-/// Merges the per-cell moments of all ranks (sums add, bounds reduce).
-void reduceMoments(vtkMultiProcessController* controller, std::vector<CellMoments>& moments);
-
-/// Sums the histogram counts and the voxel tally over all ranks.
-void reduceCounts(
-  vtkMultiProcessController* controller, std::vector<std::uint64_t>& counts, VoxelTally& tally);
 
 /// The cropped copies of the latest cropImage call: an update that only
 /// changed RegionId copies only RegionId again.

@@ -176,7 +176,7 @@ void fillHistogram(vtkImageData* image, const int outputBins[2], const Histogram
   pd->SetActiveScalars("Height");
 }
 
-ImageGeometry ImageGeometry::Of(vtkImageData* image)
+ImageGeometry imageGeometryOf(vtkImageData* image)
 {
   ImageGeometry g;
   image->GetOrigin(g.origin.data());
@@ -184,57 +184,6 @@ ImageGeometry ImageGeometry::Of(vtkImageData* image)
   const double* d = image->GetDirectionMatrix()->GetData();
   std::copy(d, d + 9, g.direction.begin());
   return g;
-}
-
-std::array<double, 3> ImageGeometry::point(const std::array<double, 3>& index) const
-{
-  std::array<double, 3> p = origin;
-  for (int r = 0; r < 3; ++r)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      p[r] += direction[3 * r + c] * index[c] * spacing[c];
-    }
-  }
-  return p;
-}
-
-std::array<double, 6> ImageGeometry::worldBounds(const std::array<int, 6>& indexBox) const
-{
-  // The box around the index box's eight corners (the direction matrix may
-  // rotate it).
-  std::array<double, 6> box{ { INFINITY, -INFINITY, INFINITY, -INFINITY, INFINITY, -INFINITY } };
-  for (int corner = 0; corner < 8; ++corner)
-  {
-    const std::array<double, 3> index{ { static_cast<double>(indexBox[(corner & 1) ? 1 : 0]),
-      static_cast<double>(indexBox[(corner & 2) ? 3 : 2]),
-      static_cast<double>(indexBox[(corner & 4) ? 5 : 4]) } };
-    const auto p = this->point(index);
-    for (int d = 0; d < 3; ++d)
-    {
-      box[2 * d] = std::min(box[2 * d], p[d]);
-      box[2 * d + 1] = std::max(box[2 * d + 1], p[d]);
-    }
-  }
-  return box;
-}
-
-std::vector<RegionStatistics> currentRegionStatistics(
-  const Histogram2D& h, const Analysis& a, const Exploration& e, const StatisticsSource& source)
-{
-  std::vector<RegionStatistics> out;
-  const std::size_t cells = a.segmentation.cells.size();
-  std::vector<std::uint8_t> inRegion(cells, 0);
-  for (const std::int32_t r : e.regions())
-  {
-    for (std::size_t c = 0; c < cells; ++c)
-    {
-      inRegion[c] = e.regionOfCell()[c] == r;
-    }
-    out.push_back(
-      regionStatistics(source.moments, inRegion, source.shift, h, a.segmentation.cellOfBin));
-  }
-  return out;
 }
 
 void fillRegions(vtkTable* table, const gve::Histogram2D& h, const gve::Analysis& a,

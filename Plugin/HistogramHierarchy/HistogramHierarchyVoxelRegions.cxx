@@ -3,6 +3,7 @@
 
 #include "HistogramHierarchyPieces.h"
 #include "Parallel.h"
+#include "ParallelReductions.h"
 #include "TransferImage.h"
 
 #include "vtkDataArray.h"
@@ -226,11 +227,10 @@ VoxelAccess voxelAccess(vtkDataArray* cellIds, const int extent[6], vtkDataArray
         {
           switch (x->GetDataType())
           {
-            vtkTemplateMacro(
-              const auto* p = static_cast<const VTK_TT*>(x->GetVoidPointer(0));
-              for (std::size_t i = b; i < e; ++i) {
-                xs[i] = static_cast<float>(static_cast<double>(p[voxels[i]]) - x0);
-              });
+            vtkTemplateMacro(const auto* p = static_cast<const VTK_TT*>(x->GetVoidPointer(0));
+                             for (std::size_t i = b; i < e; ++i) {
+                               xs[i] = static_cast<float>(static_cast<double>(p[voxels[i]]) - x0);
+                             });
           }
         }
       });
@@ -468,7 +468,7 @@ void writeVoxelRegions(vtkDataArray* regionIds, vtkUnsignedCharArray* rgba, cons
 void VoxelRegionStatistics::update(const Exploration& e, vtkDataArray* regionIds,
   vtkDataArray* cellIds, vtkImageData* input, vtkDataArray* scalars, int component,
   const Histogram2D& h, double shift, const std::vector<CellMoments>& cells,
-  const VoxelPieces* pieces, vtkMultiProcessController* controller)
+  const VoxelPieces* pieces, Communicator* ranks)
 {
   if (!Moments.empty() && Key == e.membershipKey())
   {
@@ -551,9 +551,9 @@ void VoxelRegionStatistics::update(const Exploration& e, vtkDataArray* regionIds
                                       e.cellCount(), OwnBins[i], TakenBins));
     }
   }
-  if (pieces)
+  if (pieces && ranks)
   {
-    reduceOverPieces(e, *pieces, controller, nx);
+    reduceOverPieces(e, *pieces, *ranks, nx);
   }
   for (std::size_t c = 0; fromCells && c < cells.size(); ++c)
   {
@@ -565,10 +565,10 @@ void VoxelRegionStatistics::update(const Exploration& e, vtkDataArray* regionIds
   }
 }
 
-void VoxelRegionStatistics::reduceOverPieces(const Exploration& e, const VoxelPieces& pieces,
-  vtkMultiProcessController* controller, std::size_t nx)
+void VoxelRegionStatistics::reduceOverPieces(
+  const Exploration& e, const VoxelPieces& pieces, Communicator& ranks, std::size_t nx)
 {
-  reduceMoments(controller, Moments);
+  reduceMoments(ranks, Moments);
   // The value bins are voxel counts: summed as integers. The cells voxel
   // regions took from are the same on every rank (their cellVoxels are
   // reduced), so only those cells' rows travel.

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "Analysis.h"
+#include "Communicator.h"
 #include "Exploration.h"
 #include "RegionStatistics.h"
 #include "VoxelRegions.h"
@@ -17,7 +18,7 @@
 
 class vtkDataArray;
 class vtkImageData;
-class vtkMultiProcessController;
+
 class vtkUnsignedCharArray;
 class vtkUnsignedShortArray;
 
@@ -102,7 +103,7 @@ public:
   void update(const Exploration& e, vtkDataArray* regionIds, vtkDataArray* cellIds,
     vtkImageData* input, vtkDataArray* scalars, int component, const Histogram2D& h, double shift,
     const std::vector<CellMoments>& cells, const VoxelPieces* pieces = nullptr,
-    vtkMultiProcessController* controller = nullptr);
+    Communicator* ranks = nullptr);
   void forget() { Key.clear(); }
 
   /// One per e.regions() entry.
@@ -110,8 +111,8 @@ public:
     const Exploration& e, const Histogram2D& h, const Analysis& a, double shift) const;
 
 private:
-  void reduceOverPieces(const Exploration& e, const VoxelPieces& pieces,
-    vtkMultiProcessController* controller, std::size_t nx);
+  void reduceOverPieces(
+    const Exploration& e, const VoxelPieces& pieces, Communicator& ranks, std::size_t nx);
 
   std::string Key;
   std::vector<CellMoments> Moments;           ///< per region id

@@ -3,17 +3,18 @@
 
 #include "Analysis.h"
 #include "Exploration.h"
-#include "Following.h"
 #include "Histogram.h"
 #include "HistogramHierarchyArrays.h"
+#include "HistogramHierarchyCommunicator.h"
 #include "HistogramHierarchyHalo.h"
 #include "HistogramHierarchyPieces.h"
+#include "HistogramHierarchySession.h"
 #include "HistogramHierarchyTables.h"
 #include "HistogramHierarchyVoxelRegions.h"
 #include "Labeling.h"
 #include "LargeBuffer.h"
 #include "MaterialStart.h"
-#include "Suggestion.h"
+#include "ParallelReductions.h"
 #include "TransferImage.h"
 
 #include "vtkCommunicator.h"
@@ -59,25 +60,6 @@ using namespace gve::vtkhelpers;
 namespace
 {
 
-/// What the ranks decide together at each update. Each decision is a
-/// collective every rank must reach, so they are taken in one all-reduce
-/// at one place (agreeOnLayout); serial: this process's own answers.
-struct RankLayout
-{
-  /// Some rank's input changed: the border planes are exchanged again.
-  bool inputChanged = true;
-  /// Every rank holds the extent asked of it, so the volume may be cropped
-  /// to it: a reader that is not parallel (.mha, DICOM) gives rank 0 the
-  /// whole volume and the others nothing, and cropping rank 0 to its piece
-  /// dropped the rest of the volume from every picture.
-  bool everyRankHoldsRequest = true;
-  /// Some rank holds a proper piece of the volume (a parallel reader):
-  /// voxel operations merge the ranks' pieces (VoxelPieces).
-  bool volumeInPieces = false;
-  /// This rank holds the whole volume.
-  bool holdsWholeVolume = true;
-};
-
 /// Identifies the input data the analysis read.
 struct InputKey
 {
@@ -114,13 +96,11 @@ struct InputKey
 
 struct vtkHistogramHierarchy::Internals
 {
-  std::vector<std::string> Operations;
-  std::vector<std::string> CarriedRegions;
-  gve::RegionFollower Follower;
+  /// The analysis, the exploration and their rules (VTK-free).
+  gve::HistogramHierarchySession Session;
+  ControllerCommunicator Ranks; ///< the ranks of this run (serial without MPI)
   vtkNew<vtkStringArray> RegionMap;
   vtkNew<vtkStringArray> CarryOverReport;
-  std::optional<std::vector<std::string>> ReportedCarryOver;
-  std::vector<int> Highlight;
   vtkNew<vtkStringArray> Errors;
   vtkNew<vtkIntArray> ErrorLines; ///< Errors' line numbers
   vtkNew<vtkDoubleArray> HistogramAxes;
@@ -131,13 +111,6 @@ struct vtkHistogramHierarchy::Internals
   vtkTimeStamp AnalysisComputed;
   InputKey Key;
 
-  bool HasAnalysis = false;
-  gve::Histogram2D Histogram;
-  gve::Analysis Analysis;
-  gve::VoxelTally Tally;
-  gve::ValueRange ScalarRange;           ///< global, of the x axis
-  gve::ValueRange SecondRange;           ///< global, of the y axis
-  std::vector<std::int32_t> NearestCell; ///< per bin (gve::nearestCellOfBins)
   /// Cell of every input voxel: a vtkShortArray (2 bytes a voxel) when the
   /// histogram has at most 32768 cells, else a vtkIntArray.
   vtkSmartPointer<vtkDataArray> CellIds;
@@ -146,8 +119,6 @@ struct vtkHistogramHierarchy::Internals
   ArrayPool<vtkShortArray> CompactRegionIdArrays;
   ArrayPool<vtkUnsignedCharArray> RegionColorArrays;
 
-  std::unique_ptr<gve::Exploration> Explored; ///< the latest update's
-  std::optional<std::vector<std::string>> ReportedOperations;
   gve::TransferSource Source;
   vtkTimeStamp SourceTime;
   CropCache Crops; ///< the output's arrays cropped to a smaller update extent
@@ -158,11 +129,8 @@ struct vtkHistogramHierarchy::Internals
   InputKey GrownKey;
   std::array<vtkDataArray*, 2> GrownArrays{ { nullptr, nullptr } };
   CropCache GrownCrops;
-  RankLayout Layout;           ///< what the ranks agreed on at this update
-  StatisticsSource Statistics; ///< per cell, reduced over ranks
+  gve::RankLayout Layout; ///< what the ranks agreed on at this update
   // Regions made of voxels (components, refine).
-  gve::HeightOptions Heights; ///< what the analysis ran with
-  gve::WeightOptions Weights;
   gve::VoxelOperationCache VoxelCache;
   gve::VoxelAccess Access;
   /// The RegionId array over the analysed grid (the output's is cropped
@@ -172,11 +140,6 @@ struct vtkHistogramHierarchy::Internals
   std::array<int, 6> CountedBox{ { 0, 0, 0, 0, 0, 0 } };
   GradientBands Bands;
   VoxelRegionStatistics VoxelStatistics;
-  /// The start appearance and what it was made for (analysis count, k,
-  /// mode): the Materials start reads every voxel once per analysis, not
-  /// at every update.
-  gve::StartAppearance Start;
-  std::array<int, 3> StartKey{ { -1, -1, -1 } };
 };
 
 namespace
@@ -198,8 +161,7 @@ gve::ValueRange arrayRange(const gve::Grid& grid, vtkDataArray* array)
 /// ranks (y: the gradient magnitude, whose pass also stores each voxel's
 /// magnitude in bins for the binning pass; or the second array).
 void measureRanges(const gve::Grid& grid, vtkDataArray* xArray, vtkDataArray* yArray, bool gradient,
-  std::int32_t* bins, vtkMultiProcessController* controller, gve::ValueRange& xr,
-  gve::ValueRange& yr)
+  std::int32_t* bins, gve::Communicator& ranks, gve::ValueRange& xr, gve::ValueRange& yr)
 {
   if (gradient)
   {
@@ -209,21 +171,21 @@ void measureRanges(const gve::Grid& grid, vtkDataArray* xArray, vtkDataArray* yA
       vtkTemplateMacro(r = gve::measureGradient(
                          grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0)), bins));
     }
-    xr = reduceRange(controller, r.x);
-    yr = reduceRange(controller, r.y);
+    xr = gve::reduceRange(ranks, r.x);
+    yr = gve::reduceRange(ranks, r.y);
     return;
   }
-  xr = reduceRange(controller, arrayRange(grid, xArray));
-  yr = reduceRange(controller, arrayRange(grid, yArray));
+  xr = gve::reduceRange(ranks, arrayRange(grid, xArray));
+  yr = gve::reduceRange(ranks, arrayRange(grid, yArray));
 }
 
 /// The grid the core reads: the piece's dimensions and spacing, with the
 /// ghost voxels other ranks own marked uncounted and hidden ones excluded
 /// (the two masks live in the caller's vectors), and under MPI the box of
 /// grid indices this rank counts (what components and refine count).
-gve::Grid analysisGrid(vtkImageData* input, vtkInformation* inInfo,
-  vtkMultiProcessController* controller, bool emptyPiece, std::vector<std::uint8_t>& uncounted,
-  std::vector<std::uint8_t>& hidden, std::array<int, 6>& counted)
+gve::Grid analysisGrid(vtkImageData* input, vtkInformation* inInfo, gve::Communicator& ranks,
+  bool emptyPiece, std::vector<std::uint8_t>& uncounted, std::vector<std::uint8_t>& hidden,
+  std::array<int, 6>& counted)
 {
   int extent[6];
   input->GetExtent(extent);
@@ -235,19 +197,14 @@ gve::Grid analysisGrid(vtkImageData* input, vtkInformation* inInfo,
   }
   int whole[6];
   inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-  const int piece = controller ? controller->GetLocalProcessId() : 0;
-  const int pieces = controller ? controller->GetNumberOfProcesses() : 1;
+  const int piece = ranks.rank();
+  const int pieces = ranks.size();
   // Ranks that hold the whole image (a serial reader's rank 0, or every
   // rank when a consumer asked each for everything) would count it more
   // than once: the first of them counts it, the others count nothing.
   // (A collective call: every rank makes it, empty or not.)
   const bool holdsWhole = !emptyPiece && std::equal(extent, extent + 6, whole);
-  int firstWhole = holdsWhole ? piece : pieces;
-  if (pieces > 1)
-  {
-    const int mine = firstWhole;
-    controller->AllReduce(&mine, &firstWhole, 1, vtkCommunicator::MIN_OP);
-  }
+  const int firstWhole = gve::firstRankWith(ranks, holdsWhole);
   counted = { { 0, 0, 0, 0, 0, 0 } };
   if (emptyPiece)
   {
@@ -270,29 +227,6 @@ gve::Grid analysisGrid(vtkImageData* input, vtkInformation* inInfo,
   grid.uncounted = uncounted.empty() ? nullptr : uncounted.data();
   grid.excluded = hidden.empty() ? nullptr : hidden.data();
   return grid;
-}
-
-/// Under MPI with rank 0 holding every voxel: rank 0's outcome of a voxel
-/// operation (error or the number of new regions) for every rank.
-void agreeWithRankZero(
-  vtkMultiProcessController* controller, std::optional<std::string>& error, std::size_t& regions)
-{
-  long long header[2] = { error ? static_cast<long long>(error->size()) : -1,
-    static_cast<long long>(regions) };
-  controller->Broadcast(header, 2, 0);
-  regions = static_cast<std::size_t>(header[1]);
-  if (header[0] < 0)
-  {
-    error.reset();
-    return;
-  }
-  std::string text = error ? *error : std::string();
-  text.resize(static_cast<std::size_t>(header[0]));
-  if (header[0] > 0)
-  {
-    controller->Broadcast(&text[0], static_cast<vtkIdType>(header[0]), 0);
-  }
-  error = text;
 }
 
 /// Whether the input holds the extent asked of the volume port (nothing
@@ -326,32 +260,15 @@ bool holdsRequest(vtkImageData* input, vtkInformation* volumeInfo)
 }
 
 /// The update's RankLayout: this rank's answers, reduced over the ranks.
-RankLayout agreeOnLayout(vtkMultiProcessController* controller, vtkImageData* input,
-  vtkInformation* inInfo, vtkInformation* volumeInfo, bool inputChangedHere)
+gve::RankLayout agreeOnLayout(gve::Communicator& ranks, vtkImageData* input, vtkInformation* inInfo,
+  vtkInformation* volumeInfo, bool inputChangedHere)
 {
   int extent[6], whole[6];
   input->GetExtent(extent);
   inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
   const bool empty = input->GetNumberOfPoints() == 0;
-  const bool first = !controller || controller->GetLocalProcessId() == 0;
-  RankLayout here;
-  here.holdsWholeVolume = !empty && std::equal(extent, extent + 6, whole);
-  here.inputChanged = inputChangedHere;
-  here.everyRankHoldsRequest = holdsRequest(input, volumeInfo);
-  here.volumeInPieces = !here.holdsWholeVolume && (first || !empty);
-  if (!controller || controller->GetNumberOfProcesses() < 2)
-  {
-    return here;
-  }
-  // All three as "any rank" flags: MAX over the ranks.
-  const int mine[3] = { here.inputChanged, !here.everyRankHoldsRequest, here.volumeInPieces };
-  int any[3] = { 0, 0, 0 };
-  controller->AllReduce(mine, any, 3, vtkCommunicator::MAX_OP);
-  RankLayout all = here;
-  all.inputChanged = any[0] != 0;
-  all.everyRankHoldsRequest = any[1] == 0;
-  all.volumeInPieces = any[2] != 0;
-  return all;
+  return gve::agreeOnLayout(ranks, !empty && std::equal(extent, extent + 6, whole), empty,
+    holdsRequest(input, volumeInfo), inputChangedHere);
 }
 
 /// The per-voxel bins (a malloc'ed int32 buffer) relabelled into cells as
@@ -401,46 +318,14 @@ void writeCellColors(const Label* cells, std::size_t voxels, std::size_t cellCou
 } // namespace
 
 void vtkHistogramHierarchy::fillSummaries(
-  Internals& in, const gve::Exploration& e, const std::vector<gve::RegionStatistics>& stats)
+  Internals& in, const std::vector<gve::RegionStatistics>& stats)
 {
-  const gve::Histogram2D& h = in.Histogram;
-  const auto& seg = in.Analysis.segmentation;
-  in.HistogramAxes->SetNumberOfValues(7);
-  const double axes[7] = { static_cast<double>(h.nx()), static_cast<double>(h.ny()), h.x.origin,
-    h.x.width, h.y.origin, h.y.width, static_cast<double>(in.Tally.binned) };
-  for (int i = 0; i < 7; ++i)
-  {
-    in.HistogramAxes->SetValue(i, axes[i]);
-  }
-  const auto voxels = gve::regionVoxelCounts(seg.cells, e);
-  const auto regions = e.regions();
-  const auto& sp = in.Statistics.geometry.spacing;
-  const double voxelVolume = std::abs(sp[0] * sp[1] * sp[2]);
-  in.RegionSummary->SetNumberOfValues(static_cast<vtkIdType>(regions.size() * RegionSummaryWidth));
-  vtkIdType k = 0;
-  for (std::size_t i = 0; i < regions.size(); ++i)
-  {
-    const std::int32_t r = regions[i];
-    const auto& col = e.color(r);
-    const gve::RegionStatistics& st = stats[i];
-    const auto box = in.Statistics.geometry.worldBounds(st.indexBounds);
-    const auto centre = in.Statistics.geometry.point(st.centroidIndex);
-    const auto& ib = st.indexBounds;
-    const double row[RegionSummaryWidth] = { static_cast<double>(r), e.isVisible(r) ? 1.0 : 0.0,
-      col[0], col[1], col[2], e.opacity(r), static_cast<double>(voxels[r]),
-      e.canSplit(r) ? 1.0 : 0.0, e.canJoin(r) ? 1.0 : 0.0,
-      static_cast<double>(st.voxels) * voxelVolume, st.min, st.max, st.mean, st.standardDeviation,
-      st.median, static_cast<double>(ib[0]), static_cast<double>(ib[1]), static_cast<double>(ib[2]),
-      static_cast<double>(ib[3]), static_cast<double>(ib[4]), static_cast<double>(ib[5]), box[0],
-      box[1], box[2], box[3], box[4], box[5], centre[0], centre[1], centre[2],
-      e.isVoxelRegion(r) ? static_cast<double>(e.voxelRegion(r).parent) : -1.0,
-      e.isVoxelRegion(r) ? (e.voxelRegion(r).origin == gve::Operation::Kind::Refine ? 2.0 : 1.0)
-                         : 0.0 };
-    for (double v : row)
-    {
-      in.RegionSummary->SetValue(k++, v);
-    }
-  }
+  const auto axes = in.Session.axesSummary().encode();
+  in.HistogramAxes->SetNumberOfValues(static_cast<vtkIdType>(axes.size()));
+  std::copy(axes.begin(), axes.end(), in.HistogramAxes->GetPointer(0));
+  const auto rows = gve::encodeRegionSummary(in.Session.summaryRows(stats));
+  in.RegionSummary->SetNumberOfValues(static_cast<vtkIdType>(rows.size()));
+  std::copy(rows.begin(), rows.end(), in.RegionSummary->GetPointer(0));
 }
 
 //------------------------------------------------------------------------------
@@ -511,37 +396,37 @@ void vtkHistogramHierarchy::SetNumberOfBins(int nx, int ny)
 
 void vtkHistogramHierarchy::AddOperation(const char* line)
 {
-  this->Internal->Operations.emplace_back(line ? line : "");
+  this->Internal->Session.operations.emplace_back(line ? line : "");
   this->Modified();
 }
 
 void vtkHistogramHierarchy::ClearOperations()
 {
-  if (!this->Internal->Operations.empty())
+  if (!this->Internal->Session.operations.empty())
   {
-    this->Internal->Operations.clear();
+    this->Internal->Session.operations.clear();
     this->Modified();
   }
 }
 
 void vtkHistogramHierarchy::SetOperations(const std::vector<std::string>& lines)
 {
-  if (this->Internal->Operations != lines)
+  if (this->Internal->Session.operations != lines)
   {
-    this->Internal->Operations = lines;
+    this->Internal->Session.operations = lines;
     this->Modified();
   }
 }
 
 int vtkHistogramHierarchy::GetNumberOfOperations() const
 {
-  return static_cast<int>(this->Internal->Operations.size());
+  return static_cast<int>(this->Internal->Session.operations.size());
 }
 
 const char* vtkHistogramHierarchy::GetOperation(int index) const
 {
   return index >= 0 && index < this->GetNumberOfOperations()
-           ? this->Internal->Operations[index].c_str()
+           ? this->Internal->Session.operations[index].c_str()
            : nullptr;
 }
 
@@ -557,30 +442,30 @@ vtkIntArray* vtkHistogramHierarchy::GetOperationErrorLines()
 
 void vtkHistogramHierarchy::AddCarriedRegionsLine(const char* line)
 {
-  this->Internal->CarriedRegions.emplace_back(line ? line : "");
+  this->Internal->Session.carriedRegions.emplace_back(line ? line : "");
   this->Modified();
 }
 
 void vtkHistogramHierarchy::ClearCarriedRegions()
 {
-  if (!this->Internal->CarriedRegions.empty())
+  if (!this->Internal->Session.carriedRegions.empty())
   {
-    this->Internal->CarriedRegions.clear();
+    this->Internal->Session.carriedRegions.clear();
     this->Modified();
   }
 }
 
 void vtkHistogramHierarchy::AddHighlightRegion(int region)
 {
-  this->Internal->Highlight.push_back(region);
+  this->Internal->Session.highlight.push_back(region);
   this->Modified();
 }
 
 void vtkHistogramHierarchy::ClearHighlightRegions()
 {
-  if (!this->Internal->Highlight.empty())
+  if (!this->Internal->Session.highlight.empty())
   {
-    this->Internal->Highlight.clear();
+    this->Internal->Session.highlight.clear();
     this->Modified();
   }
 }
@@ -596,6 +481,11 @@ vtkDoubleArray* vtkHistogramHierarchy::GetRegionSummary()
 }
 
 //------------------------------------------------------------------------------
+int vtkHistogramHierarchy::GetAnalysisCount() const
+{
+  return this->Internal->Session.analysisCount();
+}
+
 int vtkHistogramHierarchy::FillInputPortInformation(int, vtkInformation* info)
 {
   info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
@@ -625,8 +515,7 @@ int vtkHistogramHierarchy::RequestInformation(
   // Only rank 0 outputs ports 1-3. The other ranks announce an empty
   // histogram, so that updating port 1 does not re-execute the filter there
   // to fill an extent they leave empty (it did, on every update).
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  const bool first = !controller || controller->GetLocalProcessId() == 0;
+  const bool first = ControllerCommunicator().rank() == 0;
   const int histogramExtent[6] = { 0, first ? nx - 1 : -1, 0, first ? ny - 1 : -1, 0,
     first ? 0 : -1 };
   histogramInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), histogramExtent, 6);
@@ -656,8 +545,7 @@ int vtkHistogramHierarchy::RequestUpdateExtent(
   // neighbouring piece's voxels: under MPI the ranks exchange that plane
   // (growPiece); a piece asked for in one process (streaming) gets it as
   // one more ghost layer than asked for.
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  const bool distributed = controller && controller->GetNumberOfProcesses() > 1;
+  const bool distributed = ControllerCommunicator().distributed();
   inInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), piece);
   inInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), pieces);
   inInfo->Set(
@@ -800,8 +688,9 @@ int vtkHistogramHierarchy::RequestData(
   catch (const std::bad_alloc&)
   {
     vtkErrorMacro("Not enough memory for this update of Histogram Hierarchy (operations: "
-                  << this->Internal->Operations.size() << " lines); the output is left empty.");
-    this->Internal->HasAnalysis = false;
+                  << this->Internal->Session.operations.size()
+                  << " lines); the output is left empty.");
+    this->Internal->Session.forget();
     return 0;
   }
 }
@@ -821,27 +710,25 @@ int vtkHistogramHierarchy::RunRequestData(
     return 0;
   }
   Internals& in = *this->Internal;
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  const int rank = controller ? controller->GetLocalProcessId() : 0;
-  const bool distributed = controller && controller->GetNumberOfProcesses() > 1;
+  const int rank = in.Ranks.rank();
+  const bool distributed = in.Ranks.distributed();
   // Ranks share the machine's cores: mpiexec -n 2 on two cores must not
   // run four threads. (Assumes the ranks share one machine; on a cluster
   // node with fewer ranks than cores this leaves cores idle.)
-  gve::setWorkerLimit(distributed
-                        ? std::max(1u, gve::systemWorkerCount() /
-                                         static_cast<unsigned>(controller->GetNumberOfProcesses()))
-                        : 0u);
+  gve::setWorkerLimit(
+    distributed ? std::max(1u, gve::systemWorkerCount() / static_cast<unsigned>(in.Ranks.size()))
+                : 0u);
 
   Arrays arrays;
   if (!distributed && input->GetNumberOfPoints() == 0)
   {
     vtkErrorMacro("The input image has no voxels (did its reader fail?).");
-    in.HasAnalysis = false;
+    in.Session.forget();
     return 0;
   }
   if (!this->SelectArrays(input, arrays))
   {
-    in.HasAnalysis = false;
+    in.Session.forget();
     in.Source = gve::TransferSource();
     in.SourceTime.Modified();
     return 0;
@@ -851,16 +738,16 @@ int vtkHistogramHierarchy::RunRequestData(
   // information, so the cache is keyed on what the analysis reads.
   const InputKey key = InputKey::Of(input, arrays.Scalars, arrays.Second);
   const bool stale =
-    !in.HasAnalysis || in.AnalysisChanged > in.AnalysisComputed || !(key == in.Key);
+    !in.Session.hasAnalysis() || in.AnalysisChanged > in.AnalysisComputed || !(key == in.Key);
   // Under MPI the analysis reads the piece grown by the planes of its
   // neighbours (exchanged here, not asked of the reader: see growPiece).
-  in.Layout = agreeOnLayout(controller, input, this->GetInputInformation(0, 0),
+  in.Layout = agreeOnLayout(in.Ranks, input, this->GetInputInformation(0, 0),
     outputVector->GetInformationObject(VOLUME_PORT), !in.Grown || !(key == in.GrownKey));
   vtkImageData* source =
     distributed ? this->GrowPiece(inputVector, input, in.Layout.inputChanged, arrays) : input;
   if (!source)
   {
-    in.HasAnalysis = false;
+    in.Session.forget();
     return 0;
   }
   in.GrownKey = key;
@@ -895,7 +782,7 @@ int vtkHistogramHierarchy::RunRequestData(
   vtkDataArray* shownScalars = arrays.Scalars && !arrays.ScalarsName.empty()
                                  ? volume->GetPointData()->GetArray(arrays.ScalarsName.c_str())
                                  : nullptr;
-  if (distributed && shownScalars && in.Tally.binned > 0)
+  if (distributed && shownScalars && in.Session.tally.binned > 0)
   {
     // Each rank's renderer maps the scalars over the array's range; give
     // every rank the global one, so all ranks use the same transfer function
@@ -908,15 +795,16 @@ int vtkHistogramHierarchy::RunRequestData(
       volume->GetPointData()->AddArray(own); // replaces it, in the same slot
       shownScalars = own;
     }
-    const std::array<double, 2> xr{ { in.ScalarRange.min, in.ScalarRange.max } };
+    const std::array<double, 2> xr{ { in.Session.scalarRange.min, in.Session.scalarRange.max } };
     std::vector<std::array<double, 2>> components(
       static_cast<std::size_t>(shownScalars->GetNumberOfComponents()), xr);
     seedRanges(shownScalars, components, xr);
   }
   vtkLogStartScope(TRACE, "HistogramHierarchy: tables");
   const auto statistics = this->CurrentStatistics(source, arrays);
-  this->UpdateTransferSource(statistics);
-  fillSummaries(in, *in.Explored, statistics);
+  in.Source = in.Session.transferSource(in.Gradient != nullptr);
+  in.SourceTime.Modified();
+  fillSummaries(in, statistics);
 
   // Ports 1-3 hold the same data on every rank; only rank 0 outputs them so
   // parallel displays and fetches see one copy.
@@ -927,11 +815,11 @@ int vtkHistogramHierarchy::RunRequestData(
   {
     const int outputBins[2] = { gve::clampBins(this->NumberOfBins[0]),
       gve::clampBins(this->NumberOfBins[1]) };
-    fillHistogram(
-      histogram, outputBins, in.Histogram, in.Analysis, *in.Explored, in.Source.binRgba);
-    fillRegions(regions, in.Histogram, in.Analysis, *in.Explored, in.Tally, in.Statistics.geometry,
-      statistics);
-    fillHierarchy(joins, in.Analysis);
+    fillHistogram(histogram, outputBins, in.Session.histogram, in.Session.analysis(),
+      in.Session.exploration(), in.Source.binRgba);
+    fillRegions(regions, in.Session.histogram, in.Session.analysis(), in.Session.exploration(),
+      in.Session.tally, in.Session.statistics.geometry, statistics);
+    fillHierarchy(joins, in.Session.analysis());
   }
   regions->GetFieldData()->AddArray(in.Errors);
   regions->GetFieldData()->AddArray(in.RegionMap);
@@ -953,10 +841,7 @@ void vtkHistogramHierarchy::ReleaseLabels()
   in.VoxelCache.clear();
   in.VoxelStatistics.forget();
   in.Access = gve::VoxelAccess();
-  if (in.Explored)
-  {
-    in.Explored->setVoxelAccess(nullptr);
-  }
+  in.Session.releaseVoxelAccess();
   for (vtkDataArray* old :
     { static_cast<vtkDataArray*>(in.CellIds.Get()), static_cast<vtkDataArray*>(in.Gradient.Get()) })
   {
@@ -973,18 +858,27 @@ void vtkHistogramHierarchy::ReleaseLabels()
 }
 
 //------------------------------------------------------------------------------
-/// Warns about analysis properties outside their documented domain (state
-/// files and scripts bypass the GUI's ranges); returns the smoothing sigma
-/// to use.
-double vtkHistogramHierarchy::CheckedAnalysisProperties(const Arrays& arrays)
+/// The analysis properties, checked against their documented domains
+/// (state files and scripts bypass the GUI's ranges): each value outside is
+/// reported with what is used instead.
+gve::CheckedAnalysisSettings vtkHistogramHierarchy::CheckedAnalysisProperties(const Arrays& arrays)
 {
-  const int requestedX = this->NumberOfBins[0], requestedY = this->NumberOfBins[1];
-  if (requestedX != gve::clampBins(requestedX) || requestedY != gve::clampBins(requestedY))
+  gve::AnalysisSettings settings;
+  settings.binsX = this->NumberOfBins[0];
+  settings.binsY = this->NumberOfBins[1];
+  settings.logHeights = this->HeightScale != LINEAR;
+  settings.smoothingSigma = this->SmoothingSigma;
+  settings.paperRules = this->HierarchyRules == PAPER_RULES;
+  settings.representativeSaddle = this->RepresentativeSaddle;
+  settings.noiseFraction = this->NoiseFraction;
+  settings.noisePeakCount = this->NoisePeakCount;
+  settings.useHeight = this->UseHeightFactor;
+  settings.useArea = this->UseAreaFactor;
+  settings.useDistance = this->UseDistanceFactor;
+  gve::CheckedAnalysisSettings checked = gve::checkAnalysisSettings(settings);
+  for (const std::string& warning : checked.warnings)
   {
-    vtkWarningMacro("Number Of Bins " << requestedX << " x " << requestedY << " clamped to "
-                                      << gve::clampBins(requestedX) << " x "
-                                      << gve::clampBins(requestedY) << " (1 to "
-                                      << gve::MaximumBinsPerAxis << " per axis).");
+    vtkWarningMacro(<< warning);
   }
   vtkDataArray* scalars = arrays.Scalars;
   if (scalars && scalars->GetNumberOfComponents() > 1 &&
@@ -995,23 +889,7 @@ double vtkHistogramHierarchy::CheckedAnalysisProperties(const Arrays& arrays)
                                          << scalars->GetNumberOfComponents() - 1
                                          << "); using the magnitude.");
   }
-  double sigma = this->SmoothingSigma;
-  if (!(sigma >= 0.0 && sigma <= MaximumSmoothingSigma))
-  {
-    const double clamped = sigma > MaximumSmoothingSigma ? MaximumSmoothingSigma : 0.0;
-    vtkWarningMacro("Smoothing Sigma " << sigma << " is outside [0, " << MaximumSmoothingSigma
-                                       << "]; using " << clamped << ".");
-    sigma = clamped;
-  }
-  else if (sigma > 0.0 && sigma < MinimumSmoothingSigma)
-  {
-    // A kernel this narrow is the identity (1e-170 gave the unsmoothed
-    // cells); say so rather than pretend to smooth.
-    vtkWarningMacro("Smoothing Sigma " << sigma << " is below " << MinimumSmoothingSigma
-                                       << " bins and has no effect; using 0 (no smoothing).");
-    sigma = 0.0;
-  }
-  return sigma;
+  return checked;
 }
 
 //------------------------------------------------------------------------------
@@ -1023,7 +901,7 @@ vtkImageData* vtkHistogramHierarchy::GrowPiece(
   vtkInformationVector** inputVector, vtkImageData* input, bool inputChanged, Arrays& arrays)
 {
   Internals& in = *this->Internal;
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  vtkMultiProcessController* controller = in.Ranks.controller();
   if (inputChanged)
   {
     vtkLogScopeF(TRACE, "HistogramHierarchy: piece borders");
@@ -1055,14 +933,14 @@ bool vtkHistogramHierarchy::Analyze(
   vtkInformationVector** inputVector, vtkImageData* input, const Arrays& arrays)
 {
   Internals& in = *this->Internal;
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  vtkMultiProcessController* controller = in.Ranks.controller();
   this->UpdateProgress(0.0);
   vtkDataArray* scalars = arrays.Scalars;
-  const double sigma = this->CheckedAnalysisProperties(arrays);
+  const gve::CheckedAnalysisSettings settings = this->CheckedAnalysisProperties(arrays);
 
   std::vector<std::uint8_t> uncounted, hidden;
   vtkLogStartScope(TRACE, "voxel masks");
-  const gve::Grid grid = analysisGrid(input, inputVector[0]->GetInformationObject(0), controller,
+  const gve::Grid grid = analysisGrid(input, inputVector[0]->GetInformationObject(0), in.Ranks,
     arrays.EmptyPiece, uncounted, hidden, in.CountedBox);
   vtkLogEndScope("voxel masks");
 
@@ -1078,7 +956,7 @@ bool vtkHistogramHierarchy::Analyze(
   // The bin of every voxel (first, with the gradient, its magnitude), then
   // (relabelled in place) its cell: owned here until it becomes the CellId
   // array, so it can shrink to 16 bits in place.
-  in.HasAnalysis = false; // until this analysis completes (an abort leaves none)
+  in.Session.forget(); // until this analysis completes (an abort leaves none)
   this->ReleaseLabels();
   const std::size_t voxelCount = grid.voxelCount();
   std::unique_ptr<std::int32_t, void (*)(void*)> binBuffer(
@@ -1093,7 +971,7 @@ bool vtkHistogramHierarchy::Analyze(
   // evaluates the stencil, once).
   vtkLogStartScope(TRACE, "ranges");
   gve::ValueRange xr, yr;
-  measureRanges(grid, xArray, yArray, gradient, binBuffer.get(), controller, xr, yr);
+  measureRanges(grid, xArray, yArray, gradient, binBuffer.get(), in.Ranks, xr, yr);
   vtkLogEndScope("ranges");
   this->UpdateProgress(0.2);
   if (this->GetAbortExecute())
@@ -1105,8 +983,8 @@ bool vtkHistogramHierarchy::Analyze(
   const bool integer[2] = { x && isIntegerType(x->GetDataType()),
     !gradient && y && isIntegerType(y->GetDataType()) };
   vtkLogStartScope(TRACE, "histogram");
-  const bool binned =
-    this->BinVoxels(grid, xArray, yArray, xr, yr, integer, arrays.EmptyPiece, binBuffer.get());
+  const bool binned = this->BinVoxels(
+    grid, xArray, yArray, xr, yr, integer, arrays.EmptyPiece, settings, binBuffer.get());
   vtkLogEndScope("histogram");
   this->UpdateProgress(0.7);
   if (!binned || this->GetAbortExecute())
@@ -1116,11 +994,12 @@ bool vtkHistogramHierarchy::Analyze(
 
   // 3. Cells, graph and hierarchy (identical on every rank), then each
   // voxel's cell and the cells' statistics.
-  if (!this->BuildCells(input, grid, xArray, sigma, binBuffer.release()))
+  if (!this->BuildCells(input, grid, xArray, settings, binBuffer.release()))
   {
+    in.Session.forget();
     return false;
   }
-  if (controller && controller->GetNumberOfProcesses() > 1)
+  if (in.Ranks.distributed())
   {
     // At the planes the ranks exchanged the stencil was one-sided: those
     // voxels take the cells and gradients their owners computed, so every
@@ -1134,14 +1013,12 @@ bool vtkHistogramHierarchy::Analyze(
           { in.CellIds.Get(), in.Gradient.Get() }, controller, error))
     {
       vtkErrorMacro("Cannot exchange the cells at the MPI piece borders: " << error << ".");
+      in.Session.forget();
       return false;
     }
   }
   this->ReportTally(arrays);
-  in.HasAnalysis = true;
-  ++this->AnalysisCount;
   in.AnalysisComputed.Modified();
-  in.ReportedOperations.reset();
   return true;
 }
 
@@ -1151,24 +1028,17 @@ bool vtkHistogramHierarchy::Analyze(
 /// quantised GradientMagnitude array), the counts reduced over all ranks.
 bool vtkHistogramHierarchy::BinVoxels(const gve::Grid& grid, vtkDataArray* xArray,
   vtkDataArray* yArray, const gve::ValueRange& xr, const gve::ValueRange& yr, const bool integer[2],
-  bool emptyPiece, std::int32_t* bins)
+  bool emptyPiece, const gve::CheckedAnalysisSettings& settings, std::int32_t* bins)
 {
   Internals& in = *this->Internal;
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  const bool distributed = controller && controller->GetNumberOfProcesses() > 1;
+  const bool distributed = in.Ranks.distributed();
   const bool gradient = this->SecondAxis == GRADIENT_MAGNITUDE;
   // Reduce the integer flags too, so empty ranks bin like the others.
-  int globalFlags[2] = { integer[0], integer[1] };
-  if (distributed)
-  {
-    int local[2] = { emptyPiece ? 1 : integer[0], emptyPiece ? 1 : integer[1] };
-    controller->AllReduce(local, globalFlags, 2, vtkCommunicator::LOGICAL_AND_OP);
-  }
-  gve::Histogram2D& h = in.Histogram;
-  h.x = gve::AxisBinning::fromRange(
-    xr.min, xr.max, gve::clampBins(this->NumberOfBins[0]), globalFlags[0] != 0);
-  h.y = gve::AxisBinning::fromRange(
-    yr.min, yr.max, gve::clampBins(this->NumberOfBins[1]), globalFlags[1] != 0);
+  const bool globalFlags[2] = { in.Ranks.all(emptyPiece || integer[0]),
+    in.Ranks.all(emptyPiece || integer[1]) };
+  gve::Histogram2D& h = in.Session.histogram;
+  h.x = gve::AxisBinning::fromRange(xr.min, xr.max, settings.binsX, globalFlags[0] != 0);
+  h.y = gve::AxisBinning::fromRange(yr.min, yr.max, settings.binsY, globalFlags[1] != 0);
   const std::size_t voxelCount = grid.voxelCount();
   gve::VoxelTally tally;
   if (gradient)
@@ -1209,11 +1079,11 @@ bool vtkHistogramHierarchy::BinVoxels(const gve::Grid& grid, vtkDataArray* xArra
   }
   if (distributed)
   {
-    reduceCounts(controller, h.counts, tally);
+    gve::reduceCounts(in.Ranks, h.counts, tally);
   }
-  in.Tally = tally;
-  in.ScalarRange = xr;
-  in.SecondRange = yr;
+  in.Session.tally = tally;
+  in.Session.scalarRange = xr;
+  in.Session.secondRange = yr;
   return true;
 }
 
@@ -1222,26 +1092,17 @@ bool vtkHistogramHierarchy::BinVoxels(const gve::Grid& grid, vtkDataArray* xArra
 /// bins buffer (ownership taken) relabelled into the CellId array, and the
 /// cells' statistics.
 bool vtkHistogramHierarchy::BuildCells(vtkImageData* input, const gve::Grid& grid,
-  vtkDataArray* xArray, double sigma, std::int32_t* bins)
+  vtkDataArray* xArray, const gve::CheckedAnalysisSettings& settings, std::int32_t* bins)
 {
   Internals& in = *this->Internal;
-  gve::HeightOptions heightOptions;
-  heightOptions.scale =
-    this->HeightScale == LINEAR ? gve::HeightScale::Linear : gve::HeightScale::Log;
-  heightOptions.smoothingSigma = sigma;
-  const gve::WeightOptions weightOptions = this->HierarchyWeightOptions();
-  in.Heights = heightOptions;
-  in.Weights = weightOptions;
-  in.Explored.reset();
   vtkLogStartScope(TRACE, "cells and hierarchy");
-  in.Analysis = gve::analyzeHistogram(in.Histogram, heightOptions, weightOptions);
-  in.NearestCell = gve::nearestCellOfBins(
-    in.Analysis.segmentation.cellOfBin, in.Histogram.nx(), in.Histogram.ny());
+  in.Session.analyse(settings);
   vtkLogEndScope("cells and hierarchy");
   this->UpdateProgress(0.9);
   vtkLogStartScope(TRACE, "cell ids");
-  in.CellIds = adoptCellIds(bins, grid.voxelCount(), in.Analysis.segmentation.cellOfBin,
-    in.Analysis.hierarchy.cellCount <= gve::MaximumCompactLabel + 1);
+  const gve::Analysis& a = in.Session.analysis();
+  in.CellIds = adoptCellIds(bins, grid.voxelCount(), a.segmentation.cellOfBin,
+    a.hierarchy.cellCount <= gve::MaximumCompactLabel + 1);
   vtkLogEndScope("cell ids");
   if (!in.CellIds)
   {
@@ -1257,7 +1118,7 @@ bool vtkHistogramHierarchy::BuildCells(vtkImageData* input, const gve::Grid& gri
 /// Warns about the voxels an analysis left out.
 void vtkHistogramHierarchy::ReportTally(const Arrays& arrays)
 {
-  const gve::VoxelTally& tally = this->Internal->Tally;
+  const gve::VoxelTally& tally = this->Internal->Session.tally;
   if (tally.nonFinite > 0)
   {
     vtkWarningMacro(<< tally.nonFinite << " voxels were left out of the histogram: their value"
@@ -1280,10 +1141,12 @@ void vtkHistogramHierarchy::MeasureCells(
   vtkImageData* input, const gve::Grid& grid, vtkDataArray* values)
 {
   Internals& in = *this->Internal;
-  StatisticsSource& st = in.Statistics;
-  const std::size_t cellCount = static_cast<std::size_t>(in.Analysis.hierarchy.cellCount);
-  st.shift = in.ScalarRange.valid ? 0.5 * (in.ScalarRange.min + in.ScalarRange.max) : 0.0;
-  st.geometry = ImageGeometry::Of(input);
+  gve::StatisticsSource& st = in.Session.statistics;
+  const std::size_t cellCount = static_cast<std::size_t>(in.Session.analysis().hierarchy.cellCount);
+  st.shift = in.Session.scalarRange.valid
+               ? 0.5 * (in.Session.scalarRange.min + in.Session.scalarRange.max)
+               : 0.0;
+  st.geometry = imageGeometryOf(input);
   int extent[6];
   input->GetExtent(extent);
   const std::array<int, 3> origin{ { extent[0], extent[2], extent[4] } };
@@ -1303,47 +1166,10 @@ void vtkHistogramHierarchy::MeasureCells(
             : gve::cellMoments(grid, v, intCells->GetPointer(0), cellCount, origin, st.shift));
     }
   }
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  if (controller && controller->GetNumberOfProcesses() > 1)
+  if (in.Ranks.distributed())
   {
-    reduceMoments(controller, st.moments);
+    gve::reduceMoments(in.Ranks, st.moments);
   }
-}
-
-//------------------------------------------------------------------------------
-/// The join rules from the properties, each checked against its domain
-/// (scripts and state files bypass the GUI's ranges).
-gve::WeightOptions vtkHistogramHierarchy::HierarchyWeightOptions()
-{
-  gve::WeightOptions w;
-  if (this->HierarchyRules == PAPER_RULES)
-  {
-    return w; // the core's defaults are the paper's
-  }
-  w.useHeight = this->UseHeightFactor;
-  w.useArea = this->UseAreaFactor;
-  w.useDistance = this->UseDistanceFactor;
-  w.saddle = this->RepresentativeSaddle == LOWEST_SADDLE ? gve::SaddleRule::Lowest
-                                                         : gve::SaddleRule::Highest;
-  if (this->RepresentativeSaddle != LOWEST_SADDLE && this->RepresentativeSaddle != HIGHEST_SADDLE)
-  {
-    vtkWarningMacro("Representative Saddle "
-                    << this->RepresentativeSaddle
-                    << " is neither 0 (Lowest) nor 1 (Highest); using Highest.");
-  }
-  w.noiseFraction = this->NoiseFraction;
-  if (!(w.noiseFraction >= 0.0 && w.noiseFraction <= 0.5))
-  {
-    w.noiseFraction = w.noiseFraction > 0.5 ? 0.5 : 0.0;
-    vtkWarningMacro("Noise Fraction " << this->NoiseFraction << " is outside [0, 0.5]; using "
-                                      << w.noiseFraction << ".");
-  }
-  w.noisePeakCount = std::max(0, this->NoisePeakCount);
-  if (this->NoisePeakCount < 0)
-  {
-    vtkWarningMacro("Noise Peak Count " << this->NoisePeakCount << " is negative; using 0 (off).");
-  }
-  return w;
 }
 
 //------------------------------------------------------------------------------
@@ -1352,66 +1178,84 @@ gve::WeightOptions vtkHistogramHierarchy::HierarchyWeightOptions()
 void vtkHistogramHierarchy::Explore(int rank, vtkImageData* input, const Arrays& arrays)
 {
   Internals& in = *this->Internal;
-  const auto& seg = in.Analysis.segmentation;
   const int k = std::max(1, this->NumberOfRegions);
   if (k != this->NumberOfRegions && rank == 0)
   {
     vtkWarningMacro("Number Of Regions " << this->NumberOfRegions << " is below 1; using 1.");
   }
   this->PrepareVoxelAccess(input, arrays);
-  const std::array<int, 3> startKey{ { this->AnalysisCount, k, this->InitialOpacities } };
-  if (in.StartKey != startKey)
-  {
-    in.Start = this->StartAppearance(input, k);
-    in.StartKey = startKey;
-  }
-  in.Explored = std::make_unique<gve::Exploration>(in.Analysis.hierarchy, k, in.Start);
-  in.Explored->setVoxelAccess(&in.Access);
-  const auto followed = in.Follower.explore(*in.Explored, in.Histogram, seg, in.CarriedRegions,
-    in.Operations, this->FollowedTime(input), this->AnalysisCount);
-  const auto& errors = followed.errors;
+  std::array<double, 3> spacing;
+  input->GetSpacing(spacing.data());
+  const gve::ExploreOutcome outcome = in.Session.explore(
+    k, static_cast<gve::StartChoice>(this->InitialOpacities),
+    [this](const std::vector<std::int32_t>& regionOfCell)
+    { return this->CountRunStarts(regionOfCell); },
+    spacing, &in.Access, this->FollowedTime(input));
   in.Errors->Reset();
   in.ErrorLines->Reset();
-  for (const auto& e : errors)
+  for (const auto& e : outcome.errors)
   {
     in.Errors->InsertNextValue(e.describe());
     in.ErrorLines->InsertNextValue(static_cast<int>(e.line));
   }
   in.RegionMap->Reset();
-  for (std::size_t b = 0, e = 0; b < followed.map.size(); b = e + 1)
+  for (const auto& line : outcome.regionMap)
   {
-    e = followed.map.find('\n', b);
-    e = e == std::string::npos ? followed.map.size() : e;
-    in.RegionMap->InsertNextValue(followed.map.substr(b, e - b));
+    in.RegionMap->InsertNextValue(line);
   }
   in.CarryOverReport->Reset();
-  for (const auto& line : followed.report)
+  for (const auto& line : outcome.carryOverReport)
   {
     in.CarryOverReport->InsertNextValue(line);
   }
-  if (rank == 0 && !followed.report.empty() && in.ReportedCarryOver != followed.report)
+  if (rank == 0 && outcome.reportCarryOver)
   {
     std::string all;
-    for (const auto& line : followed.report)
+    for (const auto& line : outcome.carryOverReport)
     {
       all += "\n  " + line;
     }
     vtkWarningMacro("Carried regions not found in this volume:" << all);
   }
-  in.ReportedCarryOver = followed.report;
-  // Report the bad lines once per change of the list, not at every update
-  // (a highlight or a render would repeat them).
-  if (rank == 0 && !errors.empty() &&
-      (!in.ReportedOperations || *in.ReportedOperations != in.Operations))
+  if (rank == 0 && outcome.reportErrors)
   {
     std::string all;
-    for (const auto& e : errors)
+    for (const auto& e : outcome.errors)
     {
       all += "\n  " + e.describe();
     }
-    vtkErrorMacro("Operation" << (errors.size() > 1 ? "s" : "") << " not applied:" << all);
+    vtkErrorMacro("Operation" << (outcome.errors.size() > 1 ? "s" : "") << " not applied:" << all);
   }
-  in.ReportedOperations = in.Operations;
+}
+
+//------------------------------------------------------------------------------
+/// The Materials start's pass over the voxels: each region's runs along the
+/// axes over the voxels this rank counts, then agreed over the ranks
+/// (summed over the pieces of a parallel reader, rank 0's when it holds the
+/// whole volume), so every rank starts from the same regions and opacities.
+std::vector<std::uint64_t> vtkHistogramHierarchy::CountRunStarts(
+  const std::vector<std::int32_t>& regionOfCell)
+{
+  Internals& in = *this->Internal;
+  vtkLogScopeF(TRACE, "HistogramHierarchy: start");
+  const bool inPieces = in.Ranks.distributed() && in.Layout.volumeInPieces;
+  const auto& d = in.Access.dims;
+  const std::array<int, 6> counted =
+    inPieces ? in.CountedBox : std::array<int, 6>{ { 0, d[0], 0, d[1], 0, d[2] } };
+  std::vector<std::uint64_t> starts = gve::countRunStarts(in.Access, regionOfCell, counted);
+  if (in.Ranks.distributed() && !starts.empty())
+  {
+    if (inPieces)
+    {
+      const std::vector<std::uint64_t> mine(starts);
+      in.Ranks.allReduce(mine.data(), starts.data(), starts.size(), gve::ReduceOp::Sum);
+    }
+    else
+    {
+      in.Ranks.broadcast(starts.data(), starts.size() * sizeof(std::uint64_t), 0);
+    }
+  }
+  return starts;
 }
 
 //------------------------------------------------------------------------------
@@ -1431,71 +1275,12 @@ std::optional<double> vtkHistogramHierarchy::FollowedTime(vtkImageData* input)
 }
 
 //------------------------------------------------------------------------------
-/// How the regions look before any operation (InitialOpacities). The
-/// Materials start counts each region's runs along the axes over the voxels
-/// this rank counts; the ranks then agree on the counts (summed over the
-/// pieces of a parallel reader, rank 0's when it holds the whole volume), so
-/// every rank starts from the same regions and opacities.
-gve::StartAppearance vtkHistogramHierarchy::StartAppearance(vtkImageData* input, int k)
-{
-  Internals& in = *this->Internal;
-  const auto& seg = in.Analysis.segmentation;
-  const int nx = in.Histogram.nx();
-  if (this->InitialOpacities != MATERIALS)
-  {
-    return gve::suggestStart(in.Analysis.hierarchy, seg.cells, nx, k,
-      this->InitialOpacities == SUGGESTED ? gve::StartMode::Suggested : gve::StartMode::Opaque);
-  }
-  vtkLogScopeF(TRACE, "HistogramHierarchy: start");
-  const auto plan = gve::planMaterialStart(
-    in.Analysis.hierarchy, seg.cells, in.Histogram.counts, seg.cellOfBin, nx, k);
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  const int ranks = controller ? controller->GetNumberOfProcesses() : 1;
-  const bool inPieces = ranks > 1 && in.Layout.volumeInPieces;
-  const auto& d = in.Access.dims;
-  const std::array<int, 6> counted =
-    inPieces ? in.CountedBox : std::array<int, 6>{ { 0, d[0], 0, d[1], 0, d[2] } };
-  std::vector<std::uint64_t> starts = gve::countRunStarts(in.Access, plan.regionOfCell, counted);
-  if (ranks > 1 && !starts.empty())
-  {
-    static_assert(sizeof(vtkTypeUInt64) == sizeof(std::uint64_t), "64-bit counts");
-    auto* data = reinterpret_cast<vtkTypeUInt64*>(starts.data());
-    const vtkIdType count = static_cast<vtkIdType>(starts.size());
-    if (inPieces)
-    {
-      std::vector<std::uint64_t> mine(starts);
-      controller->AllReduce(
-        reinterpret_cast<vtkTypeUInt64*>(mine.data()), data, count, vtkCommunicator::SUM_OP);
-    }
-    else
-    {
-      controller->Broadcast(data, count, 0);
-    }
-  }
-  double spacing[3];
-  input->GetSpacing(spacing);
-  double smallest = 0.0;
-  for (const double s : spacing)
-  {
-    smallest =
-      (std::abs(s) > 0.0 && (smallest == 0.0 || std::abs(s) < smallest)) ? std::abs(s) : smallest;
-  }
-  std::array<double, 3> ratio{ { 1.0, 1.0, 1.0 } };
-  for (int a = 0; a < 3 && smallest > 0.0; ++a)
-  {
-    ratio[a] = std::abs(spacing[a]) > 0.0 ? std::abs(spacing[a]) / smallest : 1.0;
-  }
-  return gve::materialStart(plan, seg.cells, nx, starts, ratio);
-}
-
-//------------------------------------------------------------------------------
 /// What components and refine read: the cell ids and the axis values of
 /// this process's voxels, or why they cannot run here.
 void vtkHistogramHierarchy::PrepareVoxelAccess(vtkImageData* input, const Arrays& arrays)
 {
   Internals& in = *this->Internal;
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  const int ranks = controller ? controller->GetNumberOfProcesses() : 1;
+  const int ranks = in.Ranks.size();
   // Under MPI, either the volume in pieces (a parallel reader: every rank
   // counts its own voxels and the collectives of VoxelPieces merge them),
   // or rank 0 holding it all and each other rank all of it or nothing (a
@@ -1510,14 +1295,15 @@ void vtkHistogramHierarchy::PrepareVoxelAccess(vtkImageData* input, const Arrays
                   "regions apart through the filter's own GradientMagnitude array)";
   }
   else if (vtkShortArray::SafeDownCast(in.CellIds) &&
-           in.Analysis.hierarchy.cellCount + gve::MaxVoxelRegions > gve::MaximumCompactLabel + 1)
+           in.Session.analysis().hierarchy.cellCount + gve::MaxVoxelRegions >
+             gve::MaximumCompactLabel + 1)
   {
     unavailable = "and this histogram has too many cells to give them 16-bit region ids";
   }
   int extent[6];
   input->GetExtent(extent);
   in.Access = voxelAccess(in.CellIds, extent, arrays.Scalars, this->ScalarsComponent,
-    in.ScalarRange.min, in.Gradient, in.SecondRange, unavailable);
+    in.Session.scalarRange.min, in.Gradient, in.Session.secondRange, unavailable);
   in.Access.cache = &in.VoxelCache;
   if (inPieces)
   {
@@ -1532,8 +1318,8 @@ void vtkHistogramHierarchy::PrepareVoxelAccess(vtkImageData* input, const Arrays
       in.Access.unavailable.clear();
     }
     in.Access.holdsVoxels = holds;
-    in.Access.agree = [controller](std::optional<std::string>& error, std::size_t& regions)
-    { agreeWithRankZero(controller, error, regions); };
+    in.Access.agree = [&in](std::optional<std::string>& error, std::size_t& regions)
+    { gve::agreeWithRankZero(in.Ranks, error, regions); };
   }
   if (in.Access.sample)
   {
@@ -1554,8 +1340,8 @@ void vtkHistogramHierarchy::PrepareVoxelAccess(vtkImageData* input, const Arrays
                arrays.Scalars->GetNumberOfComponents() == 1;
   // The rules the analysis ran with: a region's own histogram is read the
   // same way as the whole one.
-  r.heights = in.Heights;
-  r.weights = in.Weights;
+  r.heights = in.Session.heights();
+  r.weights = in.Session.weights();
 }
 
 //------------------------------------------------------------------------------
@@ -1568,11 +1354,10 @@ void vtkHistogramHierarchy::ShareVoxelPieces(
   vtkImageData* input, const Arrays& arrays, const std::string& refused)
 {
   Internals& in = *this->Internal;
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   gve::VoxelAccess& a = in.Access;
   // (voxelAccess calls a piece without voxels unavailable: here it takes
   // part with none, unless the properties refuse voxel operations anyway.)
-  if (arrays.EmptyPiece && in.HasAnalysis && refused.empty())
+  if (arrays.EmptyPiece && in.Session.hasAnalysis() && refused.empty())
   {
     a.unavailable.clear();
     a.dims = { { 0, 0, 0 } };
@@ -1582,10 +1367,7 @@ void vtkHistogramHierarchy::ShareVoxelPieces(
       y.clear();
     };
   }
-  const int mine = a.unavailable.empty() ? 0 : 1;
-  int any = 0;
-  controller->AllReduce(&mine, &any, 1, vtkCommunicator::MAX_OP);
-  if (any)
+  if (in.Ranks.any(!a.unavailable.empty()))
   {
     if (a.unavailable.empty())
     {
@@ -1596,7 +1378,7 @@ void vtkHistogramHierarchy::ShareVoxelPieces(
   int extent[6], whole[6];
   input->GetExtent(extent);
   this->GetInputInformation(0, 0)->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-  a.pieces = voxelPieces(controller, extent, whole, in.CountedBox);
+  a.pieces = gve::voxelPieces(in.Ranks, extent, whole, in.CountedBox);
 }
 
 //------------------------------------------------------------------------------
@@ -1606,14 +1388,13 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* sourc
   vtkImageData* volume, vtkInformation* volumeInfo, bool analysed, bool cropToRequest)
 {
   Internals& in = *this->Internal;
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  const gve::Exploration& exploration = *in.Explored;
+  const gve::Exploration& exploration = in.Session.exploration();
   const std::size_t voxels = static_cast<std::size_t>(in.CellIds->GetNumberOfTuples());
   // RegionId has the CellId's width: region ids are cell ids.
   auto* compactCells = vtkShortArray::SafeDownCast(in.CellIds);
   auto* wideCells = vtkIntArray::SafeDownCast(in.CellIds);
-  const std::size_t cellCount = static_cast<std::size_t>(in.Analysis.hierarchy.cellCount);
-  const auto rgbaOfCell = this->CellColors();
+  const std::size_t cellCount = static_cast<std::size_t>(in.Session.analysis().hierarchy.cellCount);
+  const auto rgbaOfCell = in.Session.cellColors();
   vtkUnsignedCharArray* rgba = this->OutputRegionColors ? in.RegionColorArrays.next("RegionColor",
                                                             4, static_cast<vtkIdType>(voxels))
                                                         : nullptr;
@@ -1643,17 +1424,6 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* sourc
     gve::relabel(
       wideCells->GetPointer(0), voxels, table, vtkIntArray::SafeDownCast(regionIds)->GetPointer(0));
   }
-  // The output arrays' ranges, from the cells that hold voxels anywhere
-  // (last entry: -1, for voxels without a cell): a superset of this piece's,
-  // the same on every rank, and no second pass over the voxels to find them.
-  std::vector<std::uint8_t> present(cellCount + 1, 0);
-  for (std::size_t c = 0; c < cellCount; ++c)
-  {
-    present[c] = in.Analysis.segmentation.cells[c].voxelCount > 0;
-  }
-  const gve::VoxelTally& tally = in.Tally;
-  present[cellCount] = tally.excluded + tally.nonFinite + tally.outOfRange > 0 ||
-                       (controller && controller->GetNumberOfProcesses() > 1);
   if (rgba)
   {
     auto* out = reinterpret_cast<std::array<unsigned char, 4>*>(rgba->GetPointer(0));
@@ -1666,7 +1436,7 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* sourc
   std::vector<std::array<unsigned char, 4>> rgbaOfVoxelRegion(voxelRegions.size());
   for (std::size_t i = 0; i < voxelRegions.size(); ++i)
   {
-    rgbaOfVoxelRegion[i] = this->RegionRgba(static_cast<int>(cellCount + i));
+    rgbaOfVoxelRegion[i] = in.Session.regionRgba(static_cast<int>(cellCount + i));
   }
   writeVoxelRegions(regionIds, rgba, exploration, rgbaOfVoxelRegion);
   // The bands change only with the membership of the voxels (not with a
@@ -1686,68 +1456,30 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* sourc
   }
   if (voxels > 0)
   {
-    std::vector<double> cellValue(cellCount + 1), regionValue(cellCount + 1), norm(cellCount + 1);
-    std::vector<std::vector<double>> channel(4, std::vector<double>(cellCount + 1));
-    for (std::size_t c = 0; c <= cellCount; ++c)
-    {
-      cellValue[c] = c < cellCount ? static_cast<double>(c) : -1.0;
-      regionValue[c] = c < cellCount ? exploration.regionOfCell()[c] : -1.0;
-      double n2 = 0.0;
-      for (int k = 0; k < 4; ++k)
-      {
-        channel[k][c] = rgbaOfCell[c][k];
-        n2 += channel[k][c] * channel[k][c];
-      }
-      norm[c] = std::sqrt(n2);
-    }
-    auto regionRange = rangeOver(present, regionValue);
-    if (!voxelRegions.empty())
-    {
-      regionRange[1] = static_cast<double>(cellCount + voxelRegions.size() - 1);
-    }
-    seedRanges(regionIds, { regionRange }, regionRange);
+    // Seeded from the cells that hold voxels anywhere: a superset of this
+    // piece's ranges, the same on every rank, and no second pass over the
+    // voxels to find them (-1: voxels without a cell; under MPI always
+    // counted, as some rank may hold them).
+    const gve::VoxelTally& tally = in.Session.tally;
+    const bool withoutCell =
+      tally.excluded + tally.nonFinite + tally.outOfRange > 0 || in.Ranks.distributed();
+    const auto ranges = in.Session.labelRanges(withoutCell);
+    seedRanges(regionIds, { ranges.regionIds }, ranges.regionIds);
     if (rgba)
     {
-      std::vector<std::array<double, 2>> channelRanges;
-      for (int k = 0; k < 4; ++k)
-      {
-        channelRanges.push_back(rangeOver(present, channel[k]));
-      }
-      auto normRange = rangeOver(present, norm);
-      for (std::size_t i = 0; i < voxelRegions.size(); ++i)
-      {
-        double n2 = 0.0;
-        for (int k = 0; k < 4; ++k)
-        {
-          const double c = rgbaOfVoxelRegion[i][k];
-          channelRanges[k] = { { std::min(channelRanges[k][0], c),
-            std::max(channelRanges[k][1], c) } };
-          n2 += c * c;
-        }
-        normRange = { { std::min(normRange[0], std::sqrt(n2)),
-          std::max(normRange[1], std::sqrt(n2)) } };
-      }
-      seedRanges(rgba, channelRanges, normRange);
+      seedRanges(rgba, { ranges.rgba.begin(), ranges.rgba.end() }, ranges.rgbaNorm);
     }
-    if (in.Gradient && bandsChanged)
+    // The renderer normalises the y axis over the full 16 bits on every
+    // rank, whatever its piece holds; writing or clearing bands modifies
+    // the array, which drops the seeded range, so it is seeded again then.
+    const std::array<double, 2> full{ { 0.0, 65535.0 } };
+    if (in.Gradient && (bandsChanged || analysed))
     {
-      // Writing or clearing bands modifies the array, which drops the
-      // seeded range: seed it again (the renderer normalises the y axis
-      // over it).
-      const std::array<double, 2> full{ { 0.0, 65535.0 } };
       seedRanges(in.Gradient, { full }, full);
     }
     if (analysed)
     {
-      const auto cellRange = rangeOver(present, cellValue);
-      seedRanges(in.CellIds, { cellRange }, cellRange);
-      if (in.Gradient)
-      {
-        // The renderer normalises the y axis over this range: the full
-        // 16 bits on every rank, whatever its piece holds.
-        const std::array<double, 2> full{ { 0.0, 65535.0 } };
-        seedRanges(in.Gradient, { full }, full);
-      }
+      seedRanges(in.CellIds, { ranges.cellIds }, ranges.cellIds);
     }
   }
 
@@ -1810,55 +1542,11 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* sourc
     gradientRange->SetName(GradientRangeArrayName);
     // What 0 and 65535 stand for (values above RealGradientTop are the
     // bands of regions made of voxels).
-    gradientRange->InsertNextValue(in.SecondRange.min);
-    gradientRange->InsertNextValue(
-      in.SecondRange.min + (in.SecondRange.max - in.SecondRange.min) * gve::GradientRangeStretch);
+    gradientRange->InsertNextValue(in.Session.secondRange.min);
+    gradientRange->InsertNextValue(in.Session.stretchedGradientTop());
     volume->GetFieldData()->AddArray(gradientRange);
   }
   return true;
-}
-
-//------------------------------------------------------------------------------
-/// RGBA of every cell (last entry: excluded voxels) as the volume shows it:
-/// region colour, opacity x 255, 0 for deleted regions; with a highlight,
-/// the highlighted regions opaque and the other visible ones faint.
-std::vector<std::array<unsigned char, 4>> vtkHistogramHierarchy::CellColors() const
-{
-  const Internals& in = *this->Internal;
-  const gve::Exploration& exploration = *in.Explored;
-  const std::size_t cellCount = static_cast<std::size_t>(in.Analysis.hierarchy.cellCount);
-  std::vector<std::array<unsigned char, 4>> rgbaOfCell(cellCount + 1, { { 0, 0, 0, 0 } });
-  for (std::size_t c = 0; c < cellCount; ++c)
-  {
-    rgbaOfCell[c] = this->RegionRgba(exploration.regionOfCell()[c]);
-  }
-  return rgbaOfCell;
-}
-
-std::array<unsigned char, 4> vtkHistogramHierarchy::RegionRgba(int region) const
-{
-  const auto& color = this->Internal->Explored->color(region);
-  std::array<unsigned char, 4> rgba;
-  for (int i = 0; i < 3; ++i)
-  {
-    rgba[i] = static_cast<unsigned char>(std::lround(255.0 * color[i]));
-  }
-  rgba[3] = static_cast<unsigned char>(std::lround(255.0 * this->ShownOpacity(region)));
-  return rgba;
-}
-
-double vtkHistogramHierarchy::ShownOpacity(int region) const
-{
-  const Internals& in = *this->Internal;
-  const gve::Exploration& exploration = *in.Explored;
-  double alpha = exploration.isVisible(region) ? exploration.opacity(region) : 0.0;
-  if (!in.Highlight.empty() && alpha > 0.0)
-  {
-    const bool lit =
-      std::find(in.Highlight.begin(), in.Highlight.end(), region) != in.Highlight.end();
-    alpha = lit ? 1.0 : 0.12 * alpha;
-  }
-  return alpha;
 }
 
 //------------------------------------------------------------------------------
@@ -1870,10 +1558,10 @@ std::vector<gve::RegionStatistics> vtkHistogramHierarchy::CurrentStatistics(
   vtkImageData* input, const Arrays& arrays)
 {
   Internals& in = *this->Internal;
-  const gve::Exploration& e = *in.Explored;
+  const gve::Exploration& e = in.Session.exploration();
   if (e.voxelRegions().empty())
   {
-    return currentRegionStatistics(in.Histogram, in.Analysis, e, in.Statistics);
+    return in.Session.cellRegionStatistics();
   }
   if (!in.Access.holdsVoxels)
   {
@@ -1883,71 +1571,10 @@ std::vector<gve::RegionStatistics> vtkHistogramHierarchy::CurrentStatistics(
   }
   vtkLogScopeF(TRACE, "voxel region statistics");
   in.VoxelStatistics.update(e, in.GridRegionIds, in.CellIds, input, arrays.Scalars,
-    this->ScalarsComponent, in.Histogram, in.Statistics.shift, in.Statistics.moments,
-    in.Access.pieces ? &*in.Access.pieces : nullptr,
-    vtkMultiProcessController::GetGlobalController());
-  return in.VoxelStatistics.statistics(e, in.Histogram, in.Analysis, in.Statistics.shift);
-}
-
-//------------------------------------------------------------------------------
-/// The colour of every bin for the region transfer function: empty bins
-/// take their nearest cell's region, deleted regions are transparent.
-void vtkHistogramHierarchy::UpdateTransferSource(
-  const std::vector<gve::RegionStatistics>& statistics)
-{
-  Internals& in = *this->Internal;
-  gve::TransferSource& s = in.Source;
-  s.x = in.Histogram.x;
-  s.y = in.Histogram.y;
-  s.xData = { { in.ScalarRange.min, in.ScalarRange.max } };
-  s.yData = { { in.SecondRange.min, in.SecondRange.max } };
-  s.reservesBands = in.Gradient != nullptr;
-  s.bands.clear();
-  if (s.reservesBands)
-  {
-    // The gradient's 16 bits span the stretched range (real gradients
-    // below RealGradientTop, bands above).
-    s.yData[1] =
-      in.SecondRange.min + (in.SecondRange.max - in.SecondRange.min) * gve::GradientRangeStretch;
-    const auto regions = in.Explored->regions();
-    for (std::size_t i = 0; i < regions.size() && i < statistics.size(); ++i)
-    {
-      const int r = regions[i];
-      if (!in.Explored->isVoxelRegion(r))
-      {
-        continue;
-      }
-      gve::TransferBand band;
-      band.slot = r - in.Explored->cellCount();
-      const auto& color = in.Explored->color(r);
-      band.rgba = { { static_cast<float>(color[0]), static_cast<float>(color[1]),
-        static_cast<float>(color[2]), static_cast<float>(this->ShownOpacity(r)) } };
-      s.bands.push_back(band);
-    }
-  }
-  const std::size_t bins = in.NearestCell.size();
-  s.binRgba.assign(4 * bins, 0.0f);
-  if (in.Tally.binned == 0)
-  {
-    s.binRgba.clear();
-  }
-  const gve::Exploration& exploration = *in.Explored;
-  for (std::size_t b = 0; b < bins && !s.binRgba.empty(); ++b)
-  {
-    const std::int32_t c = in.NearestCell[b];
-    if (c < 0)
-    {
-      continue;
-    }
-    const std::int32_t r = exploration.regionOfCell()[c];
-    const auto& color = exploration.color(r);
-    for (int k = 0; k < 3; ++k)
-    {
-      s.binRgba[4 * b + k] = static_cast<float>(color[k]);
-    }
-    s.binRgba[4 * b + 3] = static_cast<float>(this->ShownOpacity(r));
-  }
-  in.SourceTime.Modified();
+    this->ScalarsComponent, in.Session.histogram, in.Session.statistics.shift,
+    in.Session.statistics.moments, in.Access.pieces ? &*in.Access.pieces : nullptr, &in.Ranks);
+  return in.VoxelStatistics.statistics(
+    e, in.Session.histogram, in.Session.analysis(), in.Session.statistics.shift);
 }
 
 const gve::TransferSource& vtkHistogramHierarchy::GetTransferSource() const
@@ -1972,5 +1599,5 @@ void vtkHistogramHierarchy::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "UseHeightFactor: " << this->UseHeightFactor << "\n";
   os << indent << "UseAreaFactor: " << this->UseAreaFactor << "\n";
   os << indent << "UseDistanceFactor: " << this->UseDistanceFactor << "\n";
-  os << indent << "Operations: " << this->Internal->Operations.size() << "\n";
+  os << indent << "Operations: " << this->Internal->Session.operations.size() << "\n";
 }

@@ -34,6 +34,7 @@
 
 namespace gve
 {
+struct CheckedAnalysisSettings;
 class Exploration;
 struct Grid;
 struct RegionStatistics;
@@ -73,17 +74,15 @@ public:
     LOG = 1
   };
 
-  /// The documented domain of SmoothingSigma (in bins); values outside are
-  /// clamped with a warning (state files and scripts bypass the GUI's check).
-  static constexpr double MaximumSmoothingSigma = 10.0;
-  static constexpr double MinimumSmoothingSigma = 0.05;
+  // SmoothingSigma's documented domain, and every other analysis property's,
+  // is checked by gve::checkAnalysisSettings (values outside are clamped
+  // with a warning: state files and scripts bypass the GUI's checks).
   /// The Volume output's gradient magnitude array (16-bit: 0..65535 over the
   /// range held in the field array GradientMagnitudeRange; real gradients
   /// stay below gve::RealGradientTop, the values above mark the voxels of
   /// regions made by components and refine, see TransferImage.h).
   static constexpr const char* GradientArrayName = "GradientMagnitude";
   static constexpr const char* GradientRangeArrayName = "GradientMagnitudeRange";
-  static constexpr int RegionSummaryWidth = 32;
 
   ///@{
   /// What the histogram is built from; changing these recomputes everything.
@@ -195,18 +194,15 @@ public:
   /// information property in state files).
   /// HistogramAxes: nx, ny, x origin, x bin width, y origin, y bin width,
   /// counted voxels. RegionSummary: per current region, in id order, the
-  /// RegionSummaryWidth values id, visible, r, g, b, opacity, voxel count,
-  /// can split, can join, volume, minimum, maximum, mean, standard
-  /// deviation, median, index box (6), world bounds (6), world centroid (3)
-  /// (the Regions table's statistics), parent region (-1 for histogram
-  /// regions), origin (0 histogram, 1 components, 2 refine).
+  /// the values of gve::RegionSummaryRow (its layout: encodeRegionSummary,
+  /// decodeRegionSummary), gve::HistogramAxesSummary likewise.
   vtkDoubleArray* GetHistogramAxes();
   vtkDoubleArray* GetRegionSummary();
   ///@}
 
   /// How often the histogram, cells and hierarchy were computed: exploration
   /// changes must leave it alone.
-  vtkGetMacro(AnalysisCount, int);
+  int GetAnalysisCount() const;
 
 #ifndef __VTK_WRAP__
   /// What a region 2D transfer function is built from after the latest
@@ -246,7 +242,6 @@ protected:
   int InitialOpacities = MATERIALS;
   bool OutputRegionColors = false;
   bool FollowRegions = true;
-  int AnalysisCount = 0;
   char* ScalarsUsed = nullptr;
   vtkSetStringMacro(ScalarsUsed);
 
@@ -267,30 +262,23 @@ private:
   vtkImageData* GrowPiece(
     vtkInformationVector** inputVector, vtkImageData* input, bool inputChanged, Arrays& arrays);
   bool Analyze(vtkInformationVector** inputVector, vtkImageData* input, const Arrays& arrays);
-  double CheckedAnalysisProperties(const Arrays& arrays);
+  gve::CheckedAnalysisSettings CheckedAnalysisProperties(const Arrays& arrays);
   void ReleaseLabels();
   void Explore(int rank, vtkImageData* input, const Arrays& arrays);
-  gve::StartAppearance StartAppearance(vtkImageData* input, int k);
+  std::vector<std::uint64_t> CountRunStarts(const std::vector<std::int32_t>& regionOfCell);
   std::optional<double> FollowedTime(vtkImageData* input);
   void PrepareVoxelAccess(vtkImageData* input, const Arrays& arrays);
   void ShareVoxelPieces(vtkImageData* input, const Arrays& arrays, const std::string& refused);
   bool BinVoxels(const gve::Grid& grid, vtkDataArray* xArray, vtkDataArray* yArray,
     const gve::ValueRange& xr, const gve::ValueRange& yr, const bool integer[2], bool emptyPiece,
-    std::int32_t* bins);
-  bool BuildCells(vtkImageData* input, const gve::Grid& grid, vtkDataArray* xArray, double sigma,
-    std::int32_t* bins);
+    const gve::CheckedAnalysisSettings& settings, std::int32_t* bins);
+  bool BuildCells(vtkImageData* input, const gve::Grid& grid, vtkDataArray* xArray,
+    const gve::CheckedAnalysisSettings& settings, std::int32_t* bins);
   void ReportTally(const Arrays& arrays);
   void MeasureCells(vtkImageData* input, const gve::Grid& grid, vtkDataArray* values);
   bool WriteVolume(vtkImageData* input, vtkImageData* source, vtkImageData* volume,
     vtkInformation* volumeInfo, bool analysed, bool cropToRequest);
   std::vector<gve::RegionStatistics> CurrentStatistics(vtkImageData* input, const Arrays& arrays);
-  void UpdateTransferSource(const std::vector<gve::RegionStatistics>& statistics);
-
-  std::vector<std::array<unsigned char, 4>> CellColors() const;
-  std::array<unsigned char, 4> RegionRgba(int region) const;
-  gve::WeightOptions HierarchyWeightOptions();
-  double ShownOpacity(int region) const;
-  static void fillSummaries(Internals& in, const gve::Exploration& exploration,
-    const std::vector<gve::RegionStatistics>& statistics);
+  static void fillSummaries(Internals& in, const std::vector<gve::RegionStatistics>& statistics);
   std::unique_ptr<Internals> Internal;
 };

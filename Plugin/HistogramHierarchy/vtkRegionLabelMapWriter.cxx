@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRegionLabelMapWriter.h"
 
+#include "HistogramHierarchyCommunicator.h"
+
 #include "AtomicFile.h"
 #include "LabelMapFile.h"
 
@@ -33,8 +35,8 @@ constexpr int PieceTag = 48213;
 bool endsWith(const std::string& s, const std::string& tail)
 {
   return s.size() >= tail.size() &&
-    std::equal(tail.rbegin(), tail.rend(), s.rbegin(),
-      [](char t, char c) { return t == std::tolower(static_cast<unsigned char>(c)); });
+         std::equal(tail.rbegin(), tail.rend(), s.rbegin(),
+           [](char t, char c) { return t == std::tolower(static_cast<unsigned char>(c)); });
 }
 
 /// out[v] = the label of region ids[v] (0 where none: deleted, excluded).
@@ -56,14 +58,14 @@ void labelsOf(const Id* ids, vtkIdType n, const std::map<int, int>& labelOfRegio
   {
     const Id id = ids[v];
     out[v] = id >= 0 && static_cast<std::size_t>(id) < table.size()
-      ? table[static_cast<std::size_t>(id)]
-      : short(0);
+               ? table[static_cast<std::size_t>(id)]
+               : short(0);
   }
 }
 
 /// This piece's labels (0 where no visible region), over its extent.
-bool pieceLabels(vtkImageData* image, const std::map<int, int>& labelOfRegion,
-  vtkShortArray* out, std::string& error)
+bool pieceLabels(vtkImageData* image, const std::map<int, int>& labelOfRegion, vtkShortArray* out,
+  std::string& error)
 {
   vtkDataArray* regions = image->GetPointData()->GetArray("RegionId");
   const vtkIdType n = image->GetNumberOfPoints();
@@ -97,7 +99,8 @@ void place(gve::LabelMap& map, const int whole[6], const int e[6], const short* 
     {
       for (int i = e[0]; i <= e[1]; ++i, ++v)
       {
-        const std::size_t w = static_cast<std::size_t>(i - whole[0]) +
+        const std::size_t w =
+          static_cast<std::size_t>(i - whole[0]) +
           static_cast<std::size_t>(map.dims[0]) *
             (static_cast<std::size_t>(j - whole[2]) +
               static_cast<std::size_t>(map.dims[1]) * static_cast<std::size_t>(k - whole[4]));
@@ -120,12 +123,10 @@ vtkTypeBool vtkRegionLabelMapWriter::ProcessRequest(
     // Each rank asks for its own piece, as the views do: vtkWriter would ask
     // every rank for the whole volume, and the filter would re-analyse it
     // on every rank just to export.
-    vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+    const gve::vtkhelpers::ControllerCommunicator ranks;
     vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(),
-      controller ? controller->GetLocalProcessId() : 0);
-    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(),
-      controller ? controller->GetNumberOfProcesses() : 1);
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), ranks.rank());
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), ranks.size());
     inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
     return 1;
   }
@@ -157,9 +158,10 @@ void vtkRegionLabelMapWriter::WriteLabelMap()
 {
   this->LastError.clear();
   vtkImageData* image = vtkImageData::SafeDownCast(this->GetInput());
-  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
-  const int rank = controller ? controller->GetLocalProcessId() : 0;
-  const int ranks = controller ? controller->GetNumberOfProcesses() : 1;
+  gve::vtkhelpers::ControllerCommunicator communicator;
+  vtkMultiProcessController* controller = communicator.controller();
+  const int rank = communicator.rank();
+  const int ranks = communicator.size();
   std::string error;
   const std::string& path = this->FileName;
   const bool slicer = endsWith(path, ".seg.nrrd");
@@ -213,14 +215,7 @@ void vtkRegionLabelMapWriter::WriteLabelMap()
 
   // Every rank must take part in the gather, whatever it found: a rank
   // that stopped alone would leave rank 0 waiting.
-  int failed = error.empty() ? 0 : 1;
-  if (ranks > 1)
-  {
-    int any = 0;
-    controller->AllReduce(&failed, &any, 1, vtkCommunicator::MAX_OP);
-    failed = any;
-  }
-  if (failed)
+  if (communicator.any(!error.empty()))
   {
     this->LastError = error.empty() ? "another rank could not export its piece" : error;
     vtkErrorMacro("Region label map not written: " << this->LastError << ".");
@@ -246,8 +241,7 @@ void vtkRegionLabelMapWriter::WriteLabelMap()
   const double* d = image->GetDirectionMatrix()->GetData();
   std::copy(d, d + 9, map.direction.begin());
   // NRRD's origin is the first voxel's position.
-  image->TransformContinuousIndexToPhysicalPoint(
-    whole[0], whole[2], whole[4], map.origin.data());
+  image->TransformContinuousIndexToPhysicalPoint(whole[0], whole[2], whole[4], map.origin.data());
   if (image->GetNumberOfPoints() > 0)
   {
     place(map, whole, extent, labels->GetPointer(0));
@@ -281,8 +275,7 @@ void vtkRegionLabelMapWriter::WriteLabelMap()
   // What the label map's data takes at the least: a short file is a failure.
   const unsigned long long labelBytes =
     gve::minimumLabelMapBytes(map, mha ? gve::NrrdEncoding::Raw : encoding, mha);
-  error = gve::writeFilesAtomically(
-    targets,
+  error = gve::writeFilesAtomically(targets,
     [&](std::size_t i, const std::string& file) -> std::string
     {
       if (i == 1)

@@ -4,12 +4,14 @@ endif ()
 find_package(GTest REQUIRED)
 add_executable(GraphVolumeExplorerCoreTests
   TestBinning.cxx
+  TestCommunicator.cxx
   TestHistogram.cxx
   TestRegionStatistics.cxx
   TestLabelMapFile.cxx
   TestSegmentation.cxx
   TestHierarchy.cxx
   TestExploration.cxx
+  TestHistogramHierarchySession.cxx
   TestAtomicFile.cxx
   TestMaterialStart.cxx
   TestCarryOver.cxx

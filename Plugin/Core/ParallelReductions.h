@@ -1,0 +1,32 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include "Communicator.h"
+#include "RegionStatistics.h"
+#include "Volume.h"
+#include "VoxelPieces.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace gve
+{
+
+/// The range over all ranks (min and max reduced; ranks without a valid
+/// range take no part in it).
+ValueRange reduceRange(Communicator& ranks, const ValueRange& local);
+
+/// Sums the histogram counts and the voxel tally over all ranks.
+void reduceCounts(Communicator& ranks, std::vector<std::uint64_t>& counts, VoxelTally& tally);
+
+/// Merges the per-cell moments of all ranks (sums add, bounds reduce).
+void reduceMoments(Communicator& ranks, std::vector<CellMoments>& moments);
+
+/// This rank's piece for components and refine: where the grid over
+/// gridExtent lies in the whole extent, the box it counts, and the
+/// collectives through ranks (which must outlive the result).
+VoxelPieces voxelPieces(Communicator& ranks, const int gridExtent[6], const int wholeExtent[6],
+  const std::array<int, 6>& counted);
+
+} // namespace gve

@@ -1,0 +1,123 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "HistogramHierarchyCommunicator.h"
+
+#include "vtkCommunicator.h"
+#include "vtkMultiProcessController.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace gve
+{
+namespace vtkhelpers
+{
+namespace
+{
+
+int vtkOperation(ReduceOp op)
+{
+  switch (op)
+  {
+    case ReduceOp::Sum:
+      return vtkCommunicator::SUM_OP;
+    case ReduceOp::Min:
+      return vtkCommunicator::MIN_OP;
+    default:
+      return vtkCommunicator::MAX_OP;
+  }
+}
+
+template<typename T, typename VtkT>
+void reduceThrough(vtkMultiProcessController* c, const T* in, T* out, std::size_t n, ReduceOp op)
+{
+  static_assert(sizeof(T) == sizeof(VtkT), "same width");
+  if (!c || c->GetNumberOfProcesses() < 2)
+  {
+    std::copy(in, in + n, out);
+    return;
+  }
+  c->AllReduce(reinterpret_cast<const VtkT*>(in), reinterpret_cast<VtkT*>(out),
+    static_cast<vtkIdType>(n), vtkOperation(op));
+}
+
+} // namespace
+
+vtkMultiProcessController* ControllerCommunicator::controller() const
+{
+  return vtkMultiProcessController::GetGlobalController();
+}
+
+int ControllerCommunicator::rank() const
+{
+  vtkMultiProcessController* c = this->controller();
+  return c ? c->GetLocalProcessId() : 0;
+}
+
+int ControllerCommunicator::size() const
+{
+  vtkMultiProcessController* c = this->controller();
+  return c ? std::max(1, c->GetNumberOfProcesses()) : 1;
+}
+
+void ControllerCommunicator::allReduce(
+  const std::int64_t* in, std::int64_t* out, std::size_t n, ReduceOp op)
+{
+  reduceThrough<std::int64_t, vtkTypeInt64>(this->controller(), in, out, n, op);
+}
+
+void ControllerCommunicator::allReduce(
+  const std::uint64_t* in, std::uint64_t* out, std::size_t n, ReduceOp op)
+{
+  reduceThrough<std::uint64_t, vtkTypeUInt64>(this->controller(), in, out, n, op);
+}
+
+void ControllerCommunicator::allReduce(const double* in, double* out, std::size_t n, ReduceOp op)
+{
+  reduceThrough<double, double>(this->controller(), in, out, n, op);
+}
+
+void ControllerCommunicator::broadcast(void* data, std::size_t bytes, int root)
+{
+  vtkMultiProcessController* c = this->controller();
+  if (!c || c->GetNumberOfProcesses() < 2 || bytes == 0)
+  {
+    return;
+  }
+  // vtkIdType lengths: large buffers go in chunks.
+  auto* p = static_cast<char*>(data);
+  constexpr std::size_t chunk = static_cast<std::size_t>(std::numeric_limits<int>::max());
+  for (std::size_t done = 0; done < bytes; done += chunk)
+  {
+    c->Broadcast(p + done, static_cast<vtkIdType>(std::min(chunk, bytes - done)), root);
+  }
+}
+
+std::vector<std::uint32_t> ControllerCommunicator::allGather(const std::vector<std::uint32_t>& mine)
+{
+  vtkMultiProcessController* c = this->controller();
+  if (!c || c->GetNumberOfProcesses() < 2)
+  {
+    return mine;
+  }
+  const int ranks = c->GetNumberOfProcesses();
+  const long long size = static_cast<long long>(mine.size());
+  std::vector<long long> sizes(static_cast<std::size_t>(ranks));
+  c->AllGather(&size, sizes.data(), 1);
+  std::vector<vtkIdType> lengths(sizes.begin(), sizes.end()), offsets(lengths.size(), 0);
+  for (std::size_t r = 1; r < offsets.size(); ++r)
+  {
+    offsets[r] = offsets[r - 1] + lengths[r - 1];
+  }
+  std::vector<std::uint32_t> all(static_cast<std::size_t>(offsets.back() + lengths.back()));
+  static_assert(sizeof(unsigned int) == sizeof(std::uint32_t), "32-bit words");
+  // (A rank with nothing to send still passes a valid pointer.)
+  unsigned int none = 0;
+  unsigned int dummy = 0;
+  c->AllGatherV(mine.empty() ? &none : reinterpret_cast<const unsigned int*>(mine.data()),
+    all.empty() ? &dummy : reinterpret_cast<unsigned int*>(all.data()),
+    static_cast<vtkIdType>(mine.size()), lengths.data(), offsets.data());
+  return all;
+}
+
+} // namespace vtkhelpers
+} // namespace gve
