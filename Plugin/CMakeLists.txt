@@ -1,5 +1,6 @@
 set(interfaces)
 set(sources)
+set(ui_files)
 if (GVE_WITH_WIDGETS)
   add_subdirectory("${PROJECT_SOURCE_DIR}/Widgets" "${CMAKE_CURRENT_BINARY_DIR}/Widgets")
 endif ()
@@ -28,6 +29,7 @@ paraview_add_plugin(GraphVolumeExplorer
     "${PROJECT_SOURCE_DIR}/ServerManager/RegionLabelMapWriter.xml"
   PYTHON_MODULES graph_volume_explorer.py
   UI_INTERFACES ${interfaces}
+  UI_FILES ${ui_files}
   SOURCES ${sources})
 
 if (GVE_WITH_WIDGETS)

@@ -12,10 +12,15 @@ set(widget_sources
   "${CMAKE_CURRENT_SOURCE_DIR}/pqHistogramCellsView.h"
   "${CMAKE_CURRENT_SOURCE_DIR}/pqHistogramExplorerDock.cxx"
   "${CMAKE_CURRENT_SOURCE_DIR}/pqHistogramExplorerDock.h"
+  "${CMAKE_CURRENT_SOURCE_DIR}/pqHistogramExplorerDockFiles.cxx"
   "${CMAKE_CURRENT_SOURCE_DIR}/pqHistogramHierarchySnapshot.cxx"
   "${CMAKE_CURRENT_SOURCE_DIR}/pqHistogramHierarchySnapshot.h"
   "${CMAKE_CURRENT_SOURCE_DIR}/pqRegionRendering.cxx"
-  "${CMAKE_CURRENT_SOURCE_DIR}/pqRegionRendering.h")
+  "${CMAKE_CURRENT_SOURCE_DIR}/pqRegionRendering.h"
+  "${CMAKE_CURRENT_SOURCE_DIR}/pqRegionTable.cxx"
+  "${CMAKE_CURRENT_SOURCE_DIR}/pqRegionTable.h"
+  "${CMAKE_CURRENT_SOURCE_DIR}/pqStatusLine.h")
+set(ui_files ${ui_files} "${CMAKE_CURRENT_SOURCE_DIR}/pqHistogramExplorerDock.ui" PARENT_SCOPE)
 
 set(interfaces ${interfaces} ${dock_interfaces} PARENT_SCOPE)
 set(sources ${sources} ${dock_sources} ${widget_sources} PARENT_SCOPE)

@@ -93,10 +93,9 @@ void pqHistogramCellsView::rebuildImage()
         line[i] = qRgb(255, 255, 255);
         continue;
       }
-      const gve::Color color{ { region->Color.redF(), region->Color.greenF(),
-        region->Color.blueF() } };
+      const gve::Color color{ { region->color[0], region->color[1], region->color[2] } };
       const bool dim = !this->Selection.isEmpty() && !this->Selection.contains(r);
-      const auto rgb = shading.shade(s.Counts[b], color, region->Visible, dim);
+      const auto rgb = shading.shade(s.Counts[b], color, region->visible, dim);
       line[i] = qRgb(rgb[0], rgb[1], rgb[2]);
     }
   }
@@ -284,8 +283,8 @@ bool pqHistogramCellsView::event(QEvent* event)
       const auto* region = s.region(s.Regions[b]);
       text.prepend(tr("Region %1%2: %3 voxels\n")
                      .arg(s.Regions[b])
-                     .arg(region && !region->Visible ? tr(" (deleted)") : QString())
-                     .arg(region ? static_cast<qlonglong>(region->VoxelCount) : 0));
+                     .arg(region && !region->visible ? tr(" (deleted)") : QString())
+                     .arg(region ? static_cast<qlonglong>(region->voxelCount) : 0));
     }
     QToolTip::showText(help->globalPos(), text, this);
     return true;

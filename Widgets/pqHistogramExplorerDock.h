@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
-#include "OperationSteps.h"
+#include "ExplorationController.h"
 #include "pqHistogramHierarchySnapshot.h"
 
 #include <QDockWidget>
@@ -10,14 +10,17 @@
 #include <QSet>
 #include <QStringList>
 
-class pqHistogramCellsView;
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <memory>
+
 class pqPipelineSource;
-class QAction;
-class QCheckBox;
-class QLabel;
-class QPushButton;
-class QSpinBox;
-class QTableWidget;
+namespace Ui
+{
+class pqHistogramExplorerDock;
+}
 
 /// The "Histogram Explorer" dock: the active Histogram Hierarchy's cells,
 /// its regions, and the exploration actions. Every action edits the
@@ -36,7 +39,7 @@ public:
 
   /// The filter the dock shows and drives (null when none).
   pqPipelineSource* hierarchy() const;
-  QSet<int> selectedRegions() const { return this->Selection; }
+  QSet<int> selectedRegions() const;
 
 public Q_SLOTS:
   void setHierarchy(pqPipelineSource* source);
@@ -81,67 +84,38 @@ private Q_SLOTS:
   void onNumberOfRegionsEdited();
 
 private:
+  using Lines = gve::ExplorationController::Lines;
   void build();
-  QStringList operations() const;
+  void connectWidgets();
+  /// The Operations property, one line an element.
+  Lines operations() const;
   /// Sets Operations (and optionally k) as one undoable, traced change,
   /// then updates the filter and the views.
-  void commit(const QStringList& operations, const QString& undoLabel, int numberOfRegions = -1);
-  /// Brings Steps in line with the Operations property (changed here or elsewhere).
-  void followSteps();
-  void applyToSelection(const QString& verb, const QString& undoLabel);
+  void commit(const Lines& operations, const QString& undoLabel, int numberOfRegions = -1);
+  /// commit when the controller's action did something.
+  void commitIfAny(const std::optional<Lines>& lines, const QString& undoLabel);
+  /// Whether a region is selected (else the status line says how to select one).
+  bool hasSelection();
   /// "1 operation" / "N operations": the current list's length in words.
   QString operationCount() const;
   /// Says that a file action succeeded (ParaView's status bar).
   void confirmFile(const QString& message);
-  void applyVoxelOperation(const QString& verb, int count, const QString& undoLabel);
+  void applyVoxelOperation(gve::Operation::Kind kind, int count, const QString& undoLabel);
   /// Sets Operations and updates, outside any undo set.
-  void setOperationsQuietly(const QStringList& operations);
+  void setOperationsQuietly(const Lines& operations);
   void pushHighlight();
   void rebuildRegionTable();
   void updateStatus();
   void chooseColor(int region);
   void setOpacity(int region, double opacity);
-  /// The selected regions the verb (split, join, delete, restore) applies to.
-  QList<int> applicable(const QString& verb) const;
   void setFlatRendering(bool flat);
 
   QPointer<pqPipelineSource> Hierarchy;
-  /// What the filter reported at the last refresh: one read of its
-  /// information properties (a server round trip) serves every widget.
   pqHistogramHierarchySnapshot Snapshot;
   QList<QPointer<pqPipelineSource>> AwaitingFirstUpdate;
-  QSet<int> Selection;
-  /// The selection before an action selected what it made: given back when
-  /// those regions go again (Undo, a join).
-  QSet<int> SelectionBeforeMade;
-  /// Steps the dock's Undo took back, newest last (each the lines of one action).
-  QList<QStringList> RedoSteps;
-  /// How the Operations list divides into the user's actions.
-  gve::OperationSteps Steps;
+  /// The selection, the lines each click appends, undo and redo (VTK- and
+  /// Qt-free: the core tests drive it).
+  gve::ExplorationController Controller;
   bool Updating = false;
-
-  pqHistogramCellsView* CellsView = nullptr;
-  QTableWidget* RegionTable = nullptr;
-  QLabel* Title = nullptr;
-  QLabel* Status = nullptr;
-  QSpinBox* RegionCount = nullptr;
-  QPushButton* HighlightButton = nullptr;
-  QPushButton* UndoButton = nullptr;
-  QPushButton* RedoButton = nullptr;
-  QPushButton* ResetButton = nullptr;
-  QPushButton* SplitButton = nullptr;
-  QPushButton* JoinButton = nullptr;
-  QPushButton* DeleteButton = nullptr;
-  QPushButton* RestoreButton = nullptr;
-  QPushButton* ComponentsButton = nullptr;
-  QSpinBox* ComponentsCount = nullptr;
-  QPushButton* RefineButton = nullptr;
-  QSpinBox* RefineCount = nullptr;
-  QAction* ExportAction = nullptr;
-  QAction* SaveExplorationAction = nullptr;
-  QAction* LoadExplorationAction = nullptr;
-  QAction* OnlySelectedAction = nullptr;
-  QAction* InvertSelectionAction = nullptr;
-  QAction* ApplyExplorationAction = nullptr;
-  QCheckBox* FlatButton = nullptr;
+  std::unique_ptr<Ui::pqHistogramExplorerDock> Ui;
 };

@@ -23,7 +23,7 @@ const pqHistogramHierarchySnapshot::Region* pqHistogramHierarchySnapshot::region
 {
   for (const Region& r : this->RegionList)
   {
-    if (r.Id == id)
+    if (r.id == id)
     {
       return &r;
     }
@@ -135,28 +135,6 @@ pqHistogramHierarchySnapshot pqHistogramHierarchySnapshot::fromProxy(vtkSMProxy*
   }
   const std::vector<double> summary =
     vtkSMPropertyHelper(proxy, "RegionSummary").GetArray<double>();
-  for (const gve::RegionSummaryRow& row : gve::decodeRegionSummary(summary.data(), summary.size()))
-  {
-    Region r;
-    r.Id = row.id;
-    r.Visible = row.visible;
-    r.Color = QColor::fromRgbF(row.color[0], row.color[1], row.color[2]);
-    r.Opacity = row.opacity;
-    r.VoxelCount = row.voxelCount;
-    r.CanSplit = row.canSplit;
-    r.CanJoin = row.canJoin;
-    r.Volume = row.volume;
-    r.Minimum = row.minimum;
-    r.Maximum = row.maximum;
-    r.Mean = row.mean;
-    r.StandardDeviation = row.standardDeviation;
-    r.Median = row.median;
-    std::copy(row.indexBox.begin(), row.indexBox.end(), r.IndexBox);
-    std::copy(row.bounds.begin(), row.bounds.end(), r.Bounds);
-    std::copy(row.centroid.begin(), row.centroid.end(), r.Centroid);
-    r.Parent = row.parent;
-    r.Origin = row.origin;
-    s.RegionList.push_back(r);
-  }
+  s.RegionList = gve::decodeRegionSummary(summary.data(), summary.size());
   return s;
 }

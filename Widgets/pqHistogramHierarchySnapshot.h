@@ -1,8 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include "RegionSummary.h"
+
 #include <QColor>
 #include <QVector>
+
+#include <vector>
 
 class vtkSMProxy;
 
@@ -12,30 +16,9 @@ class vtkSMProxy;
 /// sessions.
 struct pqHistogramHierarchySnapshot
 {
-  struct Region
-  {
-    int Id = -1;
-    bool Visible = true;
-    QColor Color;
-    double Opacity = 1.0;
-    double VoxelCount = 0.0;
-    bool CanSplit = false;
-    bool CanJoin = false;
-    // Statistics of the scalar over the region's voxels (the filter's).
-    double Volume = 0.0;
-    double Minimum = 0.0;
-    double Maximum = 0.0;
-    double Mean = 0.0;
-    double StandardDeviation = 0.0;
-    double Median = 0.0;
-    double IndexBox[6] = { 0, -1, 0, -1, 0, -1 }; ///< imin, imax, jmin, ...
-    double Bounds[6] = { 0, -1, 0, -1, 0, -1 };   ///< world xmin, xmax, ...
-    double Centroid[3] = { 0, 0, 0 };             ///< world
-    /// Made by components (1) or refine (2) from Parent; 0: a histogram
-    /// region (a union of cells, Parent -1).
-    int Origin = 0;
-    int Parent = -1;
-  };
+  /// One current region: the filter's RegionSummary row (its layout is
+  /// the core's, gve::RegionSummaryRow).
+  using Region = gve::RegionSummaryRow;
 
   int NX = 0;
   int NY = 0;
@@ -44,13 +27,17 @@ struct pqHistogramHierarchySnapshot
   double YOrigin = 0.0;
   double YWidth = 1.0;
   double TotalVoxels = 0.0;
-  QVector<double> Counts; ///< per bin, x fastest
-  QVector<int> Regions;   ///< per bin, the region it is drawn in; -1 empty
+  QVector<double> Counts;   ///< per bin, x fastest
+  QVector<int> Regions;     ///< per bin, the region it is drawn in; -1 empty
   QVector<int> BaseRegions; ///< per bin, its cell's histogram region (where borders go)
-  QVector<Region> RegionList;
+  std::vector<Region> RegionList;
 
   bool isEmpty() const { return NX == 0 || NY == 0; }
   const Region* region(int id) const;
+  static QColor color(const Region& r)
+  {
+    return QColor::fromRgbF(r.color[0], r.color[1], r.color[2]);
+  }
 
   /// Refreshes the information properties and reads them.
   static pqHistogramHierarchySnapshot fromProxy(vtkSMProxy* proxy);

@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pqRegionRendering.h"
 
+#include "pqActiveObjects.h"
 #include "pqOutputPort.h"
 #include "pqPipelineSource.h"
 #include "pqUndoStack.h"
 #include "pqView.h"
+
+#include <QPointer>
+#include <QTimer>
 
 #include "vtkDataObject.h"
 #include "vtkNew.h"
@@ -120,7 +124,8 @@ void pqRegionRendering::setUp(pqPipelineSource* hierarchy, pqView* view, Mode mo
   producer->UpdatePipeline();
   vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
   vtkSMProxy* existing = viewProxy->FindRepresentation(producer, 0);
-  if (existing && vtkSMPropertyHelper(existing, "UseTransfer2D").GetAsInt() != (mode == Flat ? 0 : 1))
+  if (existing &&
+      vtkSMPropertyHelper(existing, "UseTransfer2D").GetAsInt() != (mode == Flat ? 0 : 1))
   {
     // VTK 9.2's GPU mapper keeps sampling the old kind of transfer function
     // when a representation switches between 1D and 2D (as show_regions()
@@ -209,4 +214,33 @@ void pqRegionRendering::setUp(pqPipelineSource* hierarchy, pqView* view, Mode mo
       controller->Hide(input, 0, viewProxy);
     }
   }
+}
+
+void pqRegionRendering::firstUpdate(pqPipelineSource* source, Mode mode)
+{
+  vtkSMProxy* proxy = source->getProxy();
+  vtkSMPropertyHelper scalars(proxy, "Scalars");
+  const char* chosen = scalars.GetNumberOfElements() >= 5 ? scalars.GetAsString(4) : nullptr;
+  if (!chosen || !*chosen)
+  {
+    proxy->UpdatePropertyInformation();
+    const char* used = vtkSMPropertyHelper(proxy, "ScalarsUsed").GetAsString();
+    if (used && *used)
+    {
+      BEGIN_UNDO_EXCLUDE();
+      scalars.SetInputArrayToProcess(vtkDataObject::POINT, used);
+      proxy->UpdateVTKObjects();
+      END_UNDO_EXCLUDE();
+      source->setModifiedState(pqProxy::UNMODIFIED);
+    }
+  }
+  QPointer<pqPipelineSource> later(source);
+  QTimer::singleShot(0, source,
+    [later, mode]()
+    {
+      if (later)
+      {
+        pqRegionRendering::show(later, pqActiveObjects::instance().activeView(), mode);
+      }
+    });
 }

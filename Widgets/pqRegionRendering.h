@@ -21,6 +21,12 @@ enum Mode
   Flat
 };
 void show(pqPipelineSource* hierarchy, pqView* view, Mode mode = Shaded);
+/// The filter's first update after its Apply: an empty Scalars (a filter
+/// made before its input was updated, whose array domain saw no arrays)
+/// takes the array the filter read, then, once the Apply has finished,
+/// show() (ParaView's apply behaviour would otherwise put a colour legend
+/// for the scalars over it).
+void firstUpdate(pqPipelineSource* hierarchy, Mode mode);
 /// show() without the undo exclusion and the render.
 void setUp(pqPipelineSource* hierarchy, pqView* view, Mode mode);
 /// The filter's region transfer function proxy, created and registered on

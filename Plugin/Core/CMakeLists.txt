@@ -11,6 +11,7 @@ add_library(GraphVolumeExplorerCore STATIC
   Communicator.cxx
   Connectivity.cxx
   Exploration.cxx
+  ExplorationController.cxx
   Heights.cxx
   HistogramShading.cxx
   Hierarchy.cxx

@@ -11,6 +11,7 @@ add_executable(GraphVolumeExplorerCoreTests
   TestSegmentation.cxx
   TestHierarchy.cxx
   TestExploration.cxx
+  TestExplorationController.cxx
   TestHistogramHierarchySession.cxx
   TestAtomicFile.cxx
   TestMaterialStart.cxx
