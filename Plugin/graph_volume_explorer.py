@@ -281,6 +281,50 @@ def show_regions(hierarchy, view=None, mode=SHADED, border_smoothing=1.0, shade=
     return display
 
 
+def region_picker(hierarchy, view):
+    """A RegionPicker proxy (vtkRegionPicker) set to this view's camera,
+    size and the opacity unit distance the filter's representation uses;
+    its Pixel is what the caller sets. Not registered: it goes with its
+    last reference."""
+    picker = servermanager._getPyProxy(
+        servermanager.CreateProxy("graph_volume_explorer", "RegionPicker"))
+    picker.Input = servermanager.OutputPort(hierarchy, VOLUME_PORT)
+    picker.CameraPosition = list(view.CameraPosition)
+    picker.CameraFocalPoint = list(view.CameraFocalPoint)
+    picker.CameraViewUp = list(view.CameraViewUp)
+    picker.CameraViewAngle = view.CameraViewAngle
+    picker.CameraParallelProjection = view.CameraParallelProjection
+    picker.CameraParallelScale = view.CameraParallelScale
+    picker.ViewSize = list(view.ViewSize)
+    display = servermanager.GetRepresentation(hierarchy, view)
+    if display is not None and display.Representation == "Volume":
+        picker.OpacityUnitDistance = display.ScalarOpacityUnitDistance
+    return picker
+
+
+def pick_region(hierarchy, x, y, view=None):
+    """The region the user sees at pixel (x, y) of the render view (display
+    coordinates, as ParaView's selections: x from the left, y from the
+    bottom), or -1 where the ray meets no visible region: the ray through
+    the pixel is sampled in the filter's Volume output and the regions'
+    opacities (as drawn, the highlight included) are composited front to
+    back, as the volume rendering does; the region whose samples first bring
+    the ray to half of its final opacity is the one picked. Works the same
+    through a pvserver and under MPI (every rank samples its piece)."""
+    view = view or simple.GetActiveView()
+    if view is None or not hasattr(view, "CameraPosition"):
+        raise ValueError("pick_region needs a render view (none is active)")
+    width, height = list(view.ViewSize)
+    if not all(isinstance(v, (int, float)) and math.isfinite(v) for v in (x, y)) or \
+            not (0 <= x < width and 0 <= y < height):
+        raise ValueError("pixel (%r, %r) is not in the view's %d x %d pixels" % (x, y, width, height))
+    picker = region_picker(hierarchy, view)
+    picker.Pixel = [x, y]
+    picker.UpdatePipeline()
+    picker.UpdatePropertyInformation()
+    return int(picker.GetProperty("PickedRegion").GetElement(0))
+
+
 def set_operations(hierarchy, lines):
     """Sets the Operations list as one traced change (as the GUI does), so a
     Python trace of an exploration replays it."""

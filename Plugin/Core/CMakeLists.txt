@@ -25,6 +25,7 @@ add_library(GraphVolumeExplorerCore STATIC
   Palette.cxx
   Parallel.cxx
   ParallelReductions.cxx
+  RayPick.cxx
   RegionStatistics.cxx
   RegionSummary.cxx
   Segmentation.cxx

@@ -1,6 +1,7 @@
 set(classes
   vtkHistogramHierarchy
-  vtkRegionLabelMapWriter)
+  vtkRegionLabelMapWriter
+  vtkRegionPicker)
 
 vtk_module_add_module(GraphVolumeExplorer::HistogramHierarchy
   FORCE_STATIC # built into the plugin library, as ParaView's examples do

@@ -182,16 +182,22 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* sourc
   vtkNew<vtkDoubleArray> labelColors;
   labelColors->SetName("RegionLabelColors");
   labelColors->SetNumberOfComponents(3);
+  // The opacity each is drawn with (the highlight's too): what a pick in
+  // the 3D view composites (vtkRegionPicker).
+  vtkNew<vtkDoubleArray> labelOpacities;
+  labelOpacities->SetName("RegionLabelOpacities");
   for (const std::int32_t r : exploration.regions())
   {
     if (exploration.isVisible(r))
     {
       labelIds->InsertNextValue(r);
       labelColors->InsertNextTuple(exploration.color(r).data());
+      labelOpacities->InsertNextValue(in.Session.shownOpacity(r));
     }
   }
   volume->GetFieldData()->AddArray(labelIds);
   volume->GetFieldData()->AddArray(labelColors);
+  volume->GetFieldData()->AddArray(labelOpacities);
   if (in.Gradient)
   {
     vtkNew<vtkDoubleArray> gradientRange;

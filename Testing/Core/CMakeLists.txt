@@ -6,6 +6,7 @@ add_executable(GraphVolumeExplorerCoreTests
   TestBinning.cxx
   TestCommunicator.cxx
   TestHistogram.cxx
+  TestRayPick.cxx
   TestRegionStatistics.cxx
   TestLabelMapFile.cxx
   TestSegmentation.cxx

@@ -127,6 +127,12 @@ gve_add_python_test(RenderingClientServer RENDER
 gve_add_python_test(RenderingClientServerMPI RENDER
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_client_server.sh 2 ${CMAKE_CURRENT_SOURCE_DIR}/TestRendering.py)
 
+# Picking a region in the 3D view, serial and through a 2-rank pvserver.
+gve_add_python_test(PickRegion RENDER
+  COMMAND ${GVE_PVBATCH} --force-offscreen-rendering ${CMAKE_CURRENT_SOURCE_DIR}/TestPickRegion.py)
+gve_add_python_test(PickRegionClientServerMPI RENDER
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_client_server.sh 2 ${CMAKE_CURRENT_SOURCE_DIR}/TestPickRegion.py)
+
 # The README's Scripting example, as a reader runs it.
 gve_add_python_test(ReadmeExample RENDER
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_readme_example.sh)
