@@ -302,8 +302,9 @@ def region_picker(hierarchy, view):
     return picker
 
 
-def pick_region(hierarchy, x, y, view=None):
-    """The region the user sees at pixel (x, y) of the render view (display
+def pick_region(hierarchy, view, x, y):
+    """The region the user sees at pixel (x, y) of a render view (None: the
+    active one; display
     coordinates, as ParaView's selections: x from the left, y from the
     bottom), or -1 where the ray meets no visible region: the ray through
     the pixel is sampled in the filter's Volume output and the regions'
@@ -313,7 +314,7 @@ def pick_region(hierarchy, x, y, view=None):
     through a pvserver and under MPI (every rank samples its piece)."""
     view = view or simple.GetActiveView()
     if view is None or not hasattr(view, "CameraPosition"):
-        raise ValueError("pick_region needs a render view (none is active)")
+        raise ValueError("pick_region needs a render view (None: the active one, and none is)")
     width, height = list(view.ViewSize)
     if not all(isinstance(v, (int, float)) and math.isfinite(v) for v in (x, y)) or \
             not (0 <= x < width and 0 <= y < height):

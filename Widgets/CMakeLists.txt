@@ -15,6 +15,8 @@ set(widget_sources
   "${CMAKE_CURRENT_SOURCE_DIR}/pqHistogramExplorerDockFiles.cxx"
   "${CMAKE_CURRENT_SOURCE_DIR}/pqHistogramHierarchySnapshot.cxx"
   "${CMAKE_CURRENT_SOURCE_DIR}/pqHistogramHierarchySnapshot.h"
+  "${CMAKE_CURRENT_SOURCE_DIR}/pqRegionPicking.cxx"
+  "${CMAKE_CURRENT_SOURCE_DIR}/pqRegionPicking.h"
   "${CMAKE_CURRENT_SOURCE_DIR}/pqRegionRendering.cxx"
   "${CMAKE_CURRENT_SOURCE_DIR}/pqRegionRendering.h"
   "${CMAKE_CURRENT_SOURCE_DIR}/pqRegionTable.cxx"

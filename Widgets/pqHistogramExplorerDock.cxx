@@ -3,6 +3,7 @@
 
 #include "pqHistogramCellsView.h"
 #include "pqHistogramHierarchySnapshot.h"
+#include "pqRegionPicking.h"
 #include "pqRegionRendering.h"
 #include "pqRegionTable.h"
 #include "pqStatusLine.h"
@@ -15,14 +16,11 @@
 #include "pqUndoStack.h"
 #include "pqView.h"
 
-#include "vtkSMIntRangeDomain.h"
-#include "vtkSMProperty.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
 #include "vtkSMTrace.h"
 
 #include <QColorDialog>
-#include <QHeaderView>
 #include <QMenu>
 
 #include <algorithm>
@@ -65,9 +63,7 @@ void pqHistogramExplorerDock::build()
   auto* body = new QWidget(this);
   Ui::pqHistogramExplorerDock& ui = *this->Ui;
   ui.setupUi(body);
-  auto* header = ui.RegionTable->horizontalHeader();
-  header->setSectionResizeMode(QHeaderView::ResizeToContents);
-  header->setSectionResizeMode(pqRegionTable::OpacityColumn, QHeaderView::Stretch);
+  pqRegionTable::setUp(ui.RegionTable);
   ui.Splitter->setStretchFactor(0, 3);
   ui.Splitter->setStretchFactor(1, 2);
   // The largest N or K is the core's (the bands of the transfer function);
@@ -85,6 +81,7 @@ void pqHistogramExplorerDock::build()
     ui.ApplyExplorationAction });
   ui.ExplorationFilesButton->setMenu(filesMenu);
   this->setWidget(body);
+  this->Picking = new pqRegionPicking(this);
   this->connectWidgets();
   this->onActiveSourceChanged(pqActiveObjects::instance().activeSource());
   this->updateStatus();
@@ -129,6 +126,7 @@ void pqHistogramExplorerDock::connectWidgets()
     &Dock::onActiveSourceChanged);
   QObject::connect(pqApplicationCore::instance()->getServerManagerModel(),
     &pqServerManagerModel::sourceAdded, this, &Dock::onSourceAdded);
+  QObject::connect(this->Picking, &pqRegionPicking::picked, this, &Dock::onPicked);
 }
 
 QSet<int> pqHistogramExplorerDock::selectedRegions() const
@@ -189,20 +187,17 @@ void pqHistogramExplorerDock::setHierarchy(pqPipelineSource* source)
     QObject::disconnect(this->Hierarchy, nullptr, this, nullptr);
   }
   this->Hierarchy = source;
+  this->Picking->setHierarchy(source);
   // Operations it already has (a state file, a script) are a step each.
   this->Controller.restart({}, this->operations());
   if (source)
   {
     // k's range: the filter's own (its XML domain), not a copy.
-    auto* domain = vtkSMIntRangeDomain::SafeDownCast(
-      source->getProxy()->GetProperty("NumberOfRegions")->FindDomain("vtkSMIntRangeDomain"));
-    if (domain && domain->GetMinimumExists(0) && domain->GetMaximumExists(0))
-    {
-      const bool wasUpdating = this->Updating;
-      this->Updating = true;
-      this->Ui->RegionCountSpinBox->setRange(domain->GetMinimum(0), domain->GetMaximum(0));
-      this->Updating = wasUpdating;
-    }
+    const auto range = pqHistogramHierarchySnapshot::regionCountRange(source->getProxy());
+    const bool wasUpdating = this->Updating;
+    this->Updating = true;
+    this->Ui->RegionCountSpinBox->setRange(range.first, range.second);
+    this->Updating = wasUpdating;
     QObject::connect(source, QOverload<pqPipelineSource*>::of(&pqPipelineSource::dataUpdated), this,
       &pqHistogramExplorerDock::onDataUpdated, Qt::UniqueConnection);
   }
@@ -523,6 +518,20 @@ void pqHistogramExplorerDock::invertSelection()
 void pqHistogramExplorerDock::reset()
 {
   this->commitIfAny(this->Controller.reset(), tr("Reset Exploration"));
+}
+
+void pqHistogramExplorerDock::onPicked(int region, double share, bool addToSelection)
+{
+  QSet<int> regions = addToSelection ? this->selectedRegions() : QSet<int>();
+  if (region >= 0)
+  {
+    regions.insert(region);
+  }
+  this->setSelectedRegions(regions);
+  this->Ui->StatusLabel->setText(
+    this->Ui->StatusLabel->text() +
+    (region >= 0 ? tr("; picked %1 (%2 % of the pixel)").arg(region).arg(100 * share, 0, 'f', 0)
+                 : tr("; nothing visible there")));
 }
 
 void pqHistogramExplorerDock::onNumberOfRegionsEdited()

@@ -17,6 +17,7 @@
 #include <memory>
 
 class pqPipelineSource;
+class pqRegionPicking;
 namespace Ui
 {
 class pqHistogramExplorerDock;
@@ -82,6 +83,8 @@ private Q_SLOTS:
   void onRegionTableSelectionChanged();
   void onRegionTableItemChanged(int row, int column);
   void onNumberOfRegionsEdited();
+  /// A Ctrl+click in the render view picked this region (-1: none there).
+  void onPicked(int region, double share, bool addToSelection);
 
 private:
   using Lines = gve::ExplorationController::Lines;
@@ -118,4 +121,5 @@ private:
   gve::ExplorationController Controller;
   bool Updating = false;
   std::unique_ptr<Ui::pqHistogramExplorerDock> Ui;
+  pqRegionPicking* Picking = nullptr;
 };

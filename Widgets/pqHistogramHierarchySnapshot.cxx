@@ -11,12 +11,15 @@
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkPointData.h"
+#include "vtkSMIntRangeDomain.h"
+#include "vtkSMProperty.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
 #include "vtkSMSessionProxyManager.h"
 #include "vtkSMSourceProxy.h"
 #include "vtkSmartPointer.h"
 
+#include <limits>
 #include <vector>
 
 const pqHistogramHierarchySnapshot::Region* pqHistogramHierarchySnapshot::region(int id) const
@@ -70,6 +73,19 @@ vtkSmartPointer<vtkImageData> fetchHistogram(vtkSMProxy* proxy)
   return copy;
 }
 } // namespace
+
+std::pair<int, int> pqHistogramHierarchySnapshot::regionCountRange(vtkSMProxy* proxy)
+{
+  vtkSMProperty* property = proxy ? proxy->GetProperty("NumberOfRegions") : nullptr;
+  auto* domain = property
+                   ? vtkSMIntRangeDomain::SafeDownCast(property->FindDomain("vtkSMIntRangeDomain"))
+                   : nullptr;
+  if (domain && domain->GetMinimumExists(0) && domain->GetMaximumExists(0))
+  {
+    return { domain->GetMinimum(0), domain->GetMaximum(0) };
+  }
+  return { 1, std::numeric_limits<int>::max() };
+}
 
 pqHistogramHierarchySnapshot pqHistogramHierarchySnapshot::fromProxy(vtkSMProxy* proxy)
 {

@@ -6,6 +6,7 @@
 #include <QColor>
 #include <QVector>
 
+#include <utility>
 #include <vector>
 
 class vtkSMProxy;
@@ -38,6 +39,9 @@ struct pqHistogramHierarchySnapshot
   {
     return QColor::fromRgbF(r.color[0], r.color[1], r.color[2]);
   }
+
+  /// NumberOfRegions' range, from the proxy's XML domain (1 and up without one).
+  static std::pair<int, int> regionCountRange(vtkSMProxy* proxy);
 
   /// Refreshes the information properties and reads them.
   static pqHistogramHierarchySnapshot fromProxy(vtkSMProxy* proxy);

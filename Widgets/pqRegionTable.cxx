@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pqRegionTable.h"
 
+#include <QHeaderView>
 #include <QPixmap>
 #include <QSlider>
 #include <QTableWidget>
@@ -17,6 +18,13 @@ QIcon swatch(const QColor& color)
   return QIcon(p);
 }
 } // namespace
+
+void pqRegionTable::setUp(QTableWidget* table)
+{
+  auto* header = table->horizontalHeader();
+  header->setSectionResizeMode(QHeaderView::ResizeToContents);
+  header->setSectionResizeMode(OpacityColumn, QHeaderView::Stretch);
+}
 
 void pqRegionTable::fill(QTableWidget* table, const pqHistogramHierarchySnapshot& snapshot,
   const std::set<int>& selected, QObject* context, const std::function<void(int)>& chooseColor,

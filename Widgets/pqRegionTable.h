@@ -32,6 +32,8 @@ enum Columns
   ColumnCount
 };
 
+/// The columns' sizes: fitted to their contents, the opacity's stretched.
+void setUp(QTableWidget* table);
 /// Rebuilds the rows (the columns and their headers come from the dock's
 /// .ui); selected rows are selected. The callbacks run, with context as
 /// the connections' context, when a colour button is clicked or an opacity

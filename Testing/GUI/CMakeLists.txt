@@ -9,3 +9,10 @@ add_test(NAME gui.ExploreInDock
 set_tests_properties(gui.ExploreInDock PROPERTIES
   TIMEOUT 300
   ENVIRONMENT "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:GraphVolumeExplorer>;GVE_CRANIUM=${GVE_CRANIUM}")
+# Issue 24's task: the Cranium's skull alone in three dock actions from the
+# first Apply (Ctrl+click it in the 3D view, Pieces, Show Only Selected).
+add_test(NAME gui.SkullInThreeActions
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_gui_test.sh ${gve_gui_dir}/Skull SkullInThreeActions.xml)
+set_tests_properties(gui.SkullInThreeActions PROPERTIES
+  TIMEOUT 300
+  ENVIRONMENT "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:GraphVolumeExplorer>;GVE_CRANIUM=${GVE_CRANIUM}")

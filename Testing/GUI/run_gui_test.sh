@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
-# Runs ExploreInDock.xml in a real ParaView client under Xvfb, then reads what
-# CheckNativeBehaviour.py (run by the playback) found.
-#   run_gui_test.sh GUI_DIR
+# Runs a playback (ExploreInDock.xml unless another is named) in a real
+# ParaView client under Xvfb, then reads what its check script (run by the
+# playback in ParaView's Python shell) found.
+#   run_gui_test.sh GUI_DIR [PLAYBACK.xml]
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 dir="$1"
+playback="${2:-ExploreInDock.xml}"
 cranium="${GVE_CRANIUM:-/usr/share/doc/invesalius-examples/examples/Cranium.inv3}"
 # A missing input fails at once (the file dialog would wait for it until
 # the test times out).
 [ -f "$cranium" ] || { echo "missing $cranium: install the Debian package invesalius-examples"; exit 1; }
 mkdir -p "$dir"
-cp "$here/CheckNativeBehaviour.py" "$here/UseSuggestedStart.py" "$dir/"
+cp "$here/CheckNativeBehaviour.py" "$here/CheckSkullAlone.py" "$here/UseSuggestedStart.py" "$dir/"
 # A colleague's exploration, as the Python module's save_exploration writes
 # it (enumerations by name), for the dock's Load Exploration.
 cat > "$dir/colleague.json" <<'JSON'
@@ -28,9 +30,9 @@ export GVE_GUI_DIR="$dir" GVE_GUI_CHECKS="$dir/checks.txt"
 rm -f "$GVE_GUI_CHECKS"
 # The player expands $PARAVIEW_TEST_ROOT in events only: checks of a path
 # the dock reports name the folder as @GUI_DIR@, filled in here.
-sed "s|@GUI_DIR@|$dir|g" "$here/ExploreInDock.xml" >"$dir/ExploreInDock.xml"
+sed "s|@GUI_DIR@|$dir|g" "$here/$playback" >"$dir/$playback"
 PARAVIEW_DATA_ROOT="$(dirname "$cranium")" "$here/../run_with_xvfb.sh" \
-  paraview --dr --test-script="$dir/ExploreInDock.xml" --test-directory="$dir" --exit
+  paraview --dr --test-script="$dir/$playback" --test-directory="$dir" --exit
 [ -f "$GVE_GUI_CHECKS" ] || { echo "CheckNativeBehaviour.py did not run"; exit 1; }
 cat "$GVE_GUI_CHECKS"
 grep -qx "ok" "$GVE_GUI_CHECKS"

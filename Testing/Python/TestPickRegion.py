@@ -51,23 +51,23 @@ t.check(bone["Mean"] > 500, "the densest visible region is bone (mean %.0f HU)" 
 x, y = project(bone["Centroid"])
 t.check(0 <= x < 800 and 0 <= y < 800, "the skull's centre is in the view: %.1f, %.1f" % (x, y))
 
-picked = gve.pick_region(h, x, y, view)
+picked = gve.pick_region(h, view, x, y)
 t.check_equal(picked, bone["RegionId"], "the region picked at the skull's centre")
-t.check_equal(gve.pick_region(h, 2, 2, view), -1, "the background's pixel picks nothing")
-t.check_equal(gve.pick_region(h, 799, 400, view), -1, "nor the right edge's")
+t.check_equal(gve.pick_region(h, view, 2, 2), -1, "the background's pixel picks nothing")
+t.check_equal(gve.pick_region(h, view, 799, 400), -1, "nor the right edge's")
 
 # What the ray sees follows the rendering's opacities: with the bone
 # deleted the ray goes on to what lies behind it; highlighting the soft
 # tissue makes it opaque and the rest faint, so the skin in front shows.
 gve.set_operations(h, ["delete %d" % bone["RegionId"]])
 h.UpdatePipeline()
-behind = gve.pick_region(h, x, y, view)
+behind = gve.pick_region(h, view, x, y)
 t.check(behind != bone["RegionId"], "a deleted region is not picked (got %d)" % behind)
 gve.set_operations(h, [])
 soft = max(visible, key=lambda r: r["VoxelCount"])
 h.HighlightRegions = [soft["RegionId"]]
 h.UpdatePipeline()
-t.check_equal(gve.pick_region(h, x, y, view), soft["RegionId"],
+t.check_equal(gve.pick_region(h, view, x, y), soft["RegionId"],
               "with the soft tissue highlighted, the skin in front of the skull")
 h.HighlightRegions = []
 h.UpdatePipeline()
@@ -76,7 +76,7 @@ h.UpdatePipeline()
 # it, or the bone's remainder where the ray meets that first.
 gve.components(h, bone["RegionId"], 1)
 after = {r["RegionId"]: r for r in gve.region_table(h)}
-piece = gve.pick_region(h, x, y, view)
+piece = gve.pick_region(h, view, x, y)
 t.check(piece == bone["RegionId"] or after.get(piece, {}).get("Parent") == bone["RegionId"],
         "after components the bone's piece or the bone (got %d)" % piece)
 gve.set_operations(h, [])
@@ -85,7 +85,7 @@ h.UpdatePipeline()
 # A pixel outside the view, or not a number, is refused with its reason.
 for bad in ((-1, 5), (800, 5), (5, float("nan"))):
     try:
-        gve.pick_region(h, bad[0], bad[1], view)
+        gve.pick_region(h, view, bad[0], bad[1])
         t.check(False, "pixel %r refused" % (bad,))
     except ValueError as e:
         t.check("not in the view" in str(e), "the message names the pixel: %s" % e)
@@ -130,6 +130,6 @@ if not url:
         return max(seen, key=seen.get) if acc >= 0.02 else -1
 
     for px, py in ((x, y), (300, 300), (400, 250), (520, 420), (405, 600), (100, 100)):
-        t.check_equal(gve.pick_region(h, px, py, view), oracle(px, py), "pick at %.0f, %.0f" % (px, py))
+        t.check_equal(gve.pick_region(h, view, px, py), oracle(px, py), "pick at %.0f, %.0f" % (px, py))
 
 t.finish()
