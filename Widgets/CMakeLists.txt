@@ -8,6 +8,8 @@ paraview_plugin_add_dock_window(
 set(widget_sources
   "${CMAKE_CURRENT_SOURCE_DIR}/pqExplorationFiles.cxx"
   "${CMAKE_CURRENT_SOURCE_DIR}/pqExplorationFiles.h"
+  "${CMAKE_CURRENT_SOURCE_DIR}/pqHierarchyTracker.cxx"
+  "${CMAKE_CURRENT_SOURCE_DIR}/pqHierarchyTracker.h"
   "${CMAKE_CURRENT_SOURCE_DIR}/pqHistogramCellsView.cxx"
   "${CMAKE_CURRENT_SOURCE_DIR}/pqHistogramCellsView.h"
   "${CMAKE_CURRENT_SOURCE_DIR}/pqHistogramExplorerDock.cxx"

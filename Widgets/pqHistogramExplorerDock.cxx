@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pqHistogramExplorerDock.h"
 
+#include "pqHierarchyTracker.h"
 #include "pqHistogramCellsView.h"
 #include "pqHistogramHierarchySnapshot.h"
 #include "pqRegionPicking.h"
@@ -14,25 +15,17 @@
 #include "pqPipelineSource.h"
 #include "pqServerManagerModel.h"
 #include "pqUndoStack.h"
-#include "pqView.h"
 
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
 #include "vtkSMTrace.h"
 
 #include <QColorDialog>
+#include <QDateTime>
 #include <QMenu>
-
-#include <algorithm>
 
 namespace
 {
-bool isHierarchy(pqPipelineSource* source)
-{
-  return source && source->getProxy() &&
-         QString(source->getProxy()->GetXMLName()) == "HistogramHierarchy";
-}
-
 QSet<int> toSet(const std::set<int>& ids)
 {
   return QSet<int>(ids.begin(), ids.end());
@@ -82,8 +75,10 @@ void pqHistogramExplorerDock::build()
   ui.ExplorationFilesButton->setMenu(filesMenu);
   this->setWidget(body);
   this->Picking = new pqRegionPicking(this);
+  this->Tracker =
+    new pqHierarchyTracker([this]() { return this->Ui->FlatRegionsCheckBox->isChecked(); }, this);
   this->connectWidgets();
-  this->onActiveSourceChanged(pqActiveObjects::instance().activeSource());
+  this->Tracker->adoptExisting();
   this->updateStatus();
 }
 
@@ -122,10 +117,8 @@ void pqHistogramExplorerDock::connectWidgets()
     &Dock::onRegionTableSelectionChanged);
   QObject::connect(
     ui.RegionTable, &QTableWidget::cellChanged, this, &Dock::onRegionTableItemChanged);
-  QObject::connect(&pqActiveObjects::instance(), &pqActiveObjects::sourceChanged, this,
-    &Dock::onActiveSourceChanged);
-  QObject::connect(pqApplicationCore::instance()->getServerManagerModel(),
-    &pqServerManagerModel::sourceAdded, this, &Dock::onSourceAdded);
+  QObject::connect(this->Tracker, &pqHierarchyTracker::currentChanged, this, &Dock::setHierarchy);
+  QObject::connect(this->Tracker, &pqHierarchyTracker::updated, this, &Dock::refresh);
   QObject::connect(this->Picking, &pqRegionPicking::picked, this, &Dock::onPicked);
 }
 
@@ -139,52 +132,11 @@ pqPipelineSource* pqHistogramExplorerDock::hierarchy() const
   return this->Hierarchy;
 }
 
-void pqHistogramExplorerDock::onActiveSourceChanged(pqPipelineSource* source)
-{
-  // Keep showing the last filter while other objects are active, so the
-  // dock stays usable while the user clicks around the pipeline.
-  if (isHierarchy(source))
-  {
-    this->setHierarchy(source);
-  }
-}
-
-void pqHistogramExplorerDock::onSourceAdded(pqPipelineSource* source)
-{
-  if (isHierarchy(source))
-  {
-    // Set up the region rendering once, when the filter is first applied.
-    this->AwaitingFirstUpdate.push_back(source);
-    QObject::connect(source, QOverload<pqPipelineSource*>::of(&pqPipelineSource::dataUpdated), this,
-      &pqHistogramExplorerDock::onDataUpdated);
-  }
-}
-
-void pqHistogramExplorerDock::onDataUpdated(pqPipelineSource* source)
-{
-  const int index = this->AwaitingFirstUpdate.indexOf(source);
-  if (source && index >= 0)
-  {
-    this->AwaitingFirstUpdate.removeAt(index);
-    pqRegionRendering::firstUpdate(source, this->Ui->FlatRegionsCheckBox->isChecked()
-                                             ? pqRegionRendering::Flat
-                                             : pqRegionRendering::Shaded);
-  }
-  if (source == this->Hierarchy)
-  {
-    this->refresh();
-  }
-}
-
 void pqHistogramExplorerDock::setHierarchy(pqPipelineSource* source)
 {
   if (source == this->Hierarchy)
   {
     return;
-  }
-  if (this->Hierarchy)
-  {
-    QObject::disconnect(this->Hierarchy, nullptr, this, nullptr);
   }
   this->Hierarchy = source;
   this->Picking->setHierarchy(source);
@@ -198,8 +150,6 @@ void pqHistogramExplorerDock::setHierarchy(pqPipelineSource* source)
     this->Updating = true;
     this->Ui->RegionCountSpinBox->setRange(range.first, range.second);
     this->Updating = wasUpdating;
-    QObject::connect(source, QOverload<pqPipelineSource*>::of(&pqPipelineSource::dataUpdated), this,
-      &pqHistogramExplorerDock::onDataUpdated, Qt::UniqueConnection);
   }
   this->refresh();
 }
@@ -354,6 +304,7 @@ void pqHistogramExplorerDock::commit(
   {
     return;
   }
+  const qint64 started = QDateTime::currentMSecsSinceEpoch();
   vtkSMProxy* proxy = this->Hierarchy->getProxy();
   this->Controller.committing();
   {
@@ -369,7 +320,7 @@ void pqHistogramExplorerDock::commit(
   // Exploration changes take effect at once; no Apply needed.
   this->Hierarchy->updatePipeline();
   this->Hierarchy->setModifiedState(pqProxy::UNMODIFIED);
-  pqApplicationCore::instance()->render();
+  pqRegionRendering::renderAfterChange(started);
   // What a split, components or refine made is selected, so the next click
   // (Delete, Only Selected, a colour) acts on it without finding it first.
   this->Snapshot = pqHistogramHierarchySnapshot::fromProxy(proxy);
@@ -596,5 +547,5 @@ void pqHistogramExplorerDock::pushHighlight()
   proxy->UpdateVTKObjects();
   this->Hierarchy->updatePipeline();
   this->Hierarchy->setModifiedState(pqProxy::UNMODIFIED);
-  pqApplicationCore::instance()->render();
+  pqRegionRendering::renderAfterChange(QDateTime::currentMSecsSinceEpoch());
 }

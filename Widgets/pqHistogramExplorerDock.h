@@ -17,6 +17,7 @@
 #include <memory>
 
 class pqPipelineSource;
+class pqHierarchyTracker;
 class pqRegionPicking;
 namespace Ui
 {
@@ -77,9 +78,6 @@ public Q_SLOTS:
   void readExploration(bool carry);
 
 private Q_SLOTS:
-  void onActiveSourceChanged(pqPipelineSource* source);
-  void onSourceAdded(pqPipelineSource* source);
-  void onDataUpdated(pqPipelineSource* source);
   void onRegionTableSelectionChanged();
   void onRegionTableItemChanged(int row, int column);
   void onNumberOfRegionsEdited();
@@ -115,11 +113,11 @@ private:
 
   QPointer<pqPipelineSource> Hierarchy;
   pqHistogramHierarchySnapshot Snapshot;
-  QList<QPointer<pqPipelineSource>> AwaitingFirstUpdate;
   /// The selection, the lines each click appends, undo and redo (VTK- and
   /// Qt-free: the core tests drive it).
   gve::ExplorationController Controller;
   bool Updating = false;
   std::unique_ptr<Ui::pqHistogramExplorerDock> Ui;
   pqRegionPicking* Picking = nullptr;
+  pqHierarchyTracker* Tracker = nullptr;
 };

@@ -4,6 +4,7 @@
 #include "pqHistogramExplorerDock.h"
 
 #include "pqExplorationFiles.h"
+#include "pqRegionRendering.h"
 #include "pqStatusLine.h"
 #include "ui_pqHistogramExplorerDock.h"
 
@@ -13,6 +14,7 @@
 #include "pqPipelineSource.h"
 #include "pqServer.h"
 
+#include <QDateTime>
 #include <QMainWindow>
 #include <QMessageBox>
 #include <QStatusBar>
@@ -133,7 +135,7 @@ void pqHistogramExplorerDock::readExploration(bool carry)
   this->Controller.reset(); // (what redo held belongs to the list before)
   this->Hierarchy->setModifiedState(pqProxy::UNMODIFIED);
   // Drawn now: the 3D view stayed as it was until it was dragged.
-  pqApplicationCore::instance()->render();
+  pqRegionRendering::renderAfterChange(QDateTime::currentMSecsSinceEpoch());
   this->refresh();
   this->confirmFile(
     carry ? tr("Applied the exploration from %1 to this volume").arg(path)

@@ -2,21 +2,29 @@
 #include "pqRegionRendering.h"
 
 #include "pqActiveObjects.h"
+#include "pqApplicationCore.h"
 #include "pqOutputPort.h"
 #include "pqPipelineSource.h"
+#include "pqRenderView.h"
 #include "pqUndoStack.h"
 #include "pqView.h"
 
+#include <QDateTime>
+#include <QFile>
 #include <QPointer>
+#include <QTextStream>
 #include <QTimer>
 
+#include "vtkCommand.h"
 #include "vtkDataObject.h"
 #include "vtkNew.h"
 #include "vtkPVDataInformation.h"
 #include "vtkPVXMLElement.h"
+#include "vtkRenderWindow.h"
 #include "vtkSMPVRepresentationProxy.h"
 #include "vtkSMParaViewPipelineControllerWithRendering.h"
 #include "vtkSMPropertyHelper.h"
+#include "vtkSMRenderViewProxy.h"
 #include "vtkSMSessionProxyManager.h"
 #include "vtkSMSourceProxy.h"
 #include "vtkSMTransferFunctionProxy.h"
@@ -25,6 +33,7 @@
 
 #include <algorithm>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -243,4 +252,52 @@ void pqRegionRendering::firstUpdate(pqPipelineSource* source, Mode mode)
         pqRegionRendering::show(later, pqActiveObjects::instance().activeView(), mode);
       }
     });
+}
+
+namespace
+{
+/// Appends, once the view has drawn its next frame, the milliseconds from
+/// a click to it.
+class ClickTiming
+{
+public:
+  ClickTiming(vtkRenderWindow* window, qint64 startedMs, const QString& log)
+    : Window(window)
+    , Started(startedMs)
+    , Log(log)
+  {
+    this->Observer = window->AddObserver(vtkCommand::EndEvent, this, &ClickTiming::frameDrawn);
+  }
+
+private:
+  void frameDrawn(vtkObject*, unsigned long, void*)
+  {
+    QFile file(this->Log);
+    if (file.open(QIODevice::Append | QIODevice::Text))
+    {
+      QTextStream out(&file);
+      const int* size = this->Window->GetSize();
+      out << "image " << QDateTime::currentMSecsSinceEpoch() - this->Started << " view "
+          << size[0] << "x" << size[1] << "\n";
+    }
+    this->Window->RemoveObserver(this->Observer);
+    delete this;
+  }
+
+  vtkRenderWindow* Window;
+  qint64 Started;
+  QString Log;
+  unsigned long Observer = 0;
+};
+} // namespace
+
+void pqRegionRendering::renderAfterChange(qint64 startedMs)
+{
+  auto* view = qobject_cast<pqRenderView*>(pqActiveObjects::instance().activeView());
+  const QString log = qEnvironmentVariable("GVE_CLICK_TIMING_LOG");
+  if (view && !log.isEmpty())
+  {
+    new ClickTiming(view->getRenderViewProxy()->GetRenderWindow(), startedMs, log);
+  }
+  pqApplicationCore::instance()->render();
 }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include <QtGlobal>
+
 class pqPipelineSource;
 class pqView;
 class vtkSMProxy;
@@ -27,6 +29,14 @@ void show(pqPipelineSource* hierarchy, pqView* view, Mode mode = Shaded);
 /// show() (ParaView's apply behaviour would otherwise put a colour legend
 /// for the scalars over it).
 void firstUpdate(pqPipelineSource* hierarchy, Mode mode);
+/// After an exploration change: the views render (when idle, as
+/// ParaView's own). With GVE_CLICK_TIMING_LOG naming a file, the
+/// milliseconds from `startedMs` (the click) to the end of the active
+/// render view's next frame are appended to it (benchmark_clicks.sh reads
+/// them). (A quick frame first, the view's InteractiveRender, was tried: after
+/// a change of the data it draws no volume at all, ParaView's LOD data not
+/// being delivered yet, and with LOD off it took 1.6 s against 1.9 s.)
+void renderAfterChange(qint64 startedMs);
 /// show() without the undo exclusion and the render.
 void setUp(pqPipelineSource* hierarchy, pqView* view, Mode mode);
 /// The filter's region transfer function proxy, created and registered on

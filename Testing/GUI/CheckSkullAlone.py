@@ -30,6 +30,7 @@ else:
     if box[1] - box[0] < 120 or box[3] - box[2] < 150 or box[5] - box[4] < 100:
         problems.append("the piece's bounds %r are too small for a skull" % (box,))
 views = GetViews()
+SaveState(os.path.join(os.environ.get("GVE_GUI_DIR", "."), "skull.pvsm"))
 SaveScreenshot(os.path.join(os.environ.get("GVE_GUI_DIR", "."), "skull-alone.png"), views[0])
 with open(os.environ["GVE_GUI_CHECKS"], "w") as f:
     f.write("ok\n" if not problems else "\n".join(problems) + "\n")

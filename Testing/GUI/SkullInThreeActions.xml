@@ -28,4 +28,17 @@
   <pqevent object="pqClientMainWindow/menubar/menu_View" command="activate" arguments="Python Shell" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/runScriptButton" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/PythonShellRunScriptDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/CheckSkullAlone.py" />
+  <!-- The dock follows the session: with every filter deleted it shows
+       none and offers no action; after a state file is loaded it shows
+       the filter the file made, with its exploration. -->
+  <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menu_Edit" />
+  <pqevent object="pqClientMainWindow/menubar/menu_Edit" command="activate" arguments="actionDelete_All" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/TitleLabel" property="text" arguments="No Histogram Hierarchy filter" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="0 regions, 0 deleted; 0 operations; selected: none" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/ComponentsButton" property="enabled" arguments="false" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/UndoButton" property="enabled" arguments="false" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/runScriptButton" command="activate" arguments="" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/PythonShellRunScriptDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/ReloadSkullState.py" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/TitleLabel" property="text" arguments="&lt;b&gt;HistogramHierarchy1&lt;/b&gt;" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="9 regions, 8 deleted; 8 operations; selected: none" />
 </pqevents>

@@ -12,7 +12,8 @@ cranium="${GVE_CRANIUM:-/usr/share/doc/invesalius-examples/examples/Cranium.inv3
 # the test times out).
 [ -f "$cranium" ] || { echo "missing $cranium: install the Debian package invesalius-examples"; exit 1; }
 mkdir -p "$dir"
-cp "$here/CheckNativeBehaviour.py" "$here/CheckSkullAlone.py" "$here/UseSuggestedStart.py" "$dir/"
+cp "$here/CheckNativeBehaviour.py" "$here/CheckSkullAlone.py" "$here/ReloadSkullState.py" \
+  "$here/UseSuggestedStart.py" "$dir/"
 # A colleague's exploration, as the Python module's save_exploration writes
 # it (enumerations by name), for the dock's Load Exploration.
 cat > "$dir/colleague.json" <<'JSON'
@@ -27,6 +28,9 @@ cat > "$dir/colleague.json" <<'JSON'
 JSON
 rm -f "$dir/exploration.json" "$dir/regions.seg.nrrd"
 export GVE_GUI_DIR="$dir" GVE_GUI_CHECKS="$dir/checks.txt"
+# As ParaView's own GUI tests: its "Are you sure?" prompts (Edit > Delete
+# All) answer yes by themselves instead of waiting for a click.
+export DASHBOARD_TEST_FROM_CTEST=1
 rm -f "$GVE_GUI_CHECKS"
 # The player expands $PARAVIEW_TEST_ROOT in events only: checks of a path
 # the dock reports name the folder as @GUI_DIR@, filled in here.
