@@ -84,6 +84,18 @@ void vtkHistogramHierarchy::fillSummaries(
 vtkHistogramHierarchy::vtkHistogramHierarchy()
   : Internal(new Internals)
 {
+  const gve::AnalysisSettings defaults;
+  this->NumberOfBins[0] = defaults.binsX;
+  this->NumberOfBins[1] = defaults.binsY;
+  this->HeightScale = defaults.logHeights ? LOG : LINEAR;
+  this->SmoothingSigma = defaults.smoothingSigma;
+  this->HierarchyRules = defaults.paperRules ? PAPER_RULES : CUSTOM_RULES;
+  this->RepresentativeSaddle = defaults.representativeSaddle;
+  this->NoiseFraction = defaults.noiseFraction;
+  this->NoisePeakCount = defaults.noisePeakCount;
+  this->UseHeightFactor = defaults.useHeight;
+  this->UseAreaFactor = defaults.useArea;
+  this->UseDistanceFactor = defaults.useDistance;
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(4);
   this->SetInputArrayToProcess(

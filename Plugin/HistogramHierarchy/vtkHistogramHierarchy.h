@@ -226,18 +226,19 @@ protected:
 
   int ScalarsComponent = -1;
   int SecondAxis = GRADIENT_MAGNITUDE;
-  int NumberOfBins[2] = { 256, 256 };
-  int HeightScale = LOG;
-  double SmoothingSigma = 1.0;
-  // Defaults measured on 12 phantoms and 4 real CT/MRI volumes
+  // The analysis defaults are gve::AnalysisSettings' (set in the
+  // constructor): measured on 12 phantoms and 4 real CT/MRI volumes
   // (docs/exploration-quality.md); HierarchyRules = PAPER_RULES restores the paper.
-  int HierarchyRules = CUSTOM_RULES;
-  int RepresentativeSaddle = HIGHEST_SADDLE;
-  double NoiseFraction = 0.0005;
-  int NoisePeakCount = 0;
-  bool UseHeightFactor = false;
-  bool UseAreaFactor = false;
-  bool UseDistanceFactor = true;
+  int NumberOfBins[2];
+  int HeightScale;
+  double SmoothingSigma;
+  int HierarchyRules;
+  int RepresentativeSaddle;
+  double NoiseFraction;
+  int NoisePeakCount;
+  bool UseHeightFactor;
+  bool UseAreaFactor;
+  bool UseDistanceFactor;
   int NumberOfRegions = 6;
   int InitialOpacities = MATERIALS;
   bool OutputRegionColors = false;
