@@ -177,7 +177,9 @@ public:
       rgba{}; ///< per channel, of cellColors and the voxel regions
     std::array<double, 2> rgbaNorm{ { 0, 0 } };
   };
-  LabelRanges labelRanges(bool withoutCell) const;
+  /// rgbaOfCell: cellColors(), when the caller has it already.
+  LabelRanges labelRanges(
+    bool withoutCell, const std::vector<std::array<unsigned char, 4>>* rgbaOfCell = nullptr) const;
 
 private:
   bool HasAnalysis = false;
