@@ -521,18 +521,27 @@ def _write_csv(table, path):
         raise OSError("%s not written by the CSV writer (VTK error code %d)" % (path, writer.GetErrorCode()))
 
 
-EXPLORATION_FORMAT = "graph-volume-explorer-exploration"
-
-
-def exploration_properties(hierarchy):
-    """What an exploration file records besides the operations: every
-    property the analysis or the start depends on (the filter's XML hint
-    ExplorationFile, which the dock reads too)."""
+def _exploration_hint(hierarchy):
+    """The filter's XML hint ExplorationFile, the one description of the
+    exploration file the dock reads too: its format name, its version and
+    the properties it records."""
     hints = hierarchy.SMProxy.GetHints()
     element = hints.FindNestedElementByName("ExplorationFile") if hints else None
     if element is None:
         raise RuntimeError("the HistogramHierarchy proxy has no ExplorationFile hint")
-    return tuple(element.GetAttribute("properties").split())
+    return element
+
+
+def exploration_format(hierarchy):
+    """The exploration file's format name and version, as (name, version)."""
+    element = _exploration_hint(hierarchy)
+    return element.GetAttribute("format"), int(element.GetAttribute("version"))
+
+
+def exploration_properties(hierarchy):
+    """What an exploration file records besides the operations: every
+    property the analysis or the start depends on."""
+    return tuple(_exploration_hint(hierarchy).GetAttribute("properties").split())
 
 
 def _property_value(hierarchy, name):
@@ -557,9 +566,10 @@ def save_exploration(hierarchy, path):
     import json
     hierarchy.UpdatePipeline()
     info = hierarchy.GetDataInformation(VOLUME_PORT)
+    name, version = exploration_format(hierarchy)
     record = {
-        "format": EXPLORATION_FORMAT,
-        "version": 1,
+        "format": name,
+        "version": version,
         # Voxels from the whole extent: under MPI the data information adds
         # up the ranks' pieces, which share their border planes.
         "volume": {"extent": list(info.GetExtent()), "voxels": _extent_voxels(info.GetExtent()),
@@ -608,11 +618,13 @@ def _read_exploration(hierarchy, path):
         raise ValueError("%s is not an exploration file: it is nested too deeply" % path)
     except (OSError, ValueError) as e:
         raise ValueError("%s is not a readable exploration file: %s" % (path, e))
-    if not isinstance(record, dict) or record.get("format") != EXPLORATION_FORMAT:
+    name, version = exploration_format(hierarchy)
+    if not isinstance(record, dict) or record.get("format") != name:
         raise ValueError("%s is not a Graph Volume Explorer exploration (no \"format\": \"%s\")"
-                         % (path, EXPLORATION_FORMAT))
-    if record.get("version") != 1:
-        raise ValueError("%s has exploration version %r; this plugin reads version 1" % (path, record.get("version")))
+                         % (path, name))
+    if record.get("version") != version:
+        raise ValueError("%s has exploration version %r; this plugin reads version %d"
+                         % (path, record.get("version"), version))
     properties = record.get("properties", {})
     operations = record.get("operations", [])
     if not isinstance(properties, dict) or not isinstance(operations, list) or \

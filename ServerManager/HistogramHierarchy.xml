@@ -305,7 +305,7 @@
              besides the operations: the dock's Save / Load Exploration and
              the Python module's save_exploration / load_exploration both
              read this list. -->
-        <ExplorationFile properties="Scalars ScalarsComponent SecondAxis SecondArray NumberOfBins HeightScale SmoothingSigma NumberOfRegions InitialOpacities HierarchyRules RepresentativeSaddle NoiseFraction NoisePeakCount UseHeightFactor UseAreaFactor UseDistanceFactor"/>
+        <ExplorationFile format="graph-volume-explorer-exploration" version="1" properties="Scalars ScalarsComponent SecondAxis SecondArray NumberOfBins HeightScale SmoothingSigma NumberOfRegions InitialOpacities HierarchyRules RepresentativeSaddle NoiseFraction NoisePeakCount UseHeightFactor UseAreaFactor UseDistanceFactor"/>
         <!-- Apply shows the labelled volume as an outline, drawn at once:
              the Histogram Explorer dock then switches it to the region
              rendering (pqRegionRendering), and the Python module's

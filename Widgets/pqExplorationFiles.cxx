@@ -36,15 +36,18 @@
 namespace
 {
 
-const char* const Format = "graph-volume-explorer-exploration";
-
-QStringList recordedProperties(vtkSMProxy* proxy)
+/// The filter's XML hint ExplorationFile, the one description of the file
+/// the Python module reads too: an attribute of it ("" when missing).
+QString explorationHint(vtkSMProxy* proxy, const char* attribute)
 {
   vtkPVXMLElement* hints = proxy->GetHints();
   vtkPVXMLElement* e = hints ? hints->FindNestedElementByName("ExplorationFile") : nullptr;
-  return e && e->GetAttribute("properties")
-           ? QString(e->GetAttribute("properties")).split(' ', Qt::SkipEmptyParts)
-           : QStringList();
+  return e && e->GetAttribute(attribute) ? QString(e->GetAttribute(attribute)) : QString();
+}
+
+QStringList recordedProperties(vtkSMProxy* proxy)
+{
+  return explorationHint(proxy, "properties").split(' ', Qt::SkipEmptyParts);
 }
 
 bool isArraySelection(vtkSMProperty* p)
@@ -276,7 +279,8 @@ QString saveExploration(pqPipelineSource* hierarchy, const QString& path)
     { "scalars", QString(vtkSMPropertyHelper(proxy, "ScalarsUsed").GetAsString()) } };
   // As save_exploration: the regions by what they are, for Apply Exploration
   // on another volume, and the map the operations were made after.
-  const QJsonObject record{ { "format", Format }, { "version", 1 }, { "volume", volume },
+  const QJsonObject record{ { "format", explorationHint(proxy, "format") },
+    { "version", explorationHint(proxy, "version").toInt() }, { "volume", volume },
     { "properties", properties }, { "operations", operations },
     { "region_map", toJson(regionsFieldLines(hierarchy, "RegionMap")) },
     { "carried_regions", toJson(stringValues(proxy, "CarriedRegions")) } };
@@ -313,17 +317,20 @@ bool readExploration(
   QJsonParseError parse;
   const QJsonDocument doc = QJsonDocument::fromJson(file.readAll(), &parse);
   *record = doc.object();
-  if (parse.error != QJsonParseError::NoError || record->value("format").toString() != Format)
+  const QString format = explorationHint(hierarchy->getProxy(), "format");
+  const int version = explorationHint(hierarchy->getProxy(), "version").toInt();
+  if (parse.error != QJsonParseError::NoError || record->value("format").toString() != format)
   {
     *error = QObject::tr("'%1' is not a Graph Volume Explorer exploration (no \"format\": \"%2\")")
-               .arg(path, Format);
+               .arg(path, format);
     return false;
   }
-  if (record->value("version").toInt() != 1)
+  if (record->value("version") != QJsonValue(version))
   {
-    *error = QObject::tr("'%1' has exploration version %2; this plugin reads version 1")
+    *error = QObject::tr("'%1' has exploration version %2; this plugin reads version %3")
                .arg(path)
-               .arg(record->value("version").toVariant().toString());
+               .arg(record->value("version").toVariant().toString())
+               .arg(version);
     return false;
   }
   const QJsonObject properties = record->value("properties").toObject();
