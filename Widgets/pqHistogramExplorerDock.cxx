@@ -198,12 +198,16 @@ void pqHistogramExplorerDock::updateStatus()
 {
   Ui::pqHistogramExplorerDock& ui = *this->Ui;
   const gve::ExplorationController& c = this->Controller;
+  // Without a filter, how to get one: its menu entry stays greyed until a
+  // volume is applied, and ParaView says nothing about why.
   ui.StatusLabel->setText(
-    tr("%1 regions, %2 deleted; %3; selected: %4")
-      .arg(c.regions().size())
-      .arg(c.deletedCount())
-      .arg(this->operationCount())
-      .arg(c.selection().empty() ? tr("none") : QString::fromStdString(c.selectionText())));
+    !this->Hierarchy
+      ? tr("Open a volume and Apply it, then Filters > Graph Volume Explorer > Histogram Hierarchy")
+      : tr("%1 regions, %2 deleted; %3; selected: %4")
+          .arg(c.regions().size())
+          .arg(c.deletedCount())
+          .arg(this->operationCount())
+          .arg(c.selection().empty() ? tr("none") : QString::fromStdString(c.selectionText())));
   const gve::ExplorationController::Enabled on = c.enabled();
   ui.UndoButton->setEnabled(on.undo);
   ui.RedoButton->setEnabled(on.redo);

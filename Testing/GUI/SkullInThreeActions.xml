@@ -34,7 +34,7 @@
   <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menu_Edit" />
   <pqevent object="pqClientMainWindow/menubar/menu_Edit" command="activate" arguments="actionDelete_All" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/TitleLabel" property="text" arguments="No Histogram Hierarchy filter" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="0 regions, 0 deleted; 0 operations; selected: none" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="Open a volume and Apply it, then Filters &gt; Graph Volume Explorer &gt; Histogram Hierarchy" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/ComponentsButton" property="enabled" arguments="false" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/UndoButton" property="enabled" arguments="false" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/runScriptButton" command="activate" arguments="" />
