@@ -501,7 +501,7 @@ void pqHistogramExplorerDock::onNumberOfRegionsEdited()
     return;
   }
   // Operations name regions of the old k-cut, so a new k starts afresh.
-  this->Controller.reset();
+  this->Controller.clearRedo();
   this->commit(Lines(), tr("Change Number Of Regions"), k);
 }
 

@@ -132,7 +132,7 @@ void pqHistogramExplorerDock::readExploration(bool carry)
     QMessageBox::warning(this, title, error);
     return;
   }
-  this->Controller.reset(); // (what redo held belongs to the list before)
+  this->Controller.clearRedo(); // (what redo held belongs to the list before)
   this->Hierarchy->setModifiedState(pqProxy::UNMODIFIED);
   // Drawn now: the 3D view stayed as it was until it was dragged.
   pqRegionRendering::renderAfterChange(QDateTime::currentMSecsSinceEpoch());

@@ -344,12 +344,10 @@ HistogramAxesSummary HistogramHierarchySession::axesSummary() const
 }
 
 HistogramHierarchySession::LabelRanges HistogramHierarchySession::labelRanges(
-  bool withoutCell, const std::vector<std::array<unsigned char, 4>>* given) const
+  bool withoutCell, const std::vector<std::array<unsigned char, 4>>& rgbaOfCell) const
 {
   const Exploration& e = *Explored;
   const std::size_t cellCount = static_cast<std::size_t>(Result.hierarchy.cellCount);
-  const auto own = given ? std::vector<std::array<unsigned char, 4>>() : this->cellColors();
-  const auto& rgbaOfCell = given ? *given : own;
   LabelRanges out;
   out.cellIds = out.regionIds = out.rgbaNorm = emptyRange();
   out.rgba.fill(emptyRange());

@@ -177,9 +177,9 @@ public:
       rgba{}; ///< per channel, of cellColors and the voxel regions
     std::array<double, 2> rgbaNorm{ { 0, 0 } };
   };
-  /// rgbaOfCell: cellColors(), when the caller has it already.
+  /// rgbaOfCell: cellColors() (the caller has it for the RGBA array).
   LabelRanges labelRanges(
-    bool withoutCell, const std::vector<std::array<unsigned char, 4>>* rgbaOfCell = nullptr) const;
+    bool withoutCell, const std::vector<std::array<unsigned char, 4>>& rgbaOfCell) const;
 
 private:
   bool HasAnalysis = false;

@@ -20,6 +20,45 @@ std::array<double, 3> ImageGeometry::point(const std::array<double, 3>& index) c
   return p;
 }
 
+bool ImageGeometry::index(
+  const std::array<double, 3>& world, std::array<double, 3>& out, bool offset) const
+{
+  // Solves (direction x diag(spacing)) index = world - origin (Cramer).
+  std::array<double, 9> m = direction;
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      m[3 * r + c] *= spacing[c];
+    }
+  }
+  auto det = [](const std::array<double, 9>& a)
+  {
+    return a[0] * (a[4] * a[8] - a[5] * a[7]) - a[1] * (a[3] * a[8] - a[5] * a[6]) +
+           a[2] * (a[3] * a[7] - a[4] * a[6]);
+  };
+  const double d = det(m);
+  if (std::abs(d) < 1e-300)
+  {
+    return false;
+  }
+  std::array<double, 3> b = world;
+  for (int r = 0; r < 3 && offset; ++r)
+  {
+    b[r] -= origin[r];
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    std::array<double, 9> mc = m;
+    for (int r = 0; r < 3; ++r)
+    {
+      mc[3 * r + c] = b[r];
+    }
+    out[c] = det(mc) / d;
+  }
+  return true;
+}
+
 std::array<double, 6> ImageGeometry::worldBounds(const std::array<int, 6>& indexBox) const
 {
   // The box around the index box's eight corners (the direction matrix may

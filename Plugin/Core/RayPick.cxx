@@ -40,29 +40,6 @@ Vec unit(const Vec& a)
   return n > 0.0 ? scale(a, 1.0 / n) : a;
 }
 
-/// Solves the 3 x 3 system m x = b (m row-major); false when singular.
-bool solve(const std::array<double, 9>& m, const Vec& b, Vec& x)
-{
-  const double det = m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6]) +
-                     m[2] * (m[3] * m[7] - m[4] * m[6]);
-  if (std::abs(det) < 1e-300)
-  {
-    return false;
-  }
-  for (int c = 0; c < 3; ++c)
-  {
-    std::array<double, 9> mc = m;
-    for (int r = 0; r < 3; ++r)
-    {
-      mc[3 * r + c] = b[r];
-    }
-    x[c] = (mc[0] * (mc[4] * mc[8] - mc[5] * mc[7]) - mc[1] * (mc[3] * mc[8] - mc[5] * mc[6]) +
-             mc[2] * (mc[3] * mc[7] - mc[4] * mc[6])) /
-           det;
-  }
-  return true;
-}
-
 } // namespace
 
 Ray cameraRay(const Camera& camera, int width, int height, double x, double y)
@@ -99,16 +76,8 @@ std::vector<RaySample> sampleRay(const Ray& ray, double step, const ImageGeometr
     return out;
   }
   // The ray in continuous structured indices: index(t) = a + t b.
-  std::array<double, 9> m = g.direction;
-  for (int r = 0; r < 3; ++r)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      m[3 * r + c] *= g.spacing[c];
-    }
-  }
   Vec a, b;
-  if (!solve(m, sub(ray.origin, g.origin), a) || !solve(m, ray.direction, b))
+  if (!g.index(ray.origin, a) || !g.index(ray.direction, b, false))
   {
     return out;
   }
@@ -209,8 +178,13 @@ RayPick compositePick(std::vector<RaySample> samples, double step, double unitDi
   const double exponent = unitDistance > 0.0 ? step / unitDistance : 1.0;
   // Each sample's share of the pixel (front-to-back: what reaches it times
   // what it absorbs), summed per region (Correa and Ma's visibility).
-  std::map<std::int32_t, double> share;
-  std::map<std::int32_t, std::pair<double, double>> strongest; // region: (share, t)
+  struct Seen
+  {
+    double share = 0.0;     ///< of the pixel
+    double strongest = 0.0; ///< one sample's largest share
+    double t = 0.0;         ///< where that sample is
+  };
+  std::map<std::int32_t, Seen> seenOf;
   double acc = 0.0;
   for (const RaySample& s : samples)
   {
@@ -220,11 +194,12 @@ RayPick compositePick(std::vector<RaySample> samples, double step, double unitDi
     acc += seen;
     if (seen > 0.0)
     {
-      share[s.region] += seen;
-      auto& best = strongest[s.region];
-      if (seen > best.first)
+      Seen& r = seenOf[s.region];
+      r.share += seen;
+      if (seen > r.strongest)
       {
-        best = { seen, static_cast<double>(s.index) * step };
+        r.strongest = seen;
+        r.t = static_cast<double>(s.index) * step;
       }
     }
   }
@@ -234,17 +209,16 @@ RayPick compositePick(std::vector<RaySample> samples, double step, double unitDi
   {
     return pick;
   }
-  double top = 0.0;
-  for (const auto& [region, seen] : share)
+  for (const auto& [region, seen] : seenOf)
   {
-    if (seen > top)
+    if (seen.share > pick.share)
     {
-      top = seen;
+      pick.share = seen.share;
       pick.region = region;
+      pick.t = seen.t;
     }
   }
-  pick.share = top / acc;
-  pick.t = strongest[pick.region].second;
+  pick.share /= acc;
   return pick;
 }
 

@@ -119,7 +119,7 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* sourc
     const gve::VoxelTally& tally = in.Session.tally;
     const bool withoutCell =
       tally.excluded + tally.nonFinite + tally.outOfRange > 0 || in.Ranks.distributed();
-    const auto ranges = in.Session.labelRanges(withoutCell, &rgbaOfCell);
+    const auto ranges = in.Session.labelRanges(withoutCell, rgbaOfCell);
     seedRanges(regionIds, { ranges.regionIds }, ranges.regionIds);
     if (rgba)
     {

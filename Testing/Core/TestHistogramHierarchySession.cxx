@@ -267,13 +267,13 @@ TEST(HistogramHierarchySession, SummaryRowsFollowTheRegionsAndLabelRangesCoverTh
     EXPECT_EQ(rows[i].volume, static_cast<double>(stats[i].voxels) * 12.0);
     EXPECT_EQ(rows[i].origin, RegionSummaryRow::Histogram);
   }
-  const auto ranges = s.labelRanges(true);
+  const auto ranges = s.labelRanges(true, s.cellColors());
   EXPECT_EQ(ranges.cellIds[0], -1.0);
   EXPECT_EQ(ranges.regionIds[0], -1.0);
   EXPECT_GE(ranges.regionIds[1], static_cast<double>(regions.back()));
   EXPECT_EQ(ranges.rgba[3][0], 0.0);   // the deleted region and the voxels without a cell
   EXPECT_EQ(ranges.rgba[3][1], 255.0); // opaque regions
-  EXPECT_EQ(s.labelRanges(false).cellIds[0], 0.0);
+  EXPECT_EQ(s.labelRanges(false, s.cellColors()).cellIds[0], 0.0);
   const auto axes = s.axesSummary();
   EXPECT_EQ(axes.nx, NX);
   EXPECT_EQ(axes.xWidth, 10.0);

@@ -26,19 +26,23 @@ view.ResetCamera()
 Render(view)
 
 
-def project(point):
-    """The display pixel (x from the left, y from the bottom) of a world
-    point in the view's perspective camera: an oracle written here, apart
-    from the core's cameraRay."""
-    pos, focal, up, p = (numpy.array(v, dtype=float) for v in
-                         (view.CameraPosition, view.CameraFocalPoint, view.CameraViewUp, point))
+def camera():
+    """The view's perspective camera: position, forward, right and up unit
+    vectors, and tan of half the view angle (written here, apart from the
+    core's cameraRay, as the tests' oracle)."""
+    pos, focal, up = (numpy.array(v, dtype=float) for v in
+                      (view.CameraPosition, view.CameraFocalPoint, view.CameraViewUp))
     forward = (focal - pos) / numpy.linalg.norm(focal - pos)
     right = numpy.cross(forward, up)
     right /= numpy.linalg.norm(right)
-    upward = numpy.cross(right, forward)
-    d = p - pos
+    return pos, forward, right, numpy.cross(right, forward), math.tan(math.radians(view.CameraViewAngle) / 2)
+
+
+def project(point):
+    """The display pixel (x from the left, y from the bottom) of a world point."""
+    pos, forward, right, upward, half = camera()
+    d = numpy.array(point, dtype=float) - pos
     width, height = view.ViewSize
-    half = math.tan(math.radians(view.CameraViewAngle) / 2)
     nx = d.dot(right) / (d.dot(forward) * half * width / height)
     ny = d.dot(upward) / (d.dot(forward) * half)
     return (nx + 1) / 2 * width - 0.5, (ny + 1) / 2 * height - 0.5
@@ -106,13 +110,7 @@ if not url:
     step = 0.5 * unit
 
     def oracle(px, py):
-        pos, focal, up = (numpy.array(v, dtype=float) for v in
-                          (view.CameraPosition, view.CameraFocalPoint, view.CameraViewUp))
-        forward = (focal - pos) / numpy.linalg.norm(focal - pos)
-        right = numpy.cross(forward, up)
-        right /= numpy.linalg.norm(right)
-        upward = numpy.cross(right, forward)
-        half = math.tan(math.radians(view.CameraViewAngle) / 2)
+        pos, forward, right, upward, half = camera()
         nx, ny = 2 * (px + 0.5) / 800 - 1, 2 * (py + 0.5) / 800 - 1
         d = forward + right * nx * half + upward * ny * half
         d /= numpy.linalg.norm(d)
