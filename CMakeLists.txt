@@ -57,6 +57,7 @@ if (GVE_BUILD_PLUGIN)
     AUTOLOAD ${plugins})
 
   if (BUILD_TESTING)
+    add_subdirectory(Testing/ITK)
     add_subdirectory(Testing/Python)
     if (GVE_WITH_WIDGETS)
       add_subdirectory(Testing/Package)

@@ -419,7 +419,14 @@ def export_segmentation(hierarchy, path, compress=True):
     deleted or background. A NRRD's labels are gzip-compressed as 3D Slicer
     writes them; compress=False writes them raw (.mha is always raw).
     Raises ValueError when nothing is visible or the extension is not one of
-    those."""
+    those.
+
+    The label map is placed where ITK and 3D Slicer place the NRRD or
+    MetaImage file the volume was read from (ParaView 5.11's readers drop its
+    orientation). Returns how it was placed when that differs from what
+    ParaView shows, else "": "placed as <file> places its voxels", or, with a
+    warning, "placed as ParaView shows <file> ...: <why>" (e.g. a crop between
+    the reader and the filter)."""
     lower = path.lower()
     if not (lower.endswith(".nrrd") or lower.endswith(".mha")):
         raise ValueError("export_segmentation writes .seg.nrrd, .nrrd or .mha, not %r" % path)
@@ -438,10 +445,15 @@ def export_segmentation(hierarchy, path, compress=True):
         writer.UpdatePipeline()
         writer.UpdatePropertyInformation()
         error = writer.GetProperty("LastError").GetData()
+        placement = writer.GetProperty("Placement").GetData()
     finally:
         simple.Delete(writer)
     if error:
         raise OSError("%s not written: %s" % (path, error))
+    if placement.startswith("placed as ParaView shows"):
+        import warnings
+        warnings.warn("%s is %s" % (path, placement), stacklevel=2)
+    return placement
 
 
 def _replace_atomically(path, write, minimum_bytes=1):

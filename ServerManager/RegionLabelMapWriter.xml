@@ -43,6 +43,12 @@
         <SimpleStringInformationHelper/>
         <Documentation>Why the last write failed ("" when it succeeded); the first rank's.</Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="Placement"
+                            command="GetPlacement"
+                            information_only="1">
+        <SimpleStringInformationHelper/>
+        <Documentation>How the last label map was placed in space when that differs from what ParaView shows ("" otherwise): in the orientation of the NRRD or MetaImage file the volume was read from (ParaView's readers drop it), or why it could not be.</Documentation>
+      </StringVectorProperty>
       <Hints>
         <WriterFactory extensions="seg.nrrd nrrd mha" file_description="Region Label Map"/>
       </Hints>

@@ -235,7 +235,7 @@ QJsonArray extentOf(pqPipelineSource* source)
 namespace pqExplorationFiles
 {
 
-QString exportRegions(pqPipelineSource* hierarchy, const QString& path)
+QString exportRegions(pqPipelineSource* hierarchy, const QString& path, QString* placement)
 {
   auto* source = vtkSMSourceProxy::SafeDownCast(hierarchy->getProxy());
   vtkSMWriterFactory* factory = vtkSMProxyManager::GetProxyManager()->GetWriterFactory();
@@ -250,6 +250,10 @@ QString exportRegions(pqPipelineSource* hierarchy, const QString& path)
   writer->UpdateVTKObjects();
   vtkSMSourceProxy::SafeDownCast(writer)->UpdatePipeline();
   writer->UpdatePropertyInformation();
+  if (placement)
+  {
+    *placement = QString::fromUtf8(vtkSMPropertyHelper(writer, "Placement").GetAsString());
+  }
   return QString::fromUtf8(vtkSMPropertyHelper(writer, "LastError").GetAsString());
 }
 

@@ -15,7 +15,10 @@ namespace pqExplorationFiles
 
 /// Writes the visible regions with the Region Label Map writer (on the
 /// server, like File > Save Data). Returns "" or the reason it failed.
-QString exportRegions(pqPipelineSource* hierarchy, const QString& path);
+/// placement (if given) receives how the writer placed the label map when
+/// that differs from what ParaView shows (the writer's Placement), else "".
+QString exportRegions(
+  pqPipelineSource* hierarchy, const QString& path, QString* placement = nullptr);
 
 /// Writes the exploration as JSON on this machine. Returns "" or an error.
 QString saveExploration(pqPipelineSource* hierarchy, const QString& path);

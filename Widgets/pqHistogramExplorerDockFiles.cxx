@@ -63,8 +63,10 @@ void pqHistogramExplorerDock::exportRegions()
   const QString path = askForFile(this, this->Hierarchy->getServer(), tr("Export Regions"),
     tr("3D Slicer segmentation (*.seg.nrrd);;NRRD label map (*.nrrd);;MetaImage label map (*.mha)"),
     "ExportRegionsDialog", pqFileDialog::AnyFile);
-  const QString error =
-    path.isEmpty() ? QString() : pqExplorationFiles::exportRegions(this->Hierarchy, path);
+  QString placement;
+  const QString error = path.isEmpty()
+                          ? QString()
+                          : pqExplorationFiles::exportRegions(this->Hierarchy, path, &placement);
   if (!error.isEmpty())
   {
     QMessageBox::warning(this, tr("Export Regions"), error);
@@ -73,7 +75,10 @@ void pqHistogramExplorerDock::exportRegions()
   {
     const int visible =
       static_cast<int>(this->Controller.regions().size()) - this->Controller.deletedCount();
-    this->confirmFile(tr("Exported %1 visible regions to %2").arg(visible).arg(path));
+    // Where the label map lies when that is not where ParaView shows the
+    // volume (the source file's orientation), or why it could not be.
+    this->confirmFile(tr("Exported %1 visible regions to %2").arg(visible).arg(path) +
+                      (placement.isEmpty() ? QString() : QStringLiteral(", ") + placement));
   }
 }
 

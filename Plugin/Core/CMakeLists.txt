@@ -34,6 +34,7 @@ add_library(GraphVolumeExplorerCore STATIC
   TransferImage.cxx
   VoxelPieces.cxx
   VoxelRegions.cxx
+  VolumeFilePlacement.cxx
   Weights.cxx)
 add_library(GraphVolumeExplorer::Core ALIAS GraphVolumeExplorerCore)
 target_compile_features(GraphVolumeExplorerCore PUBLIC cxx_std_17)

@@ -96,8 +96,8 @@ void encodeLabels(const std::vector<std::int16_t>& labels, std::size_t first, st
 
 /// The labels through zlib as one gzip stream, a slab at a time (the
 /// compressed copy never needs the whole volume twice in memory).
-std::string writeGzipLabels(std::ofstream& out, const std::string& path,
-  const std::vector<std::int16_t>& labels, bool bytes)
+std::string writeGzipLabels(
+  std::ofstream& out, const std::string& path, const std::vector<std::int16_t>& labels, bool bytes)
 {
   z_stream z{};
   // 15 + 16: a gzip header and trailer around the deflate data, which
@@ -232,6 +232,10 @@ std::string writeNrrdLabelMap(const std::string& path, const LabelMap& map,
     map.labels.begin(), map.labels.end(), [](std::int16_t l) { return l >= 0 && l <= 255; });
   std::ostringstream h;
   h << "NRRD0004\n# Graph Volume Explorer label map\n";
+  if (!map.note.empty())
+  {
+    h << "# " << oneLine(map.note) << "\n";
+  }
   h << "type: " << (bytes ? "unsigned char" : "short") << "\n";
   h << "dimension: 3\nspace: left-posterior-superior\n";
   h << "sizes: " << map.dims[0] << " " << map.dims[1] << " " << map.dims[2] << "\n";
@@ -280,7 +284,12 @@ std::string writeMetaImageLabelMap(const std::string& path, const LabelMap& map)
     return "the label map has no voxels";
   }
   std::ostringstream h;
-  h << "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n"
+  h << "ObjectType = Image\n";
+  if (!map.note.empty())
+  {
+    h << "Comment = " << oneLine(map.note) << "\n";
+  }
+  h << "NDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n"
     << "CompressedData = False\nTransformMatrix =";
   for (int axis = 0; axis < 3; ++axis)
   {

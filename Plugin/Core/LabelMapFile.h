@@ -18,6 +18,7 @@ struct LabelMap
   std::array<double, 3> origin{ { 0, 0, 0 } };
   std::array<double, 9> direction{ { 1, 0, 0, 0, 1, 0, 0, 0, 1 } };
   std::vector<std::int16_t> labels; ///< 0 = no segment
+  std::string note;                 ///< one line for the header's comment ("" for none)
 };
 
 /// One exported region.

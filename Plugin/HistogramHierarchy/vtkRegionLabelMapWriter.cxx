@@ -5,13 +5,16 @@
 
 #include "AtomicFile.h"
 #include "LabelMapFile.h"
+#include "VolumeFilePlacement.h"
 
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
+#include "vtkImageReader2.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMatrix3x3.h"
+#include "vtkMetaReader.h"
 #include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -37,6 +40,30 @@ bool endsWith(const std::string& s, const std::string& tail)
   return s.size() >= tail.size() &&
          std::equal(tail.rbegin(), tail.rend(), s.rbegin(),
            [](char t, char c) { return t == std::tolower(static_cast<unsigned char>(c)); });
+}
+
+/// The file the volume was read from: the first image file reader
+/// upstream (through ParaView's file-series wrapper), or "" when none made it.
+std::string sourceFileName(vtkAlgorithm* algorithm)
+{
+  for (int step = 0; algorithm && step < 256; ++step)
+  {
+    if (auto* series = vtkMetaReader::SafeDownCast(algorithm))
+    {
+      algorithm = series->GetReader();
+      continue;
+    }
+    if (auto* reader = vtkImageReader2::SafeDownCast(algorithm))
+    {
+      return reader->GetFileName() ? reader->GetFileName() : "";
+    }
+    if (algorithm->GetNumberOfInputPorts() == 0 || algorithm->GetNumberOfInputConnections(0) == 0)
+    {
+      return "";
+    }
+    algorithm = algorithm->GetInputAlgorithm(0, 0);
+  }
+  return "";
 }
 
 /// out[v] = the label of region ids[v] (0 where none: deleted, excluded).
@@ -257,6 +284,7 @@ void vtkRegionLabelMapWriter::WriteLabelMap()
       place(map, whole, e, piece->GetPointer(0));
     }
   }
+  this->PlaceLikeSource(map);
   const auto boxes = gve::labelExtents(map, static_cast<int>(segments.size()));
   for (auto& s : segments)
   {
@@ -291,6 +319,41 @@ void vtkRegionLabelMapWriter::WriteLabelMap()
     this->LastError = error;
     vtkErrorMacro("Region label map not written: " << error << ".");
   }
+}
+
+void vtkRegionLabelMapWriter::PlaceLikeSource(gve::LabelMap& map)
+{
+  // ParaView 5.11's NRRD and MetaImage readers drop a file's orientation;
+  // the label map is put back where the file has its voxels, so that it
+  // lines up with the file in ITK and 3D Slicer (issue 25).
+  this->Placement.clear();
+  const std::string file = sourceFileName(this->GetInputAlgorithm());
+  if (file.empty())
+  {
+    return;
+  }
+  gve::VolumeFilePlacement placement;
+  std::string problem = gve::readVolumeFilePlacement(file, placement);
+  if (problem.empty() && !gve::placementDiffersFromShown(placement))
+  {
+    return; // ParaView shows the file as the file places it
+  }
+  if (problem.empty())
+  {
+    problem = gve::placeLikeFile(placement, map);
+  }
+  if (problem.empty())
+  {
+    this->Placement = "placed as " + file +
+                      " places its voxels (ParaView shows that volume without its orientation)";
+  }
+  else
+  {
+    this->Placement = "placed as ParaView shows " + file +
+                      ", which may not be where ITK and 3D Slicer place it: " + problem;
+    vtkWarningMacro("Region label map " << this->FileName << " is " << this->Placement << ".");
+  }
+  map.note = this->Placement;
 }
 
 void vtkRegionLabelMapWriter::PrintSelf(ostream& os, vtkIndent indent)

@@ -11,8 +11,12 @@
  *    fields), opened with File > Add Data;
  *  - `.nrrd`: a plain NRRD label map, with `<name>.regions.json` beside it
  *    (labels, names, colours);
- *  - `.mha`: MetaImage through VTK's writer, with the same JSON sidecar.
- * Under MPI every rank sends its piece to rank 0, which writes the file.
+ *  - `.mha`: MetaImage (NDims 3, its direction as TransformMatrix), with the
+ *    same JSON sidecar.
+ * The label map is placed where ITK and 3D Slicer place the NRRD or
+ * MetaImage file the volume was read from (ParaView 5.11's readers drop its
+ * orientation; see Placement). Under MPI every rank sends its piece to
+ * rank 0, which writes the file.
  */
 #ifndef vtkRegionLabelMapWriter_h
 #define vtkRegionLabelMapWriter_h
@@ -21,6 +25,11 @@
 #include "vtkWriter.h"
 
 #include <string> // for std::string
+
+namespace gve
+{
+struct LabelMap;
+}
 
 class VTKHISTOGRAMHIERARCHY_EXPORT vtkRegionLabelMapWriter : public vtkWriter
 {
@@ -41,6 +50,12 @@ public:
   /// What the last write reported ("" when it succeeded).
   vtkGetCharFromStdStringMacro(LastError);
 
+  /// How the last label map was placed in space when that differs from
+  /// what ParaView shows ("" otherwise): in the orientation of the NRRD or
+  /// MetaImage file the volume came from (ParaView 5.11's readers drop it),
+  /// or why it could not be (also a warning and the file's header comment).
+  vtkGetCharFromStdStringMacro(Placement);
+
 protected:
   vtkRegionLabelMapWriter();
   ~vtkRegionLabelMapWriter() override;
@@ -50,6 +65,7 @@ protected:
   int FillInputPortInformation(int port, vtkInformation* info) override;
   void WriteData() override;
   void WriteLabelMap();
+  void PlaceLikeSource(gve::LabelMap& map);
 
 private:
   vtkRegionLabelMapWriter(const vtkRegionLabelMapWriter&) = delete;
@@ -57,6 +73,7 @@ private:
 
   std::string FileName;
   std::string LastError;
+  std::string Placement;
   int Compression = 1;
 };
 

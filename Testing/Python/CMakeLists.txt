@@ -69,6 +69,16 @@ gve_add_python_test(VoxelRegionsClientServer
 # components and refine merge the pieces (the same checks against numpy).
 gve_add_python_test(VoxelRegionsClientServerMPI
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_client_server.sh 2 ${CMAKE_CURRENT_SOURCE_DIR}/TestVoxelRegions.py)
+# Label maps placed as ITK (3D Slicer's reader) places their source: only
+# with ITK (Testing/ITK), which builds the independent judge.
+if (TARGET gve-itk-alignment)
+  gve_add_python_test(Orientation
+    COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestOrientation.py
+            $<TARGET_FILE:gve-itk-alignment>)
+  gve_add_python_test(OrientationClientServerMPI
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_client_server.sh 2
+            ${CMAKE_CURRENT_SOURCE_DIR}/TestOrientation.py $<TARGET_FILE:gve-itk-alignment>)
+endif ()
 gve_add_python_test(Export
   COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestExport.py)
 gve_add_python_test(ExportClientServerMPI
