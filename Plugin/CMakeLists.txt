@@ -28,6 +28,7 @@ paraview_add_plugin(GraphVolumeExplorer
     "${PROJECT_SOURCE_DIR}/ServerManager/InVesaliusReader.xml"
     "${PROJECT_SOURCE_DIR}/ServerManager/RegionLabelMapWriter.xml"
     "${PROJECT_SOURCE_DIR}/ServerManager/RegionPicker.xml"
+    "${PROJECT_SOURCE_DIR}/ServerManager/RegionTableWriter.xml"
   PYTHON_MODULES graph_volume_explorer.py
   UI_INTERFACES ${interfaces}
   UI_FILES ${ui_files}

@@ -493,44 +493,32 @@ def _replace_atomically(path, write, minimum_bytes=1):
 
 
 def save_statistics(hierarchy, path):
-    """The Regions table, statistics included, as CSV through ParaView's own
-    writer (one row per histogram cell; the rows with Active = 1 are the
-    current regions). Written whole or not at all; raises OSError naming the
-    file and the cause (a missing folder, a full or read-only disk)."""
+    """The Regions table, statistics included, as CSV: the bytes of
+    ParaView's CSV writer in one process, with its proxy's settings (one row
+    per histogram cell; the rows with Active = 1 are the current regions).
+    Written where the filter runs (the server's disk under a pvserver), the
+    columns in the table's order in every session (under MPI ParaView's own
+    writer sorts them by name), whole or not at all; raises OSError naming
+    the file and the cause (a missing folder, a full or read-only disk)."""
     if not path.lower().endswith(".csv"):
         raise ValueError("save_statistics writes .csv, not %r" % path)
-    hierarchy.UpdatePipeline()
-    rows = fetch(hierarchy, REGIONS_PORT).GetNumberOfRows()
-    if servermanager.ActiveConnection.IsRemote():
-        # The file is the server's: ParaView's writer writes it there (a
-        # server of several ranks writes the columns sorted by name).
-        simple.SaveData(path, proxy=simple.OutputPort(hierarchy, REGIONS_PORT), FieldAssociation="Row Data")
-        return
-
-    table = fetch(hierarchy, REGIONS_PORT)
-
-    def write(temporary):
-        _write_csv(table, temporary)
-        return ""
-    # A header and a line per row at the least.
-    _replace_atomically(path, write, minimum_bytes=2 * (rows + 1))
-
-
-def _write_csv(table, path):
-    """A table as ParaView's CSV writer writes it in one process, with the
-    writer proxy's own settings: under MPI ParaView's writer intersects the
-    ranks' columns and writes them sorted by name, so the fetched table is
-    written here, in the same columns and bytes as a serial run."""
-    from paraview.modules.vtkPVVTKExtensionsIOCore import vtkCSVWriter
-    proxy = servermanager.writers.CSVWriter()
-    writer = vtkCSVWriter()
-    writer.SetController(None)
+    hierarchy.UpdatePipeline(simple.GetTimeKeeper().Time)
+    writer = servermanager.CreateProxy("graph_volume_explorer", "RegionTableWriter")
+    if writer is None:
+        raise RuntimeError("no Region Table writer (is the plugin loaded on the server?)")
+    writer = servermanager._getPyProxy(writer)
+    writer.Input = simple.OutputPort(hierarchy, REGIONS_PORT)
+    writer.FileName = path
+    # ParaView's CSV writer proxy's settings (its defaults, or a user's
+    # settings of it), so the bytes are the ones it writes in one process.
+    csv = servermanager.writers.CSVWriter()
     for name in ("Precision", "UseScientificNotation", "FieldDelimiter", "AddMetaData"):
-        getattr(writer, "Set" + name)(proxy.GetProperty(name).GetData())
-    writer.SetInputData(table)
-    writer.SetFileName(path)
-    if not writer.Write() or writer.GetErrorCode():
-        raise OSError("%s not written by the CSV writer (VTK error code %d)" % (path, writer.GetErrorCode()))
+        writer.GetProperty(name).SetData(csv.GetProperty(name).GetData())
+    writer.UpdatePipeline(simple.GetTimeKeeper().Time)
+    writer.UpdatePropertyInformation()
+    error = writer.GetProperty("LastError").GetData()
+    if error:
+        raise OSError("%s not written: %s" % (path, error))
 
 
 def _exploration_hint(hierarchy):

@@ -1,7 +1,8 @@
 set(classes
   vtkHistogramHierarchy
   vtkRegionLabelMapWriter
-  vtkRegionPicker)
+  vtkRegionPicker
+  vtkRegionTableWriter)
 
 vtk_module_add_module(GraphVolumeExplorer::HistogramHierarchy
   FORCE_STATIC # built into the plugin library, as ParaView's examples do

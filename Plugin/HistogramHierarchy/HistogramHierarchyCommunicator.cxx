@@ -2,7 +2,9 @@
 #include "HistogramHierarchyCommunicator.h"
 
 #include "vtkCommunicator.h"
+#include "vtkInformation.h"
 #include "vtkMultiProcessController.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
 #include <limits>
@@ -117,6 +119,14 @@ std::vector<std::uint32_t> ControllerCommunicator::allGather(const std::vector<s
     all.empty() ? &dummy : reinterpret_cast<unsigned int*>(all.data()),
     static_cast<vtkIdType>(mine.size()), lengths.data(), offsets.data());
   return all;
+}
+
+void requestThisRanksPiece(vtkInformation* info)
+{
+  const ControllerCommunicator ranks;
+  info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), ranks.rank());
+  info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), ranks.size());
+  info->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
 }
 
 } // namespace vtkhelpers

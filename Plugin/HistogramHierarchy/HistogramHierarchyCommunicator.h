@@ -4,6 +4,7 @@
 
 #include "Communicator.h"
 
+class vtkInformation;
 class vtkMultiProcessController;
 
 namespace gve
@@ -32,6 +33,12 @@ public:
   /// The controller itself, or nullptr without one.
   vtkMultiProcessController* controller() const;
 };
+
+/// A writer's update request for its input: this rank's piece of as many
+/// as there are ranks, as the views ask. vtkWriter asks every rank for the
+/// whole data, and the filter would re-analyse the whole volume on every
+/// rank just to write.
+void requestThisRanksPiece(vtkInformation* inputInformation);
 
 } // namespace vtkhelpers
 } // namespace gve

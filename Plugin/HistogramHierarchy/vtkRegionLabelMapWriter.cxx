@@ -147,14 +147,7 @@ vtkTypeBool vtkRegionLabelMapWriter::ProcessRequest(
 {
   if (request->Has(vtkStreamingDemandDrivenPipeline::REQUEST_UPDATE_EXTENT()))
   {
-    // Each rank asks for its own piece, as the views do: vtkWriter would ask
-    // every rank for the whole volume, and the filter would re-analyse it
-    // on every rank just to export.
-    const gve::vtkhelpers::ControllerCommunicator ranks;
-    vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
-    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), ranks.rank());
-    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), ranks.size());
-    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+    gve::vtkhelpers::requestThisRanksPiece(inputVector[0]->GetInformationObject(0));
     return 1;
   }
   return this->Superclass::ProcessRequest(request, inputVector, outputVector);

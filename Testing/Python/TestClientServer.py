@@ -1,6 +1,7 @@
 """A pvpython client against a real pvserver: histogram, tables, operations
 and errors reach the client through ParaView's own mechanisms."""
 import os
+import tempfile
 
 import numpy
 from paraview import servermanager
@@ -50,5 +51,36 @@ h.Operations = ["split 0", "join 0"]
 h.UpdatePipeline()
 t.check(numpy.array_equal(before, t.array(gve.fetch(h, 0), "RegionId")), "split + join round trip")
 
+# The statistics CSV is written by the server (where the filter runs), in
+# the table's column order, whole or not at all. Through ParaView's own CSV
+# writer a server of several ranks wrote the columns sorted by name and
+# truncated an earlier file before failing.
+out = tempfile.mkdtemp(prefix="gve-cs-statistics-")
+served = os.path.join(out, "served.csv")
+gve.save_statistics(h, served)
+with open(served) as f:
+    served_text = f.read()
+t.check(served_text.startswith('"CellId","RegionId","Active","Visible"'),
+        "the CSV's columns in the table's order (not sorted by name): %r" % served_text[:60])
+for bad, cause in ((os.path.join(out, "no-folder", "x.csv"), "no-folder"), (out + "/dir.csv", "directory")):
+    if cause == "directory":
+        os.mkdir(bad)
+    try:
+        gve.save_statistics(h, bad)
+        t.check(False, "save_statistics to %s raised nothing" % bad)
+    except OSError as e:
+        t.check(bad in str(e) and cause in str(e), "the error names the file and the cause: %s" % e)
+t.check_equal(sorted(os.listdir(out)), ["dir.csv", "served.csv"], "files after the failed writes")
+operations = list(h.Operations)
 Disconnect()
+
+# The same table in one process (a built-in session) gives the same bytes.
+Connect()
+t.load_plugin(globals())
+h = HistogramHierarchy(Input=OpenDataFile(header))
+h.Operations = operations
+local = os.path.join(out, "local.csv")
+gve.save_statistics(h, local)
+with open(local) as f:
+    t.check(f.read() == served_text, "the server's CSV (%d ranks) is the one process's" % ranks)
 t.finish()
