@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <exception>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -26,6 +28,12 @@ unsigned workerCount();
 /// fn(chunkBegin, chunkEnd, workerIndex) on each; the calling thread takes
 /// the first chunk. Chunks are contiguous so per-worker partial results can
 /// be merged in a fixed order, which keeps results deterministic.
+///
+/// An exception in any chunk (std::bad_alloc when memory runs out) reaches
+/// the caller once every chunk has ended: escaping a worker thread it would
+/// call std::terminate (SIGABRT, ParaView and its session lost). A thread
+/// the system cannot create (no address space for its stack) leaves its
+/// chunk to the calling thread, with the same result.
 template<typename Fn>
 void parallelFor(std::size_t begin, std::size_t end, Fn&& fn, unsigned workers = workerCount())
 {
@@ -36,6 +44,18 @@ void parallelFor(std::size_t begin, std::size_t end, Fn&& fn, unsigned workers =
     fn(begin, end, 0u);
     return;
   }
+  std::vector<std::exception_ptr> errors(workers);
+  auto run = [&fn, &errors](std::size_t b, std::size_t e, unsigned w)
+  {
+    try
+    {
+      fn(b, e, w);
+    }
+    catch (...)
+    {
+      errors[w] = std::current_exception();
+    }
+  };
   std::vector<std::thread> threads;
   threads.reserve(workers - 1);
   const std::size_t chunk = (n + workers - 1) / workers;
@@ -47,12 +67,26 @@ void parallelFor(std::size_t begin, std::size_t end, Fn&& fn, unsigned workers =
     {
       break;
     }
-    threads.emplace_back([&fn, b, e, w]() { fn(b, e, w); });
+    try
+    {
+      threads.emplace_back(run, b, e, w);
+    }
+    catch (const std::system_error&)
+    {
+      run(b, e, w);
+    }
   }
-  fn(begin, std::min(end, begin + chunk), 0u);
+  run(begin, std::min(end, begin + chunk), 0u);
   for (auto& t : threads)
   {
     t.join();
+  }
+  for (const auto& error : errors)
+  {
+    if (error)
+    {
+      std::rethrow_exception(error);
+    }
   }
 }
 

@@ -4,6 +4,8 @@
 
 #include "LargeBuffer.h"
 
+#include <new>
+
 #include "vtkAbstractArray.h"
 #include "vtkDataArray.h"
 #include "vtkInformation.h"
@@ -40,6 +42,21 @@ vtkSmartPointer<ArrayT> newLargeArray(const char* name, int components, vtkIdTyp
   a->SetName(name);
   a->SetNumberOfComponents(components);
   a->SetArray(data, values, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
+  return a;
+}
+
+/// newLargeArray, throwing std::bad_alloc when the memory is not there, for
+/// the callers whose failures RequestData and the writers turn into a
+/// message: VTK's own SetNumberOfTuples aborts the process when its
+/// allocation fails (SIGABRT: ParaView and its session are lost).
+template<typename ArrayT>
+vtkSmartPointer<ArrayT> newArrayOrThrow(const char* name, int components, vtkIdType tuples)
+{
+  auto a = newLargeArray<ArrayT>(name, components, tuples);
+  if (!a)
+  {
+    throw std::bad_alloc();
+  }
   return a;
 }
 

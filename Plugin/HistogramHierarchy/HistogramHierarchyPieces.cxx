@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "HistogramHierarchyPieces.h"
 
+#include "HistogramHierarchyArrays.h"
+
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
@@ -51,10 +53,8 @@ vtkSmartPointer<vtkDataArray> singleComponent(vtkDataArray* array, int component
   {
     return array;
   }
-  vtkNew<vtkDoubleArray> copy;
-  copy->SetName(array->GetName());
   const vtkIdType n = array->GetNumberOfTuples();
-  copy->SetNumberOfTuples(n);
+  auto copy = newArrayOrThrow<vtkDoubleArray>(array->GetName(), 1, n);
   for (vtkIdType t = 0; t < n; ++t)
   {
     copy->SetValue(t, componentValue(array, component, t));

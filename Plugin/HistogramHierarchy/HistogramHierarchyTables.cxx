@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "HistogramHierarchyTables.h"
 
+#include "HistogramHierarchyArrays.h"
+
 #include "HistogramShading.h"
 
 #include "vtkDoubleArray.h"
@@ -31,11 +33,7 @@ namespace
 template<typename ArrayT>
 vtkSmartPointer<ArrayT> column(const char* name, vtkIdType rows, int components = 1)
 {
-  auto a = vtkSmartPointer<ArrayT>::New();
-  a->SetName(name);
-  a->SetNumberOfComponents(components);
-  a->SetNumberOfTuples(rows);
-  return a;
+  return newArrayOrThrow<ArrayT>(name, components, rows);
 }
 
 /// The statistics columns of fillRegions.

@@ -522,14 +522,19 @@ int vtkHistogramHierarchy::RunRequestData(
     in.Key = key;
   }
 
-  vtkLogStartScope(TRACE, "HistogramHierarchy: explore");
-  this->Explore(rank, source, arrays);
-  vtkLogEndScope("HistogramHierarchy: explore");
+  // Scoped logs (not start/end pairs): an out-of-memory exception leaves
+  // them closed on its way to RequestData's message.
+  {
+    vtkLogScopeF(TRACE, "HistogramHierarchy: explore");
+    this->Explore(rank, source, arrays);
+  }
   this->UpdateProgress(0.92);
-  vtkLogStartScope(TRACE, "HistogramHierarchy: write volume");
-  const bool written = this->WriteVolume(input, source, volume,
-    outputVector->GetInformationObject(VOLUME_PORT), stale, in.Layout.everyRankHoldsRequest);
-  vtkLogEndScope("HistogramHierarchy: write volume");
+  bool written = false;
+  {
+    vtkLogScopeF(TRACE, "HistogramHierarchy: write volume");
+    written = this->WriteVolume(input, source, volume,
+      outputVector->GetInformationObject(VOLUME_PORT), stale, in.Layout.everyRankHoldsRequest);
+  }
   if (!written)
   {
     volume->Initialize();
@@ -556,7 +561,7 @@ int vtkHistogramHierarchy::RunRequestData(
       static_cast<std::size_t>(shownScalars->GetNumberOfComponents()), xr);
     seedRanges(shownScalars, components, xr);
   }
-  vtkLogStartScope(TRACE, "HistogramHierarchy: tables");
+  vtkLogScopeF(TRACE, "HistogramHierarchy: tables");
   const auto statistics = this->CurrentStatistics(source, arrays);
   in.Source = in.Session.transferSource(in.Gradient != nullptr);
   in.SourceTime.Modified();
@@ -580,7 +585,6 @@ int vtkHistogramHierarchy::RunRequestData(
   regions->GetFieldData()->AddArray(in.Errors);
   regions->GetFieldData()->AddArray(in.RegionMap);
   regions->GetFieldData()->AddArray(in.CarryOverReport);
-  vtkLogEndScope("HistogramHierarchy: tables");
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -249,10 +249,14 @@ bool vtkHistogramHierarchy::Analyze(
   const gve::CheckedAnalysisSettings settings = this->CheckedAnalysisProperties(arrays);
 
   std::vector<std::uint8_t> uncounted, hidden;
-  vtkLogStartScope(TRACE, "voxel masks");
-  const gve::Grid grid = analysisGrid(input, inputVector[0]->GetInformationObject(0), in.Ranks,
-    arrays.EmptyPiece, uncounted, hidden, in.CountedBox);
-  vtkLogEndScope("voxel masks");
+  // Scoped logs (no start/end pairs): an out-of-memory exception leaves
+  // them closed on its way to RequestData's message.
+  gve::Grid grid;
+  {
+    vtkLogScopeF(TRACE, "voxel masks");
+    grid = analysisGrid(input, inputVector[0]->GetInformationObject(0), in.Ranks,
+      arrays.EmptyPiece, uncounted, hidden, in.CountedBox);
+  }
 
   vtkSmartPointer<vtkDataArray> x =
     scalars ? singleComponent(scalars, this->ScalarsComponent) : nullptr;
@@ -279,10 +283,11 @@ bool vtkHistogramHierarchy::Analyze(
 
   // 1. Ranges, reduced over all ranks (with the gradient: the pass that
   // evaluates the stencil, once).
-  vtkLogStartScope(TRACE, "ranges");
   gve::ValueRange xr, yr;
-  measureRanges(grid, xArray, yArray, gradient, binBuffer.get(), in.Ranks, xr, yr);
-  vtkLogEndScope("ranges");
+  {
+    vtkLogScopeF(TRACE, "ranges");
+    measureRanges(grid, xArray, yArray, gradient, binBuffer.get(), in.Ranks, xr, yr);
+  }
   this->UpdateProgress(0.2);
   if (this->GetAbortExecute())
   {
@@ -292,10 +297,12 @@ bool vtkHistogramHierarchy::Analyze(
   // 2. Bins of every voxel and the counts, reduced over all ranks.
   const bool integer[2] = { x && isIntegerType(x->GetDataType()),
     !gradient && y && isIntegerType(y->GetDataType()) };
-  vtkLogStartScope(TRACE, "histogram");
-  const bool binned = this->BinVoxels(
-    grid, xArray, yArray, xr, yr, integer, arrays.EmptyPiece, settings, binBuffer.get());
-  vtkLogEndScope("histogram");
+  bool binned = false;
+  {
+    vtkLogScopeF(TRACE, "histogram");
+    binned = this->BinVoxels(
+      grid, xArray, yArray, xr, yr, integer, arrays.EmptyPiece, settings, binBuffer.get());
+  }
   this->UpdateProgress(0.7);
   if (!binned || this->GetAbortExecute())
   {
@@ -405,23 +412,24 @@ bool vtkHistogramHierarchy::BuildCells(vtkImageData* input, const gve::Grid& gri
   vtkDataArray* xArray, const gve::CheckedAnalysisSettings& settings, std::int32_t* bins)
 {
   Internals& in = *this->Internal;
-  vtkLogStartScope(TRACE, "cells and hierarchy");
-  in.Session.analyse(settings);
-  vtkLogEndScope("cells and hierarchy");
+  {
+    vtkLogScopeF(TRACE, "cells and hierarchy");
+    in.Session.analyse(settings);
+  }
   this->UpdateProgress(0.9);
-  vtkLogStartScope(TRACE, "cell ids");
-  const gve::Analysis& a = in.Session.analysis();
-  in.CellIds = adoptCellIds(bins, grid.voxelCount(), a.segmentation.cellOfBin,
-    a.hierarchy.cellCount <= gve::MaximumCompactLabel + 1);
-  vtkLogEndScope("cell ids");
+  {
+    vtkLogScopeF(TRACE, "cell ids");
+    const gve::Analysis& a = in.Session.analysis();
+    in.CellIds = adoptCellIds(bins, grid.voxelCount(), a.segmentation.cellOfBin,
+      a.hierarchy.cellCount <= gve::MaximumCompactLabel + 1);
+  }
   if (!in.CellIds)
   {
     vtkErrorMacro("Not enough memory for the cell ids.");
     return false;
   }
-  vtkLogStartScope(TRACE, "cell statistics");
+  vtkLogScopeF(TRACE, "cell statistics");
   this->MeasureCells(input, grid, xArray);
-  vtkLogEndScope("cell statistics");
   return true;
 }
 

@@ -19,7 +19,6 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkShortArray.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
@@ -90,9 +89,10 @@ void labelsOf(const Id* ids, vtkIdType n, const std::map<int, int>& labelOfRegio
   }
 }
 
-/// This piece's labels (0 where no visible region), over its extent.
-bool pieceLabels(vtkImageData* image, const std::map<int, int>& labelOfRegion, vtkShortArray* out,
-  std::string& error)
+/// This piece's labels (0 where no visible region), over its extent, in
+/// memory whose failure is a std::bad_alloc (VTK's arrays abort instead).
+bool pieceLabels(vtkImageData* image, const std::map<int, int>& labelOfRegion,
+  std::vector<short>& out, std::string& error)
 {
   vtkDataArray* regions = image->GetPointData()->GetArray("RegionId");
   const vtkIdType n = image->GetNumberOfPoints();
@@ -103,17 +103,50 @@ bool pieceLabels(vtkImageData* image, const std::map<int, int>& labelOfRegion, v
             "Histogram Hierarchy";
     return false;
   }
-  out->SetNumberOfValues(n);
+  out.resize(static_cast<std::size_t>(n));
   if (n == 0)
   {
     return true;
   }
   switch (regions->GetDataType())
   {
-    vtkTemplateMacro(labelsOf(static_cast<const VTK_TT*>(regions->GetVoidPointer(0)), n,
-      labelOfRegion, out->GetPointer(0)));
+    vtkTemplateMacro(labelsOf(
+      static_cast<const VTK_TT*>(regions->GetVoidPointer(0)), n, labelOfRegion, out.data()));
   }
   return true;
+}
+
+/// The visible regions, in the filter's order, as labels 1..n.
+std::string segmentsOf(
+  vtkImageData* image, std::vector<gve::Segment>& segments, std::map<int, int>& labelOfRegion)
+{
+  vtkDataArray* ids = image ? image->GetFieldData()->GetArray("RegionLabelIds") : nullptr;
+  vtkDataArray* colors = image ? image->GetFieldData()->GetArray("RegionLabelColors") : nullptr;
+  if (!ids || !colors || colors->GetNumberOfComponents() != 3 ||
+      colors->GetNumberOfTuples() != ids->GetNumberOfTuples())
+  {
+    return "the input does not list its regions (field arrays RegionLabelIds and "
+           "RegionLabelColors): write the output of Histogram Hierarchy";
+  }
+  if (ids->GetNumberOfTuples() == 0)
+  {
+    return "no region is visible: there is nothing to export";
+  }
+  if (ids->GetNumberOfTuples() > 32767)
+  {
+    return "more than 32767 visible regions do not fit a 16-bit label map";
+  }
+  for (vtkIdType r = 0; r < ids->GetNumberOfTuples(); ++r)
+  {
+    gve::Segment s;
+    s.label = static_cast<int>(r + 1);
+    const int region = static_cast<int>(ids->GetTuple1(r));
+    s.name = "Region " + std::to_string(region);
+    colors->GetTuple(r, s.color.data());
+    labelOfRegion[region] = s.label;
+    segments.push_back(s);
+  }
+  return "";
 }
 
 /// Copies a piece (labels over extent e) into the whole map.
@@ -197,84 +230,79 @@ void vtkRegionLabelMapWriter::WriteLabelMap()
   }
   const gve::NrrdEncoding encoding =
     this->Compression == 0 ? gve::NrrdEncoding::Raw : gve::NrrdEncoding::Gzip;
-
-  // The visible regions, in the filter's order, become labels 1..n.
   std::vector<gve::Segment> segments;
   std::map<int, int> labelOfRegion;
-  vtkDataArray* ids = image ? image->GetFieldData()->GetArray("RegionLabelIds") : nullptr;
-  vtkDataArray* colors = image ? image->GetFieldData()->GetArray("RegionLabelColors") : nullptr;
-  if (error.empty() && (!ids || !colors || colors->GetNumberOfComponents() != 3 ||
-                         colors->GetNumberOfTuples() != ids->GetNumberOfTuples()))
-  {
-    error = "the input does not list its regions (field arrays RegionLabelIds and "
-            "RegionLabelColors): write the output of Histogram Hierarchy";
-  }
-  if (error.empty() && ids->GetNumberOfTuples() == 0)
-  {
-    error = "no region is visible: there is nothing to export";
-  }
-  if (error.empty() && ids->GetNumberOfTuples() > 32767)
-  {
-    error = "more than 32767 visible regions do not fit a 16-bit label map";
-  }
-  for (vtkIdType r = 0; error.empty() && r < ids->GetNumberOfTuples(); ++r)
-  {
-    gve::Segment s;
-    s.label = static_cast<int>(r + 1);
-    const int region = static_cast<int>(ids->GetTuple1(r));
-    s.name = "Region " + std::to_string(region);
-    colors->GetTuple(r, s.color.data());
-    labelOfRegion[region] = s.label;
-    segments.push_back(s);
-  }
-  vtkNew<vtkShortArray> labels;
   if (error.empty())
   {
-    pieceLabels(image, labelOfRegion, labels, error);
+    error = segmentsOf(image, segments, labelOfRegion);
   }
 
-  // Every rank must take part in the gather, whatever it found: a rank
-  // that stopped alone would leave rank 0 waiting.
+  // Every buffer the gather needs is allocated before the ranks agree:
+  // a rank that ran out of memory after it would leave the others waiting
+  // in a send or a receive (under MPI), or abort inside VTK's arrays.
+  int whole[6];
+  this->GetInputInformation()->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
+  int extent[6] = { 0, -1, 0, -1, 0, -1 };
+  if (image)
+  {
+    image->GetExtent(extent);
+  }
+  const std::int64_t largestPiece = communicator.allReduce(
+    static_cast<std::int64_t>(image ? image->GetNumberOfPoints() : 0), gve::ReduceOp::Max);
+  std::vector<short> labels, received;
+  gve::LabelMap map;
+  try
+  {
+    if (error.empty())
+    {
+      pieceLabels(image, labelOfRegion, labels, error);
+    }
+    if (error.empty() && rank == 0)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        map.dims[a] = whole[2 * a + 1] - whole[2 * a] + 1;
+      }
+      map.labels.assign(static_cast<std::size_t>(map.dims[0]) * map.dims[1] * map.dims[2], 0);
+      received.resize(ranks > 1 ? static_cast<std::size_t>(largestPiece) : 0);
+    }
+  }
+  catch (const std::bad_alloc&)
+  {
+    const long long voxels = static_cast<long long>(whole[1] - whole[0] + 1) *
+                             (whole[3] - whole[2] + 1) * (whole[5] - whole[4] + 1);
+    error = "not enough memory to export the label map of " + std::to_string(voxels) + " voxels";
+  }
   if (communicator.any(!error.empty()))
   {
     this->LastError = error.empty() ? "another rank could not export its piece" : error;
     vtkErrorMacro("Region label map not written: " << this->LastError << ".");
     return;
   }
-  int whole[6];
-  this->GetInputInformation()->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-  int extent[6];
-  image->GetExtent(extent);
   if (rank != 0)
   {
     controller->Send(extent, 6, 0, PieceTag);
-    controller->Send(labels.Get(), 0, PieceTag + 1);
+    controller->Send(labels.data(), static_cast<vtkIdType>(labels.size()), 0, PieceTag + 1);
     return;
   }
-  gve::LabelMap map;
-  for (int a = 0; a < 3; ++a)
-  {
-    map.dims[a] = whole[2 * a + 1] - whole[2 * a] + 1;
-  }
-  map.labels.assign(static_cast<std::size_t>(map.dims[0]) * map.dims[1] * map.dims[2], 0);
   image->GetSpacing(map.spacing.data());
   const double* d = image->GetDirectionMatrix()->GetData();
   std::copy(d, d + 9, map.direction.begin());
   // NRRD's origin is the first voxel's position.
   image->TransformContinuousIndexToPhysicalPoint(whole[0], whole[2], whole[4], map.origin.data());
-  if (image->GetNumberOfPoints() > 0)
+  if (!labels.empty())
   {
-    place(map, whole, extent, labels->GetPointer(0));
+    place(map, whole, extent, labels.data());
   }
   for (int from = 1; from < ranks; ++from)
   {
     int e[6];
-    vtkNew<vtkShortArray> piece;
     controller->Receive(e, 6, from, PieceTag);
-    controller->Receive(piece.Get(), from, PieceTag + 1);
-    if (piece->GetNumberOfValues() > 0)
+    controller->Receive(
+      received.data(), static_cast<vtkIdType>(received.size()), from, PieceTag + 1);
+    if (e[1] >= e[0] && e[3] >= e[2] && e[5] >= e[4])
     {
-      place(map, whole, e, piece->GetPointer(0));
+      place(map, whole, e, received.data());
     }
   }
   this->PlaceLikeSource(map);

@@ -11,6 +11,7 @@
 #include "vtkShortArray.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -72,8 +73,8 @@ int vtkInVesaliusReader::RequestInformation(
     return 0;
   }
   vtkInformation* info = outputVector->GetInformationObject(0);
-  const int whole[6] = { 0, this->Loaded->Volume.dims[0] - 1, 0, this->Loaded->Volume.dims[1] - 1, 0,
-    this->Loaded->Volume.dims[2] - 1 };
+  const int whole[6] = { 0, this->Loaded->Volume.dims[0] - 1, 0, this->Loaded->Volume.dims[1] - 1,
+    0, this->Loaded->Volume.dims[2] - 1 };
   info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole, 6);
   info->Set(vtkDataObject::SPACING(), this->Loaded->Volume.spacing, 3);
   const double origin[3] = { 0, 0, 0 };
@@ -97,9 +98,19 @@ int vtkInVesaliusReader::RequestData(
   output->SetExtent(extent);
   output->SetSpacing(this->Loaded->Volume.spacing);
   output->SetOrigin(0, 0, 0);
+  // Memory whose failure is a message: VTK's SetNumberOfTuples aborts the
+  // process when its allocation fails.
+  const vtkIdType voxels = output->GetNumberOfPoints();
+  auto* memory = static_cast<short*>(
+    std::malloc(static_cast<std::size_t>(voxels > 0 ? voxels : 1) * sizeof(short)));
+  if (!memory)
+  {
+    vtkErrorMacro("Not enough memory for the " << voxels << " voxels of " << this->FileName << ".");
+    return 0;
+  }
   vtkNew<vtkShortArray> values;
   values->SetName("HU");
-  values->SetNumberOfTuples(output->GetNumberOfPoints());
+  values->SetArray(memory, voxels, 0, vtkAbstractArray::VTK_DATA_ARRAY_FREE);
   const int* d = this->Loaded->Volume.dims;
   const auto* source = reinterpret_cast<const unsigned char*>(this->Loaded->Volume.voxels.data());
   vtkIdType out = 0;

@@ -9,7 +9,9 @@
 #include <cstdlib>
 #include <functional>
 #include <map>
+#include <new>
 #include <set>
+#include <stdexcept>
 
 using namespace gve;
 using namespace gve::testing;
@@ -318,4 +320,30 @@ TEST(Parallel, WorkerLimitCapsTheThreadsAndTheWorkIsTheSame)
   EXPECT_EQ(seen.size(), 100u);
   gve::setWorkerLimit(0);
   EXPECT_EQ(gve::workerCount(), system);
+}
+
+TEST(Parallel, AnExceptionInAWorkerReachesTheCallerAfterEveryChunkEnded)
+{
+  // Out of memory in a worker thread used to escape it: std::terminate,
+  // and ParaView aborted (the address-space sweep of pv.MemoryLimits).
+  std::vector<int> done(4, 0);
+  EXPECT_THROW(gve::parallelFor(0, 4, [&](std::size_t b, std::size_t, unsigned w)
+                 {
+                   if (w == 2)
+                   {
+                     throw std::bad_alloc();
+                   }
+                   done[b] = 1;
+                 }, 4),
+    std::bad_alloc);
+  EXPECT_EQ(done, (std::vector<int>{ 1, 1, 0, 1 }));
+  // The calling thread's own chunk too.
+  EXPECT_THROW(gve::parallelFor(0, 4, [](std::size_t, std::size_t, unsigned w)
+                 {
+                   if (w == 0)
+                   {
+                     throw std::runtime_error("first chunk");
+                   }
+                 }, 4),
+    std::runtime_error);
 }
