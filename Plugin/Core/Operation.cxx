@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <system_error>
 #include <sstream>
+#include <system_error>
 #include <vector>
 
 namespace gve
@@ -60,6 +60,54 @@ unsigned char controlCharacter(const std::string& line)
   return 0;
 }
 
+/// The first character beyond ASCII in text (decoded from UTF-8; U+FFFD
+/// for a byte that is not UTF-8), or 0. Before a line's '#' the grammar is
+/// ASCII, and a non-breaking space pasted from a document reads as a space
+/// in every message, so it is named instead.
+unsigned nonAscii(const std::string& text, std::size_t& at)
+{
+  for (at = 0; at < text.size(); ++at)
+  {
+    const auto c = static_cast<unsigned char>(text[at]);
+    if (c < 0x80)
+    {
+      continue;
+    }
+    const int extra = c >= 0xF0 ? 3 : c >= 0xE0 ? 2 : c >= 0xC0 ? 1 : -1;
+    if (extra < 0 || at + static_cast<std::size_t>(extra) >= text.size())
+    {
+      return 0xFFFD;
+    }
+    unsigned code = c & (0x3F >> extra);
+    for (int i = 1; i <= extra; ++i)
+    {
+      const auto d = static_cast<unsigned char>(text[at + i]);
+      if ((d & 0xC0) != 0x80)
+      {
+        return 0xFFFD;
+      }
+      code = (code << 6) | (d & 0x3F);
+    }
+    return code;
+  }
+  return 0;
+}
+
+std::string describeCharacter(unsigned code)
+{
+  char hex[16];
+  std::snprintf(hex, sizeof(hex), "U+%04X", code);
+  const char* name = code == 0xA0     ? " (a non-breaking space)"
+                     : code == 0x202F ? " (a narrow non-breaking space)"
+                     : (code >= 0x2000 && code <= 0x200B) || code == 0x3000
+                       ? " (a typographic space)"
+                     : code == 0xFEFF ? " (a byte order mark)"
+                     : code == 0x2212 ? " (a minus sign, not '-')"
+                     : code == 0xFFFD ? " (a byte that is not UTF-8)"
+                                      : "";
+  return std::string(hex) + name;
+}
+
 // Shortest text that reads back to the same double, so replaying the
 // canonical text reproduces the live state exactly.
 std::string formatNumber(double v)
@@ -110,6 +158,13 @@ std::optional<Operation> parseOperation(const std::string& line, std::string& er
     return std::nullopt;
   }
   const std::string text = line.substr(0, line.find('#'));
+  std::size_t at = 0;
+  if (const unsigned code = nonAscii(text, at))
+  {
+    error = "contains " + describeCharacter(code) + " after '" + text.substr(0, at) +
+            "': an operation is plain ASCII (a comment after '#' may hold any text)";
+    return std::nullopt;
+  }
   std::istringstream in(text);
   std::vector<std::string> words;
   for (std::string w; in >> w;)

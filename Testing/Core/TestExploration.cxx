@@ -461,3 +461,24 @@ TEST(Operation, FuzzedLinesNeverCrashAndBadOnesChangeNothing)
   EXPECT_GT(applied, 1000);
   EXPECT_GT(refused, 1000);
 }
+
+TEST(Operation, ANonBreakingSpaceIsNamedNotEchoedAsASpace)
+{
+  // Pasted from a document, "delete\u00a01" read as "delete 1" in every
+  // message that quoted it.
+  std::string error;
+  EXPECT_FALSE(parseOperation("delete\xc2\xa0"
+                              "1",
+    error)
+                 .has_value());
+  EXPECT_NE(error.find("U+00A0 (a non-breaking space) after 'delete'"), std::string::npos) << error;
+  EXPECT_FALSE(parseOperation("opacity 2 \xe2\x88\x92"
+                              "1",
+    error)
+                 .has_value());
+  EXPECT_NE(error.find("U+2212 (a minus sign"), std::string::npos) << error;
+  EXPECT_FALSE(parseOperation("split \xff", error).has_value());
+  EXPECT_NE(error.find("U+FFFD"), std::string::npos) << error;
+  EXPECT_TRUE(parseOperation("split 1 # note: \xc3\xa9t\xc3\xa9", error).has_value())
+    << "a comment may hold any text: " << error;
+}

@@ -309,14 +309,17 @@ TEST(Parallel, WorkerLimitCapsTheThreadsAndTheWorkIsTheSame)
   gve::setWorkerLimit(1);
   EXPECT_EQ(gve::workerCount(), 1u);
   std::vector<int> seen;
-  gve::parallelFor(0, 100, [&](std::size_t b, std::size_t e, unsigned w)
+  gve::parallelFor(
+    0, 100,
+    [&](std::size_t b, std::size_t e, unsigned w)
     {
       EXPECT_EQ(w, 0u);
       for (std::size_t i = b; i < e; ++i)
       {
         seen.push_back(static_cast<int>(i));
       }
-    }, gve::workerCount());
+    },
+    gve::workerCount());
   EXPECT_EQ(seen.size(), 100u);
   gve::setWorkerLimit(0);
   EXPECT_EQ(gve::workerCount(), system);
@@ -327,23 +330,29 @@ TEST(Parallel, AnExceptionInAWorkerReachesTheCallerAfterEveryChunkEnded)
   // Out of memory in a worker thread used to escape it: std::terminate,
   // and ParaView aborted (the address-space sweep of pv.MemoryLimits).
   std::vector<int> done(4, 0);
-  EXPECT_THROW(gve::parallelFor(0, 4, [&](std::size_t b, std::size_t, unsigned w)
+  EXPECT_THROW(gve::parallelFor(
+                 0, 4,
+                 [&](std::size_t b, std::size_t, unsigned w)
                  {
                    if (w == 2)
                    {
                      throw std::bad_alloc();
                    }
                    done[b] = 1;
-                 }, 4),
+                 },
+                 4),
     std::bad_alloc);
   EXPECT_EQ(done, (std::vector<int>{ 1, 1, 0, 1 }));
   // The calling thread's own chunk too.
-  EXPECT_THROW(gve::parallelFor(0, 4, [](std::size_t, std::size_t, unsigned w)
+  EXPECT_THROW(gve::parallelFor(
+                 0, 4,
+                 [](std::size_t, std::size_t, unsigned w)
                  {
                    if (w == 0)
                    {
                      throw std::runtime_error("first chunk");
                    }
-                 }, 4),
+                 },
+                 4),
     std::runtime_error);
 }

@@ -151,9 +151,9 @@ else:
             t.check_equal(folder_entries(full), before, "%s: no temporary left" % name)
     finally:
         subprocess.call(["umount", full])
-# refine is offset-invariant: the same phantom shifted by 2^24 as int32
-# (where a float loses odd values), and as float32 shifted by 1e4, gives the
-# same regions as the unshifted one.
+# refine is offset-invariant: the same phantom shifted by 2^24 and by 2e9 as
+# int32 (where a float loses odd values), as float32 shifted by 1e4 and as
+# float64 by 1e10, gives the same regions as the unshifted one.
 def refined_labels(values, name):
     f = HistogramHierarchy(Input=OpenDataFile(t.write_nrrd(values, directory=work, name=name)))
     f.InitialOpacities = "Opaque"
@@ -170,8 +170,11 @@ import numpy
 # at 1e4 too: any difference is the sampling's.
 base = t.phantom(32, seed=5).astype(numpy.int32)
 floats = (base / 4.0).astype(numpy.float32)
+doubles = floats.astype(numpy.float64)
 for name, unshifted, shifted in (("int32 + 2^24", base, base + 2 ** 24),
-                                 ("float32 + 1e4", floats, floats + numpy.float32(1e4))):
+                                 ("int32 + 2e9", base, base + 2000000000),
+                                 ("float32 + 1e4", floats, floats + numpy.float32(1e4)),
+                                 ("float64 + 1e10", doubles, doubles + 1e10)):
     stem = name.replace(" ", "").replace("^", "").replace("+", "p")
     errors, plain = refined_labels(unshifted, stem + "-plain")
     t.check(errors == [], "%s: refine applies: %r" % (name, errors))
