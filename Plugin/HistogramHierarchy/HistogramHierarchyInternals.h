@@ -79,6 +79,8 @@ struct vtkHistogramHierarchy::Internals
 
   /// The analysis, the exploration and their rules (VTK-free).
   gve::HistogramHierarchySession Session;
+  /// What the update is doing, for the out-of-memory message.
+  const char* Stage = "";
   ControllerCommunicator Ranks; ///< the ranks of this run (serial without MPI)
   vtkNew<vtkStringArray> RegionMap;
   vtkNew<vtkStringArray> CarryOverReport;

@@ -297,19 +297,31 @@ void GradientBands::apply(
     return;
   }
   std::uint16_t* q = gradient->GetPointer(0);
-  const auto runs = writeRegionBands(q, e, dims);
-  // The edges, region by region: the first region to reach a voxel takes it.
-  ShellVoxels.clear();
-  ShellSaved.clear();
-  // (Reserved, not written: a compact region's edge is a fraction of it.)
-  ShellVoxels.reserve(ListSaved.size() / 2);
-  ShellSaved.reserve(ListSaved.size() / 2);
-  for (std::size_t i = 0; i < runs.size(); ++i)
+  // From here restore() puts back whatever was written: out of memory half
+  // way leaves the gradient as it was, not half banded for good.
+  Applied = true;
+  try
   {
-    writeEdge(q, runs[i], bandShellValue(static_cast<int>(i)), dims);
+    const auto runs = writeRegionBands(q, e, dims);
+    // The edges, region by region: the first region to reach a voxel takes it.
+    ShellVoxels.clear();
+    ShellSaved.clear();
+    // (Reserved, not written: a compact region's edge is a fraction of it.)
+    ShellVoxels.reserve(ListSaved.size() / 2);
+    ShellSaved.reserve(ListSaved.size() / 2);
+    for (std::size_t i = 0; i < runs.size(); ++i)
+    {
+      writeEdge(q, runs[i], bandShellValue(static_cast<int>(i)), dims);
+    }
+  }
+  catch (const std::bad_alloc&)
+  {
+    // (A voxel is recorded, then its old value, then it is written.)
+    ShellVoxels.resize(std::min(ShellVoxels.size(), ShellSaved.size()));
+    restore(gradient);
+    throw;
   }
   Key = e.membershipKey();
-  Applied = true;
   gradient->Modified();
 }
 
@@ -328,11 +340,13 @@ std::vector<std::vector<VoxelRun>> GradientBands::writeRegionBands(
   ListSaved.resize(inRegions);
   Claimed.assign(rows.words(), 0);
   std::vector<std::vector<VoxelRun>> runs(e.voxelRegions().size());
+  // A list joins Lists (what restore() puts back) once it is written, and
+  // that push cannot throw.
+  Lists.reserve(e.voxelRegions().size());
   std::size_t at = 0;
   for (std::size_t i = 0; i < e.voxelRegions().size(); ++i)
   {
     const VoxelList& list = e.voxelRegions()[i].voxels;
-    Lists.push_back(list);
     const std::uint16_t band = bandValue(static_cast<int>(i));
     const std::uint32_t* voxel = list->data();
     std::uint16_t* saved = ListSaved.data() + at;
@@ -345,6 +359,7 @@ std::vector<std::vector<VoxelRun>> GradientBands::writeRegionBands(
           q[voxel[j]] = band;
         }
       });
+    Lists.push_back(list);
     at += list->size();
     runs[i] = runsOfVoxels(*list, dims[0]);
     for (const VoxelRun& run : runs[i])

@@ -431,6 +431,11 @@ bool vtkHistogramHierarchy::SelectArrays(vtkImageData* input, Arrays& arrays)
   return true;
 }
 
+namespace
+{
+const char* const AnalysisStage = "while analysing the histogram";
+}
+
 //------------------------------------------------------------------------------
 int vtkHistogramHierarchy::RequestData(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -443,10 +448,17 @@ int vtkHistogramHierarchy::RequestData(
   }
   catch (const std::bad_alloc&)
   {
-    vtkErrorMacro("Not enough memory for this update of Histogram Hierarchy (operations: "
-                  << this->Internal->Session.operations.size()
+    vtkErrorMacro("Not enough memory for this update of Histogram Hierarchy ("
+                  << this->Internal->Stage
+                  << "; operations: " << this->Internal->Session.operations.size()
                   << " lines); the output is left empty.");
-    this->Internal->Session.forget();
+    // A half-built analysis is dropped; after it (the operations are
+    // transactional, the outputs are rebuilt each update) it is kept, so the
+    // next update does not need the memory of a whole analysis again.
+    if (this->Internal->Stage == AnalysisStage)
+    {
+      this->Internal->Session.forget();
+    }
     return 0;
   }
 }
@@ -466,6 +478,7 @@ int vtkHistogramHierarchy::RunRequestData(
     return 0;
   }
   Internals& in = *this->Internal;
+  in.Stage = "while reading the input";
   const int rank = in.Ranks.rank();
   const bool distributed = in.Ranks.distributed();
   // Ranks share the machine's cores: mpiexec -n 2 on two cores must not
@@ -515,6 +528,7 @@ int vtkHistogramHierarchy::RunRequestData(
     // Stage timings: pvpython/pvbatch --verbosity=9 (TRACE; or
     // vtkLogger.SetStderrVerbosity) prints each scope's duration.
     vtkLogScopeF(TRACE, "HistogramHierarchy: analysis");
+    in.Stage = AnalysisStage;
     if (!this->Analyze(inputVector, source, arrays))
     {
       return 0;
@@ -526,12 +540,14 @@ int vtkHistogramHierarchy::RunRequestData(
   // them closed on its way to RequestData's message.
   {
     vtkLogScopeF(TRACE, "HistogramHierarchy: explore");
+    in.Stage = "while applying the operations";
     this->Explore(rank, source, arrays);
   }
   this->UpdateProgress(0.92);
   bool written = false;
   {
     vtkLogScopeF(TRACE, "HistogramHierarchy: write volume");
+    in.Stage = "while writing the region volume";
     written = this->WriteVolume(input, source, volume,
       outputVector->GetInformationObject(VOLUME_PORT), stale, in.Layout.everyRankHoldsRequest);
   }
@@ -562,6 +578,7 @@ int vtkHistogramHierarchy::RunRequestData(
     seedRanges(shownScalars, components, xr);
   }
   vtkLogScopeF(TRACE, "HistogramHierarchy: tables");
+  in.Stage = "while writing the statistics and tables";
   const auto statistics = this->CurrentStatistics(source, arrays);
   in.Source = in.Session.transferSource(in.Gradient != nullptr);
   in.SourceTime.Modified();

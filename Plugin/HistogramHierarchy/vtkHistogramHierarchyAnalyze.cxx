@@ -254,8 +254,8 @@ bool vtkHistogramHierarchy::Analyze(
   gve::Grid grid;
   {
     vtkLogScopeF(TRACE, "voxel masks");
-    grid = analysisGrid(input, inputVector[0]->GetInformationObject(0), in.Ranks,
-      arrays.EmptyPiece, uncounted, hidden, in.CountedBox);
+    grid = analysisGrid(input, inputVector[0]->GetInformationObject(0), in.Ranks, arrays.EmptyPiece,
+      uncounted, hidden, in.CountedBox);
   }
 
   vtkSmartPointer<vtkDataArray> x =

@@ -10,6 +10,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
+#include <new>
 
 // The exploration stages of vtkHistogramHierarchy: the session's explore()
 // with what it reads of the voxels, and the statistics of the regions.
@@ -246,9 +247,21 @@ std::vector<gve::RegionStatistics> vtkHistogramHierarchy::CurrentStatistics(
     return std::vector<gve::RegionStatistics>(e.regions().size());
   }
   vtkLogScopeF(TRACE, "voxel region statistics");
-  in.VoxelStatistics.update(e, in.GridRegionIds, in.CellIds, input, arrays.Scalars,
-    this->ScalarsComponent, in.Session.histogram, in.Session.statistics.shift,
-    in.Session.statistics.moments, in.Access.pieces ? &*in.Access.pieces : nullptr, &in.Ranks);
-  return in.VoxelStatistics.statistics(
-    e, in.Session.histogram, in.Session.analysis(), in.Session.statistics.shift);
+  try
+  {
+    in.VoxelStatistics.update(e, in.GridRegionIds, in.CellIds, input, arrays.Scalars,
+      this->ScalarsComponent, in.Session.histogram, in.Session.statistics.shift,
+      in.Session.statistics.moments, in.Access.pieces ? &*in.Access.pieces : nullptr, &in.Ranks);
+    return in.VoxelStatistics.statistics(
+      e, in.Session.histogram, in.Session.analysis(), in.Session.statistics.shift);
+  }
+  catch (const std::bad_alloc&)
+  {
+    // The regions, their labels and the exports are whole; the update goes
+    // on without the numbers that did not fit.
+    in.VoxelStatistics = {};
+    vtkWarningMacro("Not enough memory for the statistics of the regions made of voxels: the "
+                    "Regions table leaves them empty until the memory is there.");
+    return std::vector<gve::RegionStatistics>(e.regions().size());
+  }
 }

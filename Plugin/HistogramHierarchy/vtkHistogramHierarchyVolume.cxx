@@ -101,8 +101,22 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* sourc
   if (in.Gradient && !voxelRegions.empty() && !in.Bands.holds(exploration.membershipKey()))
   {
     vtkLogScopeF(TRACE, "rendering bands");
-    in.Bands.apply(in.Gradient, exploration, in.Access.dims); // (puts the previous ones back first)
     bandsChanged = true;
+    try
+    {
+      in.Bands.apply(
+        in.Gradient, exploration, in.Access.dims); // (puts the previous ones back first)
+    }
+    catch (const std::bad_alloc&)
+    {
+      // The labels, the statistics and the exports are whole; only the
+      // shaded rendering cannot tell the new regions from their cells.
+      vtkWarningMacro(
+        "Not enough memory for the rendering bands of "
+        << voxelRegions.size()
+        << " regions made of voxels: the shaded rendering shows them in their cells' colours "
+           "until the memory is there.");
+    }
   }
   else if (voxelRegions.empty() && in.Bands.applied())
   {
