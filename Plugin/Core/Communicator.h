@@ -41,7 +41,8 @@ public:
   /// root's bytes to every rank (data's size must agree on every rank).
   virtual void broadcast(void* data, std::size_t bytes, int root) = 0;
   /// Every rank's words concatenated in rank order, on every rank (the
-  /// lengths may differ).
+  /// lengths may differ). When a rank cannot hold the result, every rank
+  /// throws std::bad_alloc (before the words move), so none waits.
   virtual std::vector<std::uint32_t> allGather(const std::vector<std::uint32_t>& mine) = 0;
 
   /// Convenience: one value over the ranks.

@@ -547,24 +547,51 @@ void Exploration::addVoxelRegions(
   }
 }
 
+void Exploration::forgetVoxelResults(const VoxelPieces* pieces)
+{
+  // A rank may have stored the operation's result before another rank ran
+  // out: a result one rank finds in its cache and another computes again
+  // would put them in different collectives.
+  if (pieces && Voxels && Voxels->cache)
+  {
+    Voxels->cache->clear();
+  }
+}
+
 std::optional<std::string> Exploration::apply(const Operation& op)
 {
   // Out of memory (components and refine hold lists of voxels) is an
   // operation refused, not an exception through ParaView that ends the
-  // session; the exploration stays as it was. (Under MPI with the volume in
-  // pieces the other ranks would still wait in the operation's collective.)
+  // session; the exploration stays as it was.
+  // With the volume in pieces, every rank leaves a collective section
+  // together when one runs out (collectively(), VoxelPieces.h).
+  const VoxelPieces* pieces = Voxels && Voxels->pieces ? &*Voxels->pieces : nullptr;
   try
   {
-    State next = Current;
-    if (auto error = applyTo(next, op))
-    {
-      return error;
-    }
-    return commit(op, std::move(next));
+    std::optional<State> next;
+    auto error = collectively(pieces,
+      [&]() -> std::optional<std::string>
+      {
+        State candidate = Current;
+        if (auto refused = applyTo(candidate, op))
+        {
+          return refused;
+        }
+        next = std::move(candidate);
+        return std::nullopt;
+      });
+    // Committed once every rank got through (the section's last agreement).
+    return error ? error : commit(op, std::move(*next));
   }
   catch (const std::bad_alloc&)
   {
+    forgetVoxelResults(pieces);
     return "not enough memory for '" + op.toString() + "'";
+  }
+  catch (const CollectiveAbandoned&)
+  {
+    forgetVoxelResults(pieces);
+    return "not enough memory for '" + op.toString() + "' on another MPI rank";
   }
 }
 

@@ -108,6 +108,9 @@ public:
   static constexpr double DefaultOpacity = 1.0;
 
 private:
+  /// Drops the cached results of operations on voxels after a collective
+  /// section was abandoned (every rank does, so the caches stay alike).
+  void forgetVoxelResults(const VoxelPieces* pieces);
   struct State
   {
     std::vector<std::uint8_t> Applied; ///< per join

@@ -87,17 +87,36 @@ VoxelPieces voxelPieces(Communicator& ranks, const int gridExtent[6], const int 
   }
   p.counted = counted;
   Communicator* c = &ranks;
+  // Each collective first asks whether every rank can go on (after its own
+  // allocations): a rank that ran out of memory answers no there, once,
+  // from collectively()'s handler, and no rank waits for it.
+  p.agree = [c](bool ok) { return c->all(ok); };
   p.sum = [c](std::vector<std::uint64_t>& v)
   {
     const std::vector<std::uint64_t> local(v);
+    if (!c->all(true))
+    {
+      throw CollectiveAbandoned();
+    }
     c->allReduce(local.data(), v.data(), v.size(), ReduceOp::Sum);
   };
   p.minimum = [c](std::vector<double>& v)
   {
     const std::vector<double> local(v);
+    if (!c->all(true))
+    {
+      throw CollectiveAbandoned();
+    }
     c->allReduce(local.data(), v.data(), v.size(), ReduceOp::Min);
   };
-  p.gather = [c](std::vector<std::uint32_t>& v) { v = c->allGather(v); };
+  p.gather = [c](std::vector<std::uint32_t>& v)
+  {
+    if (!c->all(true))
+    {
+      throw CollectiveAbandoned();
+    }
+    v = c->allGather(v); // (which agrees on the result's memory itself)
+  };
   return p;
 }
 

@@ -6,6 +6,9 @@
 #include <array>
 #include <cstdint>
 #include <functional>
+#include <new>
+#include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 namespace gve
@@ -35,6 +38,10 @@ struct VoxelPieces
   std::function<void(std::vector<double>&)> minimum;
   /// Every rank's vector concatenated in rank order, on every rank.
   std::function<void(std::vector<std::uint32_t>&)> gather;
+  /// Whether every rank can go on (an all-reduce of ok). sum, minimum and
+  /// gather call it first and throw CollectiveAbandoned when a rank could
+  /// not: see collectively().
+  std::function<bool(bool)> agree;
 
   /// Whether this rank counts the voxel at (x, y, z) of its grid.
   bool counts(int x, int y, int z) const
@@ -45,6 +52,58 @@ struct VoxelPieces
   /// The same for a linear index of a grid of the given dimensions.
   bool counts(std::uint32_t v, const std::array<int, 3>& dims) const;
 };
+
+/// Thrown on the ranks that could go on when another rank ran out of memory
+/// inside collectively(): every rank then leaves the section together.
+struct CollectiveAbandoned : std::runtime_error
+{
+  CollectiveAbandoned()
+    : std::runtime_error("another rank had not enough memory")
+  {
+  }
+};
+
+/// Runs a section of collectives (an operation on the voxels, their
+/// statistics) so that running out of memory on one rank ends it on every
+/// rank, instead of leaving the others waiting in the next collective for
+/// a rank that left: a rank that catches std::bad_alloc says so once, at the
+/// other ranks' next agreement (the next collective's, or the section's
+/// last), and rethrows; those ranks throw CollectiveAbandoned. Without
+/// pieces (one process, or one rank holding the whole volume) it is fn().
+/// Sections must not nest.
+template<typename Fn>
+auto collectively(const VoxelPieces* pieces, Fn&& fn) -> decltype(fn())
+{
+  if (!pieces || !pieces->agree)
+  {
+    return fn();
+  }
+  try
+  {
+    if constexpr (std::is_void_v<decltype(fn())>)
+    {
+      fn();
+      if (!pieces->agree(true))
+      {
+        throw CollectiveAbandoned();
+      }
+    }
+    else
+    {
+      auto result = fn();
+      if (!pieces->agree(true))
+      {
+        throw CollectiveAbandoned();
+      }
+      return result;
+    }
+  }
+  catch (const std::bad_alloc&)
+  {
+    pieces->agree(false);
+    throw;
+  }
+}
 
 /// Whether voxels of a grid, given by linear index mostly in ascending
 /// order (voxel lists), are counted by this rank: the row is found once

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <new>
 
 namespace gve
 {
@@ -110,7 +111,24 @@ std::vector<std::uint32_t> ControllerCommunicator::allGather(const std::vector<s
   {
     offsets[r] = offsets[r - 1] + lengths[r - 1];
   }
-  std::vector<std::uint32_t> all(static_cast<std::size_t>(offsets.back() + lengths.back()));
+  // The result's memory is agreed on before the words move: a rank that
+  // could not hold it would leave the others in AllGatherV.
+  std::vector<std::uint32_t> all;
+  int held = 1;
+  try
+  {
+    all.resize(static_cast<std::size_t>(offsets.back() + lengths.back()));
+  }
+  catch (const std::bad_alloc&)
+  {
+    held = 0;
+  }
+  int everyone = 0;
+  c->AllReduce(&held, &everyone, 1, vtkCommunicator::MIN_OP);
+  if (!everyone)
+  {
+    throw std::bad_alloc();
+  }
   static_assert(sizeof(unsigned int) == sizeof(std::uint32_t), "32-bit words");
   // (A rank with nothing to send still passes a valid pointer.)
   unsigned int none = 0;

@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <new>
 
 namespace gve
 {
@@ -210,11 +211,16 @@ vtkSmartPointer<vtkDataArray> cropArray(
   else
   {
     copy = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(array->GetDataType()));
-    data = allocateLarge(bytes);
-    if (!copy || !data)
+    if (!copy)
     {
-      std::free(data);
       return nullptr;
+    }
+    data = allocateLarge(bytes);
+    if (!data)
+    {
+      // Not VTK's Crop instead: its arrays abort the process when their
+      // memory is not there; RequestData turns this into a message.
+      throw std::bad_alloc();
     }
     copy->SetName(array->GetName());
     copy->SetNumberOfComponents(components);

@@ -16,6 +16,7 @@
 #include "vtkTable.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <new>
 
 vtkStandardNewMacro(vtkHistogramHierarchy);
@@ -448,6 +449,20 @@ int vtkHistogramHierarchy::RequestData(
   }
   catch (const std::bad_alloc&)
   {
+    const int ranks = this->Internal->Ranks.size();
+    if (ranks > 1)
+    {
+      // Outside an operation (whose collectives every rank leaves together,
+      // gve::collectively) the other ranks would wait for this one in their
+      // next collective for ever: the job ends, saying why, rather than hang.
+      vtkErrorMacro(
+        "Not enough memory on MPI rank "
+        << this->Internal->Ranks.rank() << " of " << ranks
+        << " for this update of Histogram Hierarchy (" << this->Internal->Stage
+        << "): the other ranks cannot go on without it; ending the MPI job. Use more ranks or "
+           "nodes, or a smaller volume.");
+      std::abort();
+    }
     vtkErrorMacro("Not enough memory for this update of Histogram Hierarchy ("
                   << this->Internal->Stage
                   << "; operations: " << this->Internal->Session.operations.size()

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <memory>
+#include <new>
 
 // The analysis stages of vtkHistogramHierarchy: ranges, histogram, cells
 // and hierarchy, each voxel's cell and the cells' statistics.
@@ -278,7 +279,9 @@ bool vtkHistogramHierarchy::Analyze(
   if (!binBuffer)
   {
     vtkErrorMacro("Not enough memory for the cell id of " << voxelCount << " voxels.");
-    return false;
+    // Through RequestData's handler: under MPI a rank that returned alone
+    // would leave the others waiting in their next collective.
+    throw std::bad_alloc();
   }
 
   // 1. Ranges, reduced over all ranks (with the gradient: the pass that
@@ -367,7 +370,9 @@ bool vtkHistogramHierarchy::BinVoxels(const gve::Grid& grid, vtkDataArray* xArra
     if (!in.Gradient)
     {
       vtkErrorMacro("Not enough memory for the gradient magnitude of " << voxelCount << " voxels.");
-      return false;
+      // Through RequestData's handler: under MPI a rank that returned alone
+      // would leave the others waiting in their next collective.
+      throw std::bad_alloc();
     }
     // Real gradients fill 0..RealGradientTop; the values above are the
     // bands of regions made of voxels (TransferImage.h).
@@ -426,7 +431,9 @@ bool vtkHistogramHierarchy::BuildCells(vtkImageData* input, const gve::Grid& gri
   if (!in.CellIds)
   {
     vtkErrorMacro("Not enough memory for the cell ids.");
-    return false;
+    // Through RequestData's handler: under MPI a rank that returned alone
+    // would leave the others waiting in their next collective.
+    throw std::bad_alloc();
   }
   vtkLogScopeF(TRACE, "cell statistics");
   this->MeasureCells(input, grid, xArray);

@@ -247,16 +247,27 @@ std::vector<gve::RegionStatistics> vtkHistogramHierarchy::CurrentStatistics(
     return std::vector<gve::RegionStatistics>(e.regions().size());
   }
   vtkLogScopeF(TRACE, "voxel region statistics");
+  const gve::VoxelPieces* pieces = in.Access.pieces ? &*in.Access.pieces : nullptr;
   try
   {
-    in.VoxelStatistics.update(e, in.GridRegionIds, in.CellIds, input, arrays.Scalars,
-      this->ScalarsComponent, in.Session.histogram, in.Session.statistics.shift,
-      in.Session.statistics.moments, in.Access.pieces ? &*in.Access.pieces : nullptr, &in.Ranks);
-    return in.VoxelStatistics.statistics(
-      e, in.Session.histogram, in.Session.analysis(), in.Session.statistics.shift);
+    // One collective section: a rank out of memory ends it on every rank.
+    return gve::collectively(pieces,
+      [&]
+      {
+        in.VoxelStatistics.update(e, in.GridRegionIds, in.CellIds, input, arrays.Scalars,
+          this->ScalarsComponent, in.Session.histogram, in.Session.statistics.shift,
+          in.Session.statistics.moments, pieces, &in.Ranks);
+        return in.VoxelStatistics.statistics(
+          e, in.Session.histogram, in.Session.analysis(), in.Session.statistics.shift);
+      });
   }
-  catch (const std::bad_alloc&)
+  catch (const std::exception& failure)
   {
+    if (!dynamic_cast<const std::bad_alloc*>(&failure) &&
+        !dynamic_cast<const gve::CollectiveAbandoned*>(&failure))
+    {
+      throw;
+    }
     // The regions, their labels and the exports are whole; the update goes
     // on without the numbers that did not fit.
     in.VoxelStatistics = {};

@@ -10,6 +10,7 @@
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
+#include <new>
 
 // Port 0 of vtkHistogramHierarchy: the labels, colours and the gradient
 // bands, seeded with their ranges.
@@ -67,7 +68,9 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* sourc
   if (!regionIds || (this->OutputRegionColors && !rgba))
   {
     vtkErrorMacro("Not enough memory for the region labels of " << voxels << " voxels.");
-    return false;
+    // Through RequestData's handler: under MPI a rank that returned alone
+    // would leave the others waiting in their next collective.
+    throw std::bad_alloc();
   }
   const auto& table = exploration.regionOfCell();
   if (compactCells)

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <new>
+#include <string>
 #include <thread>
 
 using namespace gve;
@@ -196,4 +198,68 @@ TEST(Communicator, PiecesReduceToTheOneProcessCountsMomentsAndRuns)
     EXPECT_EQ(ranges[r].max, 2.0);
     EXPECT_EQ(gathered[r], (std::vector<std::uint32_t>{ 1, 2, 2 }));
   }
+}
+
+TEST(Communicator, ARankOutOfMemoryEndsTheCollectiveSectionOnEveryRank)
+{
+  // Under MPI a rank that ran out of memory in an operation used to leave
+  // the other ranks waiting in the operation's next collective.
+  for (const int failAfter : { 0, 1, 2 }) // before the first sum, between, after the last
+  {
+    std::vector<std::string> outcome(3);
+    onRanks(3,
+      [&](Communicator& c)
+      {
+        const int whole[6] = { 0, 5, 0, 0, 0, 0 };
+        const VoxelPieces pieces = voxelPieces(c, whole, whole, { { 0, 6, 0, 1, 0, 1 } });
+        try
+        {
+          const auto total = collectively(&pieces,
+            [&]
+            {
+              std::vector<std::uint64_t> v{ 1 };
+              for (int step = 0; step < 2; ++step)
+              {
+                if (c.rank() == 1 && failAfter == step)
+                {
+                  throw std::bad_alloc();
+                }
+                pieces.sum(v);
+              }
+              if (c.rank() == 1 && failAfter == 2)
+              {
+                throw std::bad_alloc();
+              }
+              return v[0];
+            });
+          outcome[c.rank()] = "total " + std::to_string(total);
+        }
+        catch (const std::bad_alloc&)
+        {
+          outcome[c.rank()] = "out of memory";
+        }
+        catch (const CollectiveAbandoned&)
+        {
+          outcome[c.rank()] = "abandoned";
+        }
+      });
+    EXPECT_EQ(outcome, (std::vector<std::string>{ "abandoned", "out of memory", "abandoned" }))
+      << "failing after " << failAfter << " sums";
+  }
+  std::vector<std::uint64_t> totals(2);
+  onRanks(2,
+    [&](Communicator& c)
+    {
+      const int whole[6] = { 0, 5, 0, 0, 0, 0 };
+      const VoxelPieces pieces = voxelPieces(c, whole, whole, { { 0, 6, 0, 1, 0, 1 } });
+      totals[c.rank()] = collectively(&pieces,
+        [&]
+        {
+          std::vector<std::uint64_t> v{ 1 };
+          pieces.sum(v);
+          pieces.sum(v);
+          return v[0];
+        });
+    });
+  EXPECT_EQ(totals, (std::vector<std::uint64_t>{ 4, 4 }));
 }

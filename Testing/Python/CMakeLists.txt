@@ -57,6 +57,8 @@ gve_add_python_test(Reliability
   COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestReliability.py)
 gve_add_python_test(MemoryLimits
   COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestMemoryLimits.py 12 ${GVE_PVPYTHON})
+gve_add_python_test(MemoryLimitsMPI
+  COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestMemoryLimitsMPI.py ${GVE_PVBATCH} ${GVE_MPIEXEC} 8)
 gve_add_python_test(FirstPicture
   COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestFirstPicture.py)
 gve_add_python_test(CarryOver
