@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <new>
 
 namespace gve
 {
@@ -118,7 +119,20 @@ void ThreadCommunicator::broadcast(void* data, std::size_t bytes, int root)
 
 std::vector<std::uint32_t> ThreadCommunicator::allGather(const std::vector<std::uint32_t>& mine)
 {
-  std::vector<unsigned char> bytes(mine.size() * sizeof(std::uint32_t));
+  std::vector<unsigned char> bytes;
+  bool held = true;
+  try
+  {
+    bytes.resize(mine.size() * sizeof(std::uint32_t));
+  }
+  catch (const std::bad_alloc&)
+  {
+    held = false;
+  }
+  if (!this->all(held))
+  {
+    throw CollectiveAbandoned(!held);
+  }
   if (!bytes.empty())
   {
     std::memcpy(bytes.data(), mine.data(), bytes.size());

@@ -7,11 +7,26 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace gve
 {
+
+/// Ends a section of collectives on every rank together when a rank ran out
+/// of memory (see collectively() in VoxelPieces.h): thrown where the ranks
+/// agreed that one of them cannot go on. `here`: this rank is the one.
+struct CollectiveAbandoned : std::runtime_error
+{
+  explicit CollectiveAbandoned(bool here = false)
+    : std::runtime_error(
+        here ? "not enough memory on this rank" : "another rank had not enough memory")
+    , here(here)
+  {
+  }
+  bool here;
+};
 
 enum class ReduceOp
 {
@@ -41,8 +56,9 @@ public:
   /// root's bytes to every rank (data's size must agree on every rank).
   virtual void broadcast(void* data, std::size_t bytes, int root) = 0;
   /// Every rank's words concatenated in rank order, on every rank (the
-  /// lengths may differ). When a rank cannot hold the result, every rank
-  /// throws std::bad_alloc (before the words move), so none waits.
+  /// lengths may differ). It first agrees (all()) that every rank can go
+  /// on and that every rank holds the memory it needs, before each exchange:
+  /// when one cannot, every rank throws CollectiveAbandoned, so none waits.
   virtual std::vector<std::uint32_t> allGather(const std::vector<std::uint32_t>& mine) = 0;
 
   /// Convenience: one value over the ranks.

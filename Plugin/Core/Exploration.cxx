@@ -588,10 +588,11 @@ std::optional<std::string> Exploration::apply(const Operation& op)
     forgetVoxelResults(pieces);
     return "not enough memory for '" + op.toString() + "'";
   }
-  catch (const CollectiveAbandoned&)
+  catch (const CollectiveAbandoned& abandoned)
   {
     forgetVoxelResults(pieces);
-    return "not enough memory for '" + op.toString() + "' on another MPI rank";
+    return "not enough memory for '" + op.toString() + "'" +
+           (abandoned.here ? "" : " on another MPI rank");
   }
 }
 

@@ -40,7 +40,8 @@ void reduceCounts(Communicator& ranks, std::vector<std::uint64_t>& counts, Voxel
   tally.outOfRange = all[3];
 }
 
-void reduceMoments(Communicator& ranks, std::vector<CellMoments>& moments)
+void reduceMoments(
+  Communicator& ranks, std::vector<CellMoments>& moments, const VoxelPieces* section)
 {
   const std::size_t n = moments.size();
   std::vector<double> sums(6 * n), lows(4 * n), highs(4 * n);
@@ -56,6 +57,11 @@ void reduceMoments(Communicator& ranks, std::vector<CellMoments>& moments)
     std::copy(hi, hi + 4, highs.begin() + 4 * c);
   }
   std::vector<double> sumsAll(sums.size()), lowsAll(lows.size()), highsAll(highs.size());
+  // Inside a section, every buffer is there before the ranks agree to go on.
+  if (section && section->agree && !section->agree(true))
+  {
+    throw CollectiveAbandoned();
+  }
   ranks.allReduce(sums.data(), sumsAll.data(), sums.size(), ReduceOp::Sum);
   ranks.allReduce(lows.data(), lowsAll.data(), lows.size(), ReduceOp::Min);
   ranks.allReduce(highs.data(), highsAll.data(), highs.size(), ReduceOp::Max);
@@ -109,14 +115,7 @@ VoxelPieces voxelPieces(Communicator& ranks, const int gridExtent[6], const int 
     }
     c->allReduce(local.data(), v.data(), v.size(), ReduceOp::Min);
   };
-  p.gather = [c](std::vector<std::uint32_t>& v)
-  {
-    if (!c->all(true))
-    {
-      throw CollectiveAbandoned();
-    }
-    v = c->allGather(v); // (which agrees on the result's memory itself)
-  };
+  p.gather = [c](std::vector<std::uint32_t>& v) { v = c->allGather(v); }; // (agrees itself)
   return p;
 }
 

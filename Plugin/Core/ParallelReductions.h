@@ -21,7 +21,10 @@ ValueRange reduceRange(Communicator& ranks, const ValueRange& local);
 void reduceCounts(Communicator& ranks, std::vector<std::uint64_t>& counts, VoxelTally& tally);
 
 /// Merges the per-cell moments of all ranks (sums add, bounds reduce).
-void reduceMoments(Communicator& ranks, std::vector<CellMoments>& moments);
+/// (section: the collective section it runs in, if any, whose agreement it
+/// joins once its buffers are allocated; see collectively().)
+void reduceMoments(
+  Communicator& ranks, std::vector<CellMoments>& moments, const VoxelPieces* section = nullptr);
 
 /// This rank's piece for components and refine: where the grid over
 /// gridExtent lies in the whole extent, the box it counts, and the

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 
+#include "Communicator.h"
 #include "Connectivity.h"
 
 #include <array>
@@ -51,16 +52,6 @@ struct VoxelPieces
   }
   /// The same for a linear index of a grid of the given dimensions.
   bool counts(std::uint32_t v, const std::array<int, 3>& dims) const;
-};
-
-/// Thrown on the ranks that could go on when another rank ran out of memory
-/// inside collectively(): every rank then leaves the section together.
-struct CollectiveAbandoned : std::runtime_error
-{
-  CollectiveAbandoned()
-    : std::runtime_error("another rank had not enough memory")
-  {
-  }
 };
 
 /// Runs a section of collectives (an operation on the voxels, their

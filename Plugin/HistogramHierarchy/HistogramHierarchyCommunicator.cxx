@@ -102,32 +102,46 @@ std::vector<std::uint32_t> ControllerCommunicator::allGather(const std::vector<s
   {
     return mine;
   }
+  // Every allocation comes before the exchange it serves, and the ranks
+  // agree on it first: a rank that could not hold its part would leave the
+  // others in AllGather or AllGatherV.
   const int ranks = c->GetNumberOfProcesses();
+  std::vector<long long> sizes;
+  std::vector<vtkIdType> lengths, offsets;
+  bool held = true;
+  try
+  {
+    sizes.resize(static_cast<std::size_t>(ranks));
+    lengths.resize(sizes.size());
+    offsets.resize(sizes.size());
+  }
+  catch (const std::bad_alloc&)
+  {
+    held = false;
+  }
+  if (!this->all(held))
+  {
+    throw CollectiveAbandoned(!held);
+  }
   const long long size = static_cast<long long>(mine.size());
-  std::vector<long long> sizes(static_cast<std::size_t>(ranks));
   c->AllGather(&size, sizes.data(), 1);
-  std::vector<vtkIdType> lengths(sizes.begin(), sizes.end()), offsets(lengths.size(), 0);
+  std::copy(sizes.begin(), sizes.end(), lengths.begin());
   for (std::size_t r = 1; r < offsets.size(); ++r)
   {
     offsets[r] = offsets[r - 1] + lengths[r - 1];
   }
-  // The result's memory is agreed on before the words move: a rank that
-  // could not hold it would leave the others in AllGatherV.
   std::vector<std::uint32_t> all;
-  int held = 1;
   try
   {
     all.resize(static_cast<std::size_t>(offsets.back() + lengths.back()));
   }
   catch (const std::bad_alloc&)
   {
-    held = 0;
+    held = false;
   }
-  int everyone = 0;
-  c->AllReduce(&held, &everyone, 1, vtkCommunicator::MIN_OP);
-  if (!everyone)
+  if (!this->all(held))
   {
-    throw std::bad_alloc();
+    throw CollectiveAbandoned(!held);
   }
   static_assert(sizeof(unsigned int) == sizeof(std::uint32_t), "32-bit words");
   // (A rank with nothing to send still passes a valid pointer.)

@@ -583,13 +583,7 @@ void VoxelRegionStatistics::update(const Exploration& e, vtkDataArray* regionIds
 void VoxelRegionStatistics::reduceOverPieces(
   const Exploration& e, const VoxelPieces& pieces, Communicator& ranks, std::size_t nx)
 {
-  // reduceMoments is a collective of the communicator's own: agree first,
-  // so a rank out of memory before it leaves the section with the others.
-  if (pieces.agree && !pieces.agree(true))
-  {
-    throw CollectiveAbandoned();
-  }
-  reduceMoments(ranks, Moments);
+  reduceMoments(ranks, Moments, &pieces); // (joins the section's agreement)
   // The value bins are voxel counts: summed as integers. The cells voxel
   // regions took from are the same on every rank (their cellVoxels are
   // reduced), so only those cells' rows travel.
