@@ -210,6 +210,7 @@ void vtkRegionLabelMapWriter::WriteData()
 void vtkRegionLabelMapWriter::WriteLabelMap()
 {
   this->LastError.clear();
+  this->Placement.clear(); // (a failed write places nothing)
   vtkImageData* image = vtkImageData::SafeDownCast(this->GetInput());
   gve::vtkhelpers::ControllerCommunicator communicator;
   vtkMultiProcessController* controller = communicator.controller();
