@@ -503,10 +503,11 @@ def save_statistics(hierarchy, path):
     if not path.lower().endswith(".csv"):
         raise ValueError("save_statistics writes .csv, not %r" % path)
     hierarchy.UpdatePipeline(simple.GetTimeKeeper().Time)
-    writer = servermanager.CreateProxy("graph_volume_explorer", "RegionTableWriter")
-    if writer is None:
+    # Not registered (not in File > Save Data): it goes with its last reference.
+    proxy = servermanager.CreateProxy("graph_volume_explorer", "RegionTableWriter")
+    if proxy is None:
         raise RuntimeError("no Region Table writer (is the plugin loaded on the server?)")
-    writer = servermanager._getPyProxy(writer)
+    writer = servermanager._getPyProxy(proxy)
     writer.Input = simple.OutputPort(hierarchy, REGIONS_PORT)
     writer.FileName = path
     # ParaView's CSV writer proxy's settings (its defaults, or a user's

@@ -562,9 +562,9 @@ std::optional<std::string> Exploration::apply(const Operation& op)
 {
   // Out of memory (components and refine hold lists of voxels) is an
   // operation refused, not an exception through ParaView that ends the
-  // session; the exploration stays as it was.
-  // With the volume in pieces, every rank leaves a collective section
-  // together when one runs out (collectively(), VoxelPieces.h).
+  // session; the exploration stays as it was. With the volume in pieces,
+  // every rank leaves the operation's collectives together when one runs
+  // out (collectively(), VoxelPieces.h).
   const VoxelPieces* pieces = Voxels && Voxels->pieces ? &*Voxels->pieces : nullptr;
   try
   {

@@ -8,7 +8,6 @@
 #include <cstdint>
 #include <functional>
 #include <new>
-#include <stdexcept>
 #include <type_traits>
 #include <vector>
 
@@ -39,9 +38,9 @@ struct VoxelPieces
   std::function<void(std::vector<double>&)> minimum;
   /// Every rank's vector concatenated in rank order, on every rank.
   std::function<void(std::vector<std::uint32_t>&)> gather;
-  /// Whether every rank can go on (an all-reduce of ok). sum, minimum and
-  /// gather call it first and throw CollectiveAbandoned when a rank could
-  /// not: see collectively().
+  /// Whether every rank can go on (an all-reduce of ok). sum and minimum
+  /// call it first (gather's allGather agrees itself) and throw
+  /// CollectiveAbandoned when a rank could not: see collectively().
   std::function<bool(bool)> agree;
 
   /// Whether this rank counts the voxel at (x, y, z) of its grid.

@@ -248,6 +248,16 @@ std::vector<gve::RegionStatistics> vtkHistogramHierarchy::CurrentStatistics(
   }
   vtkLogScopeF(TRACE, "voxel region statistics");
   const gve::VoxelPieces* pieces = in.Access.pieces ? &*in.Access.pieces : nullptr;
+  // Out of memory here (on any rank): the regions, their labels and the
+  // exports are whole; the update goes on without the numbers that did not
+  // fit.
+  auto without = [&]
+  {
+    in.VoxelStatistics = {};
+    vtkWarningMacro("Not enough memory for the statistics of the regions made of voxels: the "
+                    "Regions table leaves them empty until the memory is there.");
+    return std::vector<gve::RegionStatistics>(e.regions().size());
+  };
   try
   {
     // One collective section: a rank out of memory ends it on every rank.
@@ -261,18 +271,12 @@ std::vector<gve::RegionStatistics> vtkHistogramHierarchy::CurrentStatistics(
           e, in.Session.histogram, in.Session.analysis(), in.Session.statistics.shift);
       });
   }
-  catch (const std::exception& failure)
+  catch (const std::bad_alloc&)
   {
-    if (!dynamic_cast<const std::bad_alloc*>(&failure) &&
-        !dynamic_cast<const gve::CollectiveAbandoned*>(&failure))
-    {
-      throw;
-    }
-    // The regions, their labels and the exports are whole; the update goes
-    // on without the numbers that did not fit.
-    in.VoxelStatistics = {};
-    vtkWarningMacro("Not enough memory for the statistics of the regions made of voxels: the "
-                    "Regions table leaves them empty until the memory is there.");
-    return std::vector<gve::RegionStatistics>(e.regions().size());
+    return without();
+  }
+  catch (const gve::CollectiveAbandoned&)
+  {
+    return without();
   }
 }
