@@ -129,10 +129,7 @@ std::vector<std::uint32_t> ThreadCommunicator::allGather(const std::vector<std::
   {
     held = false;
   }
-  if (!this->all(held))
-  {
-    throw CollectiveAbandoned(!held);
-  }
+  this->goOnTogether(held);
   if (!bytes.empty())
   {
     std::memcpy(bytes.data(), mine.data(), bytes.size());

@@ -72,6 +72,16 @@ public:
   bool any(bool flag) { return this->allReduce(flag ? 1 : 0, ReduceOp::Max) != 0; }
   /// Whether every rank's flag is set.
   bool all(bool flag) { return this->allReduce(flag ? 1 : 0, ReduceOp::Min) != 0; }
+  /// The agreement before an exchange: every rank says whether it can go on
+  /// (held: its buffers are there); when one cannot, every rank throws
+  /// CollectiveAbandoned (here on that rank), so none waits in the exchange.
+  void goOnTogether(bool held)
+  {
+    if (!this->all(held))
+    {
+      throw CollectiveAbandoned(!held);
+    }
+  }
   /// root's text to every rank.
   void broadcast(std::string& text, int root);
 };

@@ -100,19 +100,13 @@ VoxelPieces voxelPieces(Communicator& ranks, const int gridExtent[6], const int 
   p.sum = [c](std::vector<std::uint64_t>& v)
   {
     const std::vector<std::uint64_t> local(v);
-    if (!c->all(true))
-    {
-      throw CollectiveAbandoned();
-    }
+    c->goOnTogether(true);
     c->allReduce(local.data(), v.data(), v.size(), ReduceOp::Sum);
   };
   p.minimum = [c](std::vector<double>& v)
   {
     const std::vector<double> local(v);
-    if (!c->all(true))
-    {
-      throw CollectiveAbandoned();
-    }
+    c->goOnTogether(true);
     c->allReduce(local.data(), v.data(), v.size(), ReduceOp::Min);
   };
   p.gather = [c](std::vector<std::uint32_t>& v) { v = c->allGather(v); }; // (agrees itself)

@@ -119,10 +119,7 @@ std::vector<std::uint32_t> ControllerCommunicator::allGather(const std::vector<s
   {
     held = false;
   }
-  if (!this->all(held))
-  {
-    throw CollectiveAbandoned(!held);
-  }
+  this->goOnTogether(held);
   const long long size = static_cast<long long>(mine.size());
   c->AllGather(&size, sizes.data(), 1);
   std::copy(sizes.begin(), sizes.end(), lengths.begin());
@@ -139,10 +136,7 @@ std::vector<std::uint32_t> ControllerCommunicator::allGather(const std::vector<s
   {
     held = false;
   }
-  if (!this->all(held))
-  {
-    throw CollectiveAbandoned(!held);
-  }
+  this->goOnTogether(held);
   static_assert(sizeof(unsigned int) == sizeof(std::uint32_t), "32-bit words");
   // (A rank with nothing to send still passes a valid pointer.)
   unsigned int none = 0;
