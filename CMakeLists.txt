@@ -21,11 +21,11 @@ if (BUILD_TESTING)
 endif ()
 
 add_subdirectory(Plugin/Core)
-add_subdirectory(Tools/ExpatShim)
 add_subdirectory(Testing/Core)
 
 if (GVE_BUILD_PLUGIN)
   find_package(ParaView REQUIRED)
+  add_subdirectory(Tools/ExpatShim)
   set(GVE_WITH_WIDGETS OFF)
   if (GVE_BUILD_WIDGETS AND PARAVIEW_USE_QT)
     set(GVE_WITH_WIDGETS ON)
@@ -36,15 +36,14 @@ if (GVE_BUILD_PLUGIN)
   set(_vtk_build_TEST_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/Testing/Temporary")
   set(_vtk_build_TEST_FILE_DIRECTORY "${CMAKE_BINARY_DIR}/Testing")
 
+  # The manifest is the top-level paraview.plugin (the product's card);
+  # Plugin/paraview.plugin links to it, so that paraview_plugin_build adds
+  # Plugin/ (the directory of the scanned file) as the plugin's directory.
   paraview_plugin_scan(
-    PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/paraview.plugin"
+    PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
     PROVIDES_PLUGINS plugins
     ENABLE_BY_DEFAULT ON
     HIDE_PLUGINS_FROM_CACHE ON)
-  # paraview_plugin_build adds the directory holding paraview.plugin; the
-  # manifest lives at the top, the plugin's CMake code in Plugin/.
-  set_property(GLOBAL PROPERTY _paraview_plugin_GraphVolumeExplorer_file
-    "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin")
   paraview_plugin_build(
     RUNTIME_DESTINATION "${CMAKE_INSTALL_BINDIR}"
     LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
