@@ -18,10 +18,12 @@ paraview_add_plugin(GraphVolumeExplorer
     GraphVolumeExplorer::HistogramHierarchy
     GraphVolumeExplorer::RegionTransferFunction
     GraphVolumeExplorer::InVesaliusReader
+    GraphVolumeExplorer::RegionSession
   MODULE_FILES
     "${CMAKE_CURRENT_SOURCE_DIR}/HistogramHierarchy/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/RegionTransferFunction/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/InVesaliusReader/vtk.module"
+    "${CMAKE_CURRENT_SOURCE_DIR}/RegionSession/vtk.module"
   SERVER_MANAGER_XML
     "${PROJECT_SOURCE_DIR}/ServerManager/HistogramHierarchy.xml"
     "${PROJECT_SOURCE_DIR}/ServerManager/RegionTransferFunction2D.xml"
@@ -29,6 +31,7 @@ paraview_add_plugin(GraphVolumeExplorer
     "${PROJECT_SOURCE_DIR}/ServerManager/RegionLabelMapWriter.xml"
     "${PROJECT_SOURCE_DIR}/ServerManager/RegionPicker.xml"
     "${PROJECT_SOURCE_DIR}/ServerManager/RegionTableWriter.xml"
+    "${PROJECT_SOURCE_DIR}/ServerManager/RegionSession.xml"
   PYTHON_MODULES graph_volume_explorer.py
   UI_INTERFACES ${interfaces}
   UI_FILES ${ui_files}
@@ -43,7 +46,8 @@ if (GVE_WITH_WIDGETS)
       ParaView::RemotingServerManager
       ParaView::RemotingViews
       VTK::CommonCore
-      GraphVolumeExplorer::Core)
+      GraphVolumeExplorer::Core
+      GraphVolumeExplorer::RegionSession)
   target_include_directories(GraphVolumeExplorer PRIVATE
     "${PROJECT_SOURCE_DIR}/Widgets" "${CMAKE_CURRENT_BINARY_DIR}/Widgets")
 endif ()

@@ -160,20 +160,6 @@ def voxel_size(hierarchy, smallest=False):
 SHADED, FLAT = "shaded", "flat"
 
 
-def rendering_hints(tf):
-    """The lighting the regions are shown with, from the RegionTransferFunction2D
-    proxy's XML hints (the GUI reads the same): {"Ambient": ..., ...}."""
-    hints = tf.SMProxy.GetHints()
-    element = hints.FindNestedElementByName("RegionRendering") if hints else None
-    values = {}
-    for key in ("Ambient", "Diffuse", "Specular", "SpecularPower"):
-        for name in (key, "Flat" + key):
-            text = element.GetAttribute(name) if element is not None else None
-            if text is not None:
-                values[name] = float(text)
-    return values
-
-
 def scalars_name(hierarchy):
     """The point array the filter's x axis is (what the shaded view colours
     by): the filter says which it read (the active scalars when Scalars
@@ -182,25 +168,41 @@ def scalars_name(hierarchy):
     return hierarchy.GetProperty("ScalarsUsed").GetElement(0) or ""
 
 
+def _client_helper(name):
+    """A client-only proxy of the plugin (ServerManager/RegionSession.xml):
+    the way from Python to the rules the dock calls in C++."""
+    return servermanager._getPyProxy(servermanager.CreateProxy("graph_volume_explorer", name))
+
+
+def _helper_text(helper, name):
+    helper.UpdatePropertyInformation()
+    return helper.GetProperty(name).GetElement(0) or ""
+
+
 def region_transfer_function(hierarchy):
     """The RegionTransferFunction2D proxy that shows this filter's regions.
 
     One per filter, registered with the proxy manager so a state file keeps
-    it; the image follows the filter after every update."""
+    it (the dock finds the same one); the image follows the filter after
+    every update."""
     pxm = servermanager.ProxyManager()
     name = "RegionTransferFunction2D.%s" % hierarchy.GetGlobalIDAsString()
     existing = pxm.GetProxy("transfer_2d_functions", name)
     if existing is not None:
         return existing
-    tf = servermanager._getPyProxy(
-        servermanager.CreateProxy("transfer_2d_functions", "RegionTransferFunction2D"))
-    tf.Hierarchy = hierarchy
-    pxm.RegisterProxy("transfer_2d_functions", name, tf)
-    return tf
+    helper = _client_helper("RegionRendering")
+    helper.Hierarchy = hierarchy.SMProxy.GetGlobalID()
+    helper.InvokeCommand("CreateTransferFunction")
+    error = _helper_text(helper, "Error")
+    if error:
+        raise ValueError(error)
+    return pxm.GetProxy("transfer_2d_functions", name)
 
 
 def show_regions(hierarchy, view=None, mode=SHADED, border_smoothing=1.0, shade=None):
-    """Shows the Volume output in region colours and opacities.
+    """Shows the Volume output in region colours and opacities, with the
+    set-up the GUI uses (vtkSMRegionRenderingHelper, the one owner of it),
+    and returns its representation.
 
     mode SHADED (the default, as in the GUI): the original scalars, sampled
     linearly and shaded, coloured through a 2D transfer function of the
@@ -214,71 +216,22 @@ def show_regions(hierarchy, view=None, mode=SHADED, border_smoothing=1.0, shade=
     about 3x faster on a software renderer, but blocky.
 
     border_smoothing (SHADED): smoothing of the transfer function across
-    region borders, in histogram bins (0: exact regions)."""
+    region borders, in histogram bins (0: exact regions; None: as it is).
+    Unlike the GUI, the filter's input stays shown."""
     if mode not in (SHADED, FLAT):
         raise ValueError("mode must be %r or %r, not %r" % (SHADED, FLAT, mode))
     view = view or simple.GetActiveViewOrCreate("RenderView")
-    hierarchy.OutputRegionColors = 1 if mode == FLAT else 0
-    hierarchy.UpdatePipeline()
-    existing = servermanager.GetRepresentation(hierarchy, view)
-    if existing is not None and existing.UseTransfer2D != (0 if mode == FLAT else 1):
-        # VTK 9.2's GPU mapper keeps sampling the old kind of transfer
-        # function when a representation switches between 1D and 2D: a
-        # switch of mode gets a new representation.
-        servermanager.ParaViewPipelineController().UnRegisterProxy(existing)
-    display = simple.Show(hierarchy, view)
-    # The legend of whatever it was coloured by gives way to the regions
-    # (the filter is first shown as a plain outline, with none).
-    if display.LookupTable is not None:
-        display.SetScalarBarVisibility(view, False)
-    display.SetRepresentationType("Volume")
-    spacing = voxel_size(hierarchy, smallest=True)
-    if mode == FLAT:
-        display.UseTransfer2D = 0
-        simple.ColorBy(display, ("POINTS", "RegionColor"))
-        # RGBA rendered as it is: colours straight from the array, and the
-        # alpha through an identity opacity function (0..255 -> 0..1) that
-        # must not be rescaled to the data range.
-        display.MapScalars = 0
-        display.MultiComponentsMapping = 1
-        lut = simple.GetColorTransferFunction("RegionColor")
-        lut.AutomaticRescaleRangeMode = "Never"
-        lut.RescaleTransferFunction(0.0, 255.0)
-        opacity = simple.GetOpacityTransferFunction("RegionColor")
-        opacity.Points = [0.0, 0.0, 0.5, 0.0, 255.0, 1.0, 0.5, 0.0]
-        display.InterpolationType = "Nearest"
-        # Shading follows the RGBA opacity's gradient, zero inside a region:
-        # translucent regions turn dark, so it is off unless asked for.
-        display.Shade = 1 if shade else 0
-        hints = rendering_hints(region_transfer_function(hierarchy))
-        for key in ("Ambient", "Diffuse", "Specular"):
-            if "Flat" + key in hints:
-                setattr(display, key, hints["Flat" + key])
-        if spacing > 0:
-            # Opacity is per voxel: a region at opacity 1 is opaque one voxel deep.
-            display.ScalarOpacityUnitDistance = voxel_size(hierarchy)
-    else:
-        simple.ColorBy(display, ("POINTS", scalars_name(hierarchy)))
-        display.MapScalars = 1
-        display.InterpolationType = "Linear"
-        display.Shade = 0 if shade is False else 1
-        tf = region_transfer_function(hierarchy)
-        for key, value in rendering_hints(tf).items():
-            if not key.startswith("Flat"):
-                setattr(display, key, value)
-        display.UseTransfer2D = 1
-        display.UseGradientForTransfer2D = 0
-        second = "GradientMagnitude"
-        if hierarchy.SecondAxis == "Point Array" and len(hierarchy.SecondArray) > 1:
-            second = hierarchy.SecondArray[1]
-        display.ColorArray2Name = ["POINTS", second]
-        tf.BorderSmoothing = border_smoothing
-        # ColorBy resets the representation's 2D transfer function: set it after.
-        display.TransferFunction2D = tf
-        if spacing > 0:
-            display.ScalarOpacityUnitDistance = spacing
-    display.SetScalarBarVisibility(view, False)
-    return display
+    helper = _client_helper("RegionRendering")
+    helper.Hierarchy = hierarchy.SMProxy.GetGlobalID()
+    helper.View = view.SMProxy.GetGlobalID()
+    helper.Mode = "Flat" if mode == FLAT else "Shaded"
+    helper.Shade = -1 if shade is None else (1 if shade else 0)
+    helper.BorderSmoothing = -1.0 if border_smoothing is None or mode == FLAT else border_smoothing
+    helper.InvokeCommand("Show")
+    error = _helper_text(helper, "Error")
+    if error:
+        raise ValueError(error)
+    return servermanager.GetRepresentation(hierarchy, view)
 
 
 def region_picker(hierarchy, view):
@@ -347,6 +300,20 @@ def apply_operations(hierarchy, *lines):
     return [e for e, n in zip(operation_errors(hierarchy), numbers) if n >= first_new]
 
 
+def operation_line(verb, *arguments):
+    """The operation line of a verb and its arguments, e.g.
+    operation_line("components", 4, 2) == "components 4 2", written by the
+    filter's own grammar (the dock's lines come from the same code);
+    ValueError with the grammar's reason for one the filter would refuse."""
+    helper = _client_helper("OperationLine")
+    helper.Verb = verb
+    helper.Arguments = [float(a) for a in arguments]
+    error = _helper_text(helper, "Error")
+    if error:
+        raise ValueError(error)
+    return _helper_text(helper, "Line")
+
+
 def components(hierarchy, region, n=1):
     """Splits `region` into its 3D connected pieces (6-neighbours): the `n`
     largest become regions of their own (ids after every histogram cell, in
@@ -354,7 +321,7 @@ def components(hierarchy, region, n=1):
     the operations and updates; returns the errors of that line (empty when
     it applied). A region of voxels can only be deleted, restored,
     recoloured, made translucent, or split again by components or refine."""
-    return apply_operations(hierarchy, "components %d %d" % (region, n))
+    return apply_operations(hierarchy, operation_line("components", region, n))
 
 
 def refine(hierarchy, region, k=2):
@@ -362,7 +329,7 @@ def refine(hierarchy, region, k=2):
     bins over its own ranges, the filter's rules) cut into `k` regions; the
     largest keeps the id, the others become new regions. Returns the errors
     of the ``refine R K`` line (empty when it applied)."""
-    return apply_operations(hierarchy, "refine %d %d" % (region, k))
+    return apply_operations(hierarchy, operation_line("refine", region, k))
 
 
 def histogram_rgb(hierarchy):

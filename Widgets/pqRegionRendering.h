@@ -7,14 +7,11 @@ class pqPipelineSource;
 class pqView;
 class vtkSMProxy;
 
-/// Shows a Histogram Hierarchy's Volume output the way the Python module's
-/// show_regions() does (keep the two in step; the lighting both use comes
-/// from the RegionTransferFunction2D proxy's XML hints):
-/// - Shaded (default): the original scalars, linear and shaded, through the
-///   RegionTransferFunction2D of the filter (y axis: GradientMagnitude);
-/// - Flat: the RGBA RegionColor array as it is (Map Scalars off, identity
-///   opacity never rescaled), nearest sampling, unshaded.
-/// The input is hidden.
+/// Shows a Histogram Hierarchy's Volume output in its regions through
+/// vtkSMRegionRenderingHelper, the set-up the Python module's show_regions()
+/// calls too (Shaded: the scalars through the region transfer function;
+/// Flat: the RGBA RegionColor array), outside Edit > Undo; the input is
+/// hidden and the camera reset, as on a filter's Apply.
 namespace pqRegionRendering
 {
 enum Mode

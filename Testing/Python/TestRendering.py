@@ -112,6 +112,26 @@ for mode in MODES:
     t.check(core_only["red"] < all_three["red"] / 50, "%s: no red left: %r" % (mode, core_only))
     t.check(core_only["blue"] > 300, "%s: the core alone: %r" % (mode, core_only))
 
+# The set-up and the operation grammar are the dock's own C++ (client-only
+# proxies, also through a pvserver): what they refuse is named.
+def refusal(call):
+    try:
+        call()
+    except ValueError as e:
+        return str(e)
+    return None
+
+
+t.check("Histogram Hierarchy" in (refusal(lambda: gve.show_regions(h.Input, view)) or ""),
+        "show_regions refuses a source that is no Histogram Hierarchy")
+t.check("render view" in (refusal(lambda: gve.show_regions(h, CreateView("XYChartView"))) or ""),
+        "show_regions refuses a chart view")
+t.check(gve.operation_line("components", 4, 2) == "components 4 2", "components line")
+t.check(gve.operation_line("color", 3, 0.25, 0.5, 1) == "color 3 0.25 0.5 1", "color line")
+t.check("region id" in (refusal(lambda: gve.operation_line("refine", 2.5, 2)) or ""), "refine 2.5 refused")
+t.check("to 30" in (refusal(lambda: gve.components(h, 1, 31)) or ""), "components 1 31 refused by the grammar")
+t.check("unknown operation" in (refusal(lambda: gve.operation_line("explode", 1)) or ""), "unknown verb refused")
+
 # The coloured histogram: the same image as the Histogram Explorer draws.
 if not url:
     histogram_png = os.path.join(out, "PhantomHistogram.png")
