@@ -512,58 +512,35 @@ def exploration_properties(hierarchy):
     return tuple(_exploration_hint(hierarchy).GetAttribute("properties").split())
 
 
-def _property_value(hierarchy, name):
-    if name in ("Scalars", "SecondArray"):
-        chosen = list(hierarchy.GetPropertyValue(name) or [])
-        return ["POINTS", chosen[-1]] if chosen and chosen[-1] else None
-    prop = hierarchy.GetProperty(name)
-    value = prop.GetData() if hasattr(prop, "GetData") else prop
-    return list(value) if hasattr(value, "__iter__") and not isinstance(value, str) else value
-
-
-def _extent_voxels(extent):
-    """The voxels of an extent (0 for an empty one)."""
-    counts = [extent[2 * a + 1] - extent[2 * a] + 1 for a in range(3)]
-    return counts[0] * counts[1] * counts[2] if min(counts) > 0 else 0
+def _exploration_file(hierarchy, path, command):
+    """Runs Save, Load or Apply of the plugin's exploration file
+    (vtkSMExplorationFileHelper, the dock's own implementation) through its
+    client-only proxy; the file is on this machine. Returns the notes;
+    raises OSError (the file system's refusal) or ValueError (the file's),
+    naming the file, with the filter left as it was."""
+    from paraview import smtrace
+    helper = _client_helper("ExplorationFile")
+    helper.Hierarchy = hierarchy.SMProxy.GetGlobalID()
+    helper.FileName = os.fspath(path)
+    # A trace records what the load changed, as for set_operations.
+    item = smtrace.PropertiesModified(hierarchy) if command != "Save" and \
+        smtrace.Trace.Output is not None else None
+    helper.InvokeCommand(command)
+    if item is not None:
+        item.finalize()
+    error = _helper_text(helper, "Error")
+    if error:
+        raise (OSError if helper.GetProperty("FileSystemError").GetElement(0) else ValueError)(error)
+    notes = helper.GetProperty("Notes")
+    return [notes.GetElement(i) for i in range(notes.GetNumberOfElements())]
 
 
 def save_exploration(hierarchy, path):
     """Writes the exploration (the operations, k and every analysis
-    property, and what the volume looked like) as a small JSON file that
-    load_exploration replays on the same volume."""
-    import json
-    hierarchy.UpdatePipeline()
-    info = hierarchy.GetDataInformation(VOLUME_PORT)
-    name, version = exploration_format(hierarchy)
-    record = {
-        "format": name,
-        "version": version,
-        # Voxels from the whole extent: under MPI the data information adds
-        # up the ranks' pieces, which share their border planes.
-        "volume": {"extent": list(info.GetExtent()), "voxels": _extent_voxels(info.GetExtent()),
-                   "scalars": scalars_name(hierarchy)},
-        "properties": {name: _property_value(hierarchy, name) for name in exploration_properties(hierarchy)},
-        "operations": list(hierarchy.Operations),
-        # The regions by what they are (peaks, ranges, looks, and which bins
-        # of value x gradient each holds): what apply_exploration carries
-        # to another volume or time step.
-        "region_map": _information_lines(hierarchy, "RegionMap"),
-        # The map the operations were made after (apply_exploration), if any.
-        "carried_regions": list(hierarchy.CarriedRegions),
-    }
-    try:
-        text = json.dumps(record, indent=2, allow_nan=False) + "\n"
-    except ValueError:
-        bad = [name for name, value in record["properties"].items()
-               if isinstance(value, float) and not math.isfinite(value)]
-        raise ValueError("%s not written: %s %s no finite number (JSON has none for it)"
-                         % (path, ", ".join(bad) or "a property", "is" if len(bad) < 2 else "are"))
-
-    def write(temporary):
-        with open(temporary, "w") as f:
-            f.write(text)
-        return ""
-    _replace_atomically(path, write, minimum_bytes=len(text.encode("utf-8")))
+    property, what the volume looked like, and the regions by what they are)
+    as a small JSON file that load_exploration replays on the same volume
+    and apply_exploration carries to another one. Whole or not at all."""
+    _exploration_file(hierarchy, path, "Save")
 
 
 def _information_lines(hierarchy, name):
@@ -572,75 +549,6 @@ def _information_lines(hierarchy, name):
     never saved in state files."""
     lines = fetch(hierarchy, REGIONS_PORT).GetFieldData().GetAbstractArray(name)
     return [] if lines is None else [lines.GetValue(i) for i in range(lines.GetNumberOfValues())]
-
-
-def _read_exploration(hierarchy, path):
-    """The record, properties and operations of an exploration file, every
-    part checked before anything changes; ValueError names what is wrong."""
-    import json
-    import unicodedata
-    try:
-        with open(path) as f:
-            record = json.load(f)
-    except RecursionError:
-        raise ValueError("%s is not an exploration file: it is nested too deeply" % path)
-    except (OSError, ValueError) as e:
-        raise ValueError("%s is not a readable exploration file: %s" % (path, e))
-    name, version = exploration_format(hierarchy)
-    if not isinstance(record, dict) or record.get("format") != name:
-        raise ValueError("%s is not a Graph Volume Explorer exploration (no \"format\": \"%s\")"
-                         % (path, name))
-    if record.get("version") != version:
-        raise ValueError("%s has exploration version %r; this plugin reads version %d"
-                         % (path, record.get("version"), version))
-    properties = record.get("properties", {})
-    operations = record.get("operations", [])
-    if not isinstance(properties, dict) or not isinstance(operations, list) or \
-            not all(isinstance(line, str) for line in operations):
-        raise ValueError("%s: \"properties\" must be an object and \"operations\" a list of strings" % path)
-    region_map = record.get("region_map", [])
-    if not isinstance(region_map, list) or not all(isinstance(line, str) for line in region_map):
-        raise ValueError("%s: \"region_map\" must be a list of strings" % path)
-    unknown = sorted(set(properties) - set(exploration_properties(hierarchy)))
-    if unknown:
-        raise ValueError("%s: unknown properties %s" % (path, ", ".join(unknown)))
-    # Checked before anything changes. A control character in a line would
-    # stay in Operations and make the next state file unloadable.
-    for what, lines in (("operation", operations), ("region map line", region_map)):
-        for number, line in enumerate(lines, 1):
-            bad = [c for c in line if unicodedata.category(c) in ("Cc", "Cf", "Zl", "Zp")]
-            if bad:
-                raise ValueError("%s: %s %d %r holds the control character %r" % (path, what, number, line, bad[0]))
-    return record, properties, operations, region_map
-
-
-def _set_exploration(hierarchy, path, properties, operations, carried):
-    """Sets the properties, CarriedRegions and Operations, all or nothing:
-    a value the filter refuses puts every one back (ValueError)."""
-    if not isinstance(carried, list) or not all(isinstance(line, str) for line in carried):
-        raise ValueError("%s: \"carried_regions\" must be a list of strings" % path)
-    before = {name: hierarchy.GetPropertyValue(name) for name in properties}
-    before_operations = list(hierarchy.Operations)
-    before_carried = list(hierarchy.CarriedRegions)
-    try:
-        for name, value in properties.items():
-            if value is None:
-                continue  # an array left unchosen: keep the filter's choice
-            try:
-                setattr(hierarchy, name, value)
-            except Exception as e:  # ParaView raises ValueError, TypeError, OverflowError...
-                raise ValueError("%s: property %s = %r is refused: %s" % (path, name, value, e))
-        hierarchy.CarriedRegions = list(carried)
-        set_operations(hierarchy, operations)
-    except ValueError:
-        for name, value in before.items():
-            try:
-                setattr(hierarchy, name, value)
-            except Exception:
-                pass
-        hierarchy.CarriedRegions = before_carried
-        hierarchy.Operations = before_operations
-        raise
 
 
 def apply_exploration(hierarchy, path):
@@ -654,46 +562,16 @@ def apply_exploration(hierarchy, path):
     regions that were not found, each with the reason (none: every one was);
     raises ValueError for a file that is not an exploration or has no region
     map, leaving the filter as it was."""
-    record, properties, operations, region_map = _read_exploration(hierarchy, path)
-    if not region_map:
-        raise ValueError("%s has no region map (written before carry-over existed): "
-                         "load_exploration replays it on the volume it was made on" % path)
-    properties = {name: value for name, value in properties.items() if name not in ("Scalars", "SecondArray")}
-    _set_exploration(hierarchy, path, properties, [], region_map)
-    hierarchy.UpdatePipeline()
-    return _information_lines(hierarchy, "CarryOverReport") + operation_errors(hierarchy)
+    return _exploration_file(hierarchy, path, "Apply")
 
 
 def load_exploration(hierarchy, path):
     """Replays an exploration file on this filter: sets its properties and
     operations and updates. Returns the messages about what no longer
     applies (a different volume, operation lines the new hierarchy refuses);
-    raises ValueError for a file that is not an exploration, leaving the
-    filter as it was."""
-    record, properties, operations, _ = _read_exploration(hierarchy, path)
-    for name in ("Scalars", "SecondArray"):
-        value = properties.get(name)
-        if value is None:
-            continue
-        if not (isinstance(value, list) and len(value) == 2 and all(isinstance(v, str) for v in value)):
-            raise ValueError("%s: %s must be [association, array name] or null, not %r" % (path, name, value))
-        if name == "SecondArray" and properties.get("SecondAxis", hierarchy.SecondAxis) != "Point Array":
-            continue  # not read: the y axis is the gradient magnitude
-        arrays = _input_point_arrays(hierarchy)
-        if arrays is not None and value[1] not in arrays:
-            raise ValueError("%s: %s names the array %r, which the input does not have (it has %s)"
-                             % (path, name, value[1], ", ".join(sorted(arrays)) or "none"))
-    _set_exploration(hierarchy, path, properties, operations, record.get("carried_regions", []))
-    messages = []
-    hierarchy.UpdatePipeline()
-    volume = record.get("volume", {})
-    info = hierarchy.GetDataInformation(VOLUME_PORT)
-    if volume.get("extent") and list(info.GetExtent()) != list(volume["extent"]):
-        messages.append("recorded on a volume of extent %s; this one is %s"
-                        % (volume["extent"], list(info.GetExtent())))
-    if volume.get("scalars") and volume["scalars"] != scalars_name(hierarchy):
-        messages.append("recorded with scalars %r; this filter uses %r" % (volume["scalars"], scalars_name(hierarchy)))
-    return messages + operation_errors(hierarchy)
+    raises ValueError for a file that is not an exploration or holds a value
+    the filter refuses, leaving the filter as it was."""
+    return _exploration_file(hierarchy, path, "Load")
 
 
 def _write_rgba_metaimage(path, image):
@@ -713,17 +591,6 @@ def _write_rgba_metaimage(path, image):
     with open(path, "wb") as f:
         f.write(header.encode("ascii"))
         f.write(values.tobytes())
-
-
-def _input_point_arrays(hierarchy):
-    """The point array names of the filter's input (None if unknown)."""
-    try:
-        source = hierarchy.Input
-        source = source.Proxy if hasattr(source, "Proxy") else source
-        source.UpdatePipeline()
-        return set(source.PointData.keys())
-    except Exception:
-        return None
 
 
 def export_transfer_function(hierarchy, path):

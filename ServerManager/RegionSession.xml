@@ -33,6 +33,29 @@
         <SimpleStringInformationHelper/>
       </StringVectorProperty>
     </Proxy>
+    <Proxy name="ExplorationFile" class="vtkSMExplorationFileHelper" processes="client"
+           label="Exploration File">
+      <Documentation short_help="Saves, loads or carries over an exploration file.">
+        The one implementation of the exploration file (graph_volume_explorer.save_exploration,
+        load_exploration, apply_exploration and the dock's Files menu): set Hierarchy to the filter's
+        global id and FileName (on the client's machine), then invoke Save, Load or Apply.
+      </Documentation>
+      <IntVectorProperty name="Hierarchy" command="SetHierarchyID" number_of_elements="1" default_values="0"/>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" default_values=""/>
+      <Property name="Save" command="Save"/>
+      <Property name="Load" command="Load"/>
+      <Property name="Apply" command="Apply"/>
+      <StringVectorProperty name="Error" command="GetError" number_of_elements="1" information_only="1">
+        <SimpleStringInformationHelper/>
+      </StringVectorProperty>
+      <IntVectorProperty name="FileSystemError" command="GetFileSystemError" number_of_elements="1"
+                         default_values="0" information_only="1">
+        <SimpleIntInformationHelper/>
+      </IntVectorProperty>
+      <StringVectorProperty name="Notes" command="GetNotes" information_only="1">
+        <StringArrayHelper/>
+      </StringVectorProperty>
+    </Proxy>
     <Proxy name="OperationLine" class="vtkRegionOperationLine" processes="client" label="Operation Line">
       <Documentation short_help="An operation line in the filter's grammar.">
         The canonical operation line (gve::Operation::toString, as the dock writes them) of a verb and

@@ -7,9 +7,9 @@
 class pqPipelineSource;
 
 /// The dock's file actions on a Histogram Hierarchy filter. The exploration
-/// file's format (docs/exploration-file.md) is the Python module's
-/// save_exploration / load_exploration format; the properties it records
-/// come from the filter's XML hint ExplorationFile, which both read.
+/// file (docs/exploration-file.md) is vtkSMExplorationFileHelper's, the
+/// implementation the Python module's save_exploration / load_exploration /
+/// apply_exploration run too.
 namespace pqExplorationFiles
 {
 
@@ -25,8 +25,9 @@ QString saveExploration(pqPipelineSource* hierarchy, const QString& path);
 
 /// Reads an exploration file and sets the filter's properties and
 /// operations (one undo step). Returns false with *error set, changing
-/// nothing, when the file is not an exploration; else true, with *notes
-/// saying what no longer applies (another volume, refused lines).
+/// nothing, when the file is not an exploration or holds a value the filter
+/// refuses; else true, with *notes saying what no longer applies (another
+/// volume, refused lines).
 bool loadExploration(
   pqPipelineSource* hierarchy, const QString& path, QString* error, QStringList* notes);
 

@@ -4,6 +4,8 @@
 # Python wrapper generator for plugins, so the proxy is the way in).
 vtk_module_add_module(GraphVolumeExplorer::RegionSession
   FORCE_STATIC # built into the plugin library, as ParaView's examples do
-  CLASSES vtkSMRegionRenderingHelper vtkRegionOperationLine)
+  CLASSES vtkSMExplorationFileHelper vtkSMRegionRenderingHelper vtkRegionOperationLine
+  SOURCES ExplorationRecord.cxx
+  PRIVATE_HEADERS ExplorationRecord.h)
 vtk_module_link(GraphVolumeExplorer::RegionSession
   PRIVATE GraphVolumeExplorer::Core)

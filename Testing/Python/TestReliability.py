@@ -104,6 +104,11 @@ cases = {
     "k too large": (lambda r: r["properties"].__setitem__("NumberOfRegions", 10 ** 12), "NumberOfRegions"),
     "a missing array": (lambda r: r["properties"].__setitem__("Scalars", ["POINTS", "NoSuchArray"]), "NoSuchArray"),
     "a control character": (lambda r: r.__setitem__("operations", ["split 0", "delete\x07 1"]), "operation 2"),
+    # Each value against its property's domains, as the GUI's widgets allow.
+    "k below its range": (lambda r: r["properties"].__setitem__("NumberOfRegions", 0), "NumberOfRegions = 0"),
+    "an unknown choice": (lambda r: r["properties"].__setitem__("InitialOpacities", "Loud"), "'Loud'"),
+    "one bin count of two": (lambda r: r["properties"].__setitem__("NumberOfBins", [256]), "2 values"),
+    "a fractional k": (lambda r: r["properties"].__setitem__("NumberOfRegions", 2.5), "whole numbers"),
 }
 for name, (change, expected) in cases.items():
     path = variant(name.replace(" ", "-"), change)
