@@ -7,6 +7,7 @@ add_library(GraphVolumeExplorerCore STATIC
   CarryOver.cxx
   ValueAlignment.cxx
   Following.cxx
+  GradientBands.cxx
   CellGraph.cxx
   Communicator.cxx
   Connectivity.cxx

@@ -74,7 +74,7 @@ struct vtkHistogramHierarchy::Internals
   template<typename T>
   using ArrayPool = gve::vtkhelpers::ArrayPool<T>;
   using CropCache = gve::vtkhelpers::CropCache;
-  using GradientBands = gve::vtkhelpers::GradientBands;
+  using GradientBands = gve::GradientBands;
   using VoxelRegionStatistics = gve::vtkhelpers::VoxelRegionStatistics;
 
   /// The analysis, the exploration and their rules (VTK-free).

@@ -7,6 +7,7 @@
 #include "Analysis.h"
 #include "Communicator.h"
 #include "Exploration.h"
+#include "GradientBands.h"
 #include "RegionStatistics.h"
 #include "VoxelRegions.h"
 #include "vtkSmartPointer.h"
@@ -37,50 +38,11 @@ VoxelAccess voxelAccess(vtkDataArray* cellIds, const int extent[6], vtkDataArray
   int component, double valueOrigin, vtkUnsignedShortArray* gradient,
   const ValueRange& gradientRange, const std::string& unavailable);
 
-/// The rendering bands (gve::bandValue, gve::bandShellValue) written into
-/// the GradientMagnitude array for the voxels of voxel regions and the
-/// voxels around them, with the values they replaced, so the next update
-/// (or the sampler) sees the true gradients again.
-class GradientBands
-{
-public:
-  /// Puts the saved gradients back (keeping the buffers for the next apply).
-  void restore(vtkUnsignedShortArray* gradient);
-  /// Writes the band of every voxel region into its voxels and their
-  /// 26-neighbours that are in no voxel region (the first region to reach
-  /// a neighbour takes it).
-  void apply(vtkUnsignedShortArray* gradient, const Exploration& e, const std::array<int, 3>& dims);
-  /// Forgets the bands and frees the buffers (the gradient is not touched).
-  void forget();
-  /// Whether the bands of this membership (Exploration::membershipKey) are
-  /// in the array: then an update that only changed colours leaves them.
-  bool holds(const std::string& membership) const { return Applied && Key == membership; }
-  bool applied() const { return Applied; }
-
-private:
-  /// Each region's band into its voxels (their old values saved, the
-  /// voxels claimed); returns each region's runs.
-  std::vector<std::vector<VoxelRun>> writeRegionBands(
-    std::uint16_t* q, const Exploration& e, const std::array<int, 3>& dims);
-  /// One region's edge: its 26-neighbours nothing has claimed yet.
-  void writeEdge(std::uint16_t* q, const std::vector<VoxelRun>& runs, std::uint16_t shell,
-    const std::array<int, 3>& dims);
-
-  bool Applied = false;
-  std::string Key;
-  /// The regions' own voxels are their lists' (kept alive here): only the
-  /// values they replaced are saved, in list order, 2 bytes a voxel.
-  std::vector<VoxelList> Lists;
-  LargeVector<std::uint16_t> ListSaved;
-  /// The shell voxels, with the values they replaced.
-  LargeVector<std::uint32_t> ShellVoxels;
-  LargeVector<std::uint16_t> ShellSaved;
-  /// Voxels that are some region's or some region's shell, a bit each, and
-  /// one region's runs widened by a voxel (bit masks whose rows start on a
-  /// word; kept, with their memory, for the next apply).
-  LargeVector<std::uint64_t> Claimed;
-  LargeVector<std::uint64_t> Widened;
-};
+/// The rendering bands (gve::GradientBands) in a VTK gradient array:
+/// restored or applied, the array marked modified when it changed.
+void restoreBands(GradientBands& bands, vtkUnsignedShortArray* gradient);
+void applyBands(GradientBands& bands, vtkUnsignedShortArray* gradient, const Exploration& e,
+  const std::array<int, 3>& dims);
 
 /// Writes the voxel regions' ids into RegionId (over the histogram regions
 /// relabel wrote) and, when given, their colours (one per voxel region, in

@@ -174,7 +174,7 @@ void vtkHistogramHierarchy::PrepareVoxelAccess(vtkImageData* input, const Arrays
     in.Access.sample =
       [&in, sample](const gve::VoxelIndices& voxels, gve::VoxelSamples& x, gve::VoxelSamples& y)
     {
-      in.Bands.restore(in.Gradient);
+      gve::vtkhelpers::restoreBands(in.Bands, in.Gradient);
       sample(voxels, x, y);
     };
   }

@@ -107,8 +107,8 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* sourc
     bandsChanged = true;
     try
     {
-      in.Bands.apply(
-        in.Gradient, exploration, in.Access.dims); // (puts the previous ones back first)
+      gve::vtkhelpers::applyBands(
+        in.Bands, in.Gradient, exploration, in.Access.dims); // (puts the previous ones back first)
     }
     catch (const std::bad_alloc&)
     {
@@ -123,7 +123,7 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* sourc
   }
   else if (voxelRegions.empty() && in.Bands.applied())
   {
-    in.Bands.restore(in.Gradient);
+    gve::vtkhelpers::restoreBands(in.Bands, in.Gradient);
     in.Bands.forget(); // (its buffers' memory too, now no region needs it)
     bandsChanged = true;
   }

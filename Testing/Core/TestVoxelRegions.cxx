@@ -4,6 +4,8 @@
 #include "Analysis.h"
 #include "Connectivity.h"
 #include "Exploration.h"
+#include "GradientBands.h"
+#include "TransferImage.h"
 #include "VoxelRegions.h"
 
 #include <gtest/gtest.h>
@@ -222,6 +224,49 @@ TEST(VoxelRegions, ComponentsMovesTheLargestPiece)
   // Appearance operations work on it.
   EXPECT_FALSE(e.apply(Operation{ Operation::Kind::Delete, piece }));
   EXPECT_FALSE(e.isVisible(piece));
+}
+
+TEST(GradientBands, ARegionsBandCoversItsVoxelsAndItsEdgeAndRestoreGivesTheGradientBack)
+{
+  TwoBlobs t;
+  Exploration e(t.analysis.hierarchy, 2);
+  e.setVoxelAccess(&t.access);
+  ASSERT_FALSE(e.apply(Operation{ Operation::Kind::Components, t.blobCell }));
+  ASSERT_EQ(e.voxelRegions().size(), 1u);
+  const auto& d = t.dims;
+  const std::size_t n = static_cast<std::size_t>(d[0]) * d[1] * d[2];
+  std::vector<std::uint16_t> original(n);
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    original[v] = static_cast<std::uint16_t>(v % 997); // no band value
+  }
+  std::vector<std::uint16_t> q = original;
+  GradientBands bands;
+  EXPECT_FALSE(bands.apply(q.data(), n - 1, e, d)) << "a gradient of another size is not written";
+  EXPECT_EQ(q, original);
+  ASSERT_TRUE(bands.apply(q.data(), n, e, d));
+  EXPECT_TRUE(bands.holds(e.membershipKey()));
+  std::size_t inBand = 0, inShell = 0;
+  for (int z = 0; z < d[2]; ++z)
+    for (int y = 0; y < d[1]; ++y)
+      for (int x = 0; x < d[0]; ++x)
+      {
+        const std::size_t v = x + d[0] * (y + static_cast<std::size_t>(d[1]) * z);
+        // The big blob ([1, 7) on every axis) is the piece; its edge is
+        // every 26-neighbour, [0, 8) less the blob.
+        const bool piece = x >= 1 && x < 7 && y >= 1 && y < 7 && z >= 1 && z < 7;
+        const bool edge = !piece && x < 8 && y < 8 && z < 8;
+        const std::uint16_t expected =
+          piece ? bandValue(0) : edge ? bandShellValue(0) : original[v];
+        ASSERT_EQ(q[v], expected) << "voxel " << x << " " << y << " " << z;
+        inBand += piece;
+        inShell += edge;
+      }
+  EXPECT_EQ(inBand, t.bigBlob);
+  EXPECT_EQ(inShell, 8u * 8u * 8u - t.bigBlob);
+  EXPECT_TRUE(bands.restore(q.data()));
+  EXPECT_EQ(q, original) << "the true gradients are back";
+  EXPECT_FALSE(bands.restore(q.data())) << "nothing left to put back";
 }
 
 TEST(VoxelRegions, ComponentsRefusesWhatItCannotDo)

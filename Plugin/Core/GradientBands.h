@@ -1,0 +1,69 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#pragma once
+
+#include "Connectivity.h"
+#include "Exploration.h"
+#include "LargeBuffer.h"
+#include "VoxelRegions.h"
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace gve
+{
+
+/// The rendering bands (gve::bandValue, gve::bandShellValue) written into
+/// the quantised gradient (the GradientMagnitude array the shaded rendering
+/// reads as its y axis) for the voxels of voxel regions and the voxels
+/// around them, with the values they replaced, so the next update (or the
+/// sampler) sees the true gradients again.
+class GradientBands
+{
+public:
+  /// Puts the saved gradients back into q, the array apply() wrote
+  /// (keeping the buffers for the next apply; q null: only forgets what
+  /// was written). Returns whether it wrote into q.
+  bool restore(std::uint16_t* q);
+  /// Writes the band of every voxel region into its voxels and their
+  /// 26-neighbours that are in no voxel region (the first region to reach
+  /// a neighbour takes it), after putting the previous bands back. q holds
+  /// `count` voxels of a grid of `dims`; nothing is written when they
+  /// differ or there is no voxel region. Returns whether it wrote into q.
+  /// Out of memory half way puts q back as it was and rethrows.
+  bool apply(std::uint16_t* q, std::size_t count, const Exploration& e,
+    const std::array<int, 3>& dims);
+  /// Forgets the bands and frees the buffers (the gradient is not touched).
+  void forget();
+  /// Whether the bands of this membership (Exploration::membershipKey) are
+  /// in the array: then an update that only changed colours leaves them.
+  bool holds(const std::string& membership) const { return Applied && Key == membership; }
+  bool applied() const { return Applied; }
+
+private:
+  /// Each region's band into its voxels (their old values saved, the
+  /// voxels claimed); returns each region's runs.
+  std::vector<std::vector<VoxelRun>> writeRegionBands(
+    std::uint16_t* q, const Exploration& e, const std::array<int, 3>& dims);
+  /// One region's edge: its 26-neighbours nothing has claimed yet.
+  void writeEdge(std::uint16_t* q, const std::vector<VoxelRun>& runs, std::uint16_t shell,
+    const std::array<int, 3>& dims);
+
+  bool Applied = false;
+  std::string Key;
+  /// The regions' own voxels are their lists' (kept alive here): only the
+  /// values they replaced are saved, in list order, 2 bytes a voxel.
+  std::vector<VoxelList> Lists;
+  LargeVector<std::uint16_t> ListSaved;
+  /// The shell voxels, with the values they replaced.
+  LargeVector<std::uint32_t> ShellVoxels;
+  LargeVector<std::uint16_t> ShellSaved;
+  /// Voxels that are some region's or some region's shell, a bit each, and
+  /// one region's runs widened by a voxel (bit masks whose rows start on a
+  /// word; kept, with their memory, for the next apply).
+  LargeVector<std::uint64_t> Claimed;
+  LargeVector<std::uint64_t> Widened;
+};
+
+} // namespace gve
