@@ -28,9 +28,10 @@
   <pqevent object="pqClientMainWindow/menubar/menu_View" command="activate" arguments="Python Shell" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/runScriptButton" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/PythonShellRunScriptDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/CheckSkullAlone.py" />
-  <!-- The dock follows the session: with every filter deleted it shows
-       none and offers no action; after a state file is loaded it shows
-       the filter the file made, with its exploration. -->
+  <!-- The dock follows the session: after Edit > Reset Session (ParaView
+       5.11's actionDelete_All, Ctrl+R; it used to read "Delete All") it
+       shows no filter and offers no action; after a state file is loaded
+       it shows the filter the file made, with its exploration. -->
   <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menu_Edit" />
   <pqevent object="pqClientMainWindow/menubar/menu_Edit" command="activate" arguments="actionDelete_All" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/TitleLabel" property="text" arguments="No Histogram Hierarchy filter" />
