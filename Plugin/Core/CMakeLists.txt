@@ -35,6 +35,7 @@ add_library(GraphVolumeExplorerCore STATIC
   TransferImage.cxx
   VoxelPieces.cxx
   VoxelRegions.cxx
+  VoxelRegionStatistics.cxx
   VolumeFilePlacement.cxx
   Weights.cxx)
 add_library(GraphVolumeExplorer::Core ALIAS GraphVolumeExplorerCore)

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "LargeBuffer.h"
+#include "ScalarView.h"
 
 #include <new>
 
@@ -12,8 +13,11 @@
 #include "vtkInformationDoubleVectorKey.h"
 #include "vtkInformationInformationVectorKey.h"
 #include "vtkInformationVector.h"
+#include "vtkIntArray.h"
 #include "vtkNew.h"
+#include "vtkShortArray.h"
 #include "vtkSmartPointer.h"
+#include "vtkType.h"
 
 #include <algorithm>
 #include <array>
@@ -24,6 +28,95 @@ namespace gve
 {
 namespace vtkhelpers
 {
+
+/// The core's view of a one-component array (empty for none or another
+/// type): its values as the array stores them.
+inline ScalarView scalarView(vtkDataArray* array)
+{
+  ScalarView v;
+  if (!array || array->GetNumberOfComponents() != 1)
+  {
+    return v;
+  }
+  const bool longIs64 = sizeof(long) == 8;
+  switch (array->GetDataType())
+  {
+    case VTK_CHAR:
+    case VTK_SIGNED_CHAR:
+      v.kind = ScalarKind::Int8;
+      break;
+    case VTK_UNSIGNED_CHAR:
+      v.kind = ScalarKind::UInt8;
+      break;
+    case VTK_SHORT:
+      v.kind = ScalarKind::Int16;
+      break;
+    case VTK_UNSIGNED_SHORT:
+      v.kind = ScalarKind::UInt16;
+      break;
+    case VTK_INT:
+      v.kind = ScalarKind::Int32;
+      break;
+    case VTK_UNSIGNED_INT:
+      v.kind = ScalarKind::UInt32;
+      break;
+    case VTK_LONG:
+      v.kind = longIs64 ? ScalarKind::Int64 : ScalarKind::Int32;
+      break;
+    case VTK_UNSIGNED_LONG:
+      v.kind = longIs64 ? ScalarKind::UInt64 : ScalarKind::UInt32;
+      break;
+    case VTK_LONG_LONG:
+    case VTK_ID_TYPE:
+      v.kind = ScalarKind::Int64;
+      break;
+    case VTK_UNSIGNED_LONG_LONG:
+      v.kind = ScalarKind::UInt64;
+      break;
+    case VTK_FLOAT:
+      v.kind = ScalarKind::Float32;
+      break;
+    case VTK_DOUBLE:
+      v.kind = ScalarKind::Float64;
+      break;
+    default:
+      return v;
+  }
+  v.count = static_cast<std::size_t>(array->GetNumberOfTuples());
+  v.data = array->GetVoidPointer(0);
+  return v;
+}
+
+/// The core's view of a label array (the filter's 16- or 32-bit ids).
+inline LabelView labelView(vtkDataArray* array)
+{
+  LabelView v;
+  if (auto* s = vtkShortArray::SafeDownCast(array))
+  {
+    v.shorts = s->GetPointer(0);
+  }
+  else if (auto* i = vtkIntArray::SafeDownCast(array))
+  {
+    v.ints = i->GetPointer(0);
+  }
+  v.count = v ? static_cast<std::size_t>(array->GetNumberOfTuples()) : 0;
+  return v;
+}
+
+inline MutableLabels mutableLabels(vtkDataArray* array)
+{
+  MutableLabels v;
+  if (auto* s = vtkShortArray::SafeDownCast(array))
+  {
+    v.shorts = s->GetPointer(0);
+  }
+  else if (auto* i = vtkIntArray::SafeDownCast(array))
+  {
+    v.ints = i->GetPointer(0);
+  }
+  v.count = v ? static_cast<std::size_t>(array->GetNumberOfTuples()) : 0;
+  return v;
+}
 
 /// A new array of tuples x components values in gve::allocateLarge memory
 /// (huge pages: the first write does not pay a fault per 4 KiB), owned by

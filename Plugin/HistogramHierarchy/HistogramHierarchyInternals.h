@@ -75,7 +75,7 @@ struct vtkHistogramHierarchy::Internals
   using ArrayPool = gve::vtkhelpers::ArrayPool<T>;
   using CropCache = gve::vtkhelpers::CropCache;
   using GradientBands = gve::GradientBands;
-  using VoxelRegionStatistics = gve::vtkhelpers::VoxelRegionStatistics;
+  using VoxelRegionStatistics = gve::VoxelRegionStatistics;
 
   /// The analysis, the exploration and their rules (VTK-free).
   gve::HistogramHierarchySession Session;

@@ -8,6 +8,7 @@
 #include "Communicator.h"
 #include "Exploration.h"
 #include "GradientBands.h"
+#include "VoxelRegionStatistics.h"
 #include "RegionStatistics.h"
 #include "VoxelRegions.h"
 #include "vtkSmartPointer.h"
@@ -45,42 +46,17 @@ void applyBands(GradientBands& bands, vtkUnsignedShortArray* gradient, const Exp
   const std::array<int, 3>& dims);
 
 /// Writes the voxel regions' ids into RegionId (over the histogram regions
-/// relabel wrote) and, when given, their colours (one per voxel region, in
-/// order) into RegionColor.
+/// relabel wrote) and, when given, their colours into RegionColor
+/// (gve::writeVoxelRegions on the arrays' memory).
 void writeVoxelRegions(vtkDataArray* regionIds, vtkUnsignedCharArray* rgba, const Exploration& e,
   const std::vector<std::array<unsigned char, 4>>& rgbaOfVoxelRegion);
 
-/// Statistics once voxel regions exist: a region is no longer a union of
-/// cells, so its moments come from one pass over the RegionId output, and
-/// the value bins (for the median) from the histogram less what the voxel
-/// regions took. Kept until the membership of the voxels changes.
-class VoxelRegionStatistics
-{
-public:
-  /// Recomputes when e's membership differs from the last call's. cells:
-  /// the moments of every histogram cell (over all ranks), which give the
-  /// regions no voxel region took from (empty: every region from the
-  /// labels). With pieces (a volume split over MPI ranks; collective), of
-  /// the voxels each rank counts, reduced over the ranks.
-  void update(const Exploration& e, vtkDataArray* regionIds, vtkDataArray* cellIds,
-    vtkImageData* input, vtkDataArray* scalars, int component, const Histogram2D& h, double shift,
-    const std::vector<CellMoments>& cells, const VoxelPieces* pieces = nullptr,
-    Communicator* ranks = nullptr);
-  void forget() { Key.clear(); }
-
-  /// One per e.regions() entry.
-  std::vector<RegionStatistics> statistics(
-    const Exploration& e, const Histogram2D& h, const Analysis& a, double shift) const;
-
-private:
-  void reduceOverPieces(
-    const Exploration& e, const VoxelPieces& pieces, Communicator& ranks, std::size_t nx);
-
-  std::string Key;
-  std::vector<CellMoments> Moments;           ///< per region id
-  std::vector<std::vector<double>> OwnBins;   ///< per voxel region: voxels per value bin
-  std::vector<std::vector<double>> TakenBins; ///< per cell: value bins voxel regions took
-};
+/// The voxel-region statistics of a VTK volume: the scalars' component (or
+/// magnitude) and the label arrays handed to gve::VoxelRegionStatistics.
+void updateVoxelStatistics(VoxelRegionStatistics& statistics, const Exploration& e,
+  vtkDataArray* regionIds, vtkDataArray* cellIds, vtkImageData* input, vtkDataArray* scalars,
+  int component, const Histogram2D& h, double shift, const std::vector<CellMoments>& cells,
+  const VoxelPieces* pieces = nullptr, Communicator* ranks = nullptr);
 
 } // namespace vtkhelpers
 } // namespace gve

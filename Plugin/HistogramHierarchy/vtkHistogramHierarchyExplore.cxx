@@ -264,9 +264,9 @@ std::vector<gve::RegionStatistics> vtkHistogramHierarchy::CurrentStatistics(
     return gve::collectively(pieces,
       [&]
       {
-        in.VoxelStatistics.update(e, in.GridRegionIds, in.CellIds, input, arrays.Scalars,
-          this->ScalarsComponent, in.Session.histogram, in.Session.statistics.shift,
-          in.Session.statistics.moments, pieces, &in.Ranks);
+        gve::vtkhelpers::updateVoxelStatistics(in.VoxelStatistics, e, in.GridRegionIds,
+          in.CellIds, input, arrays.Scalars, this->ScalarsComponent, in.Session.histogram,
+          in.Session.statistics.shift, in.Session.statistics.moments, pieces, &in.Ranks);
         return in.VoxelStatistics.statistics(
           e, in.Session.histogram, in.Session.analysis(), in.Session.statistics.shift);
       });

@@ -6,10 +6,12 @@
 #include "Exploration.h"
 #include "GradientBands.h"
 #include "TransferImage.h"
+#include "VoxelRegionStatistics.h"
 #include "VoxelRegions.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -267,6 +269,70 @@ TEST(GradientBands, ARegionsBandCoversItsVoxelsAndItsEdgeAndRestoreGivesTheGradi
   EXPECT_TRUE(bands.restore(q.data()));
   EXPECT_EQ(q, original) << "the true gradients are back";
   EXPECT_FALSE(bands.restore(q.data())) << "nothing left to put back";
+}
+
+TEST(VoxelRegionStatistics, APieceAndWhatItLeftAreMeasuredFromTheLabelsOfAnyValueType)
+{
+  TwoBlobs t;
+  Exploration e(t.analysis.hierarchy, 2);
+  e.setVoxelAccess(&t.access);
+  ASSERT_FALSE(e.apply(Operation{ Operation::Kind::Components, t.blobCell }));
+  const std::int32_t piece = e.cellCount();
+  const auto& d = t.dims;
+  const std::size_t n = static_cast<std::size_t>(d[0]) * d[1] * d[2];
+  // The labels the filter outputs: each voxel's region, then the piece's.
+  std::vector<std::int32_t> ids(n, -1);
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    ids[v] = t.cells[v] < 0 ? -1 : e.regionOfCell()[static_cast<std::size_t>(t.cells[v])];
+  }
+  writeVoxelRegions(MutableLabels{ nullptr, ids.data(), n }, nullptr, e, {});
+  EXPECT_EQ(static_cast<std::size_t>(std::count(ids.begin(), ids.end(), piece)), t.bigBlob);
+  // Values: x + 10, as bytes and as doubles; the statistics must agree.
+  std::vector<std::uint8_t> bytes(n);
+  std::vector<double> doubles(n);
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    bytes[v] = static_cast<std::uint8_t>(v % d[0] + 10);
+    doubles[v] = static_cast<double>(bytes[v]);
+  }
+  Histogram2D h;
+  h.x = AxisBinning{ 32, 0.0, 32.0 };
+  h.y = AxisBinning{ 1, 0.0, 1.0 };
+  const std::array<int, 6> extent{ { 0, d[0] - 1, 0, d[1] - 1, 0, d[2] - 1 } };
+  const LabelView regionIds{ nullptr, ids.data(), n };
+  const LabelView cellIds{ nullptr, t.cells.data(), n };
+  std::vector<std::vector<RegionStatistics>> results;
+  for (const ScalarView values : { ScalarView{ bytes.data(), ScalarKind::UInt8, n },
+         ScalarView{ doubles.data(), ScalarKind::Float64, n } })
+  {
+    VoxelRegionStatistics statistics;
+    statistics.update(e, regionIds, cellIds, values, extent, h, 0.0, {});
+    EXPECT_TRUE(statistics.holds(e.membershipKey()));
+    results.push_back(statistics.statistics(e, h, t.analysis, 0.0));
+  }
+  ASSERT_EQ(results[0].size(), e.regions().size());
+  const std::vector<std::int32_t> regions = e.regions();
+  const auto at = [&regions](std::int32_t region)
+  { return std::find(regions.begin(), regions.end(), region) - regions.begin(); };
+  const RegionStatistics& p = results[0][static_cast<std::size_t>(at(piece))];
+  EXPECT_EQ(p.voxels, t.bigBlob);
+  EXPECT_DOUBLE_EQ(p.min, 11.0); // x from 1 to 6
+  EXPECT_DOUBLE_EQ(p.max, 16.0);
+  EXPECT_DOUBLE_EQ(p.mean, 13.5);
+  EXPECT_EQ(results[0][static_cast<std::size_t>(at(t.blobCell))].voxels, t.smallBlob)
+    << "the histogram region keeps the small blob";
+  for (std::size_t r = 0; r < results[0].size(); ++r)
+  {
+    EXPECT_EQ(results[0][r].voxels, results[1][r].voxels);
+    EXPECT_DOUBLE_EQ(results[0][r].mean, results[1][r].mean);
+  }
+  // A label array of another size is not read.
+  VoxelRegionStatistics short_;
+  short_.update(e, LabelView{ nullptr, ids.data(), n - 1 }, cellIds,
+    ScalarView{ doubles.data(), ScalarKind::Float64, n }, extent, h, 0.0, {});
+  EXPECT_EQ(short_.statistics(e, h, t.analysis, 0.0)[static_cast<std::size_t>(at(piece))].voxels,
+    0u);
 }
 
 TEST(VoxelRegions, ComponentsRefusesWhatItCannotDo)
