@@ -87,10 +87,12 @@ inline ScalarView scalarView(vtkDataArray* array)
   return v;
 }
 
-/// The core's view of a label array (the filter's 16- or 32-bit ids).
-inline LabelView labelView(vtkDataArray* array)
+/// The core's view of a label array (the filter's 16- or 32-bit ids),
+/// read-only (LabelView) or writable (MutableLabels).
+template<typename Labels>
+Labels labelsOf(vtkDataArray* array)
 {
-  LabelView v;
+  Labels v;
   if (auto* s = vtkShortArray::SafeDownCast(array))
   {
     v.shorts = s->GetPointer(0);
@@ -102,20 +104,13 @@ inline LabelView labelView(vtkDataArray* array)
   v.count = v ? static_cast<std::size_t>(array->GetNumberOfTuples()) : 0;
   return v;
 }
-
+inline LabelView labelView(vtkDataArray* array)
+{
+  return labelsOf<LabelView>(array);
+}
 inline MutableLabels mutableLabels(vtkDataArray* array)
 {
-  MutableLabels v;
-  if (auto* s = vtkShortArray::SafeDownCast(array))
-  {
-    v.shorts = s->GetPointer(0);
-  }
-  else if (auto* i = vtkIntArray::SafeDownCast(array))
-  {
-    v.ints = i->GetPointer(0);
-  }
-  v.count = v ? static_cast<std::size_t>(array->GetNumberOfTuples()) : 0;
-  return v;
+  return labelsOf<MutableLabels>(array);
 }
 
 /// A new array of tuples x components values in gve::allocateLarge memory

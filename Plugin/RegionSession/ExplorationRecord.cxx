@@ -92,8 +92,9 @@ int nesting(const std::string& text)
   {
     if (inString)
     {
-      escaped = !escaped && c == '\\';
+      // A quote ends the string unless a backslash escapes it.
       inString = escaped || c != '"';
+      escaped = !escaped && c == '\\';
       continue;
     }
     if (c == '"')
@@ -234,6 +235,11 @@ bool checkArray(vtkSMSourceProxy* hierarchy, const RecordedValue& value, std::st
   if (value.Elements.size() != 2 || !value.Elements[0].IsText || !value.Elements[1].IsText)
   {
     why = "it must be [association, array name] or null";
+    return false;
+  }
+  if (value.Elements[0].Text != "POINTS")
+  {
+    why = "the filter reads point arrays (\"POINTS\"), not \"" + value.Elements[0].Text + "\"";
     return false;
   }
   std::vector<std::string> arrays;

@@ -12,6 +12,8 @@
 #include "vtkSMSourceProxy.h"
 #include "vtkStringArray.h"
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -69,8 +71,9 @@ vtkSMExplorationFileHelper::Result vtkSMExplorationFileHelper::LoadFile(
   std::ifstream in(path, std::ios::binary);
   if (!in)
   {
-    result.Error = path + " is not a readable exploration file: it cannot be opened";
-    result.FileSystemError = true;
+    // (A file that cannot be read is not an exploration: ValueError in
+    // Python, as before the dock and Python shared this.)
+    result.Error = path + " is not a readable exploration file: " + std::strerror(errno);
     return result;
   }
   std::stringstream text;

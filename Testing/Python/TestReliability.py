@@ -121,6 +121,11 @@ with open(deep, "w") as f:
     f.write("[" * 100000 + "]" * 100000)
 raises(ValueError, lambda: gve.load_exploration(h, deep), "a deeply nested file")
 t.check_equal(gve.load_exploration(h, good), [], "the good file still loads")
+# Brackets inside a string (after an escaped quote) are text, not nesting.
+quoted = variant("quoted", lambda r: r.__setitem__("operations", r["operations"] + ['# a \\"' + "[" * 40 + '"']))
+t.check_equal(gve.load_exploration(h, quoted), [], "a comment full of brackets loads")
+t.check_equal(list(h.Operations)[-1], '# a \\"' + "[" * 40 + '"', "and is kept as written")
+gve.load_exploration(h, good)
 
 # A full disk: a small tmpfs filled up. Every write fails with a message,
 # leaves the earlier file of the same name as it was and no temporary.
