@@ -386,6 +386,10 @@ bool secondArrayRead(vtkSMSourceProxy* hierarchy, const Exploration& exploration
 json recorded(vtkSMProxy* proxy, const std::string& name, bool& finite)
 {
   vtkSMProperty* p = proxy->GetProperty(name.c_str());
+  if (!p)
+  {
+    return json(); // (the hint names only properties the filter has)
+  }
   if (isArraySelection(p))
   {
     const char* array = vtkSMPropertyHelper(p).GetAsString(4);
