@@ -18,9 +18,9 @@
 #include "vtkDataObject.h"
 #include "vtkRenderWindow.h"
 #include "vtkSMPropertyHelper.h"
+#include "vtkSMRegionRenderingHelper.h"
 #include "vtkSMRenderViewProxy.h"
 #include "vtkSMSourceProxy.h"
-#include "vtkSMRegionRenderingHelper.h"
 #include "vtkSMViewProxy.h"
 
 #include <string>
@@ -111,8 +111,8 @@ private:
     {
       QTextStream out(&file);
       const int* size = this->Window->GetSize();
-      out << "image " << QDateTime::currentMSecsSinceEpoch() - this->Started << " view "
-          << size[0] << "x" << size[1] << "\n";
+      out << "image " << QDateTime::currentMSecsSinceEpoch() - this->Started << " view " << size[0]
+          << "x" << size[1] << "\n";
     }
     this->Window->RemoveObserver(this->Observer);
     delete this;

@@ -32,8 +32,8 @@ public:
   /// `count` voxels of a grid of `dims`; nothing is written when they
   /// differ or there is no voxel region. Returns whether it wrote into q.
   /// Out of memory half way puts q back as it was and rethrows.
-  bool apply(std::uint16_t* q, std::size_t count, const Exploration& e,
-    const std::array<int, 3>& dims);
+  bool apply(
+    std::uint16_t* q, std::size_t count, const Exploration& e, const std::array<int, 3>& dims);
   /// Forgets the bands and frees the buffers (the gradient is not touched).
   void forget();
   /// Whether the bands of this membership (Exploration::membershipKey) are

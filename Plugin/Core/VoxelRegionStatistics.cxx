@@ -172,8 +172,8 @@ void VoxelRegionStatistics::update(const Exploration& e, const LabelView& region
   // (Sized before anything can stop the update: statistics() reads them.)
   OwnBins.assign(e.voxelRegions().size(), std::vector<double>(nx, 0.0));
   TakenBins.assign(static_cast<std::size_t>(e.cellCount()), {});
-  const bool readable = x && regionIds && cellIds && x.count == regionIds.count &&
-                        cellIds.count == regionIds.count;
+  const bool readable =
+    x && regionIds && cellIds && x.count == regionIds.count && cellIds.count == regionIds.count;
   if (!readable && !pieces)
   {
     return;

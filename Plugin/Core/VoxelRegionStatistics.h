@@ -41,14 +41,11 @@ public:
   /// leaves the moments empty (with pieces the rank still joins the
   /// collectives).
   void update(const Exploration& e, const LabelView& regionIds, const LabelView& cellIds,
-    const ScalarView& values, const std::array<int, 6>& extent, const Histogram2D& h,
-    double shift, const std::vector<CellMoments>& cells, const VoxelPieces* pieces = nullptr,
+    const ScalarView& values, const std::array<int, 6>& extent, const Histogram2D& h, double shift,
+    const std::vector<CellMoments>& cells, const VoxelPieces* pieces = nullptr,
     Communicator* ranks = nullptr);
   /// Whether update() would keep what it has for this membership.
-  bool holds(const std::string& membership) const
-  {
-    return !Moments.empty() && Key == membership;
-  }
+  bool holds(const std::string& membership) const { return !Moments.empty() && Key == membership; }
   void forget() { Key.clear(); }
 
   /// One per e.regions() entry.
@@ -64,6 +61,5 @@ private:
   std::vector<std::vector<double>> OwnBins;   ///< per voxel region: voxels per value bin
   std::vector<std::vector<double>> TakenBins; ///< per cell: value bins voxel regions took
 };
-
 
 } // namespace gve

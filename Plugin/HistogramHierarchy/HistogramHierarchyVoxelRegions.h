@@ -8,8 +8,8 @@
 #include "Communicator.h"
 #include "Exploration.h"
 #include "GradientBands.h"
-#include "VoxelRegionStatistics.h"
 #include "RegionStatistics.h"
+#include "VoxelRegionStatistics.h"
 #include "VoxelRegions.h"
 #include "vtkSmartPointer.h"
 

@@ -13,9 +13,9 @@
 #include "vtkSMBooleanDomain.h"
 #include "vtkSMDoubleRangeDomain.h"
 #include "vtkSMDoubleVectorProperty.h"
-#include "vtkSMIntRangeDomain.h"
 #include "vtkSMEnumerationDomain.h"
 #include "vtkSMInputProperty.h"
+#include "vtkSMIntRangeDomain.h"
 #include "vtkSMIntVectorProperty.h"
 #include "vtkSMParaViewPipelineController.h"
 #include "vtkSMPropertyHelper.h"
@@ -130,11 +130,11 @@ long controlCharacter(const std::string& line)
     }
     i += length;
     const bool control = code < 0x20 || (code >= 0x7F && code <= 0x9F);
-    const bool format = code == 0xAD || (code >= 0x600 && code <= 0x605) || code == 0x61C ||
-      code == 0x6DD || code == 0x70F || code == 0x180E || (code >= 0x200B && code <= 0x200F) ||
-      (code >= 0x202A && code <= 0x202E) || (code >= 0x2060 && code <= 0x206F) ||
-      code == 0xFEFF || (code >= 0xFFF9 && code <= 0xFFFB) || code == 0xE0001 ||
-      (code >= 0xE0020 && code <= 0xE007F);
+    const bool format =
+      code == 0xAD || (code >= 0x600 && code <= 0x605) || code == 0x61C || code == 0x6DD ||
+      code == 0x70F || code == 0x180E || (code >= 0x200B && code <= 0x200F) ||
+      (code >= 0x202A && code <= 0x202E) || (code >= 0x2060 && code <= 0x206F) || code == 0xFEFF ||
+      (code >= 0xFFF9 && code <= 0xFFFB) || code == 0xE0001 || (code >= 0xE0020 && code <= 0xE007F);
     if (control || format || code == 0x2028 || code == 0x2029)
     {
       return code;
@@ -213,8 +213,8 @@ bool inputPointArrays(vtkSMSourceProxy* hierarchy, std::vector<std::string>& nam
 {
   auto* input = vtkSMInputProperty::SafeDownCast(hierarchy->GetProperty("Input"));
   auto* source = input && input->GetNumberOfProxies() > 0
-    ? vtkSMSourceProxy::SafeDownCast(input->GetProxy(0))
-    : nullptr;
+                   ? vtkSMSourceProxy::SafeDownCast(input->GetProxy(0))
+                   : nullptr;
   vtkPVDataInformation* info =
     source ? source->GetDataInformation(input->GetOutputPortForConnection(0)) : nullptr;
   vtkPVDataSetAttributesInformation* points = info ? info->GetPointDataInformation() : nullptr;
@@ -244,7 +244,7 @@ bool checkArray(vtkSMSourceProxy* hierarchy, const RecordedValue& value, std::st
   }
   std::vector<std::string> arrays;
   if (inputPointArrays(hierarchy, arrays) &&
-    std::find(arrays.begin(), arrays.end(), value.Elements[1].Text) == arrays.end())
+      std::find(arrays.begin(), arrays.end(), value.Elements[1].Text) == arrays.end())
   {
     std::sort(arrays.begin(), arrays.end());
     std::string list;
@@ -253,7 +253,7 @@ bool checkArray(vtkSMSourceProxy* hierarchy, const RecordedValue& value, std::st
       list += (list.empty() ? "" : ", ") + a;
     }
     why = "it names the array '" + value.Elements[1].Text +
-      "', which the input does not have (it has " + (list.empty() ? "none" : list) + ")";
+          "', which the input does not have (it has " + (list.empty() ? "none" : list) + ")";
     return false;
   }
   return true;
@@ -280,8 +280,8 @@ bool withinDomains(vtkSMProperty* p, unsigned int i, double value, std::string& 
   if ((hasMin && value < least) || (hasMax && value > most))
   {
     std::ostringstream text;
-    text << value << " is outside " << (hasMin ? "[" : "(") << (hasMin ? least : -INFINITY)
-         << ", " << (hasMax ? most : INFINITY) << (hasMax ? "]" : ")");
+    text << value << " is outside " << (hasMin ? "[" : "(") << (hasMin ? least : -INFINITY) << ", "
+         << (hasMax ? most : INFINITY) << (hasMax ? "]" : ")");
     why = text.str();
     return false;
   }
@@ -308,8 +308,8 @@ bool withinDomains(vtkSMProperty* p, unsigned int i, double value, std::string& 
 
 /// The numbers a recorded value gives a numeric property (enumeration
 /// entries by their text), checked against its domains; sets nothing.
-bool numbersFor(vtkSMProperty* p, const RecordedValue& value, std::vector<double>& numbers,
-  std::string& why)
+bool numbersFor(
+  vtkSMProperty* p, const RecordedValue& value, std::vector<double>& numbers, std::string& why)
 {
   auto* ints = vtkSMIntVectorProperty::SafeDownCast(p);
   auto* doubles = vtkSMDoubleVectorProperty::SafeDownCast(p);
@@ -401,7 +401,8 @@ json recorded(vtkSMProxy* proxy, const std::string& name, bool& finite)
   json values = json::array();
   for (unsigned int i = 0; i < helper.GetNumberOfElements(); ++i)
   {
-    const char* text = enumeration ? enumeration->GetEntryTextForValue(helper.GetAsInt(i)) : nullptr;
+    const char* text =
+      enumeration ? enumeration->GetEntryTextForValue(helper.GetAsInt(i)) : nullptr;
     if (text)
     {
       values.push_back(text);
@@ -494,7 +495,7 @@ bool describe(vtkSMSourceProxy* hierarchy, Description& description, std::string
   vtkPVXMLElement* hints = hierarchy ? hierarchy->GetHints() : nullptr;
   vtkPVXMLElement* e = hints ? hints->FindNestedElementByName("ExplorationFile") : nullptr;
   if (!e || !e->GetAttribute("format") || !e->GetAttribute("properties") ||
-    !e->GetScalarAttribute("version", &description.Version))
+      !e->GetScalarAttribute("version", &description.Version))
   {
     error = "an exploration belongs to a Histogram Hierarchy filter, and this is none";
     return false;
@@ -529,14 +530,14 @@ bool readExploration(const std::string& text, const std::string& path,
   if (!record.is_object() || record.value("format", json()) != json(description.Format))
   {
     error = path + " is not a Graph Volume Explorer exploration (no \"format\": \"" +
-      description.Format + "\")";
+            description.Format + "\")";
     return false;
   }
   const json version = record.value("version", json());
   if (!version.is_number_integer() || version.get<long long>() != description.Version)
   {
     error = path + " has exploration version " + version.dump() + "; this plugin reads version " +
-      std::to_string(description.Version);
+            std::to_string(description.Version);
     return false;
   }
   const json properties = record.value("properties", json::object());
@@ -547,8 +548,8 @@ bool readExploration(const std::string& text, const std::string& path,
   }
   for (const char* list : { "region_map", "carried_regions" })
   {
-    if (!stringList(record, list,
-          list[0] == 'r' ? exploration.RegionMap : exploration.CarriedRegions))
+    if (!stringList(
+          record, list, list[0] == 'r' ? exploration.RegionMap : exploration.CarriedRegions))
     {
       error = path + ": \"" + list + "\" must be a list of strings";
       return false;
@@ -566,14 +567,13 @@ bool readExploration(const std::string& text, const std::string& path,
     if (!recordedValue(item.key(), item.value(), value))
     {
       error = path + ": property " + item.key() + " = " + item.value().dump() +
-        " is refused: it takes numbers, texts or a list of them";
+              " is refused: it takes numbers, texts or a list of them";
       return false;
     }
     exploration.Properties.push_back(value);
   }
-  for (const auto& [what, lines] :
-    { std::make_pair("operation", &exploration.Operations),
-      std::make_pair("region map line", &exploration.RegionMap) })
+  for (const auto& [what, lines] : { std::make_pair("operation", &exploration.Operations),
+         std::make_pair("region map line", &exploration.RegionMap) })
   {
     for (std::size_t i = 0; i < lines->size(); ++i)
     {
@@ -581,7 +581,7 @@ bool readExploration(const std::string& text, const std::string& path,
       if (code >= 0)
       {
         error = path + ": " + what + " " + std::to_string(i + 1) + " " + json((*lines)[i]).dump() +
-          " holds the control character " + codePoint(code);
+                " holds the control character " + codePoint(code);
         return false;
       }
     }
@@ -591,7 +591,8 @@ bool readExploration(const std::string& text, const std::string& path,
   {
     const json extent = volume.value("extent", json());
     if (extent.is_array() && extent.size() == 6 &&
-      std::all_of(extent.begin(), extent.end(), [](const json& v) { return v.is_number_integer(); }))
+        std::all_of(
+          extent.begin(), extent.end(), [](const json& v) { return v.is_number_integer(); }))
     {
       exploration.Extent = extent.get<std::vector<int>>();
     }
@@ -620,7 +621,7 @@ bool setExploration(vtkSMSourceProxy* hierarchy, const std::string& path,
       // An array left unchosen keeps the filter's choice; a carry-over
       // keeps this filter's arrays; SecondArray is read only on its axis.
       if (value.Null || carryOver ||
-        (value.Name == "SecondArray" && !secondArrayRead(hierarchy, exploration)))
+          (value.Name == "SecondArray" && !secondArrayRead(hierarchy, exploration)))
       {
         continue;
       }
@@ -654,10 +655,10 @@ bool setExploration(vtkSMSourceProxy* hierarchy, const std::string& path,
   {
     vtkSMPropertyHelper(p).SetInputArrayToProcess(vtkDataObject::POINT, name.c_str());
   }
-  setStringValues(hierarchy, "CarriedRegions",
-    carryOver ? exploration.RegionMap : exploration.CarriedRegions);
-  setStringValues(hierarchy, "Operations",
-    carryOver ? std::vector<std::string>() : exploration.Operations);
+  setStringValues(
+    hierarchy, "CarriedRegions", carryOver ? exploration.RegionMap : exploration.CarriedRegions);
+  setStringValues(
+    hierarchy, "Operations", carryOver ? std::vector<std::string>() : exploration.Operations);
   hierarchy->UpdateVTKObjects();
   hierarchy->UpdatePipeline(viewTime(hierarchy));
   return true;
@@ -681,8 +682,8 @@ bool recordExploration(vtkSMSourceProxy* hierarchy, const Description& descripti
   if (!notFinite.empty())
   {
     error = path + " not written: " + notFinite +
-      (notFinite.find(',') == std::string::npos ? " is" : " are") +
-      " no finite number (JSON has none for it)";
+            (notFinite.find(',') == std::string::npos ? " is" : " are") +
+            " no finite number (JSON has none for it)";
     return false;
   }
   const std::vector<int> extent = extentOf(hierarchy);
@@ -715,7 +716,7 @@ std::vector<std::string> loadNotes(vtkSMSourceProxy* hierarchy, const Exploratio
   if (!exploration.Extent.empty() && exploration.Extent != extent)
   {
     notes.push_back("recorded on a volume of extent " + listText(exploration.Extent) +
-      "; this one is " + listText(extent) + ": operations may mean other regions");
+                    "; this one is " + listText(extent) + ": operations may mean other regions");
   }
   const std::string scalars = scalarsUsed(hierarchy);
   if (!exploration.Scalars.empty() && exploration.Scalars != scalars)

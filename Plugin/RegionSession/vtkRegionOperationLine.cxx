@@ -44,7 +44,7 @@ void vtkRegionOperationLine::Compose()
   {
     this->Error = "an operation needs one verb (split, join, delete, restore, color, opacity, "
                   "components or refine), not '" +
-      this->Verb + "'";
+                  this->Verb + "'";
     return;
   }
   std::string error;

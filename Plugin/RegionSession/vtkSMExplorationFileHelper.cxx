@@ -45,8 +45,7 @@ vtkSMExplorationFileHelper::Result vtkSMExplorationFileHelper::SaveFile(
   {
     return result;
   }
-  result.Error = gve::writeFilesAtomically(
-    { path },
+  result.Error = gve::writeFilesAtomically({ path },
     [&text](std::size_t, const std::string& temporary) -> std::string
     {
       std::ofstream out(temporary, std::ios::binary);
@@ -85,9 +84,9 @@ vtkSMExplorationFileHelper::Result vtkSMExplorationFileHelper::LoadFile(
   }
   if (carryOver && exploration.RegionMap.empty())
   {
-    result.Error = path +
-      " has no region map (written before carry-over existed): loading it replays it on the "
-      "volume it was made on";
+    result.Error =
+      path + " has no region map (written before carry-over existed): loading it replays it on the "
+             "volume it was made on";
     return result;
   }
   if (!rs::setExploration(hierarchy, path, exploration, carryOver, result.Error))

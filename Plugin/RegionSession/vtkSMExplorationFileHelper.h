@@ -57,12 +57,21 @@ public:
   ///@{
   /// The proxy's way in (Python).
   vtkSetMacro(HierarchyID, int);
-  void SetFileName(const char* path) { this->FileName = path ? path : ""; }
+  void SetFileName(const char* path)
+  {
+    this->FileName = path ? path : "";
+  }
   void Save();
   void Load();
   void Apply();
-  const char* GetError() { return this->Last.Error.c_str(); }
-  int GetFileSystemError() { return this->Last.FileSystemError ? 1 : 0; }
+  const char* GetError()
+  {
+    return this->Last.Error.c_str();
+  }
+  int GetFileSystemError()
+  {
+    return this->Last.FileSystemError ? 1 : 0;
+  }
   vtkStringArray* GetNotes();
   ///@}
 

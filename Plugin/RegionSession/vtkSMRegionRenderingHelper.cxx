@@ -194,7 +194,7 @@ vtkSMProxy* vtkSMRegionRenderingHelper::SetUp(vtkSMSourceProxy* producer, vtkSMV
   if (!(borderSmoothing <= 8.0))
   {
     error = "the border smoothing is at most 8 bins (< 0: as it is), not " +
-      std::to_string(borderSmoothing);
+            std::to_string(borderSmoothing);
     return nullptr;
   }
   vtkSMPropertyHelper(producer, "OutputRegionColors").Set(mode == FLAT ? 1 : 0);
@@ -203,7 +203,7 @@ vtkSMProxy* vtkSMRegionRenderingHelper::SetUp(vtkSMSourceProxy* producer, vtkSMV
   vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
   vtkSMProxy* existing = view->FindRepresentation(producer, 0);
   if (existing &&
-    vtkSMPropertyHelper(existing, "UseTransfer2D").GetAsInt() != (mode == FLAT ? 0 : 1))
+      vtkSMPropertyHelper(existing, "UseTransfer2D").GetAsInt() != (mode == FLAT ? 0 : 1))
   {
     // VTK 9.2's GPU mapper keeps sampling the old kind of transfer function
     // when a representation switches between 1D and 2D: a switch of mode
@@ -253,17 +253,17 @@ vtkSMProxy* vtkSMRegionRenderingHelper::SetUp(vtkSMSourceProxy* producer, vtkSMV
 vtkSMSourceProxy* vtkSMRegionRenderingHelper::FindHierarchy()
 {
   vtkSMSession* session = vtkSMProxyManager::GetProxyManager()->GetActiveSession();
-  return session
-    ? vtkSMSourceProxy::SafeDownCast(session->GetRemoteObject(static_cast<vtkTypeUInt32>(this->HierarchyID)))
-    : nullptr;
+  return session ? vtkSMSourceProxy::SafeDownCast(
+                     session->GetRemoteObject(static_cast<vtkTypeUInt32>(this->HierarchyID)))
+                 : nullptr;
 }
 
 void vtkSMRegionRenderingHelper::Show()
 {
   vtkSMSession* session = vtkSMProxyManager::GetProxyManager()->GetActiveSession();
-  auto* view = session
-    ? vtkSMViewProxy::SafeDownCast(session->GetRemoteObject(static_cast<vtkTypeUInt32>(this->ViewID)))
-    : nullptr;
+  auto* view = session ? vtkSMViewProxy::SafeDownCast(
+                           session->GetRemoteObject(static_cast<vtkTypeUInt32>(this->ViewID)))
+                       : nullptr;
   SetUp(this->FindHierarchy(), view, this->Mode, this->Shade, this->BorderSmoothing,
     this->HideInputs != 0, this->Error);
 }
@@ -274,7 +274,8 @@ void vtkSMRegionRenderingHelper::CreateTransferFunction()
   this->Error.clear();
   if (!hierarchy || !hierarchy->GetProperty("OutputRegionColors"))
   {
-    this->Error = "a region transfer function belongs to a Histogram Hierarchy filter, and this is none";
+    this->Error =
+      "a region transfer function belongs to a Histogram Hierarchy filter, and this is none";
   }
   else if (!FindOrCreateTransferFunction(hierarchy))
   {

@@ -52,8 +52,8 @@ public:
   /// borderSmoothing: the transfer function's smoothing across region
   /// borders in bins (< 0: left as it is). hideInputs: hide the filter's
   /// inputs in the view (the GUI's behaviour on Apply).
-  static vtkSMProxy* SetUp(vtkSMSourceProxy* hierarchy, vtkSMViewProxy* view, int mode,
-    int shade, double borderSmoothing, bool hideInputs, std::string& error);
+  static vtkSMProxy* SetUp(vtkSMSourceProxy* hierarchy, vtkSMViewProxy* view, int mode, int shade,
+    double borderSmoothing, bool hideInputs, std::string& error);
 
   ///@{
   /// The proxy's way in (Python): the global ids of the filter and the

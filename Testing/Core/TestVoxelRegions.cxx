@@ -258,8 +258,9 @@ TEST(GradientBands, ARegionsBandCoversItsVoxelsAndItsEdgeAndRestoreGivesTheGradi
         // every 26-neighbour, [0, 8) less the blob.
         const bool piece = x >= 1 && x < 7 && y >= 1 && y < 7 && z >= 1 && z < 7;
         const bool edge = !piece && x < 8 && y < 8 && z < 8;
-        const std::uint16_t expected =
-          piece ? bandValue(0) : edge ? bandShellValue(0) : original[v];
+        const std::uint16_t expected = piece  ? bandValue(0)
+                                       : edge ? bandShellValue(0)
+                                              : original[v];
         ASSERT_EQ(q[v], expected) << "voxel " << x << " " << y << " " << z;
         inBand += piece;
         inShell += edge;
@@ -331,8 +332,8 @@ TEST(VoxelRegionStatistics, APieceAndWhatItLeftAreMeasuredFromTheLabelsOfAnyValu
   VoxelRegionStatistics short_;
   short_.update(e, LabelView{ nullptr, ids.data(), n - 1 }, cellIds,
     ScalarView{ doubles.data(), ScalarKind::Float64, n }, extent, h, 0.0, {});
-  EXPECT_EQ(short_.statistics(e, h, t.analysis, 0.0)[static_cast<std::size_t>(at(piece))].voxels,
-    0u);
+  EXPECT_EQ(
+    short_.statistics(e, h, t.analysis, 0.0)[static_cast<std::size_t>(at(piece))].voxels, 0u);
 }
 
 TEST(VoxelRegions, ComponentsRefusesWhatItCannotDo)
@@ -383,8 +384,9 @@ TEST(VoxelRegions, LinesAfterAnUnmadeVoxelRegionNeverActOnAnother)
   const std::int32_t first = e.cellCount();
   // Written when region 9 existed: its components would have made region
   // `first`, and "components <blob>" the next. Here line 1 does not apply.
-  const auto errors = e.applyLines({ "components 9 1", "components " + std::to_string(t.blobCell) + " 1",
-    "delete " + std::to_string(first), "opacity " + std::to_string(t.blobCell) + " 0.5" });
+  const auto errors =
+    e.applyLines({ "components 9 1", "components " + std::to_string(t.blobCell) + " 1",
+      "delete " + std::to_string(first), "opacity " + std::to_string(t.blobCell) + " 0.5" });
   ASSERT_EQ(errors.size(), 2u);
   EXPECT_EQ(errors[0].line, 1u);
   EXPECT_EQ(errors[1].line, 3u);
@@ -401,7 +403,8 @@ TEST(VoxelRegions, OutOfMemoryIsARefusedOperation)
   Exploration e(t.analysis.hierarchy, 2);
   VoxelAccess starved = t.access;
   starved.cache = nullptr;
-  starved.sample = [](const VoxelIndices&, VoxelSamples&, VoxelSamples&) { throw std::bad_alloc(); };
+  starved.sample = [](const VoxelIndices&, VoxelSamples&, VoxelSamples&)
+  { throw std::bad_alloc(); };
   e.setVoxelAccess(&starved);
   ASSERT_FALSE(e.apply(Operation{ Operation::Kind::Delete, t.backgroundCell }));
   Operation refine{ Operation::Kind::Refine, t.blobCell };
