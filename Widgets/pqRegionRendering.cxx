@@ -25,12 +25,6 @@
 
 #include <string>
 
-vtkSMProxy* pqRegionRendering::transferFunction(pqPipelineSource* hierarchy)
-{
-  return vtkSMRegionRenderingHelper::FindOrCreateTransferFunction(
-    vtkSMSourceProxy::SafeDownCast(hierarchy->getProxy()));
-}
-
 void pqRegionRendering::show(pqPipelineSource* hierarchy, pqView* view, Mode mode)
 {
   if (!hierarchy || !view)

@@ -5,7 +5,6 @@
 
 class pqPipelineSource;
 class pqView;
-class vtkSMProxy;
 
 /// Shows a Histogram Hierarchy's Volume output in its regions through
 /// vtkSMRegionRenderingHelper, the set-up the Python module's show_regions()
@@ -36,7 +35,4 @@ void firstUpdate(pqPipelineSource* hierarchy, Mode mode);
 void renderAfterChange(qint64 startedMs);
 /// show() without the undo exclusion and the render.
 void setUp(pqPipelineSource* hierarchy, pqView* view, Mode mode);
-/// The filter's region transfer function proxy, created and registered on
-/// first use (one per filter, found again by name).
-vtkSMProxy* transferFunction(pqPipelineSource* hierarchy);
 }
