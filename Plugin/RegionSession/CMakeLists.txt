@@ -6,6 +6,6 @@ vtk_module_add_module(GraphVolumeExplorer::RegionSession
   FORCE_STATIC # built into the plugin library, as ParaView's examples do
   CLASSES vtkSMExplorationFileHelper vtkSMRegionRenderingHelper vtkRegionOperationLine
   SOURCES ExplorationRecord.cxx
-  PRIVATE_HEADERS ExplorationRecord.h)
+  PRIVATE_HEADERS ExplorationRecord.h RegionSessionProxies.h)
 vtk_module_link(GraphVolumeExplorer::RegionSession
   PRIVATE GraphVolumeExplorer::Core)

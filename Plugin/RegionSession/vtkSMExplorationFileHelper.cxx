@@ -2,6 +2,7 @@
 #include "vtkSMExplorationFileHelper.h"
 
 #include "ExplorationRecord.h"
+#include "RegionSessionProxies.h"
 
 #include "AtomicFile.h"
 
@@ -99,10 +100,7 @@ vtkSMExplorationFileHelper::Result vtkSMExplorationFileHelper::LoadFile(
 
 vtkSMSourceProxy* vtkSMExplorationFileHelper::FindHierarchy()
 {
-  vtkSMSession* session = vtkSMProxyManager::GetProxyManager()->GetActiveSession();
-  return session ? vtkSMSourceProxy::SafeDownCast(
-                     session->GetRemoteObject(static_cast<vtkTypeUInt32>(this->HierarchyID)))
-                 : nullptr;
+  return gve::regionsession::proxyWithId<vtkSMSourceProxy>(this->HierarchyID);
 }
 
 void vtkSMExplorationFileHelper::Save()

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSMRegionRenderingHelper.h"
 
+#include "RegionSessionProxies.h"
+
 #include "vtkDataObject.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -250,27 +252,16 @@ vtkSMProxy* vtkSMRegionRenderingHelper::SetUp(vtkSMSourceProxy* producer, vtkSMV
   return repr;
 }
 
-vtkSMSourceProxy* vtkSMRegionRenderingHelper::FindHierarchy()
-{
-  vtkSMSession* session = vtkSMProxyManager::GetProxyManager()->GetActiveSession();
-  return session ? vtkSMSourceProxy::SafeDownCast(
-                     session->GetRemoteObject(static_cast<vtkTypeUInt32>(this->HierarchyID)))
-                 : nullptr;
-}
-
 void vtkSMRegionRenderingHelper::Show()
 {
-  vtkSMSession* session = vtkSMProxyManager::GetProxyManager()->GetActiveSession();
-  auto* view = session ? vtkSMViewProxy::SafeDownCast(
-                           session->GetRemoteObject(static_cast<vtkTypeUInt32>(this->ViewID)))
-                       : nullptr;
-  SetUp(this->FindHierarchy(), view, this->Mode, this->Shade, this->BorderSmoothing,
-    this->HideInputs != 0, this->Error);
+  using gve::regionsession::proxyWithId;
+  SetUp(proxyWithId<vtkSMSourceProxy>(this->HierarchyID), proxyWithId<vtkSMViewProxy>(this->ViewID),
+    this->Mode, this->Shade, this->BorderSmoothing, this->HideInputs != 0, this->Error);
 }
 
 void vtkSMRegionRenderingHelper::CreateTransferFunction()
 {
-  vtkSMSourceProxy* hierarchy = this->FindHierarchy();
+  auto* hierarchy = gve::regionsession::proxyWithId<vtkSMSourceProxy>(this->HierarchyID);
   this->Error.clear();
   if (!hierarchy || !hierarchy->GetProperty("OutputRegionColors"))
   {

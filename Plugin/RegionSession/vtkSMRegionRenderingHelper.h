@@ -77,7 +77,6 @@ protected:
 private:
   vtkSMRegionRenderingHelper(const vtkSMRegionRenderingHelper&) = delete;
   void operator=(const vtkSMRegionRenderingHelper&) = delete;
-  vtkSMSourceProxy* FindHierarchy();
 
   int HierarchyID = 0;
   int ViewID = 0;
