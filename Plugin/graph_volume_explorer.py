@@ -489,29 +489,6 @@ def save_statistics(hierarchy, path):
         raise OSError("%s not written: %s" % (path, error))
 
 
-def _exploration_hint(hierarchy):
-    """The filter's XML hint ExplorationFile, the one description of the
-    exploration file the dock reads too: its format name, its version and
-    the properties it records."""
-    hints = hierarchy.SMProxy.GetHints()
-    element = hints.FindNestedElementByName("ExplorationFile") if hints else None
-    if element is None:
-        raise RuntimeError("the HistogramHierarchy proxy has no ExplorationFile hint")
-    return element
-
-
-def exploration_format(hierarchy):
-    """The exploration file's format name and version, as (name, version)."""
-    element = _exploration_hint(hierarchy)
-    return element.GetAttribute("format"), int(element.GetAttribute("version"))
-
-
-def exploration_properties(hierarchy):
-    """What an exploration file records besides the operations: every
-    property the analysis or the start depends on."""
-    return tuple(_exploration_hint(hierarchy).GetAttribute("properties").split())
-
-
 def _exploration_file(hierarchy, path, command):
     """Runs Save, Load or Apply of the plugin's exploration file
     (vtkSMExplorationFileHelper, the dock's own implementation) through its

@@ -459,9 +459,10 @@ std::vector<std::string> regionsFieldLines(vtkSMSourceProxy* hierarchy, const ch
   return out;
 }
 
+/// (Read from the information the caller updated once: through a pvserver
+/// each update is a round trip.)
 std::vector<std::string> operationErrors(vtkSMSourceProxy* hierarchy)
 {
-  hierarchy->UpdatePropertyInformation();
   return stringValues(hierarchy, "OperationErrors");
 }
 
@@ -474,7 +475,6 @@ std::vector<int> extentOf(vtkSMSourceProxy* hierarchy)
 
 std::string scalarsUsed(vtkSMSourceProxy* hierarchy)
 {
-  hierarchy->UpdatePropertyInformation();
   const char* used = vtkSMPropertyHelper(hierarchy, "ScalarsUsed").GetAsString();
   return used ? used : "";
 }
@@ -661,6 +661,7 @@ bool setExploration(vtkSMSourceProxy* hierarchy, const std::string& path,
     hierarchy, "Operations", carryOver ? std::vector<std::string>() : exploration.Operations);
   hierarchy->UpdateVTKObjects();
   hierarchy->UpdatePipeline(viewTime(hierarchy));
+  hierarchy->UpdatePropertyInformation(); // what loadNotes / carryOverNotes read
   return true;
 }
 
@@ -668,6 +669,7 @@ bool recordExploration(vtkSMSourceProxy* hierarchy, const Description& descripti
   const std::string& path, std::string& text, std::string& error)
 {
   hierarchy->UpdatePipeline(viewTime(hierarchy));
+  hierarchy->UpdatePropertyInformation(); // ScalarsUsed
   json properties = json::object();
   std::string notFinite;
   for (const std::string& name : description.Properties)

@@ -69,9 +69,11 @@ bool setExploration(vtkSMSourceProxy* hierarchy, const std::string& path,
 bool recordExploration(vtkSMSourceProxy* hierarchy, const Description& description,
   const std::string& path, std::string& text, std::string& error);
 
-/// After a load: another volume (extent, scalars), refused operation lines.
+/// After setExploration (whose update they read): another volume (extent,
+/// scalars), refused operation lines.
 std::vector<std::string> loadNotes(vtkSMSourceProxy* hierarchy, const Exploration& exploration);
-/// After a carry-over: the saved regions not found, refused lines.
+/// After setExploration with carryOver: the saved regions not found,
+/// refused lines.
 std::vector<std::string> carryOverNotes(vtkSMSourceProxy* hierarchy);
 
 } // namespace regionsession

@@ -8,8 +8,6 @@
 
 #include "vtkObjectFactory.h"
 #include "vtkPVDataInformation.h"
-#include "vtkSMProxyManager.h"
-#include "vtkSMSession.h"
 #include "vtkSMSourceProxy.h"
 #include "vtkStringArray.h"
 
