@@ -1,3 +1,7 @@
+# The VTK-to-core layer the plugin's modules share (before the modules that
+# link it are built by paraview_add_plugin).
+add_subdirectory(VTKAdapters)
+
 set(interfaces)
 set(sources)
 set(ui_files)
@@ -16,11 +20,13 @@ paraview_add_plugin(GraphVolumeExplorer
   VERSION "${PROJECT_VERSION}"
   MODULES
     GraphVolumeExplorer::HistogramHierarchy
+    GraphVolumeExplorer::RegionOutputs
     GraphVolumeExplorer::RegionTransferFunction
     GraphVolumeExplorer::InVesaliusReader
     GraphVolumeExplorer::RegionSession
   MODULE_FILES
     "${CMAKE_CURRENT_SOURCE_DIR}/HistogramHierarchy/vtk.module"
+    "${CMAKE_CURRENT_SOURCE_DIR}/RegionOutputs/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/RegionTransferFunction/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/InVesaliusReader/vtk.module"
     "${CMAKE_CURRENT_SOURCE_DIR}/RegionSession/vtk.module"

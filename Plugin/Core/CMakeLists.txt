@@ -33,6 +33,7 @@ add_library(GraphVolumeExplorerCore STATIC
   MaterialStart.cxx
   Suggestion.cxx
   TransferImage.cxx
+  VolumePasses.cxx
   VoxelPieces.cxx
   VoxelRegions.cxx
   VoxelRegionStatistics.cxx

@@ -38,7 +38,7 @@ enum class ReduceOp
 /// The collectives the ranks of a parallel run take part in: every rank
 /// makes the same calls in the same order (a rank that skipped one would
 /// leave the others waiting). The plugin implements it once over VTK's
-/// vtkMultiProcessController (vtkHistogramHierarchyCommunicator); the core's
+/// vtkMultiProcessController (Plugin/VTKAdapters/ControllerCommunicator); the core's
 /// decisions take it, so the tests run them on a SerialCommunicator or on
 /// threads (ThreadCommunicator) instead of MPI.
 class Communicator

@@ -124,6 +124,26 @@ void HistogramHierarchySession::analyse(const CheckedAnalysisSettings& settings)
   ReportedOperations.reset();
 }
 
+std::string ExploreOutcome::errorMessage() const
+{
+  std::string all = errors.size() > 1 ? "Operations not applied:" : "Operation not applied:";
+  for (const auto& e : errors)
+  {
+    all += "\n  " + e.describe();
+  }
+  return all;
+}
+
+std::string ExploreOutcome::carryOverMessage() const
+{
+  std::string all = "Carried regions not found in this volume:";
+  for (const auto& line : carryOverReport)
+  {
+    all += "\n  " + line;
+  }
+  return all;
+}
+
 ExploreOutcome HistogramHierarchySession::explore(int k, StartChoice choice,
   const RunStartCounter& countRuns, const std::array<double, 3>& spacing, const VoxelAccess* access,
   std::optional<double> time)

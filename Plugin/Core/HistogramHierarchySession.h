@@ -86,6 +86,11 @@ struct ExploreOutcome
   std::vector<std::string> carryOverReport; ///< saved regions not found
   bool reportErrors = false;
   bool reportCarryOver = false;
+
+  /// The messages a user reads when reportErrors / reportCarryOver: the
+  /// operations not applied, and the carried regions not found, one per line.
+  std::string errorMessage() const;
+  std::string carryOverMessage() const;
 };
 
 /// Per region of the start plan, run starts along the axes (countRunStarts),

@@ -113,4 +113,21 @@ VoxelPieces voxelPieces(Communicator& ranks, const int gridExtent[6], const int 
   return p;
 }
 
+void agreeRunStarts(Communicator& ranks, std::vector<std::uint64_t>& starts, bool inPieces)
+{
+  if (!ranks.distributed() || starts.empty())
+  {
+    return;
+  }
+  if (inPieces)
+  {
+    const std::vector<std::uint64_t> mine(starts);
+    ranks.allReduce(mine.data(), starts.data(), starts.size(), ReduceOp::Sum);
+  }
+  else
+  {
+    ranks.broadcast(starts.data(), starts.size() * sizeof(std::uint64_t), 0);
+  }
+}
+
 } // namespace gve

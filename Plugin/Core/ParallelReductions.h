@@ -26,6 +26,11 @@ void reduceCounts(Communicator& ranks, std::vector<std::uint64_t>& counts, Voxel
 void reduceMoments(
   Communicator& ranks, std::vector<CellMoments>& moments, const VoxelPieces* section = nullptr);
 
+/// The Materials start's run starts (countRunStarts) agreed over the ranks:
+/// summed over the pieces of a parallel reader (inPieces), else rank 0's
+/// (it holds the whole volume), so every rank starts from the same regions.
+void agreeRunStarts(Communicator& ranks, std::vector<std::uint64_t>& starts, bool inPieces);
+
 /// This rank's piece for components and refine: where the grid over
 /// gridExtent lies in the whole extent, the box it counts, and the
 /// collectives through ranks (which must outlive the result).

@@ -547,4 +547,32 @@ std::vector<VoxelIndices> refineVoxels(const VoxelIndices& voxels, const VoxelSa
   return groups;
 }
 
+void sampleVoxels(const VoxelIndices& voxels, const ScalarView& values,
+  const std::uint16_t* gradient, double gradientOrigin, double gradientScale, double valueOrigin,
+  VoxelSamples& xs, VoxelSamples& ys)
+{
+  xs.resize(voxels.size());
+  ys.resize(voxels.size());
+  // Plain reads of two arrays: every worker takes a share of the list.
+  parallelFor(0, voxels.size(),
+    [&](std::size_t b, std::size_t e, unsigned)
+    {
+      for (std::size_t i = b; i < e; ++i)
+      {
+        ys[i] = static_cast<float>(gradientOrigin + gradientScale * gradient[voxels[i]]);
+      }
+      if (values)
+      {
+        visitScalars(values,
+          [&](const auto* p)
+          {
+            for (std::size_t i = b; i < e; ++i)
+            {
+              xs[i] = static_cast<float>(static_cast<double>(p[voxels[i]]) - valueOrigin);
+            }
+          });
+      }
+    });
+}
+
 } // namespace gve

@@ -4,6 +4,7 @@
 #include "Connectivity.h"
 #include "Heights.h"
 #include "Operation.h"
+#include "ScalarView.h"
 #include "VoxelPieces.h"
 #include "Weights.h"
 
@@ -124,6 +125,14 @@ struct VoxelAccess
   }
   std::int32_t cellOf(std::uint32_t v) const { return cells16 ? cells16[v] : cells32[v]; }
 };
+
+/// VoxelAccess::sample over plain arrays: xs the values less valueOrigin
+/// (single precision; values without data: xs is only sized, the caller
+/// fills it), ys the quantised gradient back in data units (gradientOrigin
+/// + gradientScale * q), every worker taking a share of the list.
+void sampleVoxels(const VoxelIndices& voxels, const ScalarView& values,
+  const std::uint16_t* gradient, double gradientOrigin, double gradientScale, double valueOrigin,
+  VoxelSamples& xs, VoxelSamples& ys);
 
 /// Runs of the voxels whose cell is flagged in inCell (ascending voxel
 /// order), leaving out the voxels set in the bit mask `taken` (may be empty).

@@ -5,11 +5,12 @@
 
 #include "vtkHistogramHierarchy.h"
 
-#include "HistogramHierarchyArrays.h"
-#include "HistogramHierarchyCommunicator.h"
-#include "HistogramHierarchyPieces.h"
+#include "ArrayAdapters.h"
+#include "ControllerCommunicator.h"
 #include "HistogramHierarchySession.h"
 #include "HistogramHierarchyVoxelRegions.h"
+#include "ImageAdapters.h"
+#include "PieceMasks.h"
 #include "VoxelRegions.h"
 
 #include "vtkDataArray.h"

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "HistogramHierarchyTables.h"
 
-#include "HistogramHierarchyArrays.h"
+#include "ArrayAdapters.h"
 
 #include "HistogramShading.h"
 
@@ -172,16 +172,6 @@ void fillHistogram(vtkImageData* image, const int outputBins[2], const Histogram
   pd->AddArray(display);
   pd->AddArray(transfer);
   pd->SetActiveScalars("Height");
-}
-
-ImageGeometry imageGeometryOf(vtkImageData* image)
-{
-  ImageGeometry g;
-  image->GetOrigin(g.origin.data());
-  image->GetSpacing(g.spacing.data());
-  const double* d = image->GetDirectionMatrix()->GetData();
-  std::copy(d, d + 9, g.direction.begin());
-  return g;
 }
 
 void fillRegions(vtkTable* table, const gve::Histogram2D& h, const gve::Analysis& a,

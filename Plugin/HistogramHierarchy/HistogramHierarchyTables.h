@@ -26,9 +26,6 @@ namespace vtkhelpers
 void fillHistogram(vtkImageData* image, const int outputBins[2], const Histogram2D& h,
   const Analysis& a, const Exploration& e, const std::vector<float>& binRgba);
 
-/// The image's origin, spacing and direction matrix.
-ImageGeometry imageGeometryOf(vtkImageData* image);
-
 /// One row per cell: its region, visibility, colour, opacity, voxels, peak;
 /// on the rows of current regions (Active) also the region's statistics:
 /// Volume (voxels x spacing cubed), Minimum, Maximum, Mean,

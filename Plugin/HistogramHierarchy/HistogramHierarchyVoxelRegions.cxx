@@ -1,17 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "HistogramHierarchyVoxelRegions.h"
 
-#include "HistogramHierarchyArrays.h"
-#include "HistogramHierarchyPieces.h"
+#include "ArrayAdapters.h"
 #include "Parallel.h"
-#include "ParallelReductions.h"
+#include "PieceMasks.h"
 #include "TransferImage.h"
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
-#include "vtkIntArray.h"
 #include "vtkLogger.h"
-#include "vtkShortArray.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnsignedShortArray.h"
 
@@ -24,11 +21,6 @@ namespace gve
 {
 namespace vtkhelpers
 {
-
-namespace
-{
-
-} // namespace
 
 VoxelAccess voxelAccess(vtkDataArray* cellIds, const int extent[6], vtkDataArray* scalars,
   int component, double valueOrigin, vtkUnsignedShortArray* gradient,
@@ -53,14 +45,9 @@ VoxelAccess voxelAccess(vtkDataArray* cellIds, const int extent[6], vtkDataArray
     a.unavailable = "and a volume of more than 2^32 voxels is beyond them";
     return a;
   }
-  if (auto* s = vtkShortArray::SafeDownCast(cellIds))
-  {
-    a.cells16 = s->GetPointer(0);
-  }
-  else if (auto* i = vtkIntArray::SafeDownCast(cellIds))
-  {
-    a.cells32 = i->GetPointer(0);
-  }
+  const LabelView cells = labelView(cellIds);
+  a.cells16 = cells.shorts;
+  a.cells32 = cells.ints;
   vtkSmartPointer<vtkDataArray> x = scalars;
   vtkSmartPointer<vtkUnsignedShortArray> g = gradient;
   const double g0 = gradientRange.min;
@@ -74,30 +61,9 @@ VoxelAccess voxelAccess(vtkDataArray* cellIds, const int extent[6], vtkDataArray
   a.sample = [x, g, component, g0, gScale, x0](
                const VoxelIndices& voxels, VoxelSamples& xs, VoxelSamples& ys)
   {
-    xs.resize(voxels.size());
-    ys.resize(voxels.size());
-    const std::uint16_t* q = g->GetPointer(0);
-    const bool direct = x->GetNumberOfComponents() == 1 && x->HasStandardMemoryLayout();
-    // Plain reads of two arrays: every worker takes a share of the list.
-    gve::parallelFor(0, voxels.size(),
-      [&](std::size_t b, std::size_t e, unsigned)
-      {
-        for (std::size_t i = b; i < e; ++i)
-        {
-          ys[i] = static_cast<float>(g0 + gScale * q[voxels[i]]);
-        }
-        if (direct)
-        {
-          switch (x->GetDataType())
-          {
-            vtkTemplateMacro(const auto* p = static_cast<const VTK_TT*>(x->GetVoidPointer(0));
-                             for (std::size_t i = b; i < e; ++i) {
-                               xs[i] = static_cast<float>(static_cast<double>(p[voxels[i]]) - x0);
-                             });
-          }
-        }
-      });
-    if (!direct)
+    const ScalarView view = x->HasStandardMemoryLayout() ? scalarView(x) : ScalarView();
+    gve::sampleVoxels(voxels, view, g->GetPointer(0), g0, gScale, x0, xs, ys);
+    if (!view)
     {
       // Through vtkDataArray's virtual accessors, on one thread (not every
       // array layout promises thread-safe reads).

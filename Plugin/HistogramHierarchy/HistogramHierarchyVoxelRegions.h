@@ -4,7 +4,6 @@
 // overrides of the outputs, and the statistics such regions need.
 #pragma once
 
-#include "Analysis.h"
 #include "Communicator.h"
 #include "Exploration.h"
 #include "GradientBands.h"

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkHistogramHierarchy.h"
 
-#include "HistogramHierarchyHalo.h"
 #include "HistogramHierarchyInternals.h"
 #include "HistogramHierarchyTables.h"
 
@@ -22,53 +21,6 @@
 vtkStandardNewMacro(vtkHistogramHierarchy);
 
 using namespace gve::vtkhelpers;
-
-namespace
-{
-
-/// Whether the input holds the extent asked of the volume port (nothing
-/// asked counts as held).
-bool holdsRequest(vtkImageData* input, vtkInformation* volumeInfo)
-{
-  using SDDP = vtkStreamingDemandDrivenPipeline;
-  if (!volumeInfo->Has(SDDP::UPDATE_EXTENT()))
-  {
-    return true;
-  }
-  int asked[6], held[6];
-  volumeInfo->Get(SDDP::UPDATE_EXTENT(), asked);
-  input->GetExtent(held);
-  if (asked[0] > asked[1] || asked[2] > asked[3] || asked[4] > asked[5])
-  {
-    return true;
-  }
-  if (input->GetNumberOfPoints() == 0)
-  {
-    return false;
-  }
-  for (int a = 0; a < 3; ++a)
-  {
-    if (asked[2 * a] < held[2 * a] || asked[2 * a + 1] > held[2 * a + 1])
-    {
-      return false;
-    }
-  }
-  return true;
-}
-
-/// The update's RankLayout: this rank's answers, reduced over the ranks.
-gve::RankLayout agreeOnLayout(gve::Communicator& ranks, vtkImageData* input, vtkInformation* inInfo,
-  vtkInformation* volumeInfo, bool inputChangedHere)
-{
-  int extent[6], whole[6];
-  input->GetExtent(extent);
-  inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole);
-  const bool empty = input->GetNumberOfPoints() == 0;
-  return gve::agreeOnLayout(ranks, !empty && std::equal(extent, extent + 6, whole), empty,
-    holdsRequest(input, volumeInfo), inputChangedHere);
-}
-
-} // namespace
 
 void vtkHistogramHierarchy::fillSummaries(
   Internals& in, const std::vector<gve::RegionStatistics>& stats)
@@ -319,41 +271,6 @@ int vtkHistogramHierarchy::RequestUpdateExtent(
 }
 
 //------------------------------------------------------------------------------
-namespace
-{
-
-const char* associationName(int association)
-{
-  switch (association)
-  {
-    case vtkDataObject::FIELD_ASSOCIATION_CELLS:
-      return "a cell array";
-    case vtkDataObject::FIELD_ASSOCIATION_NONE:
-      return "a field array";
-    case vtkDataObject::FIELD_ASSOCIATION_ROWS:
-      return "a row array";
-    default:
-      return "not a point array";
-  }
-}
-
-std::string pointArrayNames(vtkImageData* input)
-{
-  std::string names;
-  vtkPointData* pd = input->GetPointData();
-  for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
-  {
-    vtkDataArray* array = pd->GetArray(a);
-    if (array && array->GetName() && array != input->GetPointGhostArray())
-    {
-      names += (names.empty() ? "'" : ", '") + std::string(array->GetName()) + "'";
-    }
-  }
-  return names.empty() ? "none" : names;
-}
-
-} // namespace
-
 /// Resolves the arrays the user chose (input arrays 0 and 1) and checks
 /// them before anything reads them: traces and state files can name any
 /// array of any association, not only what the GUI lists.

@@ -2,11 +2,11 @@
 #include "HistogramHierarchyInternals.h"
 
 #include "Histogram.h"
-#include "HistogramHierarchyHalo.h"
-#include "HistogramHierarchyTables.h"
 #include "Labeling.h"
 #include "LargeBuffer.h"
 #include "ParallelReductions.h"
+#include "PieceBorders.h"
+#include "VolumePasses.h"
 
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -26,18 +26,6 @@ using namespace gve::vtkhelpers;
 namespace
 {
 
-/// The range of one array over this piece's counted voxels.
-gve::ValueRange arrayRange(const gve::Grid& grid, vtkDataArray* array)
-{
-  gve::ValueRange r;
-  switch (array->GetDataType())
-  {
-    vtkTemplateMacro(
-      r = gve::fieldRange(grid, static_cast<const VTK_TT*>(array->GetVoidPointer(0))));
-  }
-  return r;
-}
-
 /// The x and y ranges over this piece's counted voxels, reduced over all
 /// ranks (y: the gradient magnitude, whose pass also stores each voxel's
 /// magnitude in bins for the binning pass; or the second array).
@@ -46,18 +34,13 @@ void measureRanges(const gve::Grid& grid, vtkDataArray* xArray, vtkDataArray* yA
 {
   if (gradient)
   {
-    gve::GradientRanges r;
-    switch (xArray->GetDataType())
-    {
-      vtkTemplateMacro(r = gve::measureGradient(
-                         grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0)), bins));
-    }
+    const gve::GradientRanges r = gve::measureGradient(grid, scalarView(xArray), bins);
     xr = gve::reduceRange(ranks, r.x);
     yr = gve::reduceRange(ranks, r.y);
     return;
   }
-  xr = gve::reduceRange(ranks, arrayRange(grid, xArray));
-  yr = gve::reduceRange(ranks, arrayRange(grid, yArray));
+  xr = gve::reduceRange(ranks, gve::fieldRange(grid, scalarView(xArray)));
+  yr = gve::reduceRange(ranks, gve::fieldRange(grid, scalarView(yArray)));
 }
 
 /// The grid the core reads: the piece's dimensions and spacing, with the
@@ -378,26 +361,12 @@ bool vtkHistogramHierarchy::BinVoxels(const gve::Grid& grid, vtkDataArray* xArra
     // bands of regions made of voxels (TransferImage.h).
     const gve::QuantizedGradient quantized{ in.Gradient->GetPointer(0), yr.min,
       yr.min + (yr.max - yr.min) * gve::GradientRangeStretch };
-    switch (xArray->GetDataType())
-    {
-      vtkTemplateMacro(
-        tally = gve::binWithGradient(grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0)),
-          h.x, h.y, bins, h.counts, quantized));
-    }
+    tally = gve::binWithGradient(grid, scalarView(xArray), h.x, h.y, bins, h.counts, quantized);
   }
   else
   {
-    switch (xArray->GetDataType())
-    {
-      vtkTemplateMacro(tally = gve::assignScalarBins(
-                         grid, static_cast<const VTK_TT*>(xArray->GetVoidPointer(0)), h.x, bins));
-    }
-    switch (yArray->GetDataType())
-    {
-      vtkTemplateMacro(
-        tally += gve::addAttributeAxis(grid, static_cast<const VTK_TT*>(yArray->GetVoidPointer(0)),
-          h.y, h.nx(), bins, h.counts));
-    }
+    tally =
+      gve::binWithAttribute(grid, scalarView(xArray), scalarView(yArray), h.x, h.y, bins, h.counts);
   }
   if (distributed)
   {
@@ -479,17 +448,8 @@ void vtkHistogramHierarchy::MeasureCells(
   st.moments.assign(cellCount, gve::CellMoments());
   if (!empty)
   {
-    auto* shortCells = vtkShortArray::SafeDownCast(in.CellIds);
-    auto* intCells = vtkIntArray::SafeDownCast(in.CellIds);
-    switch (values->GetDataType())
-    {
-      vtkTemplateMacro(
-        const auto* v = static_cast<const VTK_TT*>(values->GetVoidPointer(0));
-        st.moments =
-          shortCells
-            ? gve::cellMoments(grid, v, shortCells->GetPointer(0), cellCount, origin, st.shift)
-            : gve::cellMoments(grid, v, intCells->GetPointer(0), cellCount, origin, st.shift));
-    }
+    st.moments = gve::cellMoments(
+      grid, scalarView(values), labelView(in.CellIds), cellCount, origin, st.shift);
   }
   if (in.Ranks.distributed())
   {

@@ -55,21 +55,11 @@ void vtkHistogramHierarchy::Explore(int rank, vtkImageData* input, const Arrays&
   }
   if (rank == 0 && outcome.reportCarryOver)
   {
-    std::string all;
-    for (const auto& line : outcome.carryOverReport)
-    {
-      all += "\n  " + line;
-    }
-    vtkWarningMacro("Carried regions not found in this volume:" << all);
+    vtkWarningMacro(<< outcome.carryOverMessage());
   }
   if (rank == 0 && outcome.reportErrors)
   {
-    std::string all;
-    for (const auto& e : outcome.errors)
-    {
-      all += "\n  " + e.describe();
-    }
-    vtkErrorMacro("Operation" << (outcome.errors.size() > 1 ? "s" : "") << " not applied:" << all);
+    vtkErrorMacro(<< outcome.errorMessage());
   }
 }
 
@@ -88,18 +78,7 @@ std::vector<std::uint64_t> vtkHistogramHierarchy::CountRunStarts(
   const std::array<int, 6> counted =
     inPieces ? in.CountedBox : std::array<int, 6>{ { 0, d[0], 0, d[1], 0, d[2] } };
   std::vector<std::uint64_t> starts = gve::countRunStarts(in.Access, regionOfCell, counted);
-  if (in.Ranks.distributed() && !starts.empty())
-  {
-    if (inPieces)
-    {
-      const std::vector<std::uint64_t> mine(starts);
-      in.Ranks.allReduce(mine.data(), starts.data(), starts.size(), gve::ReduceOp::Sum);
-    }
-    else
-    {
-      in.Ranks.broadcast(starts.data(), starts.size() * sizeof(std::uint64_t), 0);
-    }
-  }
+  gve::agreeRunStarts(in.Ranks, starts, inPieces);
   return starts;
 }
 
@@ -264,8 +243,8 @@ std::vector<gve::RegionStatistics> vtkHistogramHierarchy::CurrentStatistics(
     return gve::collectively(pieces,
       [&]
       {
-        gve::vtkhelpers::updateVoxelStatistics(in.VoxelStatistics, e, in.GridRegionIds,
-          in.CellIds, input, arrays.Scalars, this->ScalarsComponent, in.Session.histogram,
+        gve::vtkhelpers::updateVoxelStatistics(in.VoxelStatistics, e, in.GridRegionIds, in.CellIds,
+          input, arrays.Scalars, this->ScalarsComponent, in.Session.histogram,
           in.Session.statistics.shift, in.Session.statistics.moments, pieces, &in.Ranks);
         return in.VoxelStatistics.statistics(
           e, in.Session.histogram, in.Session.analysis(), in.Session.statistics.shift);

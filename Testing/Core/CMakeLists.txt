@@ -21,6 +21,7 @@ add_executable(GraphVolumeExplorerCoreTests
   TestSuggestion.cxx
   TestTransferImage.cxx
   TestVoxelRegions.cxx
+  TestVolumePasses.cxx
   TestVolumeFilePlacement.cxx
   TestQuality.cxx
   EvaluationSupport.cxx

@@ -263,3 +263,26 @@ TEST(Communicator, ARankOutOfMemoryEndsTheCollectiveSectionOnEveryRank)
     });
   EXPECT_EQ(totals, (std::vector<std::uint64_t>{ 4, 4 }));
 }
+
+TEST(Communicator, RunStartsAreSummedOverPiecesOrTakenFromTheHolder)
+{
+  // The Materials start's counts: a parallel reader's pieces add up; with
+  // the whole volume on rank 0 (a serial reader) every rank takes rank 0's.
+  std::vector<std::vector<std::uint64_t>> summed(3), taken(3);
+  onRanks(3,
+    [&](Communicator& c)
+    {
+      const auto r = static_cast<std::uint64_t>(c.rank());
+      std::vector<std::uint64_t> mine{ r + 1, 10 * r };
+      agreeRunStarts(c, mine, true);
+      summed[r] = mine;
+      std::vector<std::uint64_t> held{ r == 0 ? 7u : 0u, r == 0 ? 5u : 99u };
+      agreeRunStarts(c, held, false);
+      taken[r] = held;
+    });
+  for (int r = 0; r < 3; ++r)
+  {
+    EXPECT_EQ(summed[r], (std::vector<std::uint64_t>{ 6, 30 }));
+    EXPECT_EQ(taken[r], (std::vector<std::uint64_t>{ 7, 5 }));
+  }
+}

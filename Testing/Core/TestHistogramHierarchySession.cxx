@@ -205,12 +205,17 @@ TEST(HistogramHierarchySession, RefusedLinesAreReportedOncePerChangeOfTheList)
   ASSERT_EQ(first.errors.size(), 1u);
   EXPECT_EQ(first.errors[0].line, 1u);
   EXPECT_TRUE(first.reportErrors);
+  // The message names each refused line, with the singular for one.
+  EXPECT_EQ(first.errorMessage().rfind("Operation not applied:\n  ", 0), 0u);
+  EXPECT_NE(first.errorMessage().find(first.errors[0].describe()), std::string::npos);
   // A highlight or a render updates again with the same list: no repeat.
   EXPECT_FALSE(exploreOpaque(s).reportErrors);
   s.operations.push_back("delete 998");
   auto second = exploreOpaque(s);
   EXPECT_EQ(second.errors.size(), 2u);
   EXPECT_TRUE(second.reportErrors);
+  EXPECT_EQ(second.errorMessage().rfind("Operations not applied:", 0), 0u);
+  EXPECT_NE(second.errorMessage().find("\n  " + second.errors[1].describe()), std::string::npos);
   // A new analysis reports again.
   AnalysisSettings settings;
   settings.binsX = NX;

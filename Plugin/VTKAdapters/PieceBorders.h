@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The one-voxel halo the gradient stencil needs at MPI piece borders,
-// exchanged between ranks (private to the module).
+// exchanged between ranks (the plugin's VTK adapters).
 #pragma once
 
 #include "vtkSmartPointer.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "HistogramHierarchyCommunicator.h"
+#include "ControllerCommunicator.h"
 
 #include "vtkCommunicator.h"
 #include "vtkInformation.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "HistogramHierarchyHalo.h"
+#include "PieceBorders.h"
 
 #include "LargeBuffer.h"
 #include "vtkCommunicator.h"

@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Input handling of vtkHistogramHierarchy under MPI and for odd arrays
-// (private to the module).
+// Input handling of vtkHistogramHierarchy under MPI and for odd arrays:
+// the pieces the ranks hold, the voxels each counts, the arrays' checks
+// (the plugin's VTK adapters).
 #pragma once
 
+#include "Communicator.h"
 #include "RegionStatistics.h"
 #include "Volume.h"
 #include "VoxelPieces.h"
@@ -11,10 +13,12 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 class vtkDataArray;
 class vtkImageData;
+class vtkInformation;
 
 namespace gve
 {
@@ -54,27 +58,18 @@ std::vector<std::uint8_t> hiddenVoxels(vtkDataArray* ghosts);
 /// voxel has it, so the core takes its unmasked path.
 std::vector<std::uint8_t> ghostFlags(vtkDataArray* ghosts, int flag);
 
-/// The cropped copies of the latest cropImage call: an update that only
-/// changed RegionId copies only RegionId again.
-struct CropCache
-{
-  struct Entry
-  {
-    const void* Source = nullptr;
-    vtkMTimeType SourceTime = 0;
-    std::array<int, 12> Extents{};
-    vtkSmartPointer<vtkDataArray> Copy;
-  };
-  std::vector<Entry> Entries;
-};
+/// What an array of this association is ("a cell array", "a field
+/// array"...), for the message naming why it cannot be the scalars.
+const char* associationName(int association);
 
-/// Crops the image's point and cell arrays to extent (inside its own), copying rows with
-/// memcpy into huge-page buffers and keeping every array's cached ranges:
-/// vtkImageData::Crop copies tuple by tuple (1.9 s for the engine's piece in
-/// Debian's -O0 VTK, on every update under MPI) and drops the ranges the
-/// filter seeded. Arrays without a standard memory layout, and non-numeric
-/// ones, go through vtkImageData::Crop.
-void cropImage(vtkImageData* image, const int extent[6], CropCache& cache);
+/// The input's point arrays by name ("'a', 'b'", or "none"), for messages.
+std::string pointArrayNames(vtkImageData* input);
+
+/// The update's RankLayout: this rank's answers (it holds the whole
+/// extent, it has no voxels, it holds what the volume port asked),
+/// reduced over the ranks. Collective.
+RankLayout agreeOnLayout(Communicator& ranks, vtkImageData* input, vtkInformation* inInfo,
+  vtkInformation* volumeInfo, bool inputChangedHere);
 
 } // namespace vtkhelpers
 } // namespace gve

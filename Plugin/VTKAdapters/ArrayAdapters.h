@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Output-array helpers of vtkHistogramHierarchy (private to the module).
+// The views of VTK arrays the core reads and the output arrays the plugin's
+// VTK classes make.
 #pragma once
 
 #include "LargeBuffer.h"

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRegionTableWriter.h"
 
-#include "HistogramHierarchyCommunicator.h"
+#include "ControllerCommunicator.h"
 
 #include "AtomicFile.h"
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRegionLabelMapWriter.h"
 
-#include "HistogramHierarchyCommunicator.h"
+#include "ControllerCommunicator.h"
 
 #include "AtomicFile.h"
 #include "LabelMapFile.h"

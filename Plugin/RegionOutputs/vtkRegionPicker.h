@@ -21,10 +21,10 @@
 #ifndef vtkRegionPicker_h
 #define vtkRegionPicker_h
 
-#include "vtkHistogramHierarchyModule.h" // for export macro
+#include "vtkRegionOutputsModule.h" // for export macro
 #include "vtkTableAlgorithm.h"
 
-class VTKHISTOGRAMHIERARCHY_EXPORT vtkRegionPicker : public vtkTableAlgorithm
+class VTKREGIONOUTPUTS_EXPORT vtkRegionPicker : public vtkTableAlgorithm
 {
 public:
   static vtkRegionPicker* New();

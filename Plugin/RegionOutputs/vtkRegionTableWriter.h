@@ -16,12 +16,12 @@
 #ifndef vtkRegionTableWriter_h
 #define vtkRegionTableWriter_h
 
-#include "vtkHistogramHierarchyModule.h" // for export macro
+#include "vtkRegionOutputsModule.h" // for export macro
 #include "vtkWriter.h"
 
 #include <string> // for std::string
 
-class VTKHISTOGRAMHIERARCHY_EXPORT vtkRegionTableWriter : public vtkWriter
+class VTKREGIONOUTPUTS_EXPORT vtkRegionTableWriter : public vtkWriter
 {
 public:
   static vtkRegionTableWriter* New();

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkRegionPicker.h"
 
-#include "HistogramHierarchyCommunicator.h"
-#include "HistogramHierarchyTables.h"
+#include "ControllerCommunicator.h"
+#include "ImageAdapters.h"
 #include "RayPick.h"
 
 #include "vtkDataArray.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// gve::Communicator over VTK's process controller (private to the module).
+// gve::Communicator over VTK's process controller (the plugin's VTK adapters).
 #pragma once
 
 #include "Communicator.h"

@@ -1,178 +1,33 @@
 // SPDX-License-Identifier: BSD-3-Clause
-#include "HistogramHierarchyPieces.h"
+#include "ImageAdapters.h"
 
-#include "HistogramHierarchyArrays.h"
+#include "ArrayAdapters.h"
+#include "LargeBuffer.h"
 
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkDataSetAttributes.h"
-#include "vtkDoubleArray.h"
-#include "vtkExtentTranslator.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
-#include "vtkInformationDoubleVectorKey.h"
-#include "vtkInformationInformationVectorKey.h"
-#include "vtkNew.h"
+#include "vtkMatrix3x3.h"
 #include "vtkPointData.h"
-#include "vtkUnsignedCharArray.h"
-
-#include "LargeBuffer.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstring>
-#include <limits>
-#include <new>
 
 namespace gve
 {
 namespace vtkhelpers
 {
 
-/// The scalars as a contiguous single-component array the core can read:
-/// the array itself when it already is one, else a double copy of the
-/// chosen component or the magnitude.
-double componentValue(vtkDataArray* array, int component, vtkIdType tuple)
+ImageGeometry imageGeometryOf(vtkImageData* image)
 {
-  const int nc = array->GetNumberOfComponents();
-  if (component >= 0 && component < nc)
-  {
-    return array->GetComponent(tuple, component);
-  }
-  double v = 0.0;
-  for (int c = 0; c < nc; ++c)
-  {
-    const double x = array->GetComponent(tuple, c);
-    v += x * x;
-  }
-  return std::sqrt(v);
-}
-
-vtkSmartPointer<vtkDataArray> singleComponent(vtkDataArray* array, int component)
-{
-  if (array->GetNumberOfComponents() == 1 && array->HasStandardMemoryLayout())
-  {
-    return array;
-  }
-  const vtkIdType n = array->GetNumberOfTuples();
-  auto copy = newArrayOrThrow<vtkDoubleArray>(array->GetName(), 1, n);
-  for (vtkIdType t = 0; t < n; ++t)
-  {
-    copy->SetValue(t, componentValue(array, component, t));
-  }
-  return copy;
-}
-
-bool isIntegerType(int vtkType)
-{
-  return vtkType != VTK_FLOAT && vtkType != VTK_DOUBLE;
-}
-
-/// Voxels this piece counts: under MPI, pieces overlap by their ghost
-/// layers and share their boundary planes, so each voxel is counted by the
-/// one piece whose ghost-free extent holds it, the upper plane going to the
-/// next piece unless it is the whole extent's.
-std::array<int, 6> countedBox(
-  const int dataExtent[6], const int wholeExtent[6], int piece, int pieces)
-{
-  vtkNew<vtkExtentTranslator> translator;
-  translator->SetWholeExtent(const_cast<int*>(wholeExtent));
-  translator->SetPiece(piece);
-  translator->SetNumberOfPieces(pieces);
-  translator->SetGhostLevel(0);
-  translator->PieceToExtent();
-  int own[6];
-  translator->GetExtent(own);
-  std::array<int, 6> box{};
-  for (int a = 0; a < 3; ++a)
-  {
-    const int lo = own[2 * a], hi = own[2 * a + 1];
-    const int end = hi == wholeExtent[2 * a + 1] ? hi + 1 : hi; // exclusive
-    box[2 * a] =
-      std::min(std::max(lo, dataExtent[2 * a]), dataExtent[2 * a + 1] + 1) - dataExtent[2 * a];
-    box[2 * a + 1] =
-      std::max(box[2 * a], std::min(end, dataExtent[2 * a + 1] + 1) - dataExtent[2 * a]);
-  }
-  return box;
-}
-
-std::vector<std::uint8_t> uncountedVoxels(
-  const int dataExtent[6], const int wholeExtent[6], int piece, int pieces, vtkDataArray* ghosts)
-{
-  const int dims[3] = { dataExtent[1] - dataExtent[0] + 1, dataExtent[3] - dataExtent[2] + 1,
-    dataExtent[5] - dataExtent[4] + 1 };
-  const std::size_t n = static_cast<std::size_t>(dims[0]) * dims[1] * dims[2];
-  std::vector<std::uint8_t> uncounted;
-  const bool isWhole = std::equal(dataExtent, dataExtent + 6, wholeExtent);
-  if (pieces > 1 && !isWhole)
-  {
-    // Row by row: a voxel is counted when it is inside the box along all
-    // three axes (a per-voxel test cost 40 ms for half the engine in
-    // Debian's build).
-    const std::array<int, 6> box = countedBox(dataExtent, wholeExtent, piece, pieces);
-    std::vector<std::uint8_t> rowOfOwned(static_cast<std::size_t>(dims[0]), 1);
-    std::fill(rowOfOwned.begin() + box[0], rowOfOwned.begin() + box[1], 0);
-    uncounted.assign(n, 1);
-    for (int k = box[4]; k < box[5]; ++k)
-    {
-      for (int j = box[2]; j < box[3]; ++j)
-      {
-        std::copy(rowOfOwned.begin(), rowOfOwned.end(),
-          uncounted.begin() +
-            static_cast<std::ptrdiff_t>((static_cast<std::size_t>(k) * dims[1] + j) * dims[0]));
-      }
-    }
-  }
-  else if (ghosts)
-  {
-    // A single piece that arrives with ghost points (e.g. from a
-    // redistribution filter) leaves its duplicates to their owners.
-    uncounted = ghostFlags(ghosts, vtkDataSetAttributes::DUPLICATEPOINT);
-  }
-  return uncounted;
-}
-
-std::vector<std::uint8_t> ghostFlags(vtkDataArray* ghosts, int flag)
-{
-  std::vector<std::uint8_t> flagged;
-  if (!ghosts)
-  {
-    return flagged;
-  }
-  const vtkIdType n = ghosts->GetNumberOfTuples();
-  flagged.assign(static_cast<std::size_t>(n), 0);
-  std::uint8_t any = 0;
-  auto* bytes = vtkUnsignedCharArray::SafeDownCast(ghosts);
-  if (bytes && bytes->GetNumberOfComponents() == 1)
-  {
-    // vtkGhostType as VTK writes it: read directly (GetComponent per voxel
-    // is a virtual call, slow in Debian's -O0 VTK).
-    const unsigned char* g = bytes->GetPointer(0);
-    for (vtkIdType v = 0; v < n; ++v)
-    {
-      flagged[static_cast<std::size_t>(v)] = (g[v] & flag) != 0;
-      any |= flagged[static_cast<std::size_t>(v)];
-    }
-  }
-  else
-  {
-    for (vtkIdType v = 0; v < n; ++v)
-    {
-      flagged[static_cast<std::size_t>(v)] =
-        (static_cast<int>(ghosts->GetComponent(v, 0)) & flag) != 0;
-      any |= flagged[static_cast<std::size_t>(v)];
-    }
-  }
-  if (!any)
-  {
-    flagged.clear(); // no mask: the core's unmasked rows
-  }
-  return flagged;
-}
-
-std::vector<std::uint8_t> hiddenVoxels(vtkDataArray* ghosts)
-{
-  return ghostFlags(ghosts, vtkDataSetAttributes::HIDDENPOINT);
+  ImageGeometry g;
+  image->GetOrigin(g.origin.data());
+  image->GetSpacing(g.spacing.data());
+  const double* d = image->GetDirectionMatrix()->GetData();
+  std::copy(d, d + 9, g.direction.begin());
+  return g;
 }
 
 namespace

@@ -21,7 +21,7 @@
 #ifndef vtkRegionLabelMapWriter_h
 #define vtkRegionLabelMapWriter_h
 
-#include "vtkHistogramHierarchyModule.h" // for export macro
+#include "vtkRegionOutputsModule.h" // for export macro
 #include "vtkWriter.h"
 
 #include <string> // for std::string
@@ -31,7 +31,7 @@ namespace gve
 struct LabelMap;
 }
 
-class VTKHISTOGRAMHIERARCHY_EXPORT vtkRegionLabelMapWriter : public vtkWriter
+class VTKREGIONOUTPUTS_EXPORT vtkRegionLabelMapWriter : public vtkWriter
 {
 public:
   static vtkRegionLabelMapWriter* New();
