@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ImageAdapters.h"
 
-#include "ArrayAdapters.h"
 #include "LargeBuffer.h"
 
 #include "vtkCellData.h"
