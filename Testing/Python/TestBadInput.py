@@ -85,6 +85,32 @@ h.UpdatePipeline()
 t.check_equal(len(regions_of(h)), 1, "vector scalars: constant component 0 gives one region")
 Delete(h)
 
+# A bit array (the one numeric VTK type the core has no view for): read as
+# its 0 and 1 values, as ParaView's filters read it, for the histogram and for
+# the voxel operations.
+bits = t.image_source("None", extra="""
+import vtk
+b = vtk.vtkBitArray()
+b.SetName("Bits")
+b.SetNumberOfTuples(16 * 16 * 16)
+for i in range(16 * 16 * 16):
+    b.SetValue(i, 1 if i % 16 > 7 else 0)
+image.SetDimensions(16, 16, 16)
+image.GetPointData().SetScalars(b)
+""")
+bits.ScriptRequestInformation = bits.ScriptRequestInformation.replace("(4, 4, 4)", "(16, 16, 16)")
+h = HistogramHierarchy(Input=bits)
+h.UpdatePipeline()
+bit_regions = regions_of(h)
+t.check(len(bit_regions) >= 2, "bit array: both values get regions (%d)" % len(bit_regions))
+values = sorted({round(r["Minimum"]) for r in bit_regions} | {round(r["Maximum"]) for r in bit_regions})
+t.check_equal(values, [0, 1], "bit array: the regions hold its 0 and 1 values")
+t.check_equal(int(numpy.sum([r["VoxelCount"] for r in bit_regions])), 16 ** 3, "bit array: every voxel has a region")
+h.Operations = ["components %d 1" % bit_regions[0]["RegionId"]]
+h.UpdatePipeline()
+t.check(len(regions_of(h)) >= 2, "bit array: components runs on it (or says why not)")
+Delete(h)
+
 # A second point array instead of the gradient magnitude.
 two = t.image_source("np.arange(512, dtype=np.float32).reshape(8, 8, 8) % 16", extra="""
 b = numpy_to_vtk((np.arange(512) // 64).astype(np.uint8), deep=1)
