@@ -16,3 +16,12 @@ add_test(NAME gui.SkullInThreeActions
 set_tests_properties(gui.SkullInThreeActions PROPERTIES
   TIMEOUT 300
   ENVIRONMENT "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:GraphVolumeExplorer>;GVE_CRANIUM=${GVE_CRANIUM}")
+# The same task on the paper's Fig. 17 (the engine's internal structure
+# alone, in two dock actions), where the shared engine CT is.
+if (GVE_DATA_DIR AND EXISTS "${GVE_DATA_DIR}/engine_ct.nhdr")
+  add_test(NAME gui.Shared.EngineInnerStructure
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_gui_test.sh ${gve_gui_dir}/Engine EngineInnerStructure.xml)
+  set_tests_properties(gui.Shared.EngineInnerStructure PROPERTIES
+    TIMEOUT 300
+    ENVIRONMENT "PV_PLUGIN_PATH=$<TARGET_FILE_DIR:GraphVolumeExplorer>;GVE_CRANIUM=${GVE_CRANIUM};GVE_GUI_DATA_ROOT=${GVE_DATA_DIR}")
+endif ()

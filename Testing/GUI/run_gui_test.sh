@@ -12,8 +12,8 @@ cranium="${GVE_CRANIUM:-/usr/share/doc/invesalius-examples/examples/Cranium.inv3
 # the test times out).
 [ -f "$cranium" ] || { echo "missing $cranium: install the Debian package invesalius-examples"; exit 1; }
 mkdir -p "$dir"
-cp "$here/CheckNativeBehaviour.py" "$here/CheckSkullAlone.py" "$here/ReloadSkullState.py" \
-  "$here/UseSuggestedStart.py" "$dir/"
+cp "$here/CheckNativeBehaviour.py" "$here/CheckSkullAlone.py" "$here/CheckEngineInner.py" \
+  "$here/ReloadSkullState.py" "$here/UseSuggestedStart.py" "$dir/"
 # A colleague's exploration, as the Python module's save_exploration writes
 # it (enumerations by name), for the dock's Load Exploration.
 cat > "$dir/colleague.json" <<'JSON'
@@ -35,7 +35,9 @@ rm -f "$GVE_GUI_CHECKS"
 # The player expands $PARAVIEW_TEST_ROOT in events only: checks of a path
 # the dock reports name the folder as @GUI_DIR@, filled in here.
 sed "s|@GUI_DIR@|$dir|g" "$here/$playback" >"$dir/$playback"
-PARAVIEW_DATA_ROOT="$(dirname "$cranium")" "$here/../run_with_xvfb.sh" \
+# The playback's volumes: the Cranium's folder, or GVE_GUI_DATA_ROOT (the
+# shared volumes, for the playbacks registered only where they are).
+PARAVIEW_DATA_ROOT="${GVE_GUI_DATA_ROOT:-$(dirname "$cranium")}" "$here/../run_with_xvfb.sh" \
   paraview --dr --test-script="$dir/$playback" --test-directory="$dir" --exit
 [ -f "$GVE_GUI_CHECKS" ] || { echo "CheckNativeBehaviour.py did not run"; exit 1; }
 cat "$GVE_GUI_CHECKS"
