@@ -17,8 +17,8 @@ namespace gve
 /// of any numeric type: the VTK layer hands the core a ScalarView and the
 /// core picks the typed pass, so the type dispatch lives here once rather
 /// than in each caller (see Histogram.h for what each pass computes).
-/// A view without data reads no voxel (an empty MPI piece: its grid has
-/// none), and still gives the reductions their shape.
+/// On a grid of no voxels (an empty MPI piece) the view may hold no data:
+/// the passes then read nothing and still give the reductions their shape.
 
 /// fieldRange: the range over the grid's counted voxels.
 ValueRange fieldRange(const Grid& g, const ScalarView& values);

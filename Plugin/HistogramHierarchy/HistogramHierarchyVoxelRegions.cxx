@@ -2,7 +2,6 @@
 #include "HistogramHierarchyVoxelRegions.h"
 
 #include "ArrayAdapters.h"
-#include "Parallel.h"
 #include "PieceMasks.h"
 #include "TransferImage.h"
 
@@ -12,10 +11,8 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkUnsignedShortArray.h"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
-#include <optional>
 
 namespace gve
 {
