@@ -189,13 +189,12 @@ private:
   vtkSmartPointer<ArrayT> Array;
 };
 
-inline /// Stores ranges the filter already knows in the array's range cache
-       /// (VTK's per-component and L2-norm keys), so that ParaView's data
-       /// information, gathered after every update, does not rescan millions of
-       /// voxels (slow in Debian's -O0 VTK: 1.4 s for a 7 M-voxel CT).
-  void
-  seedRanges(vtkDataArray* array, const std::vector<std::array<double, 2>>& components,
-    const std::array<double, 2>& norm)
+/// Stores ranges the filter already knows in the array's range cache
+/// (VTK's per-component and L2-norm keys), so that ParaView's data
+/// information, gathered after every update, does not rescan millions of
+/// voxels (slow in Debian's -O0 VTK: 1.4 s for a 7 M-voxel CT).
+inline void seedRanges(vtkDataArray* array, const std::vector<std::array<double, 2>>& components,
+  const std::array<double, 2>& norm)
 {
   vtkInformation* info = array->GetInformation();
   for (vtkInformationInformationVectorKey* key :
