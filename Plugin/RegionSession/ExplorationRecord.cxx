@@ -396,7 +396,7 @@ json recorded(vtkSMProxy* proxy, const std::string& name, bool& finite)
     return array && *array ? json::array({ "POINTS", array }) : json();
   }
   vtkSMPropertyHelper helper(p);
-  auto* enumeration = p ? p->FindDomain<vtkSMEnumerationDomain>() : nullptr;
+  auto* enumeration = p->FindDomain<vtkSMEnumerationDomain>();
   const bool integers = vtkSMIntVectorProperty::SafeDownCast(p) != nullptr;
   json values = json::array();
   for (unsigned int i = 0; i < helper.GetNumberOfElements(); ++i)
@@ -546,12 +546,12 @@ bool readExploration(const std::string& text, const std::string& path,
     error = path + ": \"properties\" must be an object and \"operations\" a list of strings";
     return false;
   }
-  for (const char* list : { "region_map", "carried_regions" })
+  for (const auto& [key, lines] : { std::make_pair("region_map", &exploration.RegionMap),
+         std::make_pair("carried_regions", &exploration.CarriedRegions) })
   {
-    if (!stringList(
-          record, list, list[0] == 'r' ? exploration.RegionMap : exploration.CarriedRegions))
+    if (!stringList(record, key, *lines))
     {
-      error = path + ": \"" + list + "\" must be a list of strings";
+      error = path + ": \"" + key + "\" must be a list of strings";
       return false;
     }
   }
