@@ -75,7 +75,23 @@ bool GradientBands::restore(std::uint16_t* q)
   ListSaved.clear();
   ShellVoxels.clear();
   ShellSaved.clear();
+  ShellStarts.clear();
   return wrote;
+}
+
+std::vector<double> GradientBands::shellGradientSums(std::size_t bands) const
+{
+  std::vector<double> sums(2 * bands, 0.0);
+  for (std::size_t i = 0; Applied && i < ShellStarts.size() && i < bands; ++i)
+  {
+    const std::size_t end = i + 1 < ShellStarts.size() ? ShellStarts[i + 1] : ShellSaved.size();
+    for (std::size_t k = ShellStarts[i]; k < end; ++k)
+    {
+      sums[2 * i] += ShellSaved[k];
+    }
+    sums[2 * i + 1] = static_cast<double>(end - ShellStarts[i]);
+  }
+  return sums;
 }
 
 bool GradientBands::apply(
@@ -101,8 +117,10 @@ bool GradientBands::apply(
     // (Reserved, not written: a compact region's edge is a fraction of it.)
     ShellVoxels.reserve(ListSaved.size() / 2);
     ShellSaved.reserve(ListSaved.size() / 2);
+    ShellStarts.clear();
     for (std::size_t i = 0; i < runs.size(); ++i)
     {
+      ShellStarts.push_back(ShellVoxels.size());
       writeEdge(q, runs[i], bandShellValue(static_cast<int>(i)), dims);
     }
   }
@@ -243,6 +261,7 @@ void GradientBands::forget()
   ListSaved = {};
   ShellVoxels = {};
   ShellSaved = {};
+  ShellStarts = {};
   Claimed = {};
   Widened = {};
 }

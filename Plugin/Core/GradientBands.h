@@ -40,6 +40,12 @@ public:
   /// in the array: then an update that only changed colours leaves them.
   bool holds(const std::string& membership) const { return Applied && Key == membership; }
   bool applied() const { return Applied; }
+  /// Per band (voxel region, in the order of Exploration::voxelRegions),
+  /// the sum of its shell's true quantised gradients and their number
+  /// (2 values a band; zeros when no band is written): summed over the
+  /// ranks, the shell's mean gradient, the row of the real transfer
+  /// function its voxels take (TransferBand::shellGradient).
+  std::vector<double> shellGradientSums(std::size_t bands) const;
 
 private:
   /// Each region's band into its voxels (their old values saved, the
@@ -59,6 +65,8 @@ private:
   /// The shell voxels, with the values they replaced.
   LargeVector<std::uint32_t> ShellVoxels;
   LargeVector<std::uint16_t> ShellSaved;
+  /// Where each region's shell starts in ShellVoxels.
+  std::vector<std::size_t> ShellStarts;
   /// Voxels that are some region's or some region's shell, a bit each, and
   /// one region's runs widened by a voxel (bit masks whose rows start on a
   /// word; kept, with their memory, for the next apply).

@@ -117,6 +117,8 @@ void HistogramHierarchySession::analyse(const CheckedAnalysisSettings& settings)
   Heights = settings.heights;
   Weights = settings.weights;
   Explored.reset();
+  ShellGradients.clear(); // (of the old regions)
+  ShellGradientsKey.clear();
   Result = analyzeHistogram(histogram, Heights, Weights);
   NearestCell = nearestCellOfBins(Result.segmentation.cellOfBin, histogram.nx(), histogram.ny());
   HasAnalysis = true;
@@ -239,6 +241,13 @@ double HistogramHierarchySession::stretchedGradientTop() const
   return secondRange.min + (secondRange.max - secondRange.min) * GradientRangeStretch;
 }
 
+void HistogramHierarchySession::setShellGradients(
+  std::vector<double> gradients, std::string membership)
+{
+  ShellGradients = std::move(gradients);
+  ShellGradientsKey = std::move(membership);
+}
+
 TransferSource HistogramHierarchySession::transferSource(bool reservesBands) const
 {
   TransferSource s;
@@ -264,6 +273,11 @@ TransferSource HistogramHierarchySession::transferSource(bool reservesBands) con
       const auto& color = e.color(r);
       band.rgba = { { static_cast<float>(color[0]), static_cast<float>(color[1]),
         static_cast<float>(color[2]), static_cast<float>(this->shownOpacity(r)) } };
+      const std::size_t slot = static_cast<std::size_t>(band.slot);
+      if (ShellGradientsKey == e.membershipKey() && slot < ShellGradients.size())
+      {
+        band.shellGradient = ShellGradients[slot];
+      }
       s.bands.push_back(band);
     }
   }

@@ -161,6 +161,14 @@ public:
   /// its nearest cell's region) and, with reservesBands, the bands of the
   /// regions made of voxels.
   TransferSource transferSource(bool reservesBands) const;
+  /// Each voxel region's shell's mean true gradient (16-bit axis; < 0:
+  /// unknown), over every rank (GradientBands::shellGradientSums), for the
+  /// regions of this membership (Exploration::membershipKey).
+  void setShellGradients(std::vector<double> gradients, std::string membership);
+  bool holdsShellGradients(const std::string& membership) const
+  {
+    return ShellGradientsKey == membership;
+  }
   /// The statistics of every current region (e.regions() order) merged from
   /// the cells' moments: valid while every region is a union of cells.
   std::vector<RegionStatistics> cellRegionStatistics() const;
@@ -191,6 +199,8 @@ private:
   int AnalysisCount = 0;
   Analysis Result;
   std::vector<std::int32_t> NearestCell; ///< per bin (nearestCellOfBins)
+  std::vector<double> ShellGradients;    ///< per voxel region
+  std::string ShellGradientsKey;         ///< the membership they are of
   HeightOptions Heights;
   WeightOptions Weights;
   std::unique_ptr<Exploration> Explored;

@@ -8,7 +8,8 @@
 namespace gve
 {
 
-std::vector<std::int32_t> nearestCellOfBins(const std::vector<std::int32_t>& cellOfBin, int nx, int ny)
+std::vector<std::int32_t> nearestCellOfBins(
+  const std::vector<std::int32_t>& cellOfBin, int nx, int ny)
 {
   const std::size_t n = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
   std::vector<std::int32_t> nearest(n, -1);
@@ -134,7 +135,45 @@ void blurPremultiplied(std::vector<float>& rgba, int nx, int ny, double sigma)
 
 } // namespace
 
-std::vector<float> buildTransferImage(const TransferSource& source, const TransferImageOptions& options)
+namespace
+{
+/// The lower row of every band whose shell's gradient is known becomes the
+/// real row at that gradient (its transparent pixels in the band's colour,
+/// so the ramp to the region only fades it).
+void copyShellRows(std::vector<float>& image, int w, int h, const TransferSource& source)
+{
+  for (int j = 0; source.reservesBands && j < h; ++j)
+  {
+    const double q = (j + 0.5) / h * 65535.0;
+    double position = 0.0;
+    const int slot = q > RealGradientTop ? bandOfValue(q, BandCount, &position) : -1;
+    const TransferBand* band = nullptr;
+    for (const auto& b : source.bands)
+    {
+      band = slot >= 0 && b.slot == slot ? &b : band;
+    }
+    if (!band || position >= 0.5 || band->shellGradient < 0.0)
+    {
+      continue;
+    }
+    const int top = static_cast<int>(RealGradientTop / 65535.0 * h) - 1;
+    const int from = std::clamp(static_cast<int>(band->shellGradient / 65535.0 * h), 0, top);
+    for (int i = 0; i < w; ++i)
+    {
+      const float* in = &image[4 * (static_cast<std::size_t>(from) * w + i)];
+      float* out = &image[4 * (static_cast<std::size_t>(j) * w + i)];
+      for (int c = 0; c < 3; ++c)
+      {
+        out[c] = in[3] > 0.0f ? in[c] : band->rgba[c];
+      }
+      out[3] = in[3];
+    }
+  }
+}
+} // namespace
+
+std::vector<float> buildTransferImage(
+  const TransferSource& source, const TransferImageOptions& options)
 {
   const int w = std::max(1, options.width), h = std::max(1, options.height);
   std::vector<float> image(static_cast<std::size_t>(w) * h * 4, 0.0f);
@@ -159,8 +198,8 @@ std::vector<float> buildTransferImage(const TransferSource& source, const Transf
     blurPremultiplied(bins, nx, ny, options.borderSmoothing);
   }
   const double ratio = std::max(0.0, options.sampleToUnitRatio);
-  auto binCoordinate = [](const AxisBinning& axis, const std::array<double, 2>& data, int pixel,
-                         int pixels)
+  auto binCoordinate =
+    [](const AxisBinning& axis, const std::array<double, 2>& data, int pixel, int pixels)
   {
     const double v = data[0] + (pixel + 0.5) / pixels * (data[1] - data[0]);
     // In bins, with bin centres at integers.
@@ -191,9 +230,9 @@ std::vector<float> buildTransferImage(const TransferSource& source, const Transf
       {
         out[c] = band ? band->rgba[c] : 0.0f;
       }
-      out[3] = top
-        ? static_cast<float>(1.0 - std::pow(1.0 - std::clamp<double>(band->rgba[3], 0.0, 1.0), ratio))
-        : 0.0f;
+      out[3] = top ? static_cast<float>(
+                       1.0 - std::pow(1.0 - std::clamp<double>(band->rgba[3], 0.0, 1.0), ratio))
+                   : 0.0f;
     }
   }
   for (int j = 0; j < h; ++j)
@@ -209,7 +248,8 @@ std::vector<float> buildTransferImage(const TransferSource& source, const Transf
       double rgba[4] = { 0, 0, 0, 0 };
       if (smooth)
       {
-        const int x0 = std::min(static_cast<int>(bx), nx - 1), y0 = std::min(static_cast<int>(by), ny - 1);
+        const int x0 = std::min(static_cast<int>(bx), nx - 1),
+                  y0 = std::min(static_cast<int>(by), ny - 1);
         const int x1 = std::min(x0 + 1, nx - 1), y1 = std::min(y0 + 1, ny - 1);
         const double fx = bx - x0, fy = by - y0;
         const double weights[4] = { (1 - fx) * (1 - fy), fx * (1 - fy), (1 - fx) * fy, fx * fy };
@@ -241,6 +281,7 @@ std::vector<float> buildTransferImage(const TransferSource& source, const Transf
       out[3] = static_cast<float>(1.0 - std::pow(1.0 - a, ratio));
     }
   }
+  copyShellRows(image, w, h, source);
   return image;
 }
 

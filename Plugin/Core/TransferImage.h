@@ -15,7 +15,8 @@ namespace gve
 /// between voxel centres, where (value, gradient) pairs can fall into bins
 /// no voxel filled; without this they would render as holes. Ties go to
 /// the lower cell id, so the result is deterministic.
-std::vector<std::int32_t> nearestCellOfBins(const std::vector<std::int32_t>& cellOfBin, int nx, int ny);
+std::vector<std::int32_t> nearestCellOfBins(
+  const std::vector<std::int32_t>& cellOfBin, int nx, int ny);
 
 /// The y axis of the shaded rendering is the filter's 16-bit
 /// GradientMagnitude array. A 2D transfer function cannot tell apart two
@@ -24,14 +25,16 @@ std::vector<std::int32_t> nearestCellOfBins(const std::vector<std::int32_t>& cel
 /// are quantised to 0..RealGradientTop and the top 1/16 of the axis holds
 /// one band per voxel region. The filter writes the band's top value into
 /// the region's voxels and its bottom value into the voxels around them
-/// (26-neighbours in no voxel region); the band's rows ramp from
-/// transparent at the bottom to the region's colour and opacity at the top.
-/// A ray sample between the region and its surroundings then gets the
-/// opacity of the region's share of the interpolation, a smooth surface
-/// (a hard band would render only samples wholly inside, eroded and
-/// aliased); shading comes from the scalars' own gradient. The price: the
-/// one-voxel layer around the region renders transparent whatever region
-/// it belongs to.
+/// (26-neighbours in no voxel region); the band's rows ramp from the
+/// surroundings at the bottom to the region's colour and opacity at the
+/// top. A ray sample between the region and its surroundings then gets
+/// each side's share of the interpolation, a smooth surface (a hard band
+/// would render only samples wholly inside, eroded and aliased); shading
+/// comes from the scalars' own gradient. The bottom row is the real
+/// transfer function's row at the shell's mean true gradient, so the
+/// one-voxel layer around the region renders in the regions its values lie
+/// in (at that gradient). It was transparent: a region deleted inside a
+/// visible one left holes a voxel deep in it (pv.Rendering's pieces check).
 constexpr std::uint16_t RealGradientTop = 61439;
 /// Bands: after a gap of 256 values (4 of 1024 rows), 128 values (2 rows)
 /// each, 30 of them.
@@ -65,6 +68,9 @@ struct TransferBand
 {
   int slot = 0;
   std::array<float, 4> rgba{ { 0, 0, 0, 0 } }; ///< straight colour, shown opacity
+  /// The shell's mean true gradient on the 16-bit axis (< 0: unknown, the
+  /// bottom row transparent).
+  double shellGradient = -1.0;
 };
 
 /// What a region transfer function is built from, per analysis and
@@ -72,10 +78,10 @@ struct TransferBand
 /// [0, 1]; alpha is the region's opacity per OpacityUnitDistance.
 struct TransferSource
 {
-  AxisBinning x, y;                ///< the histogram's binning
-  std::array<double, 2> xData{};   ///< the range the renderer maps x over
-  std::array<double, 2> yData{};   ///< likewise for the y-axis array
-  std::vector<float> binRgba;      ///< nx * ny * 4, every bin filled
+  AxisBinning x, y;              ///< the histogram's binning
+  std::array<double, 2> xData{}; ///< the range the renderer maps x over
+  std::array<double, 2> yData{}; ///< likewise for the y-axis array
+  std::vector<float> binRgba;    ///< nx * ny * 4, every bin filled
   /// yData is the stretched gradient range (GradientRangeStretch): rows
   /// above RealGradientTop are transparent except for the bands.
   bool reservesBands = false;
@@ -101,6 +107,7 @@ struct TransferImageOptions
 /// function over [xData] x [yData]: each pixel centre takes the colour of
 /// the bin its (value, gradient) falls in (bilinear between smoothed bins
 /// when borderSmoothing > 0), with the alpha corrected for the ray step.
-std::vector<float> buildTransferImage(const TransferSource& source, const TransferImageOptions& options);
+std::vector<float> buildTransferImage(
+  const TransferSource& source, const TransferImageOptions& options);
 
 } // namespace gve

@@ -127,6 +127,25 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* sourc
     in.Bands.forget(); // (its buffers' memory too, now no region needs it)
     bandsChanged = true;
   }
+  // A band's lower row shows what lies around its region: the real row at
+  // its shell's mean gradient, summed over every rank's piece so that all
+  // ranks build one transfer function (the condition is the same on every
+  // rank: the membership is).
+  if (!voxelRegions.empty() && !in.Session.holdsShellGradients(exploration.membershipKey()))
+  {
+    const std::vector<double> mine = in.Bands.shellGradientSums(voxelRegions.size());
+    std::vector<double> sums = mine;
+    if (in.Ranks.distributed())
+    {
+      in.Ranks.allReduce(mine.data(), sums.data(), mine.size(), gve::ReduceOp::Sum);
+    }
+    std::vector<double> mean(voxelRegions.size(), -1.0);
+    for (std::size_t i = 0; i < mean.size(); ++i)
+    {
+      mean[i] = sums[2 * i + 1] > 0.0 ? sums[2 * i] / sums[2 * i + 1] : -1.0;
+    }
+    in.Session.setShellGradients(mean, exploration.membershipKey());
+  }
   if (voxels > 0)
   {
     // Seeded from the cells that hold voxels anywhere: a superset of this

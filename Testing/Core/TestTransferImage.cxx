@@ -88,6 +88,49 @@ TEST(TransferImage, PixelsTakeTheirBinsColourAndCorrectedAlpha)
   }
 }
 
+TEST(TransferImage, ABandsLowerRowIsTheRealRowAtItsShellsGradient)
+{
+  // The shell around a voxel region renders as its values are at its
+  // gradient (here the lowest real row: red left, blue right), not as a
+  // transparent layer; without a known gradient it stays transparent.
+  TransferSource s = twoRegions();
+  s.reservesBands = true;
+  TransferBand band;
+  band.slot = 0;
+  band.rgba = { { 0.0f, 1.0f, 0.0f, 0.8f } };
+  band.shellGradient = 100.0;
+  s.bands.push_back(band);
+  TransferImageOptions o;
+  o.width = 8;
+  o.height = 1024;
+  auto rowOf = [&](double q) { return static_cast<int>(q / 65535.0 * o.height); };
+  const int shellRow = rowOf(bandShellValue(0)), regionRow = rowOf(bandValue(0));
+  for (const bool known : { true, false })
+  {
+    s.bands[0].shellGradient = known ? 100.0 : -1.0;
+    const auto image = buildTransferImage(s, o);
+    for (int i = 0; i < o.width; ++i)
+    {
+      const float* shell = &image[4 * (static_cast<std::size_t>(shellRow) * o.width + i)];
+      const float* real = &image[4 * static_cast<std::size_t>(i)];
+      const float* region = &image[4 * (static_cast<std::size_t>(regionRow) * o.width + i)];
+      for (int c = 0; c < 4; ++c)
+      {
+        EXPECT_FLOAT_EQ(region[c], band.rgba[c]) << "the region's row, channel " << c;
+        if (known)
+        {
+          EXPECT_FLOAT_EQ(shell[c], real[c]) << "pixel " << i << " channel " << c;
+        }
+      }
+      if (!known)
+      {
+        EXPECT_FLOAT_EQ(shell[3], 0.0f);
+        EXPECT_FLOAT_EQ(shell[1], 1.0f) << "in the region's colour, so the ramp only fades it";
+      }
+    }
+  }
+}
+
 TEST(TransferImage, SmoothingBlendsBordersWithoutLeakingDeletedColours)
 {
   TransferSource s = twoRegions();

@@ -267,7 +267,22 @@ TEST(GradientBands, ARegionsBandCoversItsVoxelsAndItsEdgeAndRestoreGivesTheGradi
       }
   EXPECT_EQ(inBand, t.bigBlob);
   EXPECT_EQ(inShell, 8u * 8u * 8u - t.bigBlob);
+  // The shell's true gradients, for the band's lower row: their sum and
+  // number (what the ranks add up).
+  double shellSum = 0.0;
+  for (int z = 0; z < 8; ++z)
+    for (int y = 0; y < 8; ++y)
+      for (int x = 0; x < 8; ++x)
+      {
+        const bool piece = x >= 1 && x < 7 && y >= 1 && y < 7 && z >= 1 && z < 7;
+        shellSum += piece ? 0.0 : original[x + d[0] * (y + static_cast<std::size_t>(d[1]) * z)];
+      }
+  const auto sums = bands.shellGradientSums(1);
+  ASSERT_EQ(sums.size(), 2u);
+  EXPECT_DOUBLE_EQ(sums[0], shellSum);
+  EXPECT_DOUBLE_EQ(sums[1], static_cast<double>(inShell));
   EXPECT_TRUE(bands.restore(q.data()));
+  EXPECT_EQ(bands.shellGradientSums(1), std::vector<double>(2, 0.0)) << "no band, no shell";
   EXPECT_EQ(q, original) << "the true gradients are back";
   EXPECT_FALSE(bands.restore(q.data())) << "nothing left to put back";
 }

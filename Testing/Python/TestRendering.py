@@ -112,6 +112,46 @@ for mode in MODES:
     t.check(core_only["red"] < all_three["red"] / 50, "%s: no red left: %r" % (mode, core_only))
     t.check(core_only["blue"] > 300, "%s: the core alone: %r" % (mode, core_only))
 
+# Pieces leave no ghost: the shaded rendering finds a piece's voxels by the
+# band written into their gradient (and a shell band around them, so that
+# interpolation between a piece and its surroundings crosses no other
+# region's band). Refining the core's largest region and deleting the piece
+# and what is left of the region must give the picture of deleting the
+# region itself.
+if gve.SHADED in MODES:
+    def rows_of(origin):
+        return [r for r in gve.region_table(h) if r["Origin"] == origin]
+
+    gve.set_operations(h, BASE)
+    largest = max((r for r in rows_of("histogram") if r["RegionId"] in group["core"]),
+                  key=lambda r: r["VoxelCount"])["RegionId"]
+    gve.set_operations(h, BASE + ["refine %d 2" % largest])
+    pieces = [r["RegionId"] for r in rows_of("refine")]
+    t.check(len(pieces) == 1, "refine of the core's region %d made a piece: %r" % (largest, pieces))
+    region_gone, around = render("CoreRegionDeleted", BASE + ["delete %d" % largest], gve.SHADED)
+    pieces_gone, _ = render("CorePiecesDeleted", BASE + ["refine %d 2" % largest] +
+                            lines("delete", pieces + [largest]), gve.SHADED)
+
+    def rgb(path):
+        from vtkmodules.vtkIOImage import vtkPNGReader
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+        r = vtkPNGReader()
+        r.SetFileName(path)
+        r.Update()
+        return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars())[:, :3].astype(float)
+
+    differing = numpy.count_nonzero(numpy.abs(rgb(region_gone) - rgb(pieces_gone)).max(axis=1) > 25)
+    print("pieces deleted against the region deleted: %d pixels differ by > 25 levels, "
+          "the core's other regions cover %d" % (differing, around["bluish"]))
+    # The one-voxel layer around a piece renders as what its values are at
+    # the layer's gradient; before, it was transparent, and the visible core
+    # regions around the deleted piece had holes: 10-11 % of their pixels
+    # differed (1-3 % now: the layer's own gradients vary about its mean).
+    t.check(around["bluish"] > 300 and differing < 0.05 * around["bluish"],
+            "deleting a piece and its region leaves no holes in the regions around: %d pixels "
+            "differ from deleting the region, against the %d of the core's other regions"
+            % (differing, around["bluish"]))
+
 # The set-up and the operation grammar are the dock's own C++ (client-only
 # proxies, also through a pvserver): what they refuse is named.
 def refusal(call):
