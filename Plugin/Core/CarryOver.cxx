@@ -545,9 +545,10 @@ std::vector<std::int32_t> reachingLabels(const RegionMap& map, int reach)
 }
 
 /// Per cell of the new histogram, its voxels in each saved region's part
-/// of value x gradient (bins looked up by their centres in data units).
+/// of value x gradient (bins looked up by their centres in data units),
+/// counting the bins that hold at least minShare of the cell's peak bin.
 std::vector<std::vector<double>> cellVotes(const RegionMap& saved, const Histogram2D& h,
-  const Segmentation& s, const ValueWarp& drift, double gradientScale)
+  const Segmentation& s, const ValueWarp& drift, double gradientScale, double minShare)
 {
   const int reach =
     std::max(2, static_cast<int>(std::lround(0.1 * std::max(saved.x.bins, saved.y.bins))));
@@ -572,6 +573,11 @@ std::vector<std::vector<double>> cellVotes(const RegionMap& saved, const Histogr
         continue;
       }
       const std::int32_t l = label[static_cast<std::size_t>(sj) * saved.x.bins + si];
+      if (static_cast<double>(h.counts[b]) <
+          minShare * static_cast<double>(s.cells[static_cast<std::size_t>(cell)].peakCount))
+      {
+        continue; // (a tail bin: see CarryOverVotingShare)
+      }
       if (l >= 0)
       {
         votes[static_cast<std::size_t>(cell)][static_cast<std::size_t>(l)] +=
@@ -847,11 +853,19 @@ CarryOverResult carryOver(
   const double gradientScale = saved.gradientMarginal.empty() || !(newMedian > 0.0)
                                  ? 1.0
                                  : marginalMedian(saved.gradientMarginal, saved.y) / newMedian;
-  auto votes = cellVotes(saved, h, s, drift, gradientScale > 0.0 ? gradientScale : 1.0);
-  // A saved region whose part of value x gradient holds far fewer voxels
-  // here than it held (CarryOverSizeRatio) is not here: its votes go, so
-  // that no region of this volume takes its look.
-  std::vector<double> total(saved.regions.size(), 0.0);
+  const double scale = gradientScale > 0.0 ? gradientScale : 1.0;
+  // Regions take their looks by the cells' dense parts; whether a saved
+  // region is here at all is judged by every voxel where it lay, as its
+  // footprint was measured.
+  auto votes = cellVotes(saved, h, s, drift, scale, CarryOverVotingShare);
+  std::vector<double> present(saved.regions.size(), 0.0), total(saved.regions.size(), 0.0);
+  for (const auto& cell : cellVotes(saved, h, s, drift, scale, 0.0))
+  {
+    for (std::size_t l = 0; l < cell.size(); ++l)
+    {
+      present[l] += cell[l];
+    }
+  }
   for (const auto& cell : votes)
   {
     for (std::size_t l = 0; l < cell.size(); ++l)
@@ -859,10 +873,13 @@ CarryOverResult carryOver(
       total[l] += cell[l];
     }
   }
+  // A saved region whose part of value x gradient holds far fewer voxels
+  // here than it held (CarryOverSizeRatio) is not here: its votes go, so
+  // that no region of this volume takes its look.
   for (std::size_t l = 0; l < saved.regions.size(); ++l)
   {
     const RegionSignature& sig = saved.regions[l];
-    const double here = voxels > 0.0 ? total[l] / voxels : 0.0;
+    const double here = voxels > 0.0 ? present[l] / voxels : 0.0;
     if (sig.origin != Operation::Kind::None || here * CarryOverSizeRatio >= sig.footprint)
     {
       continue;

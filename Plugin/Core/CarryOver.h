@@ -94,6 +94,17 @@ struct CarryOverResult
 /// carried), checked on Cranium <-> headsq (docs/carry-over.md).
 constexpr double CarryOverPurity = 0.95;
 
+/// The bins of a cell that vote for the saved region they map to: those
+/// holding at least this share of the cell's peak bin. Noise spreads a
+/// cell's tails differently in two scans (a noisier one's run into the
+/// neighbouring materials' parts of the saved map), its dense part stays
+/// where its material is. Chosen on the phantom family (0, 0.05, 0.2, 0.5,
+/// 0.8: 119, 120, 123, 127, 110 of 296 structures carried; only the peak
+/// bin: 132), checked on Cranium <-> headsq, where the peak bin alone lost
+/// bone (headsq -> Cranium 0.20 -> 0.14) and 0.5 loses nothing
+/// (docs/carry-over.md).
+constexpr double CarryOverVotingShare = 0.5;
+
 /// How much larger or smaller than the saved one (share of the voxels) a
 /// piece that components or refine makes again may be and still take its
 /// look.
