@@ -91,17 +91,17 @@ struct CarryOverResult
 /// region whose histogram voxels lie at least this much in one saved
 /// look's part of value x gradient takes that look. Chosen on the phantom
 /// family (0.80, 0.90, 0.95, 0.98: 114, 114, 119, 102 of 296 structures
-/// carried), checked on Cranium <-> headsq (docs/carry-over.md).
+/// carried, by an evaluation whose configuration dangled, see
+/// docs/carry-over.md), checked on Cranium <-> headsq.
 constexpr double CarryOverPurity = 0.95;
 
 /// The bins of a cell that vote for the saved region they map to: those
 /// holding at least this share of the cell's peak bin. Noise spreads a
 /// cell's tails differently in two scans (a noisier one's run into the
 /// neighbouring materials' parts of the saved map), its dense part stays
-/// where its material is. Chosen on the phantom family (0, 0.05, 0.2, 0.5,
-/// 0.8: 119, 120, 123, 127, 110 of 296 structures carried; only the peak
-/// bin: 132), checked on Cranium <-> headsq, where the peak bin alone lost
-/// bone (headsq -> Cranium 0.20 -> 0.14) and 0.5 loses nothing
+/// where its material is. Chosen on the phantom family (0, 0.35, 0.5, 0.65:
+/// 283, 292, 296, 293 of 688 structures carried), checked on Cranium <->
+/// headsq, where 0.5 loses nothing and 0.65 lowers headsq -> Cranium bone
 /// (docs/carry-over.md).
 constexpr double CarryOverVotingShare = 0.5;
 

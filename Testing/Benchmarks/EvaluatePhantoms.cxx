@@ -113,7 +113,9 @@ namespace
 int evaluateCarryOver(bool align)
 {
   const std::vector<int> structures = { 1, 2, 3, 4, 5, 6, 7 };
-  const Configuration& config = standardConfigurations().front();
+  // A copy: front() of the temporary vector would dangle (it did, and the
+  // carry-over numbers before session 16 used whatever its memory held).
+  const Configuration config = standardConfigurations().front();
   struct Member
   {
     Phantom phantom;

@@ -286,6 +286,29 @@ TEST(CarryOver, ARegionWithNoCounterpartIsNamedNotRetargeted)
   }
 }
 
+TEST(CarryOver, TheShellCarriesFromANoisyScanToCleanerOnesByTheCellsDenseParts)
+{
+  // gve-evaluate --carry-over's source 64^3 noise 10 (every structure
+  // isolated), carried to 72^3 noise 3 and 96^3 noise 4: each cell of the
+  // cleaner scans votes with its dense part. With every bin voting
+  // (CarryOverVotingShare 0) the shell reached F1 0.63 and 0.17: the cells'
+  // tails ran into the noisy source's air and interior.
+  const std::vector<int> structures = { 1, 2, 3, 4, 5, 6, 7 };
+  const Phantom source = makePhantom(64, 10.0, 7);
+  Made m = explore(source, structures);
+  const RegionMap map =
+    describeRegions(m.analysed->histogram, m.analysed->analysis.segmentation, *m.exploration);
+  for (const auto& [n, noise, seed] : std::vector<PhantomCase>{ { 72, 3.0, 11 }, { 96, 4.0, 7 } })
+  {
+    const Phantom target = makePhantom(n, noise, seed);
+    Carried c = carry(map, target);
+    EXPECT_GE(regionsF1(regionsOfVoxels(*c.exploration, c.analysed->access),
+                regionsOf(c.result, m.isolating[0]), target, 1),
+      0.9)
+      << n << "^3, noise " << noise;
+  }
+}
+
 TEST(CarryOver, AnExplorationCarriesToOtherScansOfTheFamily)
 {
   // Made on one member of the phantom family (64^3, noise 4), applied to
