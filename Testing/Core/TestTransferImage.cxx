@@ -91,8 +91,9 @@ TEST(TransferImage, PixelsTakeTheirBinsColourAndCorrectedAlpha)
 TEST(TransferImage, ABandsLowerRowIsTheRealRowAtItsShellsGradient)
 {
   // The shell around a voxel region renders as its values are at its
-  // gradient (here the lowest real row: red left, blue right), not as a
-  // transparent layer; without a known gradient it stays transparent.
+  // gradient (100 of 65535: a row of the lowest gradient bin, as row 0 is:
+  // red left, blue right), not as a transparent layer; without a known
+  // gradient it stays transparent.
   TransferSource s = twoRegions();
   s.reservesBands = true;
   TransferBand band;
