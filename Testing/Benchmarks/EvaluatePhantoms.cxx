@@ -15,6 +15,7 @@
 #include "VolumeFile.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -155,6 +156,7 @@ int evaluateCarryOver(bool align)
   }
   std::printf("\n");
   int allGood = 0, allCounted = 0;
+  std::vector<double> carryMs; ///< each carryOver call
   const auto cases = phantomFamily();
   for (std::size_t a = 0; a < family.size(); ++a)
   {
@@ -171,8 +173,12 @@ int evaluateCarryOver(bool align)
       const Member& target = family[b];
       gve::Exploration e(target.analysed->analysis.hierarchy, map.k);
       e.setVoxelAccess(&target.analysed->access);
+      const auto started = std::chrono::steady_clock::now();
       const auto result =
         gve::carryOver(map, target.analysed->histogram, target.analysed->analysis.segmentation, e);
+      carryMs.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started)
+          .count());
       const auto regions = gve::regionsOfVoxels(e, target.analysed->access);
       for (std::size_t i = 0; i < structures.size(); ++i)
       {
@@ -209,6 +215,14 @@ int evaluateCarryOver(bool align)
   }
   std::printf("\nAll sources: %d of %d carried structures with F1 >= 0.9 (%.0f %%).\n", allGood,
     allCounted, allCounted ? 100.0 * allGood / allCounted : 0.0);
+  // What a carry costs (the votes, the splits and the re-run components it
+  // applies), per target.
+  std::sort(carryMs.begin(), carryMs.end());
+  if (!carryMs.empty())
+  {
+    std::printf("A carry-over: median %.1f ms over %zu targets (%.1f to %.1f ms).\n",
+      carryMs[carryMs.size() / 2], carryMs.size(), carryMs.front(), carryMs.back());
+  }
   return 0;
 }
 
