@@ -546,10 +546,13 @@ std::vector<std::int32_t> reachingLabels(const RegionMap& map, int reach)
 
 /// Per cell of the new histogram, its voxels in each saved region's part
 /// of value x gradient (bins looked up by their centres in data units),
-/// counting the bins that hold at least minShare of the cell's peak bin.
+/// counting the bins that hold at least minShare of the cell's peak bin;
+/// `present` gets, per saved region, the voxels of every bin in its part.
 std::vector<std::vector<double>> cellVotes(const RegionMap& saved, const Histogram2D& h,
-  const Segmentation& s, const ValueWarp& drift, double gradientScale, double minShare)
+  const Segmentation& s, const ValueWarp& drift, double gradientScale, double minShare,
+  std::vector<double>& present)
 {
+  present.assign(saved.regions.size(), 0.0);
   const int reach =
     std::max(2, static_cast<int>(std::lround(0.1 * std::max(saved.x.bins, saved.y.bins))));
   const auto label = reachingLabels(saved, reach);
@@ -573,15 +576,17 @@ std::vector<std::vector<double>> cellVotes(const RegionMap& saved, const Histogr
         continue;
       }
       const std::int32_t l = label[static_cast<std::size_t>(sj) * saved.x.bins + si];
-      if (static_cast<double>(h.counts[b]) <
+      if (l < 0)
+      {
+        continue;
+      }
+      const double count = static_cast<double>(h.counts[b]);
+      present[static_cast<std::size_t>(l)] += count;
+      // (A tail bin votes for nothing: see CarryOverVotingShare.)
+      if (count >=
           minShare * static_cast<double>(s.cells[static_cast<std::size_t>(cell)].peakCount))
       {
-        continue; // (a tail bin: see CarryOverVotingShare)
-      }
-      if (l >= 0)
-      {
-        votes[static_cast<std::size_t>(cell)][static_cast<std::size_t>(l)] +=
-          static_cast<double>(h.counts[b]);
+        votes[static_cast<std::size_t>(cell)][static_cast<std::size_t>(l)] += count;
       }
     }
   }
@@ -857,15 +862,8 @@ CarryOverResult carryOver(
   // Regions take their looks by the cells' dense parts; whether a saved
   // region is here at all is judged by every voxel where it lay, as its
   // footprint was measured.
-  auto votes = cellVotes(saved, h, s, drift, scale, CarryOverVotingShare);
-  std::vector<double> present(saved.regions.size(), 0.0), total(saved.regions.size(), 0.0);
-  for (const auto& cell : cellVotes(saved, h, s, drift, scale, 0.0))
-  {
-    for (std::size_t l = 0; l < cell.size(); ++l)
-    {
-      present[l] += cell[l];
-    }
-  }
+  std::vector<double> present, total(saved.regions.size(), 0.0);
+  auto votes = cellVotes(saved, h, s, drift, scale, CarryOverVotingShare, present);
   for (const auto& cell : votes)
   {
     for (std::size_t l = 0; l < cell.size(); ++l)

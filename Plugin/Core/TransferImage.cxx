@@ -137,36 +137,48 @@ void blurPremultiplied(std::vector<float>& rgba, int nx, int ny, double sigma)
 
 namespace
 {
-/// The lower row of every band whose shell's gradient is known becomes the
-/// real row at that gradient (its transparent pixels in the band's colour,
-/// so the ramp to the region only fades it).
-void copyShellRows(std::vector<float>& image, int w, int h, const TransferSource& source)
+/// The bands' rows (see RealGradientTop), written once the real rows are:
+/// the region's colour and opacity in the upper half of a band; in the
+/// lower half the real row at the shell's mean gradient (its transparent
+/// pixels in the region's colour, so the ramp only fades it), or the
+/// region's colour, transparent, when that gradient is unknown. The
+/// texture's linear filtering makes the ramp between the two.
+void writeBandRows(
+  std::vector<float>& image, int w, int h, const TransferSource& source, double ratio)
 {
+  const int realTop = static_cast<int>(RealGradientTop / 65535.0 * h) - 1;
   for (int j = 0; source.reservesBands && j < h; ++j)
   {
     const double q = (j + 0.5) / h * 65535.0;
+    if (q <= RealGradientTop)
+    {
+      continue;
+    }
     double position = 0.0;
-    const int slot = q > RealGradientTop ? bandOfValue(q, BandCount, &position) : -1;
+    const int slot = bandOfValue(q, BandCount, &position);
     const TransferBand* band = nullptr;
     for (const auto& b : source.bands)
     {
       band = slot >= 0 && b.slot == slot ? &b : band;
     }
-    if (!band || position >= 0.5 || band->shellGradient < 0.0)
-    {
-      continue;
-    }
-    const int top = static_cast<int>(RealGradientTop / 65535.0 * h) - 1;
-    const int from = std::clamp(static_cast<int>(band->shellGradient / 65535.0 * h), 0, top);
+    const bool top = band && position >= 0.5;
+    const bool shell = band && !top && band->shellGradient >= 0.0;
+    const int from =
+      shell ? std::clamp(static_cast<int>(band->shellGradient / 65535.0 * h), 0, realTop) : 0;
+    const float alpha =
+      top ? static_cast<float>(
+              1.0 - std::pow(1.0 - std::clamp<double>(band->rgba[3], 0.0, 1.0), ratio))
+          : 0.0f;
     for (int i = 0; i < w; ++i)
     {
-      const float* in = &image[4 * (static_cast<std::size_t>(from) * w + i)];
       float* out = &image[4 * (static_cast<std::size_t>(j) * w + i)];
+      const float* real = &image[4 * (static_cast<std::size_t>(from) * w + i)];
+      const bool copied = shell && real[3] > 0.0f;
       for (int c = 0; c < 3; ++c)
       {
-        out[c] = in[3] > 0.0f ? in[c] : band->rgba[c];
+        out[c] = copied ? real[c] : (band ? band->rgba[c] : 0.0f);
       }
-      out[3] = in[3];
+      out[3] = shell ? real[3] : alpha;
     }
   }
 }
@@ -205,36 +217,6 @@ std::vector<float> buildTransferImage(
     // In bins, with bin centres at integers.
     return (v - axis.origin) / axis.width - 0.5;
   };
-  // The bands' rows (see RealGradientTop): transparent in the lower half
-  // of a band, the region's colour and opacity in the upper half; the
-  // texture's linear filtering makes the ramp between the two.
-  for (int j = 0; source.reservesBands && j < h; ++j)
-  {
-    const double q = (j + 0.5) / h * 65535.0;
-    if (q <= RealGradientTop)
-    {
-      continue;
-    }
-    double position = 0.0;
-    const int slot = bandOfValue(q, BandCount, &position);
-    const TransferBand* band = nullptr;
-    for (const auto& b : source.bands)
-    {
-      band = slot >= 0 && b.slot == slot ? &b : band;
-    }
-    const bool top = band && position >= 0.5;
-    for (int i = 0; i < w; ++i)
-    {
-      float* out = &image[4 * (static_cast<std::size_t>(j) * w + i)];
-      for (int c = 0; c < 3; ++c)
-      {
-        out[c] = band ? band->rgba[c] : 0.0f;
-      }
-      out[3] = top ? static_cast<float>(
-                       1.0 - std::pow(1.0 - std::clamp<double>(band->rgba[3], 0.0, 1.0), ratio))
-                   : 0.0f;
-    }
-  }
   for (int j = 0; j < h; ++j)
   {
     if (source.reservesBands && (j + 0.5) / h * 65535.0 > RealGradientTop)
@@ -281,7 +263,7 @@ std::vector<float> buildTransferImage(
       out[3] = static_cast<float>(1.0 - std::pow(1.0 - a, ratio));
     }
   }
-  copyShellRows(image, w, h, source);
+  writeBandRows(image, w, h, source, ratio);
   return image;
 }
 
