@@ -25,6 +25,7 @@ add_library(GraphVolumeExplorerCore STATIC
   OperationSteps.cxx
   Palette.cxx
   Parallel.cxx
+  PieceCentres.cxx
   ParallelReductions.cxx
   RayPick.cxx
   RegionStatistics.cxx

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CarryOver.h"
+#include "PieceCentres.h"
 
 #include "ValueAlignment.h"
 
@@ -7,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <deque>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <set>
@@ -127,6 +129,16 @@ RegionMap describeRegions(const Histogram2D& h, const Segmentation& s, const Exp
   {
     total += c;
   }
+  // Where the voxel regions lie (collective: every rank describes).
+  std::vector<std::int32_t> voxelIds;
+  for (const std::int32_t r : ids)
+  {
+    if (e.isVoxelRegion(r))
+    {
+      voxelIds.push_back(r);
+    }
+  }
+  const auto centres = voxelRegionCentres(e, voxelIds);
   std::map<std::int32_t, std::int32_t> indexOf;
   for (const std::int32_t r : ids)
   {
@@ -144,6 +156,13 @@ RegionMap describeRegions(const Histogram2D& h, const Segmentation& s, const Exp
       sig.parent = v.parent;
       sig.count = v.asked;
       sig.rank = v.rank;
+      if (centres)
+      {
+        const auto at = std::lower_bound(voxelIds.begin(), voxelIds.end(), r) - voxelIds.begin();
+        const PieceCentre& c = (*centres)[static_cast<std::size_t>(at)];
+        sig.hasCentre = c.voxels > 0;
+        sig.centre = c.at;
+      }
       // A voxel region's values: those of the cells its voxels lie in.
       bool first = true;
       for (const auto& cellAndCount : v.cellVoxels)
@@ -224,6 +243,10 @@ std::string formatRegionMap(const RegionMap& map)
     {
       out += " " + std::to_string(r.parent) + " " + std::to_string(r.count) + " " +
              std::to_string(r.rank);
+      if (r.hasCentre)
+      {
+        out += " at " + number(r.centre[0]) + " " + number(r.centre[1]) + " " + number(r.centre[2]);
+      }
     }
     out += "\n";
   }
@@ -322,6 +345,21 @@ std::optional<RegionSignature> readRegion(std::istringstream& line, std::string&
             "' needs a parent, an N or K in 1.." + std::to_string(MaxOperationCount) +
             " and a rank";
     return std::nullopt;
+  }
+  // Where it lies: optional (maps written before it, or by an exploration
+  // that could not read the voxels, have none).
+  std::string at;
+  if (line >> at)
+  {
+    auto& c = r.centre;
+    if (at != "at" || !(line >> c[0] >> c[1] >> c[2]) ||
+        !std::all_of(c.begin(), c.end(), [](double v) { return v >= 0.0 && v <= 1.0; }))
+    {
+      error = "region " + std::to_string(r.id) +
+              ": after its rank, only 'at' and three shares of the grid in [0, 1]";
+      return std::nullopt;
+    }
+    r.hasCentre = true;
   }
   return r;
 }
@@ -736,17 +774,248 @@ std::map<std::int32_t, std::int32_t> splitToSaved(
   return owner;
 }
 
-/// Re-runs the saved components and refine operations on the regions
-/// their saved parents went to; their pieces take the saved pieces' looks.
-void carryVoxelRegions(Carry& carry, const Segmentation& s)
+/// The largest connected pieces of region r here (at most
+/// CarryOverTrialPieces) and where they lie, found on a copy of e (which
+/// does not change). Empty: r is one piece, or its pieces cannot be made.
+std::vector<PieceCentre> piecesHere(const Exploration& e, std::int32_t r)
+{
+  for (const std::int32_t n : { CarryOverTrialPieces, 3, 1 })
+  {
+    Exploration trial = e;
+    Operation op;
+    op.kind = Operation::Kind::Components;
+    op.region = r;
+    op.count = n;
+    const std::size_t made = trial.voxelRegions().size();
+    if (trial.apply(op))
+    {
+      continue; // fewer pieces than n (or none): ask for fewer
+    }
+    std::vector<std::int32_t> ids;
+    for (std::size_t i = made; i < trial.voxelRegions().size(); ++i)
+    {
+      ids.push_back(trial.cellCount() + static_cast<std::int32_t>(i));
+    }
+    const auto centres = voxelRegionCentres(trial, ids);
+    return centres ? *centres : std::vector<PieceCentre>();
+  }
+  return {};
+}
+
+/// The pieces one saved components operation made, found by where they
+/// lie and how large they are: among the largest pieces of the regions
+/// their saved parent went to, the nearest one of a similar size within
+/// CarryOverPieceShift of the grid. Ranks follow the sizes, and another
+/// scan's noise or a neighbour of the same material changes them; the
+/// place holds. The pieces before a chosen one are made too (components
+/// moves the largest first) and keep the parent's look. Returns, per saved
+/// piece, whether it was named with a reason of its own.
+std::vector<std::uint8_t> carryPiecesByPlace(
+  Carry& carry, const Segmentation& s, const std::vector<std::size_t>& pieces, std::size_t parent)
 {
   const RegionMap& saved = carry.saved;
   Exploration& e = carry.e;
+  std::vector<std::uint8_t> named(pieces.size(), 0);
+  // The largest first, by sizes every MPI rank knows alike (a rank that
+  // follows the one holding the volume lists no voxels of its own): a
+  // histogram region's cells, a voxel region's shared count.
+  std::vector<std::int32_t> targets = carry.placed[parent];
+  std::vector<std::int32_t> voxelTargets;
+  std::copy_if(targets.begin(), targets.end(), std::back_inserter(voxelTargets),
+    [&](std::int32_t r) { return e.isVoxelRegion(r); });
+  const auto voxelCentres = voxelRegionCentres(e, voxelTargets);
+  std::map<std::int32_t, double> size;
+  for (std::size_t c = 0; c < s.cells.size(); ++c)
+  {
+    size[e.regionOfCell()[c]] += static_cast<double>(s.cells[c].voxelCount);
+  }
+  for (std::size_t i = 0; i < voxelTargets.size() && voxelCentres; ++i)
+  {
+    size[voxelTargets[i]] = static_cast<double>((*voxelCentres)[i].voxels);
+  }
+  std::stable_sort(targets.begin(), targets.end(),
+    [&](std::int32_t a, std::int32_t b) { return size[a] > size[b]; });
+  targets.resize(std::min<std::size_t>(targets.size(), CarryOverPieceParents));
+  struct Candidate
+  {
+    std::int32_t region;
+    std::int32_t rank;
+    PieceCentre centre;
+    bool taken = false;
+  };
+  std::vector<Candidate> found;
+  for (const std::int32_t t : targets)
+  {
+    const auto here = piecesHere(e, t);
+    for (std::size_t j = 0; j < here.size(); ++j)
+    {
+      found.push_back(Candidate{ t, static_cast<std::int32_t>(j), here[j] });
+    }
+  }
+  std::vector<int> chosen(pieces.size(), -1);
+  for (std::size_t p = 0; p < pieces.size(); ++p)
+  {
+    const RegionSignature& sig = saved.regions[pieces[p]];
+    double nearest = CarryOverPieceShift;
+    for (std::size_t c = 0; c < found.size(); ++c)
+    {
+      const double share =
+        carry.voxels > 0.0 ? static_cast<double>(found[c].centre.voxels) / carry.voxels : 0.0;
+      const double d = centreDistance(found[c].centre.at, sig.centre);
+      if (!found[c].taken && share * CarryOverSizeRatio >= sig.share &&
+          share <= sig.share * CarryOverSizeRatio && d <= nearest)
+      {
+        nearest = d;
+        chosen[p] = static_cast<int>(c);
+      }
+    }
+    if (chosen[p] >= 0)
+    {
+      found[static_cast<std::size_t>(chosen[p])].taken = true;
+    }
+    else
+    {
+      char text[160];
+      std::snprintf(text, sizeof text,
+        "no piece here within %.2g of the grid of where it lay (%.2f, %.2f, %.2f) and within %gx "
+        "of its size",
+        CarryOverPieceShift, sig.centre[0], sig.centre[1], sig.centre[2], CarryOverSizeRatio);
+      carry.result.unmatched.push_back(sig.describe() + ": " + text);
+      named[p] = 1;
+    }
+  }
+  for (const std::int32_t t : targets)
+  {
+    std::int32_t count = 0;
+    for (const int c : chosen)
+    {
+      if (c >= 0 && found[static_cast<std::size_t>(c)].region == t)
+      {
+        count = std::max(count, found[static_cast<std::size_t>(c)].rank + 1);
+      }
+    }
+    if (count == 0)
+    {
+      continue;
+    }
+    const std::size_t made = e.voxelRegions().size();
+    Operation op;
+    op.kind = Operation::Kind::Components;
+    op.region = t;
+    op.count = count;
+    if (e.apply(op))
+    {
+      continue; // it applied on the copy: not expected, and then not dressed
+    }
+    carry.result.lines.push_back(op.toString());
+    for (std::int32_t j = 0; j < count; ++j)
+    {
+      const std::int32_t r = e.cellCount() + static_cast<std::int32_t>(made) + j;
+      std::size_t look = parent;
+      for (std::size_t p = 0; p < pieces.size(); ++p)
+      {
+        if (chosen[p] >= 0 && found[static_cast<std::size_t>(chosen[p])].region == t &&
+            found[static_cast<std::size_t>(chosen[p])].rank == j)
+        {
+          look = pieces[p];
+        }
+      }
+      carry.dress(r, look);
+    }
+  }
+  return named;
+}
+
+/// The pieces one saved operation made, taken by rank from the same
+/// operation re-run on the region the saved parent went to (the largest,
+/// chosen at the parent's first operation: its next components take the
+/// next largest piece, as they did where it was made). Returns, per saved
+/// piece, whether it was named with a reason of its own; why says what
+/// happened to the operation.
+std::vector<std::uint8_t> carryPiecesByRank(Carry& carry, const Segmentation& s,
+  const std::vector<std::size_t>& pieces, std::map<std::int32_t, std::int32_t>& parentHere,
+  std::string& why)
+{
+  const RegionMap& saved = carry.saved;
+  Exploration& e = carry.e;
+  const RegionSignature& first = saved.regions[pieces.front()];
+  std::vector<std::uint8_t> named(pieces.size(), 0);
+  std::size_t parentIndex = 0;
+  while (saved.regions[parentIndex].id != first.parent)
+  {
+    ++parentIndex;
+  }
+  const auto& targets = carry.placed[parentIndex];
+  if (targets.empty())
+  {
+    return named;
+  }
+  auto chosen = parentHere.find(first.parent);
+  if (chosen == parentHere.end())
+  {
+    const auto voxels = regionVoxelCounts(s.cells, e);
+    chosen = parentHere
+               .emplace(first.parent,
+                 *std::max_element(targets.begin(), targets.end(),
+                   [&](std::int32_t a, std::int32_t b) { return voxels[a] < voxels[b]; }))
+               .first;
+  }
+  const std::int32_t parent = chosen->second;
+  const std::size_t made = e.voxelRegions().size();
+  Operation op;
+  op.kind = first.origin;
+  op.region = parent;
+  op.count = first.count;
+  if (const auto error = e.apply(op))
+  {
+    why = "'" + op.toString() + "' does not apply here: " + *error;
+  }
+  else
+  {
+    carry.result.lines.push_back(op.toString());
+    why = "'" + op.toString() + "' made fewer pieces here";
+  }
+  const std::size_t now = e.voxelRegions().size();
+  const auto after = regionVoxelCounts(s.cells, e);
+  for (std::size_t p = 0; p < pieces.size() && made + p < now; ++p)
+  {
+    // A piece far from the saved one's size is another structure (the
+    // parent's material without it holds only small pieces): named, not
+    // dressed.
+    const std::int32_t r = e.cellCount() + static_cast<std::int32_t>(made + p);
+    const double share = carry.voxels > 0.0
+                           ? static_cast<double>(after[static_cast<std::size_t>(r)]) / carry.voxels
+                           : 0.0;
+    const double was = saved.regions[pieces[p]].share;
+    if (share < was / CarryOverSizeRatio || share > was * CarryOverSizeRatio)
+    {
+      char text[96];
+      std::snprintf(text, sizeof text,
+        "its piece here holds %.3g %% of the voxels, against %.3g %%", 100.0 * share, 100.0 * was);
+      carry.result.unmatched.push_back(saved.regions[pieces[p]].describe() + ": " + text);
+      named[p] = 1;
+      continue;
+    }
+    carry.dress(r, pieces[p]);
+  }
+  return named;
+}
+
+/// Re-runs the saved components and refine operations on the regions
+/// their saved parents went to; their pieces take the saved pieces' looks
+/// (components pieces by where they lie when the map says, else by rank).
+void carryVoxelRegions(Carry& carry, const Segmentation& s)
+{
+  const RegionMap& saved = carry.saved;
   std::map<std::int32_t, std::size_t> indexOf;
   for (std::size_t i = 0; i < saved.regions.size(); ++i)
   {
     indexOf[saved.regions[i].id] = i;
   }
+  // Every rank takes the same path: whether the voxels can be read is
+  // agreed by the ranks (VoxelAccess::unavailable).
+  const VoxelAccess* access = carry.e.voxelAccess();
+  const bool readable = access && access->unavailable.empty();
   std::map<std::int32_t, std::int32_t> parentHere; ///< saved parent -> the region here
   for (std::size_t i = 0; i < saved.regions.size(); ++i)
   {
@@ -764,65 +1033,21 @@ void carryVoxelRegions(Carry& carry, const Segmentation& s)
     {
       pieces.push_back(pieces.back() + 1);
     }
-    std::vector<std::uint8_t> named(pieces.size(), 0); ///< reported with a reason of its own
-    const auto& targets = carry.placed[indexOf.at(first.parent)];
+    const std::size_t parent = indexOf.at(first.parent);
     std::string why = "its parent region " + std::to_string(first.parent) + " was not found";
-    if (!targets.empty())
+    const bool byPlace = readable && first.origin == Operation::Kind::Components &&
+                         std::all_of(pieces.begin(), pieces.end(),
+                           [&](std::size_t p) { return saved.regions[p].hasCentre; });
+    std::vector<std::uint8_t> named;
+    if (byPlace && !carry.placed[parent].empty())
     {
-      // One region per saved parent, chosen at its first operation: the
-      // next components of the same parent take its next largest piece,
-      // as they did where it was made.
-      auto chosen = parentHere.find(first.parent);
-      if (chosen == parentHere.end())
-      {
-        const auto voxels = regionVoxelCounts(s.cells, e);
-        chosen = parentHere
-                   .emplace(first.parent,
-                     *std::max_element(targets.begin(), targets.end(),
-                       [&](std::int32_t a, std::int32_t b) { return voxels[a] < voxels[b]; }))
-                   .first;
-      }
-      const std::int32_t parent = chosen->second;
-      const std::size_t made = e.voxelRegions().size();
-      Operation op;
-      op.kind = first.origin;
-      op.region = parent;
-      op.count = first.count;
-      if (const auto error = e.apply(op))
-      {
-        why = "'" + op.toString() + "' does not apply here: " + *error;
-      }
-      else
-      {
-        carry.result.lines.push_back(op.toString());
-        why = "'" + op.toString() + "' made fewer pieces here";
-      }
-      const std::size_t now = e.voxelRegions().size();
-      const auto after = regionVoxelCounts(s.cells, e);
-      for (std::size_t p = 0; p < pieces.size() && made + p < now; ++p)
-      {
-        // A piece far from the saved one's size is another structure (the
-        // parent's material without it holds only small pieces): named,
-        // not dressed.
-        const std::int32_t r = e.cellCount() + static_cast<std::int32_t>(made + p);
-        const double share =
-          carry.voxels > 0.0
-            ? static_cast<double>(after[static_cast<std::size_t>(r)]) / carry.voxels
-            : 0.0;
-        const double was = saved.regions[pieces[p]].share;
-        if (share < was / CarryOverSizeRatio || share > was * CarryOverSizeRatio)
-        {
-          char text[96];
-          std::snprintf(text, sizeof text,
-            "its piece here holds %.3g %% of the voxels, against %.3g %%", 100.0 * share,
-            100.0 * was);
-          carry.result.unmatched.push_back(saved.regions[pieces[p]].describe() + ": " + text);
-          named[p] = 1;
-          continue;
-        }
-        carry.dress(r, pieces[p]);
-      }
+      named = carryPiecesByPlace(carry, s, pieces, parent);
     }
+    else if (!byPlace)
+    {
+      named = carryPiecesByRank(carry, s, pieces, parentHere, why);
+    }
+    named.resize(pieces.size(), 0);
     for (std::size_t p = 0; p < pieces.size(); ++p)
     {
       if (carry.placed[pieces[p]].empty() && !named[p])

@@ -5,6 +5,7 @@
 #include "Histogram.h"
 #include "Segmentation.h"
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -38,6 +39,10 @@ struct RegionSignature
   std::int32_t parent = -1;
   std::int32_t count = 0;
   std::int32_t rank = 0;
+  /// A voxel region: where it lies (PieceCentre::at, shares of the grid),
+  /// when the exploration it was described in could read its voxels.
+  bool hasCentre = false;
+  std::array<double, 3> centre{ { 0.0, 0.0, 0.0 } };
 
   /// "region 4 (values 120-180, 12.5 % of the voxels)"
   std::string describe() const;
@@ -110,6 +115,15 @@ constexpr double CarryOverVotingShare = 0.5;
 /// look.
 constexpr double CarryOverSizeRatio = 4.0;
 
+/// How far (a share of the grid along each axis, PieceCentre) a piece that
+/// components makes again may lie from where the saved piece lay and still
+/// take its look; the nearest of a similar size (CarryOverSizeRatio) does.
+constexpr double CarryOverPieceShift = 0.25;
+/// Among how many of the regions a saved piece's parent went to (the
+/// largest), and among how many of each one's largest pieces, it is sought.
+constexpr std::size_t CarryOverPieceParents = 4;
+constexpr std::int32_t CarryOverTrialPieces = 8;
+
 /// How far (a share of the saved value range) a material's peak may have
 /// drifted and still be paired with its saved peak (alignPeaks).
 constexpr double CarryOverMaxDrift = 0.15;
@@ -124,10 +138,14 @@ constexpr double CarryOverMaxDrift = 0.15;
 /// that moved a little is still found); each region of e is split while it
 /// holds a mix of saved regions (below CarryOverPurity) and can still be
 /// split; each region then takes the colour, opacity and visibility of the
-/// saved region that holds most of it. Components and refine are re-run,
-/// with their N or K, on the region matched to their saved parent (the
-/// largest if several), and their pieces take the saved pieces'
-/// appearance by rank. e must be fresh (no operations); the result's lines
+/// saved region that holds most of it. A saved components piece whose map
+/// says where it lay takes the nearest piece of a similar size among the
+/// largest pieces of the regions its parent went to (carryPiecesByPlace);
+/// other voxel regions' operations are re-run, with their N or K, on the
+/// region matched to their saved parent (the largest if several), their
+/// pieces taken by rank. Collective under MPI (every rank carries, and
+/// decides from what every rank knows alike). e must be fresh (no
+/// operations); the result's lines
 /// are applied to it. Saved regions left without a region are named in
 /// unmatched: nothing is re-targeted silently.
 CarryOverResult carryOver(

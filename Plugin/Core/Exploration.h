@@ -61,6 +61,7 @@ public:
   /// The voxels components and refine read (nullptr: they are refused).
   /// Must outlive the exploration's use of it.
   void setVoxelAccess(const VoxelAccess* access) { Voxels = access; }
+  const VoxelAccess* voxelAccess() const { return Voxels; }
   /// Parses and applies each line; bad lines are reported and skipped.
   /// After a components or refine line that did not apply, lines naming a
   /// voxel region numbered from there on are refused too (their ids would

@@ -114,6 +114,10 @@ struct VoxelAccess
   /// on every rank, in the same order). Unset: one process.
   bool holdsVoxels = true;
   std::function<void(std::optional<std::string>& error, std::size_t& regions)> agree;
+  /// With agree: the holder's numbers to every rank, in place (the same
+  /// length on every rank), so that what the ranks decide from the voxels
+  /// (where a piece lies) is the holder's everywhere.
+  std::function<void(std::vector<std::uint64_t>&)> fromHolder;
   /// Under MPI with the volume in pieces (a parallel reader): this rank's
   /// piece and the collectives every rank takes part in (VoxelPieces.h).
   std::optional<VoxelPieces> pieces;

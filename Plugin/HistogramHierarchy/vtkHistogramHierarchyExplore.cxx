@@ -144,6 +144,8 @@ void vtkHistogramHierarchy::PrepareVoxelAccess(vtkImageData* input, const Arrays
     in.Access.holdsVoxels = holds;
     in.Access.agree = [&in](std::optional<std::string>& error, std::size_t& regions)
     { gve::agreeWithRankZero(in.Ranks, error, regions); };
+    in.Access.fromHolder = [&in](std::vector<std::uint64_t>& v)
+    { in.Ranks.broadcast(v.data(), v.size() * sizeof(std::uint64_t), 0); };
   }
   if (in.Access.sample)
   {

@@ -62,6 +62,20 @@ Made explore(const Phantom& p, const std::vector<int>& structures)
   return m;
 }
 
+/// The region map of what m made (as the filter publishes it).
+RegionMap mapOf(const Made& m)
+{
+  return describeRegions(m.analysed->histogram, m.analysed->analysis.segmentation, *m.exploration);
+}
+
+/// gve-evaluate --carry-over's noisiest small source, every structure
+/// isolated: 64^3, noise 10.
+Made exploreTheNoisySource(Phantom& source)
+{
+  source = makePhantom(64, 10.0, 7);
+  return explore(source, { 1, 2, 3, 4, 5, 6, 7 });
+}
+
 struct Carried
 {
   std::unique_ptr<AnalysedPhantom> analysed;
@@ -86,8 +100,7 @@ TEST(CarryOver, TheMapReadsBackAsItWasWritten)
 {
   const Phantom p = makePhantom(48, 4.0, 7);
   Made m = explore(p, Kept);
-  const RegionMap map =
-    describeRegions(m.analysed->histogram, m.analysed->analysis.segmentation, *m.exploration);
+  const RegionMap map = mapOf(m);
   ASSERT_FALSE(map.regions.empty());
   const std::string text = formatRegionMap(map);
   std::string error;
@@ -102,6 +115,19 @@ TEST(CarryOver, TheMapReadsBackAsItWasWritten)
   ASSERT_NE(voxel, back->regions.end());
   EXPECT_EQ(voxel->rank, 0);
   EXPECT_GE(voxel->parent, 0);
+  // And where it lies: the side object's piece at its centre, (-0.36,
+  // -0.36, 0.3) from the phantom's middle in shares of its side.
+  const auto side = std::find_if(back->regions.begin(), back->regions.end(),
+    [&](const RegionSignature& r)
+    {
+      return r.origin == Operation::Kind::Components &&
+             std::find(m.isolating[1].begin(), m.isolating[1].end(), r.id) != m.isolating[1].end();
+    });
+  ASSERT_NE(side, back->regions.end());
+  ASSERT_TRUE(side->hasCentre);
+  EXPECT_NEAR(side->centre[0], 0.14, 0.02);
+  EXPECT_NEAR(side->centre[1], 0.14, 0.02);
+  EXPECT_NEAR(side->centre[2], 0.80, 0.02);
 }
 
 TEST(CarryOver, ABadMapIsRefusedWithItsReason)
@@ -142,6 +168,15 @@ TEST(CarryOver, ABadMapIsRefusedWithItsReason)
     ASSERT_NE(voxel, map.regions.end());
     map.labelOfBin.front() = static_cast<std::int32_t>(voxel - map.regions.begin());
     cases.push_back({ formatRegionMap(map), "only histogram regions hold bins" });
+    // A piece's place outside the grid, or words after it.
+    for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
+           { " at ", " at 1.5 " }, { " at ", " at -0.1 " }, { " at ", " near " } })
+    {
+      std::string t = formatRegionMap(map);
+      const auto at = t.find(from);
+      ASSERT_NE(at, std::string::npos);
+      cases.push_back({ t.replace(at, from.size(), to), "three shares of the grid" });
+    }
     // More regions than a map may hold.
     map = describeRegions(
       pieces.analysed->histogram, pieces.analysed->analysis.segmentation, *pieces.exploration);
@@ -174,8 +209,7 @@ TEST(CarryOver, OnItsOwnVolumeItGivesBackTheSameRegions)
 {
   const Phantom p = makePhantom(48, 6.0, 11);
   Made m = explore(p, Kept);
-  const RegionMap map =
-    describeRegions(m.analysed->histogram, m.analysed->analysis.segmentation, *m.exploration);
+  const RegionMap map = mapOf(m);
   Carried c = carry(map, p);
   EXPECT_TRUE(c.result.unmatched.empty()) << c.result.unmatched.front();
   const auto before = regionsOfVoxels(*m.exploration, m.analysed->access);
@@ -214,8 +248,7 @@ TEST(CarryOver, AnExplorationFollowsATimeSeries)
     ASSERT_GE(regionsF1(firstRegions, m.isolating[i], first, Kept[i]), 0.9)
       << Phantom::structureName(Kept[i]);
   }
-  const RegionMap map =
-    describeRegions(m.analysed->histogram, m.analysed->analysis.segmentation, *m.exploration);
+  const RegionMap map = mapOf(m);
   for (int t = 1; t < Steps; ++t)
   {
     const Phantom step = makePhantom(N, 4.0, 3 + t, phantomStep(t, Change));
@@ -262,8 +295,7 @@ TEST(CarryOver, ARegionWithNoCounterpartIsNamedNotRetargeted)
   // piece is found again by rank and size only.)
   const Phantom with = makePhantom(64, 4.0, 7);
   Made m = explore(with, Kept);
-  const RegionMap map =
-    describeRegions(m.analysed->histogram, m.analysed->analysis.segmentation, *m.exploration);
+  const RegionMap map = mapOf(m);
   // Only noisy air: nothing lies where the kept regions lay.
   Phantom without = makePhantom(64, 4.0, 7);
   std::fill(without.truth.begin(), without.truth.end(), 0);
@@ -293,11 +325,9 @@ TEST(CarryOver, TheShellCarriesFromANoisyScanToCleanerOnesByTheCellsDenseParts)
   // cleaner scans votes with its dense part. With every bin voting
   // (CarryOverVotingShare 0) the shell reached F1 0.63 and 0.17: the cells'
   // tails ran into the noisy source's air and interior.
-  const std::vector<int> structures = { 1, 2, 3, 4, 5, 6, 7 };
-  const Phantom source = makePhantom(64, 10.0, 7);
-  Made m = explore(source, structures);
-  const RegionMap map =
-    describeRegions(m.analysed->histogram, m.analysed->analysis.segmentation, *m.exploration);
+  Phantom source;
+  Made m = exploreTheNoisySource(source);
+  const RegionMap map = mapOf(m);
   for (const auto& [n, noise, seed] : std::vector<PhantomCase>{ { 72, 3.0, 11 }, { 96, 4.0, 7 } })
   {
     const Phantom target = makePhantom(n, noise, seed);
@@ -307,6 +337,47 @@ TEST(CarryOver, TheShellCarriesFromANoisyScanToCleanerOnesByTheCellsDenseParts)
       0.9)
       << n << "^3, noise " << noise;
   }
+}
+
+TEST(CarryOver, PiecesAreFoundWhereTheyLayNotByTheirRank)
+{
+  // gve-evaluate --carry-over's source 64^3 noise 10: the side object and
+  // its twin (one material, two places) are the pieces two `components N 1`
+  // took from one region. Carried to 96^3 noise 4 and noise 10 by rank
+  // (re-run on the largest region their parent went to, pieces taken in
+  // size order) both reached F1 0.00 there: the largest pieces there were
+  // not theirs. Found by where they lay and their size, >= 0.9.
+  Phantom source;
+  Made m = exploreTheNoisySource(source);
+  const RegionMap map = mapOf(m);
+  for (const double noise : { 4.0, 10.0 })
+  {
+    const Phantom target = makePhantom(96, noise, 7);
+    Carried c = carry(map, target);
+    const auto regionOfVoxel = regionsOfVoxels(*c.exploration, c.analysed->access);
+    for (const std::size_t i : { 4u, 5u })
+    {
+      EXPECT_GE(regionsF1(regionOfVoxel, regionsOf(c.result, m.isolating[i]), target, i + 1), 0.9)
+        << Phantom::structureName(static_cast<int>(i + 1)) << ", 96^3 noise " << noise;
+    }
+  }
+  // A map without places (written before they were kept) still carries
+  // its pieces, by rank, and names those it cannot place.
+  RegionMap old = map;
+  for (RegionSignature& r : old.regions)
+  {
+    r.hasCentre = false;
+  }
+  std::string error;
+  const auto back = parseRegionMap(formatRegionMap(old), error);
+  ASSERT_TRUE(back) << error;
+  const Phantom target = makePhantom(96, 4.0, 7);
+  Carried c = carry(*back, target);
+  EXPECT_FALSE(c.result.lines.empty());
+  EXPECT_NE(std::find_if(c.result.lines.begin(), c.result.lines.end(),
+              [](const std::string& l) { return l.rfind("components ", 0) == 0; }),
+    c.result.lines.end())
+    << "the saved components are re-run";
 }
 
 TEST(CarryOver, AnExplorationCarriesToOtherScansOfTheFamily)
@@ -319,8 +390,7 @@ TEST(CarryOver, AnExplorationCarriesToOtherScansOfTheFamily)
   const std::vector<int> structures = { 1, 3, 4 };
   const Phantom source = makePhantom(64, 4.0, 7);
   Made m = explore(source, structures);
-  const RegionMap map =
-    describeRegions(m.analysed->histogram, m.analysed->analysis.segmentation, *m.exploration);
+  const RegionMap map = mapOf(m);
   int good = 0, all = 0;
   const auto madeF1 = [&](const Made& made, const Phantom& p, std::size_t i)
   {

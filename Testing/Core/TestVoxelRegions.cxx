@@ -5,6 +5,7 @@
 #include "Connectivity.h"
 #include "Exploration.h"
 #include "GradientBands.h"
+#include "PieceCentres.h"
 #include "TransferImage.h"
 #include "VoxelRegionStatistics.h"
 #include "VoxelRegions.h"
@@ -586,6 +587,21 @@ TEST(VoxelRegions, RanksWithoutVoxelsFollowTheRankThatHoldsThem)
   EXPECT_EQ(*followed, *refused);
   EXPECT_EQ(follower.voxelRegions().size(), 1u);
   EXPECT_EQ(follower.history().size(), holder.history().size());
+
+  // Where a piece lies is the holder's on every rank (fromHolder shares
+  // its sums); without the hook a follower could not know it.
+  std::vector<std::uint64_t> holderSums;
+  t.access.fromHolder = [&](std::vector<std::uint64_t>& sums) { holderSums = sums; };
+  none.fromHolder = [&](std::vector<std::uint64_t>& sums) { sums = holderSums; };
+  none.dims = { { 0, 0, 0 } }; // as in the filter: a rank holding nothing has no grid
+  const std::vector<std::int32_t> piece{ holder.cellCount() };
+  const auto held = voxelRegionCentres(holder, piece);
+  const auto theirs = voxelRegionCentres(follower, piece);
+  ASSERT_TRUE(held && theirs);
+  EXPECT_EQ((*held)[0].voxels, holder.voxelRegion(holder.cellCount()).voxelCount());
+  EXPECT_GT((*held)[0].voxels, 0u);
+  EXPECT_EQ((*theirs)[0].voxels, (*held)[0].voxels);
+  EXPECT_EQ((*theirs)[0].at, (*held)[0].at);
 }
 
 namespace
@@ -755,6 +771,15 @@ TEST(VoxelRegions, PiecesOverRanksGiveTheOneProcessRegions)
   const auto serialErrors = one.applyLines(lines);
   ASSERT_GE(one.voxelRegions().size(), 3u) << "the lines make regions";
   ASSERT_FALSE(serialErrors.empty()) << "and some are refused";
+  // Where the pieces lie (what carry-over matches them by) is the same on
+  // every rank as in one process.
+  std::vector<std::int32_t> voxelIds;
+  for (std::size_t i = 0; i < one.voxelRegions().size(); ++i)
+  {
+    voxelIds.push_back(one.cellCount() + static_cast<std::int32_t>(i));
+  }
+  const auto serialCentres = voxelRegionCentres(one, voxelIds);
+  ASSERT_TRUE(serialCentres);
   using Box = std::pair<std::array<int, 3>, std::array<int, 3>>;
   const std::vector<std::vector<Box>> splits{
     { { { 0, 0, 0 }, { 8, 12, 10 } }, { { 8, 0, 0 }, { 16, 12, 10 } } },
@@ -780,10 +805,16 @@ TEST(VoxelRegions, PiecesOverRanksGiveTheOneProcessRegions)
       explorations.back()->setVoxelAccess(&pieces.back()->access);
     }
     std::vector<std::vector<OperationError>> errors(n);
+    std::vector<std::optional<std::vector<PieceCentre>>> centres(n);
     std::vector<std::thread> threads;
     for (int r = 0; r < n; ++r)
     {
-      threads.emplace_back([&, r] { errors[r] = explorations[r]->applyLines(lines); });
+      threads.emplace_back(
+        [&, r]
+        {
+          errors[r] = explorations[r]->applyLines(lines);
+          centres[r] = voxelRegionCentres(*explorations[r], voxelIds);
+        });
     }
     for (auto& th : threads)
     {
@@ -801,8 +832,11 @@ TEST(VoxelRegions, PiecesOverRanksGiveTheOneProcessRegions)
       }
       ASSERT_EQ(e.regions(), one.regions());
       ASSERT_EQ(e.voxelRegions().size(), one.voxelRegions().size());
+      ASSERT_TRUE(centres[r]);
       for (std::size_t i = 0; i < e.voxelRegions().size(); ++i)
       {
+        EXPECT_EQ((*centres[r])[i].voxels, (*serialCentres)[i].voxels) << "region " << i;
+        EXPECT_EQ((*centres[r])[i].at, (*serialCentres)[i].at) << "region " << i;
         EXPECT_EQ(e.voxelRegions()[i].cellVoxels, one.voxelRegions()[i].cellVoxels)
           << "region " << i;
         EXPECT_EQ(e.color(e.cellCount() + static_cast<int>(i)),
