@@ -802,60 +802,49 @@ std::vector<PieceCentre> piecesHere(const Exploration& e, std::int32_t r)
   return {};
 }
 
-/// The pieces one saved components operation made, found by where they
-/// lie and how large they are: among the largest pieces of the regions
-/// their saved parent went to, the nearest one of a similar size within
-/// CarryOverPieceShift of the grid. Ranks follow the sizes, and another
-/// scan's noise or a neighbour of the same material changes them; the
-/// place holds. The pieces before a chosen one are made too (components
-/// moves the largest first) and keep the parent's look. Returns, per saved
-/// piece, whether it was named with a reason of its own.
-std::vector<std::uint8_t> carryPiecesByPlace(
-  Carry& carry, const Segmentation& s, const std::vector<std::size_t>& pieces, std::size_t parent)
+/// Regions of e, the largest first, by sizes every MPI rank knows alike (a
+/// rank that follows the one holding the volume lists no voxels of its
+/// own): a histogram region's cells, a voxel region's shared count; at most
+/// CarryOverPieceParents.
+std::vector<std::int32_t> largestFirst(
+  const Exploration& e, const Segmentation& s, std::vector<std::int32_t> regions)
 {
-  const RegionMap& saved = carry.saved;
-  Exploration& e = carry.e;
-  std::vector<std::uint8_t> named(pieces.size(), 0);
-  // The largest first, by sizes every MPI rank knows alike (a rank that
-  // follows the one holding the volume lists no voxels of its own): a
-  // histogram region's cells, a voxel region's shared count.
-  std::vector<std::int32_t> targets = carry.placed[parent];
-  std::vector<std::int32_t> voxelTargets;
-  std::copy_if(targets.begin(), targets.end(), std::back_inserter(voxelTargets),
+  std::vector<std::int32_t> voxelRegions;
+  std::copy_if(regions.begin(), regions.end(), std::back_inserter(voxelRegions),
     [&](std::int32_t r) { return e.isVoxelRegion(r); });
-  const auto voxelCentres = voxelRegionCentres(e, voxelTargets);
+  const auto centres = voxelRegionCentres(e, voxelRegions);
   std::map<std::int32_t, double> size;
   for (std::size_t c = 0; c < s.cells.size(); ++c)
   {
     size[e.regionOfCell()[c]] += static_cast<double>(s.cells[c].voxelCount);
   }
-  for (std::size_t i = 0; i < voxelTargets.size() && voxelCentres; ++i)
+  for (std::size_t i = 0; i < voxelRegions.size() && centres; ++i)
   {
-    size[voxelTargets[i]] = static_cast<double>((*voxelCentres)[i].voxels);
+    size[voxelRegions[i]] = static_cast<double>((*centres)[i].voxels);
   }
-  std::stable_sort(targets.begin(), targets.end(),
+  std::stable_sort(regions.begin(), regions.end(),
     [&](std::int32_t a, std::int32_t b) { return size[a] > size[b]; });
-  targets.resize(std::min<std::size_t>(targets.size(), CarryOverPieceParents));
-  struct Candidate
-  {
-    std::int32_t region;
-    std::int32_t rank;
-    PieceCentre centre;
-    bool taken = false;
-  };
-  std::vector<Candidate> found;
-  for (const std::int32_t t : targets)
-  {
-    const auto here = piecesHere(e, t);
-    for (std::size_t j = 0; j < here.size(); ++j)
-    {
-      found.push_back(Candidate{ t, static_cast<std::int32_t>(j), here[j] });
-    }
-  }
-  std::vector<int> chosen(pieces.size(), -1);
+  regions.resize(std::min<std::size_t>(regions.size(), CarryOverPieceParents));
+  return regions;
+}
+
+/// A connected piece of a region here that a saved piece may take.
+struct PieceCandidate
+{
+  std::int32_t region;
+  std::int32_t rank;
+  PieceCentre centre;
+  bool taken = false;
+};
+
+/// For each saved piece, in rank order, the nearest untaken candidate of a
+/// similar size within CarryOverPieceShift (-1: none).
+void choosePieces(const Carry& carry, const std::vector<std::size_t>& pieces,
+  std::vector<PieceCandidate>& found, std::vector<int>& chosen)
+{
   for (std::size_t p = 0; p < pieces.size(); ++p)
   {
-    const RegionSignature& sig = saved.regions[pieces[p]];
+    const RegionSignature& sig = carry.saved.regions[pieces[p]];
     double nearest = CarryOverPieceShift;
     for (std::size_t c = 0; c < found.size(); ++c)
     {
@@ -873,18 +862,18 @@ std::vector<std::uint8_t> carryPiecesByPlace(
     {
       found[static_cast<std::size_t>(chosen[p])].taken = true;
     }
-    else
-    {
-      char text[160];
-      std::snprintf(text, sizeof text,
-        "no piece here within %.2g of the grid of where it lay (%.2f, %.2f, %.2f) and within %gx "
-        "of its size",
-        CarryOverPieceShift, sig.centre[0], sig.centre[1], sig.centre[2], CarryOverSizeRatio);
-      carry.result.unmatched.push_back(sig.describe() + ": " + text);
-      named[p] = 1;
-    }
   }
-  for (const std::int32_t t : targets)
+}
+
+/// Runs components on each region holding a chosen piece, up to the
+/// largest chosen rank there; the chosen pieces take their saved looks,
+/// the larger ones before them the parent's.
+void makeChosenPieces(Carry& carry, const std::vector<std::size_t>& pieces, std::size_t parent,
+  const std::vector<std::int32_t>& regions, const std::vector<PieceCandidate>& found,
+  const std::vector<int>& chosen)
+{
+  Exploration& e = carry.e;
+  for (const std::int32_t t : regions)
   {
     std::int32_t count = 0;
     for (const int c : chosen)
@@ -910,19 +899,61 @@ std::vector<std::uint8_t> carryPiecesByPlace(
     carry.result.lines.push_back(op.toString());
     for (std::int32_t j = 0; j < count; ++j)
     {
-      const std::int32_t r = e.cellCount() + static_cast<std::int32_t>(made) + j;
       std::size_t look = parent;
       for (std::size_t p = 0; p < pieces.size(); ++p)
       {
-        if (chosen[p] >= 0 && found[static_cast<std::size_t>(chosen[p])].region == t &&
-            found[static_cast<std::size_t>(chosen[p])].rank == j)
+        const int c = chosen[p];
+        if (c >= 0 && found[static_cast<std::size_t>(c)].region == t &&
+            found[static_cast<std::size_t>(c)].rank == j)
         {
           look = pieces[p];
         }
       }
-      carry.dress(r, look);
+      carry.dress(e.cellCount() + static_cast<std::int32_t>(made) + j, look);
     }
   }
+}
+
+/// The pieces one saved components operation made, found by where they
+/// lie and how large they are: among the largest pieces of the regions
+/// their saved parent went to, the nearest one of a similar size within
+/// CarryOverPieceShift of the grid. Ranks follow the sizes, and another
+/// scan's noise or a neighbour of the same material changes them; the
+/// place holds. The pieces before a chosen one are made too (components
+/// moves the largest first) and keep the parent's look. Returns, per saved
+/// piece, whether it was named with a reason of its own.
+std::vector<std::uint8_t> carryPiecesByPlace(
+  Carry& carry, const Segmentation& s, const std::vector<std::size_t>& pieces, std::size_t parent)
+{
+  const RegionMap& saved = carry.saved;
+  const std::vector<std::int32_t> regions = largestFirst(carry.e, s, carry.placed[parent]);
+  std::vector<PieceCandidate> found;
+  for (const std::int32_t t : regions)
+  {
+    const auto here = piecesHere(carry.e, t);
+    for (std::size_t j = 0; j < here.size(); ++j)
+    {
+      found.push_back(PieceCandidate{ t, static_cast<std::int32_t>(j), here[j] });
+    }
+  }
+  std::vector<int> chosen(pieces.size(), -1);
+  choosePieces(carry, pieces, found, chosen);
+  std::vector<std::uint8_t> named(pieces.size(), 0);
+  for (std::size_t p = 0; p < pieces.size(); ++p)
+  {
+    if (chosen[p] < 0)
+    {
+      const RegionSignature& sig = saved.regions[pieces[p]];
+      char text[160];
+      std::snprintf(text, sizeof text,
+        "no piece here within %.2g of the grid of where it lay (%.2f, %.2f, %.2f) and within %gx "
+        "of its size",
+        CarryOverPieceShift, sig.centre[0], sig.centre[1], sig.centre[2], CarryOverSizeRatio);
+      carry.result.unmatched.push_back(sig.describe() + ": " + text);
+      named[p] = 1;
+    }
+  }
+  makeChosenPieces(carry, pieces, parent, regions, found, chosen);
   return named;
 }
 
@@ -1069,14 +1100,14 @@ CarryOverResult carryOver(
   {
     voxels += static_cast<double>(c.voxelCount);
   }
-  Carry carry{ saved, e, result, voxels,
-    std::vector<std::vector<std::int32_t>>(saved.regions.size()) };
   // The materials' drift: this volume's value peaks paired with the saved.
   const ValueWarp drift =
     saved.marginal.empty()
       ? ValueWarp{}
       : alignPeaksWithOffset(marginalPeaks(valueMarginal(h), h.x),
           marginalPeaks(saved.marginal, saved.x), CarryOverMaxDrift * saved.x.bins * saved.x.width);
+  Carry carry{ saved, e, result, voxels,
+    std::vector<std::vector<std::int32_t>>(saved.regions.size()) };
   // Gradients scale with noise and blur: the ratio of the two gradient
   // medians maps this volume's gradients onto the saved ones.
   const double newMedian = marginalMedian(gradientMarginal(h), h.y);
