@@ -118,6 +118,12 @@ std::string RegionSignature::describe() const
 
 RegionMap describeRegions(const Histogram2D& h, const Segmentation& s, const Exploration& e)
 {
+  return describeRegions(h, s, e, voxelRegionCentres(e, voxelRegionIds(e)));
+}
+
+RegionMap describeRegions(const Histogram2D& h, const Segmentation& s, const Exploration& e,
+  const std::optional<std::vector<PieceCentre>>& centres)
+{
   RegionMap map;
   map.x = h.x;
   map.y = h.y;
@@ -129,16 +135,6 @@ RegionMap describeRegions(const Histogram2D& h, const Segmentation& s, const Exp
   {
     total += c;
   }
-  // Where the voxel regions lie (collective: every rank describes).
-  std::vector<std::int32_t> voxelIds;
-  for (const std::int32_t r : ids)
-  {
-    if (e.isVoxelRegion(r))
-    {
-      voxelIds.push_back(r);
-    }
-  }
-  const auto centres = voxelRegionCentres(e, voxelIds);
   std::map<std::int32_t, std::int32_t> indexOf;
   for (const std::int32_t r : ids)
   {
@@ -156,10 +152,10 @@ RegionMap describeRegions(const Histogram2D& h, const Segmentation& s, const Exp
       sig.parent = v.parent;
       sig.count = v.asked;
       sig.rank = v.rank;
-      if (centres)
+      const std::size_t at = static_cast<std::size_t>(r - e.cellCount());
+      if (centres && at < centres->size())
       {
-        const auto at = std::lower_bound(voxelIds.begin(), voxelIds.end(), r) - voxelIds.begin();
-        const PieceCentre& c = (*centres)[static_cast<std::size_t>(at)];
+        const PieceCentre& c = (*centres)[at];
         sig.hasCentre = c.voxels > 0;
         sig.centre = c.at;
       }

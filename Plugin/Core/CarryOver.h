@@ -3,6 +3,7 @@
 
 #include "Exploration.h"
 #include "Histogram.h"
+#include "PieceCentres.h"
 #include "Segmentation.h"
 
 #include <array>
@@ -67,7 +68,13 @@ struct RegionMap
 };
 
 /// The regions of exploration e over the histogram h it was made on.
+/// Collective under MPI (where the voxel regions lie, voxelRegionCentres).
 RegionMap describeRegions(const Histogram2D& h, const Segmentation& s, const Exploration& e);
+/// The same with the places of e's voxel regions (in id order) already
+/// known: voxelRegionCentres(e, voxelRegionIds(e)), which reads every voxel
+/// of them, kept by the caller while the regions' voxels stay the same.
+RegionMap describeRegions(const Histogram2D& h, const Segmentation& s, const Exploration& e,
+  const std::optional<std::vector<PieceCentre>>& centres);
 
 /// The map as text (one line per region, one per histogram row, run-length
 /// coded): what the exploration file and the filter's properties carry.

@@ -87,7 +87,15 @@ FollowResult RegionFollower::explore(Exploration& e, const Histogram2D& h, const
   {
     applied.push_back(operations[i]);
   }
-  const RegionMap now = describeRegions(h, s, e);
+  // The same on every rank (the analysis and the operations are), so every
+  // rank reads the voxels, a collective, at the same updates.
+  const std::string key = std::to_string(analysis) + "\n" + e.membershipKey();
+  if (key != CentresKey)
+  {
+    Centres = voxelRegionCentres(e, voxelRegionIds(e));
+    CentresKey = key;
+  }
+  const RegionMap now = describeRegions(h, s, e, Centres);
   result.map = formatRegionMap(now);
   // A step is taken where operations were added (or first given): the
   // regions the other steps follow. Merely visiting a step takes none, so

@@ -57,6 +57,11 @@ private:
     RegionMap map;
   };
   std::vector<Step> Steps;
+  /// Where the voxel regions lie, for the analysis and membership in
+  /// CentresKey: reading their voxels on every update cost as much as the
+  /// update itself (18 ms on a 256^3 cube's piece of 3.3 M voxels).
+  std::string CentresKey;
+  std::optional<std::vector<PieceCentre>> Centres;
 };
 
 } // namespace gve

@@ -29,21 +29,38 @@ std::optional<std::vector<PieceCentre>> voxelRegionCentres(
       continue;
     }
     const VoxelIndices& voxels = *e.voxelRegion(regions[i]).voxels;
-    std::optional<CountedVoxels> counted;
+    std::uint64_t* sum = &sums[4 * i];
     if (pieces && !voxels.empty())
     {
-      counted.emplace(*pieces, access->dims);
-    }
-    for (const std::uint32_t v : voxels)
-    {
-      if (counted && !(*counted)(v))
+      CountedVoxels counted(*pieces, access->dims);
+      for (const std::uint32_t v : voxels)
       {
-        continue; // a copy of a voxel another rank counts
+        if (counted(v)) // (not a copy of a voxel another rank counts)
+        {
+          sum[0] += 1;
+          sum[1] += v % nx + static_cast<std::uint64_t>(offset[0]);
+          sum[2] += (v / nx) % ny + static_cast<std::uint64_t>(offset[1]);
+          sum[3] += v / (nx * ny) + static_cast<std::uint64_t>(offset[2]);
+        }
       }
-      sums[4 * i] += 1;
-      sums[4 * i + 1] += v % nx + static_cast<std::uint64_t>(offset[0]);
-      sums[4 * i + 2] += (v / nx) % ny + static_cast<std::uint64_t>(offset[1]);
-      sums[4 * i + 3] += v / (nx * ny) + static_cast<std::uint64_t>(offset[2]);
+      continue;
+    }
+    // One process: by runs along x (a list is mostly runs), so that the
+    // divisions are per run, not per voxel.
+    for (std::size_t a = 0; a < voxels.size();)
+    {
+      const std::uint64_t row = voxels[a] / nx, x0 = voxels[a] - row * nx;
+      std::size_t b = a + 1;
+      while (b < voxels.size() && voxels[b] == voxels[b - 1] + 1 && x0 + (b - a) < nx)
+      {
+        ++b;
+      }
+      const std::uint64_t n = b - a;
+      sum[0] += n;
+      sum[1] += n * x0 + n * (n - 1) / 2;
+      sum[2] += n * (row % ny);
+      sum[3] += n * (row / ny);
+      a = b;
     }
   }
   if (pieces && pieces->sum)
@@ -76,6 +93,16 @@ std::optional<std::vector<PieceCentre>> voxelRegionCentres(
     }
   }
   return out;
+}
+
+std::vector<std::int32_t> voxelRegionIds(const Exploration& e)
+{
+  std::vector<std::int32_t> ids;
+  for (std::size_t i = 0; i < e.voxelRegions().size(); ++i)
+  {
+    ids.push_back(e.cellCount() + static_cast<std::int32_t>(i));
+  }
+  return ids;
 }
 
 double centreDistance(const std::array<double, 3>& a, const std::array<double, 3>& b)

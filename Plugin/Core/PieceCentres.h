@@ -29,6 +29,9 @@ struct PieceCentre
 std::optional<std::vector<PieceCentre>> voxelRegionCentres(
   const Exploration& e, const std::vector<std::int32_t>& regions);
 
+/// The ids of e's voxel regions (components, refine), ascending.
+std::vector<std::int32_t> voxelRegionIds(const Exploration& e);
+
 /// How far apart two centres are, in shares of the grid.
 double centreDistance(const std::array<double, 3>& a, const std::array<double, 3>& b);
 

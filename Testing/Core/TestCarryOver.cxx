@@ -448,6 +448,10 @@ TEST(RegionFollower, OperationsMadeAtOneStepFollowToTheOthersAndUndoComesBack)
     const FollowResult r =
       follower.explore(*e, a.histogram, a.analysis.segmentation, {}, ops, time, analysis);
     EXPECT_TRUE(r.errors.empty()) << r.errors.front().describe();
+    // The map, with where the voxel regions lie (kept by the follower from
+    // update to update), is the one described afresh.
+    EXPECT_EQ(r.map, formatRegionMap(describeRegions(a.histogram, a.analysis.segmentation, *e)))
+      << "at time " << time;
     return std::make_pair(std::move(e), r);
   };
   // Made at time 0: exactly the lines.
@@ -490,6 +494,57 @@ TEST(RegionFollower, OperationsMadeAtOneStepFollowToTheOthersAndUndoComesBack)
     fresh.explore(*e, a6->histogram, a6->analysis.segmentation, {}, lines, std::nullopt, 2);
   EXPECT_FALSE(plain.carried);
   EXPECT_EQ(fresh.depth(), 0u);
+}
+
+TEST(RegionFollower, WhereVoxelRegionsLieIsKeptOnlyWhileTheirVoxelsAreTheSame)
+{
+  // The follower keeps the places of the voxel regions from update to
+  // update (reading their voxels cost as much as the update): the map it
+  // gives is the one described afresh, at the step the lines were made on,
+  // at another step (another analysis, the pieces made again there), for
+  // the same lines on another analysis, after an operation that moves
+  // voxels, and back.
+  constexpr int Change = 14, N = 96;
+  const Phantom p0 = makePhantom(N, 4.0, 3, phantomStep(0, Change));
+  const Phantom p9 = makePhantom(N, 4.0, 9, phantomStep(9, Change));
+  // p0 mirrored along x: the same histogram and hierarchy, so the same
+  // lines make the same regions, with their voxels elsewhere.
+  Phantom mirrored = p0;
+  for (std::size_t row = 0; row < mirrored.values.size(); row += N)
+  {
+    std::reverse(mirrored.values.begin() + row, mirrored.values.begin() + row + N);
+  }
+  Made m = explore(p0, Kept); // the side object by components: a voxel region
+  std::vector<std::string> lines;
+  for (const Operation& op : m.exploration->history())
+  {
+    lines.push_back(op.toString());
+  }
+  auto a0 = analysePhantom(p0, byDefault());
+  auto a9 = analysePhantom(p9, byDefault());
+  auto aMirrored = analysePhantom(mirrored, byDefault());
+  RegionFollower follower;
+  const auto check = [&](AnalysedPhantom& a, std::optional<double> time,
+                       const std::vector<std::string>& ops, std::int64_t analysis)
+  {
+    Exploration e(a.analysis.hierarchy, K);
+    e.setVoxelAccess(&a.access);
+    const FollowResult r =
+      follower.explore(e, a.histogram, a.analysis.segmentation, {}, ops, time, analysis);
+    EXPECT_FALSE(e.voxelRegions().empty()) << "at time " << time.value_or(-1.0);
+    EXPECT_EQ(r.map, formatRegionMap(describeRegions(a.histogram, a.analysis.segmentation, e)))
+      << "at time " << time.value_or(-1.0);
+  };
+  check(*a0, 0.0, lines, 1);
+  check(*a9, 9.0, lines, 2);
+  // Not following: the same lines, so the same membership, on another
+  // analysis' voxels.
+  check(*a0, std::nullopt, lines, 1);
+  check(*aMirrored, std::nullopt, lines, 3);
+  auto more = lines;
+  more.push_back("components " + std::to_string(m.exploration->cellCount()) + " 1");
+  check(*a0, 0.0, more, 1);
+  check(*a0, 0.0, lines, 1);
 }
 
 TEST(RegionFollower, ABadCarriedMapIsReportedAndTheOperationsStillApply)
