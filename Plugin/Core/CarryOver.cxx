@@ -863,10 +863,12 @@ void choosePieces(const Carry& carry, const std::vector<std::size_t>& pieces,
 
 /// Runs components on each region holding a chosen piece, up to the
 /// largest chosen rank there; the chosen pieces take their saved looks,
-/// the larger ones before them the parent's.
+/// the larger ones before them the parent's. A run refused here (the
+/// regions made before it can reach the most that can be shown) names its
+/// pieces with the reason.
 void makeChosenPieces(Carry& carry, const std::vector<std::size_t>& pieces, std::size_t parent,
   const std::vector<std::int32_t>& regions, const std::vector<PieceCandidate>& found,
-  const std::vector<int>& chosen)
+  const std::vector<int>& chosen, std::vector<std::uint8_t>& named)
 {
   Exploration& e = carry.e;
   for (const std::int32_t t : regions)
@@ -888,9 +890,18 @@ void makeChosenPieces(Carry& carry, const std::vector<std::size_t>& pieces, std:
     op.kind = Operation::Kind::Components;
     op.region = t;
     op.count = count;
-    if (e.apply(op))
+    if (const auto error = e.apply(op))
     {
-      continue; // it applied on the copy: not expected, and then not dressed
+      for (std::size_t p = 0; p < pieces.size(); ++p)
+      {
+        if (chosen[p] >= 0 && found[static_cast<std::size_t>(chosen[p])].region == t)
+        {
+          carry.result.unmatched.push_back(carry.saved.regions[pieces[p]].describe() + ": '" +
+                                           op.toString() + "' does not apply here: " + *error);
+          named[p] = 1;
+        }
+      }
+      continue;
     }
     carry.result.lines.push_back(op.toString());
     for (std::int32_t j = 0; j < count; ++j)
@@ -949,7 +960,7 @@ std::vector<std::uint8_t> carryPiecesByPlace(
       named[p] = 1;
     }
   }
-  makeChosenPieces(carry, pieces, parent, regions, found, chosen);
+  makeChosenPieces(carry, pieces, parent, regions, found, chosen, named);
   return named;
 }
 
@@ -960,18 +971,13 @@ std::vector<std::uint8_t> carryPiecesByPlace(
 /// piece, whether it was named with a reason of its own; why says what
 /// happened to the operation.
 std::vector<std::uint8_t> carryPiecesByRank(Carry& carry, const Segmentation& s,
-  const std::vector<std::size_t>& pieces, std::map<std::int32_t, std::int32_t>& parentHere,
-  std::string& why)
+  const std::vector<std::size_t>& pieces, std::size_t parentIndex,
+  std::map<std::int32_t, std::int32_t>& parentHere, std::string& why)
 {
   const RegionMap& saved = carry.saved;
   Exploration& e = carry.e;
   const RegionSignature& first = saved.regions[pieces.front()];
   std::vector<std::uint8_t> named(pieces.size(), 0);
-  std::size_t parentIndex = 0;
-  while (saved.regions[parentIndex].id != first.parent)
-  {
-    ++parentIndex;
-  }
   const auto& targets = carry.placed[parentIndex];
   if (targets.empty())
   {
@@ -1072,7 +1078,7 @@ void carryVoxelRegions(Carry& carry, const Segmentation& s)
     }
     else if (!byPlace)
     {
-      named = carryPiecesByRank(carry, s, pieces, parentHere, why);
+      named = carryPiecesByRank(carry, s, pieces, parent, parentHere, why);
     }
     named.resize(pieces.size(), 0);
     for (std::size_t p = 0; p < pieces.size(); ++p)
