@@ -158,6 +158,11 @@ RegionMap describeRegions(const Histogram2D& h, const Segmentation& s, const Exp
         const PieceCentre& c = (*centres)[at];
         sig.hasCentre = c.voxels > 0;
         sig.centre = c.at;
+        // Its size as every MPI rank knows it (a rank that follows the one
+        // holding the volume lists none of its voxels): the carry decides
+        // from it which components to run, and every rank must run the same.
+        sig.share = total ? static_cast<double>(c.voxels) / static_cast<double>(total) : 0.0;
+        sig.footprint = sig.share;
       }
       // A voxel region's values: those of the cells its voxels lie in.
       bool first = true;

@@ -2,6 +2,7 @@
 // components and refine: connected pieces, a region's own histogram, and
 // how regions made of voxels live in the exploration (undo, replay, errors).
 #include "Analysis.h"
+#include "CarryOver.h"
 #include "Connectivity.h"
 #include "Exploration.h"
 #include "GradientBands.h"
@@ -138,6 +139,7 @@ struct TwoBlobs
   VoxelOperationCache cache;
   std::int32_t blobCell = -1, backgroundCell = -1;
   std::size_t bigBlob = 0, smallBlob = 0;
+  Histogram2D histogram;
 
   TwoBlobs()
   {
@@ -155,6 +157,7 @@ struct TwoBlobs
       }
     }
     analysis = analyzeHistogram(h, HeightOptions{ HeightScale::Linear, 0.0 }, WeightOptions{});
+    histogram = h;
     // Cell ids follow decreasing maxima: the 900 peak is cell 0.
     backgroundCell = 0;
     blobCell = 1;
@@ -602,6 +605,21 @@ TEST(VoxelRegions, RanksWithoutVoxelsFollowTheRankThatHoldsThem)
   EXPECT_GT((*held)[0].voxels, 0u);
   EXPECT_EQ((*theirs)[0].voxels, (*held)[0].voxels);
   EXPECT_EQ((*theirs)[0].at, (*held)[0].at);
+  // And so is the piece's size in the region map each rank describes (the
+  // follower's own lists are empty): a carry decides from both which
+  // components to run, and a rank that ran another would wait forever.
+  const auto sizeAndPlace = [&](const Exploration& e)
+  {
+    const RegionMap map = describeRegions(t.histogram, t.analysis.segmentation, e);
+    const auto piece = std::find_if(map.regions.begin(), map.regions.end(),
+      [&](const RegionSignature& r) { return r.id == e.cellCount(); });
+    EXPECT_NE(piece, map.regions.end());
+    return piece == map.regions.end() ? std::make_pair(0.0, std::array<double, 3>{})
+                                      : std::make_pair(piece->share, piece->centre);
+  };
+  const auto mine = sizeAndPlace(holder);
+  EXPECT_GT(mine.first, 0.0);
+  EXPECT_EQ(sizeAndPlace(follower), mine);
 }
 
 namespace
