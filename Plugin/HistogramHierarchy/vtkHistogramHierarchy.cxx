@@ -438,8 +438,12 @@ int vtkHistogramHierarchy::RunRequestData(
   // The data object's own MTime moves whenever the pipeline touches its
   // information, so the cache is keyed on what the analysis reads.
   const InputKey key = InputKey::Of(input, arrays.Scalars, arrays.Second);
-  const bool stale =
+  // Agreed by the ranks (the analysis is collective): a rank that follows
+  // the one holding the volume reads an empty piece at every time step, so
+  // its own key does not change when the holder's does.
+  const bool localStale =
     !in.Session.hasAnalysis() || in.AnalysisChanged > in.AnalysisComputed || !(key == in.Key);
+  const bool stale = distributed ? in.Ranks.any(localStale) : localStale;
   // Under MPI the analysis reads the piece grown by the planes of its
   // neighbours (exchanged here, not asked of the reader: see growPiece).
   in.Layout = agreeOnLayout(in.Ranks, input, this->GetInputInformation(0, 0),

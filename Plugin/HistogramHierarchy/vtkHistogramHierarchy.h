@@ -267,7 +267,7 @@ private:
   void ReleaseLabels();
   void Explore(int rank, vtkImageData* input, const Arrays& arrays);
   std::vector<std::uint64_t> CountRunStarts(const std::vector<std::int32_t>& regionOfCell);
-  std::optional<double> FollowedTime(vtkImageData* input);
+  std::optional<double> FollowedTime();
   void PrepareVoxelAccess(vtkImageData* input, const Arrays& arrays);
   void ShareVoxelPieces(vtkImageData* input, const Arrays& arrays, const std::string& refused);
   bool BinVoxels(const gve::Grid& grid, vtkDataArray* xArray, vtkDataArray* yArray,

@@ -35,7 +35,7 @@ void vtkHistogramHierarchy::Explore(int rank, vtkImageData* input, const Arrays&
     k, static_cast<gve::StartChoice>(this->InitialOpacities),
     [this](const std::vector<std::int32_t>& regionOfCell)
     { return this->CountRunStarts(regionOfCell); },
-    spacing, &in.Access, this->FollowedTime(input));
+    spacing, &in.Access, this->FollowedTime());
   in.Errors->Reset();
   in.ErrorLines->Reset();
   for (const auto& e : outcome.errors)
@@ -84,18 +84,28 @@ std::vector<std::uint64_t> vtkHistogramHierarchy::CountRunStarts(
 
 //------------------------------------------------------------------------------
 /// The time step the input holds, when regions follow time (FollowRegions
-/// and an input with time steps); nothing otherwise.
-std::optional<double> vtkHistogramHierarchy::FollowedTime(vtkImageData* input)
+/// and an input with time steps); nothing otherwise. Under MPI rank 0's
+/// answer (a rank without voxels of a reader that is not parallel may get
+/// a piece without a time step): ranks that followed differently would run
+/// different operations and wait for each other in their collectives. The
+/// time is the pipeline's input's: under MPI the filter explores a grown
+/// copy of its piece, which carries no time step (FollowRegions then never
+/// followed under MPI).
+std::optional<double> vtkHistogramHierarchy::FollowedTime()
 {
   vtkInformation* inInfo = this->GetInputInformation(0, 0);
-  vtkInformation* data = input->GetInformation();
-  if (!this->FollowRegions || !inInfo ||
-      !inInfo->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()) || !data ||
-      !data->Has(vtkDataObject::DATA_TIME_STEP()))
+  vtkDataObject* input = inInfo ? inInfo->Get(vtkDataObject::DATA_OBJECT()) : nullptr;
+  vtkInformation* data = input ? input->GetInformation() : nullptr;
+  double followed[2] = { 0.0, 0.0 }; // (whether, the time)
+  if (this->FollowRegions && inInfo &&
+      inInfo->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()) && data &&
+      data->Has(vtkDataObject::DATA_TIME_STEP()))
   {
-    return std::nullopt;
+    followed[0] = 1.0;
+    followed[1] = data->Get(vtkDataObject::DATA_TIME_STEP());
   }
-  return data->Get(vtkDataObject::DATA_TIME_STEP());
+  this->Internal->Ranks.broadcast(followed, sizeof followed, 0);
+  return followed[0] != 0.0 ? std::optional<double>(followed[1]) : std::nullopt;
 }
 
 //------------------------------------------------------------------------------

@@ -63,6 +63,13 @@ gve_add_python_test(FirstPicture
   COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestFirstPicture.py)
 gve_add_python_test(CarryOver
   COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestCarryOver.py)
+# The same under MPI: the time steps are followed on every rank alike (the
+# filter explores a grown copy of its piece, and a rank without voxels of a
+# serial reader gets empty pieces: before, no rank followed time, and a
+# MetaImage series hung at its second step).
+gve_add_python_test(CarryOverMPI
+  COMMAND ${GVE_MPIEXEC} -n 2 ${GVE_PVBATCH} --force-offscreen-rendering
+          ${CMAKE_CURRENT_SOURCE_DIR}/TestCarryOver.py)
 gve_add_python_test(Statistics
   COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestStatistics.py)
 gve_add_python_test(VoxelRegions
