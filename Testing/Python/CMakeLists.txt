@@ -70,6 +70,8 @@ gve_add_python_test(CarryOver
 gve_add_python_test(CarryOverMPI
   COMMAND ${GVE_MPIEXEC} -n 2 ${GVE_PVBATCH} --force-offscreen-rendering
           ${CMAKE_CURRENT_SOURCE_DIR}/TestCarryOver.py)
+gve_add_python_test(CarryOverClientServerMPI
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_client_server.sh 2 ${CMAKE_CURRENT_SOURCE_DIR}/TestCarryOver.py)
 gve_add_python_test(Statistics
   COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestStatistics.py)
 gve_add_python_test(VoxelRegions
