@@ -791,11 +791,7 @@ TEST(VoxelRegions, PiecesOverRanksGiveTheOneProcessRegions)
   ASSERT_FALSE(serialErrors.empty()) << "and some are refused";
   // Where the pieces lie (what carry-over matches them by) is the same on
   // every rank as in one process.
-  std::vector<std::int32_t> voxelIds;
-  for (std::size_t i = 0; i < one.voxelRegions().size(); ++i)
-  {
-    voxelIds.push_back(one.cellCount() + static_cast<std::int32_t>(i));
-  }
+  const std::vector<std::int32_t> voxelIds = voxelRegionIds(one);
   const auto serialCentres = voxelRegionCentres(one, voxelIds);
   ASSERT_TRUE(serialCentres);
   using Box = std::pair<std::array<int, 3>, std::array<int, 3>>;
