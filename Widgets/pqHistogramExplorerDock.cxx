@@ -324,7 +324,7 @@ void pqHistogramExplorerDock::commit(
   // Exploration changes take effect at once; no Apply needed.
   this->Hierarchy->updatePipeline();
   this->Hierarchy->setModifiedState(pqProxy::UNMODIFIED);
-  pqRegionRendering::renderAfterChange(started);
+  pqRegionRendering::renderAfterChange(this->Hierarchy, started);
   // What a split, components or refine made is selected, so the next click
   // (Delete, Only Selected, a colour) acts on it without finding it first.
   this->Snapshot = pqHistogramHierarchySnapshot::fromProxy(proxy);
@@ -551,5 +551,5 @@ void pqHistogramExplorerDock::pushHighlight()
   proxy->UpdateVTKObjects();
   this->Hierarchy->updatePipeline();
   this->Hierarchy->setModifiedState(pqProxy::UNMODIFIED);
-  pqRegionRendering::renderAfterChange(QDateTime::currentMSecsSinceEpoch());
+  pqRegionRendering::renderAfterChange(this->Hierarchy, QDateTime::currentMSecsSinceEpoch());
 }

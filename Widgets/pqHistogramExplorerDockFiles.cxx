@@ -140,7 +140,7 @@ void pqHistogramExplorerDock::readExploration(bool carry)
   this->Controller.clearRedo(); // (what redo held belongs to the list before)
   this->Hierarchy->setModifiedState(pqProxy::UNMODIFIED);
   // Drawn now: the 3D view stayed as it was until it was dragged.
-  pqRegionRendering::renderAfterChange(QDateTime::currentMSecsSinceEpoch());
+  pqRegionRendering::renderAfterChange(this->Hierarchy, QDateTime::currentMSecsSinceEpoch());
   this->refresh();
   this->confirmFile(
     carry ? tr("Applied the exploration from %1 to this volume").arg(path)

@@ -3,6 +3,7 @@
 
 #include "pqActiveObjects.h"
 #include "pqApplicationCore.h"
+#include "pqDataRepresentation.h"
 #include "pqPipelineSource.h"
 #include "pqRenderView.h"
 #include "pqUndoStack.h"
@@ -17,11 +18,13 @@
 #include "vtkCommand.h"
 #include "vtkDataObject.h"
 #include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMRegionRenderingHelper.h"
 #include "vtkSMRenderViewProxy.h"
 #include "vtkSMSourceProxy.h"
 #include "vtkSMViewProxy.h"
+#include "vtkSmartPointer.h"
 
 #include <string>
 
@@ -84,15 +87,17 @@ void pqRegionRendering::firstUpdate(pqPipelineSource* source, Mode mode)
 
 namespace
 {
-/// Appends, once the view has drawn its next frame, the milliseconds from
-/// a click to it.
+/// Appends, once the view has drawn the frames of a change, the
+/// milliseconds from a click to each: "image" the first (the quick one when
+/// there is one), "full" the full-quality frame after a quick one.
 class ClickTiming
 {
 public:
-  ClickTiming(vtkRenderWindow* window, qint64 startedMs, const QString& log)
+  ClickTiming(vtkRenderWindow* window, qint64 startedMs, const QString& log, int frames)
     : Window(window)
     , Started(startedMs)
     , Log(log)
+    , Frames(frames)
   {
     this->Observer = window->AddObserver(vtkCommand::EndEvent, this, &ClickTiming::frameDrawn);
   }
@@ -105,27 +110,92 @@ private:
     {
       QTextStream out(&file);
       const int* size = this->Window->GetSize();
-      out << "image " << QDateTime::currentMSecsSinceEpoch() - this->Started << " view " << size[0]
-          << "x" << size[1] << "\n";
+      out << (this->Drawn == 0 ? "image " : "full ")
+          << QDateTime::currentMSecsSinceEpoch() - this->Started << " view " << size[0] << "x"
+          << size[1] << "\n";
     }
-    this->Window->RemoveObserver(this->Observer);
-    delete this;
+    if (++this->Drawn == this->Frames)
+    {
+      this->Window->RemoveObserver(this->Observer);
+      delete this;
+    }
   }
 
   vtkRenderWindow* Window;
   qint64 Started;
   QString Log;
+  int Frames;
+  int Drawn = 0;
   unsigned long Observer = 0;
 };
+
+/// The hierarchy's representation in `view` when it is a visible, shaded
+/// volume: the one rendering a quick frame makes faster.
+vtkSMProxy* shadedVolume(pqPipelineSource* hierarchy, pqView* view)
+{
+  pqDataRepresentation* representation =
+    hierarchy ? hierarchy->getRepresentation(0, view) : nullptr;
+  if (!representation || !representation->isVisible())
+  {
+    return nullptr;
+  }
+  vtkSMProxy* proxy = representation->getProxy();
+  if (!proxy->GetProperty("Shade") || !proxy->GetProperty("Representation"))
+  {
+    return nullptr;
+  }
+  const char* drawn = vtkSMPropertyHelper(proxy, "Representation").GetAsString();
+  const bool volume = drawn && std::string(drawn) == "Volume";
+  return volume && vtkSMPropertyHelper(proxy, "Shade").GetAsInt() == 1 ? proxy : nullptr;
+}
+
+void setShade(vtkSMProxy* representation, int shade)
+{
+  // A rendering detail of one frame, not a step of the exploration.
+  BEGIN_UNDO_EXCLUDE();
+  vtkSMPropertyHelper(representation, "Shade").Set(shade);
+  representation->UpdateVTKObjects();
+  END_UNDO_EXCLUDE();
+}
 } // namespace
 
-void pqRegionRendering::renderAfterChange(qint64 startedMs)
+/// A quick frame is drawn only when the view's last frame took longer than
+/// this: on a GPU (or a small view) the full frame is itself the quick one,
+/// and a second frame would only delay it.
+constexpr double QuickFrameAboveSeconds = 0.5;
+
+void pqRegionRendering::renderAfterChange(pqPipelineSource* hierarchy, qint64 startedMs)
 {
   auto* view = qobject_cast<pqRenderView*>(pqActiveObjects::instance().activeView());
+  vtkRenderer* renderer = view ? view->getRenderViewProxy()->GetRenderer() : nullptr;
+  const bool slow = renderer && renderer->GetLastRenderTimeInSeconds() > QuickFrameAboveSeconds;
+  vtkSMProxy* shaded = slow ? shadedVolume(hierarchy, view) : nullptr;
   const QString log = qEnvironmentVariable("GVE_CLICK_TIMING_LOG");
   if (view && !log.isEmpty())
   {
-    new ClickTiming(view->getRenderViewProxy()->GetRenderWindow(), startedMs, log);
+    new ClickTiming(view->getRenderViewProxy()->GetRenderWindow(), startedMs, log, shaded ? 2 : 1);
   }
-  pqApplicationCore::instance()->render();
+  if (!shaded)
+  {
+    pqApplicationCore::instance()->render();
+    return;
+  }
+  // The change first in an unshaded frame (a software renderer draws it in
+  // a quarter of the shaded frame's time: no gradient per sample), then the
+  // full one, as ParaView drops quality while the camera moves. Queued, so
+  // the dock's own update is drawn before either.
+  QPointer<pqRenderView> target(view);
+  vtkSmartPointer<vtkSMProxy> representation(shaded);
+  QTimer::singleShot(0, view,
+    [target, representation]()
+    {
+      if (!target)
+      {
+        return;
+      }
+      setShade(representation, 0);
+      target->forceRender();
+      setShade(representation, 1);
+      pqApplicationCore::instance()->render();
+    });
 }

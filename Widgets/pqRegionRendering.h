@@ -25,14 +25,16 @@ void show(pqPipelineSource* hierarchy, pqView* view, Mode mode = Shaded);
 /// show() (ParaView's apply behaviour would otherwise put a colour legend
 /// for the scalars over it).
 void firstUpdate(pqPipelineSource* hierarchy, Mode mode);
-/// After an exploration change: the views render (when idle, as
-/// ParaView's own). With GVE_CLICK_TIMING_LOG naming a file, the
-/// milliseconds from `startedMs` (the click) to the end of the active
-/// render view's next frame are appended to it (benchmark_clicks.sh reads
-/// them). (A quick frame first, the view's InteractiveRender, was tried: after
-/// a change of the data it draws no volume at all, ParaView's LOD data not
-/// being delivered yet, and with LOD off it took 1.6 s against 1.9 s.)
-void renderAfterChange(qint64 startedMs);
+/// After an exploration change: when `hierarchy`'s volume is shown shaded
+/// in the active view and its last frame took over half a second (a
+/// software renderer), a quick unshaded frame of the change, then the
+/// full-quality frame; otherwise the views render (when idle, as ParaView's
+/// own). With GVE_CLICK_TIMING_LOG naming a file, the milliseconds from
+/// `startedMs` (the click) to the end of each frame are appended to it
+/// (benchmark_clicks.sh reads them). (The view's InteractiveRender as the
+/// quick frame was tried: after a change of the data it draws no volume at
+/// all, ParaView's LOD data not being delivered yet.)
+void renderAfterChange(pqPipelineSource* hierarchy, qint64 startedMs);
 /// show() without the undo exclusion and the render.
 void setUp(pqPipelineSource* hierarchy, pqView* view, Mode mode);
 }

@@ -2,8 +2,9 @@
 # Click to image in the GUI: the Cranium in ParaView's client, 1600 x 1000
 # window, software rendering (Mesa llvmpipe under Xvfb); 12 exploration
 # clicks (Delete and Undo of the bone region) timed from the click to the
-# end of the render view's next frame (the dock logs it when
-# GVE_CLICK_TIMING_LOG names a file).
+# end of the render view's first frame (the quick one) and of its
+# full-quality frame (the dock logs them when GVE_CLICK_TIMING_LOG names a
+# file).
 #   Testing/Benchmarks/benchmark_clicks.sh [BUILD_DIR]
 # Prints the medians; needs xvfb, xdotool and the Debian Cranium.
 set -euo pipefail
@@ -34,7 +35,19 @@ wait "$client" || { cat "$work/paraview.log"; exit 1; }
 /usr/bin/python3 - "$log" <<'PY'
 import statistics, sys
 rows = [line.split() for line in open(sys.argv[1])]
-times = [int(r[1]) for r in rows]
-print("%d clicks: click to image median %d ms (min %d, max %d); render view %s pixels"
-      % (len(times), statistics.median(times), min(times), max(times), rows[-1][3]))
+first = [int(r[1]) for r in rows if r[0] == "image"]
+# A click's full-quality frame: the "full" after a quick frame, or its only frame.
+full, last = [], None
+for r in rows:
+    if r[0] == "image" and last is not None:
+        full.append(last)
+    last = int(r[1])
+full.append(last)
+print("%d clicks: click to first image median %d ms (min %d, max %d); to the full-quality image "
+      "median %d ms (min %d, max %d); render view %s pixels"
+      % (len(first), statistics.median(first), min(first), max(first), statistics.median(full),
+         min(full), max(full), rows[-1][3]))
+for r in rows:
+    print(" ".join(r[:2]), end="; ")
+print()
 PY

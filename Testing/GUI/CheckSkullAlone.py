@@ -30,6 +30,12 @@ else:
     if box[1] - box[0] < 120 or box[3] - box[2] < 150 or box[5] - box[4] < 100:
         problems.append("the piece's bounds %r are too small for a skull" % (box,))
 views = GetViews()
+# After each click the dock draws a quick unshaded frame on this software
+# renderer, then the shaded one: the shading must be back.
+display = GetDisplayProperties(h, views[0])
+if display.Representation != "Volume" or display.Shade != 1:
+    problems.append("the regions are drawn as %s with Shade %d after the clicks (expected a shaded "
+                    "Volume)" % (display.Representation, display.Shade))
 SaveState(os.path.join(os.environ.get("GVE_GUI_DIR", "."), "skull.pvsm"))
 SaveScreenshot(os.path.join(os.environ.get("GVE_GUI_DIR", "."), "skull-alone.png"), views[0])
 with open(os.environ["GVE_GUI_CHECKS"], "w") as f:
