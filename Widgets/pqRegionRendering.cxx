@@ -28,6 +28,60 @@
 
 #include <string>
 
+namespace
+{
+/// Appends, once the view has drawn the frames of a change, the
+/// milliseconds from a click to each: `first` names the first (the quick
+/// one when there is one), "full" the full-quality frame after a quick one.
+class ClickTiming
+{
+public:
+  ClickTiming(
+    vtkRenderWindow* window, qint64 startedMs, const QString& log, int frames, const char* first)
+    : Window(window)
+    , Started(startedMs)
+    , Log(log)
+    , Frames(frames)
+    , First(first)
+  {
+    this->Observer = window->AddObserver(vtkCommand::EndEvent, this, &ClickTiming::frameDrawn);
+  }
+
+private:
+  void frameDrawn(vtkObject*, unsigned long, void*)
+  {
+    QFile file(this->Log);
+    if (file.open(QIODevice::Append | QIODevice::Text))
+    {
+      QTextStream out(&file);
+      const int* size = this->Window->GetSize();
+      out << (this->Drawn == 0 ? this->First : "full") << " "
+          << QDateTime::currentMSecsSinceEpoch() - this->Started << " view " << size[0] << "x"
+          << size[1] << "\n";
+    }
+    if (++this->Drawn == this->Frames)
+    {
+      this->Window->RemoveObserver(this->Observer);
+      delete this;
+    }
+  }
+
+  vtkRenderWindow* Window;
+  qint64 Started;
+  QString Log;
+  int Frames;
+  const char* First;
+  int Drawn = 0;
+  unsigned long Observer = 0;
+};
+
+/// The file GVE_CLICK_TIMING_LOG names ("" when unset).
+QString timingLog()
+{
+  return qEnvironmentVariable("GVE_CLICK_TIMING_LOG");
+}
+} // namespace
+
 void pqRegionRendering::show(pqPipelineSource* hierarchy, pqView* view, Mode mode)
 {
   if (!hierarchy || !view)
@@ -39,6 +93,14 @@ void pqRegionRendering::show(pqPipelineSource* hierarchy, pqView* view, Mode mod
   BEGIN_UNDO_EXCLUDE();
   pqRegionRendering::setUp(hierarchy, view, mode);
   END_UNDO_EXCLUDE();
+  auto* renderView = qobject_cast<pqRenderView*>(view);
+  if (renderView && !timingLog().isEmpty())
+  {
+    // The region picture's first frame, as milliseconds since the epoch
+    // (benchmark_clicks.sh times the first Apply from its own mark).
+    new ClickTiming(
+      renderView->getRenderViewProxy()->GetRenderWindow(), 0, timingLog(), 1, "shown");
+  }
   view->resetDisplay();
   view->render();
 }
@@ -87,48 +149,6 @@ void pqRegionRendering::firstUpdate(pqPipelineSource* source, Mode mode)
 
 namespace
 {
-/// Appends, once the view has drawn the frames of a change, the
-/// milliseconds from a click to each: "image" the first (the quick one when
-/// there is one), "full" the full-quality frame after a quick one.
-class ClickTiming
-{
-public:
-  ClickTiming(vtkRenderWindow* window, qint64 startedMs, const QString& log, int frames)
-    : Window(window)
-    , Started(startedMs)
-    , Log(log)
-    , Frames(frames)
-  {
-    this->Observer = window->AddObserver(vtkCommand::EndEvent, this, &ClickTiming::frameDrawn);
-  }
-
-private:
-  void frameDrawn(vtkObject*, unsigned long, void*)
-  {
-    QFile file(this->Log);
-    if (file.open(QIODevice::Append | QIODevice::Text))
-    {
-      QTextStream out(&file);
-      const int* size = this->Window->GetSize();
-      out << (this->Drawn == 0 ? "image " : "full ")
-          << QDateTime::currentMSecsSinceEpoch() - this->Started << " view " << size[0] << "x"
-          << size[1] << "\n";
-    }
-    if (++this->Drawn == this->Frames)
-    {
-      this->Window->RemoveObserver(this->Observer);
-      delete this;
-    }
-  }
-
-  vtkRenderWindow* Window;
-  qint64 Started;
-  QString Log;
-  int Frames;
-  int Drawn = 0;
-  unsigned long Observer = 0;
-};
-
 /// The hierarchy's representation in `view` when it is a visible, shaded
 /// volume: the one rendering a quick frame makes faster.
 vtkSMProxy* shadedVolume(pqPipelineSource* hierarchy, pqView* view)
@@ -170,10 +190,10 @@ void pqRegionRendering::renderAfterChange(pqPipelineSource* hierarchy, qint64 st
   vtkRenderer* renderer = view ? view->getRenderViewProxy()->GetRenderer() : nullptr;
   const bool slow = renderer && renderer->GetLastRenderTimeInSeconds() > QuickFrameAboveSeconds;
   vtkSMProxy* shaded = slow ? shadedVolume(hierarchy, view) : nullptr;
-  const QString log = qEnvironmentVariable("GVE_CLICK_TIMING_LOG");
-  if (view && !log.isEmpty())
+  if (view && !timingLog().isEmpty())
   {
-    new ClickTiming(view->getRenderViewProxy()->GetRenderWindow(), startedMs, log, shaded ? 2 : 1);
+    new ClickTiming(view->getRenderViewProxy()->GetRenderWindow(), startedMs, timingLog(),
+      shaded ? 2 : 1, "image");
   }
   if (!shaded)
   {

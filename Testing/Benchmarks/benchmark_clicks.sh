@@ -4,7 +4,8 @@
 # clicks (Delete and Undo of the bone region) timed from the click to the
 # end of the render view's first frame (the quick one) and of its
 # full-quality frame (the dock logs them when GVE_CLICK_TIMING_LOG names a
-# file).
+# file), and the first Apply, from just before it to the region picture's
+# first frame.
 #   Testing/Benchmarks/benchmark_clicks.sh [BUILD_DIR]
 # Prints the medians; needs xvfb, xdotool and the Debian Cranium.
 set -euo pipefail
@@ -16,7 +17,7 @@ for tool in Xvfb xdotool paraview; do
 done
 work="$(mktemp -d)"
 trap 'kill "${xvfb:-0}" 2>/dev/null || true; rm -rf "$work"' EXIT
-cp "$here/clicks/Wait.py" "$here/clicks/ClickBenchmark.xml" "$work/"
+cp "$here/clicks/Wait.py" "$here/clicks/Mark.py" "$here/clicks/ClickBenchmark.xml" "$work/"
 display=":$((90 + RANDOM % 100))"
 Xvfb "$display" -screen 0 1600x1000x24 >/dev/null 2>&1 &
 xvfb=$!
@@ -34,7 +35,11 @@ DISPLAY="$display" xdotool search --sync --onlyvisible --name "ParaView" \
 wait "$client" || { cat "$work/paraview.log"; exit 1; }
 /usr/bin/python3 - "$log" <<'PY'
 import statistics, sys
-rows = [line.split() for line in open(sys.argv[1])]
+lines = [line.split() for line in open(sys.argv[1])]
+marks = {r[0]: int(r[1]) for r in lines if r[0] in ("mark", "shown")}
+if len(marks) == 2:
+    print("first Apply to the first region picture: %d ms" % (marks["shown"] - marks["mark"]))
+rows = [r for r in lines if r[0] in ("image", "full")]
 first = [int(r[1]) for r in rows if r[0] == "image"]
 # A click's full-quality frame: the "full" after a quick frame, or its only frame.
 full, last = [], None
