@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <utility>
 
 namespace gve
 {
@@ -176,6 +177,168 @@ int airTop(const std::vector<std::uint64_t>& counts, const std::vector<std::int3
   return otsu > peak ? std::min(top, otsu) : top;
 }
 
+/// Undoes, one at a time, the join inside `region` whose absorbed part
+/// holds the most of the region's voxels `outside` its main material's
+/// value range net of those `within` it, while more than 0.5 % of the
+/// region lies outside and such a part takes a visible share (at most 8
+/// joins); each undone join is appended to `openJoins`.
+void openJoinsInside(const Hierarchy& hierarchy, std::int32_t cutJoins, std::int32_t region,
+  const std::vector<double>& outside, const std::vector<double>& within, double tolerance,
+  double leastPart, CutRegions& cut, std::vector<std::int32_t>& openJoins)
+{
+  const std::size_t n = outside.size();
+  for (int round = 0;; ++round)
+  {
+    // The parts each join inside the region would take away: a join's
+    // absorbed cell and everything joined into it before (parents have
+    // lower ids, so one descending pass sums the subtrees).
+    std::vector<double> subAbove(outside), subWithin(within);
+    std::vector<std::int32_t> joinOf(n, -1);
+    for (std::size_t s = 0; s < hierarchy.joins.size(); ++s)
+    {
+      if (cut.applied[s])
+      {
+        joinOf[hierarchy.joins[s].absorbed] = static_cast<std::int32_t>(s);
+      }
+    }
+    for (std::size_t c = n; c-- > 0;)
+    {
+      if (joinOf[c] >= 0)
+      {
+        const std::int32_t parent = hierarchy.joins[joinOf[c]].kept;
+        subAbove[parent] += subAbove[c];
+        subWithin[parent] += subWithin[c];
+      }
+    }
+    const double regionAbove = subAbove[region], regionAll = regionAbove + subWithin[region];
+    if (regionAbove <= tolerance * regionAll || round == MaximumOpenJoins)
+    {
+      return;
+    }
+    std::int32_t best = -1;
+    double bestGain = 0.0;
+    for (std::int32_t s = 0; s < cutJoins; ++s)
+    {
+      const auto& j = hierarchy.joins[s];
+      if (!cut.applied[s] || cut.regionOfCell[j.kept] != region)
+      {
+        continue;
+      }
+      const double gain = subAbove[j.absorbed] - subWithin[j.absorbed];
+      if (gain > bestGain)
+      {
+        bestGain = gain;
+        best = s;
+      }
+    }
+    // A part is worth a region of its own when it takes a visible share of
+    // the material: small parts would only add regions to click through.
+    if (best < 0 || bestGain < std::max(leastPart * regionAll, MinimumGainOfAbove * regionAbove))
+    {
+      return;
+    }
+    cut.applied[best] = 0;
+    openJoins.push_back(best);
+    assignRegions(hierarchy, cut);
+  }
+}
+
+/// A visible region holding at least this share of the voxels is checked
+/// for a second material; its main material's value range reaches this many
+/// half widths at half maximum of its value marginal from its peak (3.5
+/// standard deviations of a normal peak), and a part split off takes at
+/// least this share of the region (smaller parts of a mix are its
+/// partial-volume rims: regions to click through that a picture hardly shows).
+constexpr double MixCandidateShare = 0.05;
+constexpr double MixSpread = 3.0;
+constexpr double MixPartShare = 0.03;
+
+/// The value range [lo, hi] (bins) of a region's main material: its value
+/// marginal's peak, widened on each side by MixSpread half widths at half
+/// maximum.
+std::pair<double, double> mainMaterialRange(const std::vector<std::uint64_t>& counts,
+  const std::vector<std::int32_t>& cellOfBin, const std::vector<std::int32_t>& regionOfCell,
+  std::int32_t region, int nx)
+{
+  std::vector<double> marginal(static_cast<std::size_t>(nx), 0.0);
+  for (std::size_t b = 0; b < counts.size(); ++b)
+  {
+    const std::int32_t c = cellOfBin[b];
+    if (c >= 0 && regionOfCell[c] == region)
+    {
+      marginal[b % nx] += static_cast<double>(counts[b]);
+    }
+  }
+  const int peak =
+    static_cast<int>(std::max_element(marginal.begin(), marginal.end()) - marginal.begin());
+  int left = peak, right = peak;
+  while (left > 0 && marginal[left - 1] >= 0.5 * marginal[peak])
+  {
+    --left;
+  }
+  while (right + 1 < nx && marginal[right + 1] >= 0.5 * marginal[peak])
+  {
+    ++right;
+  }
+  return { peak - MixSpread * (peak - left + 1), peak + MixSpread * (right - peak + 1) };
+}
+
+/// Splits the visible regions that hold a second material: a region with
+/// more than 5 % of its voxels outside its main material's value range (a
+/// CT's bone, which has no histogram peak of its own, inside the soft
+/// tissue's region) gets the joins inside it undone that take those
+/// voxels apart, as the background's are (openJoinsInside).
+void splitMixes(const Hierarchy& hierarchy, const std::vector<Cell>& cells,
+  const std::vector<std::uint64_t>& counts, const std::vector<std::int32_t>& cellOfBin, int nx,
+  std::int32_t cutJoins, CutRegions& cut, MaterialStartPlan& plan)
+{
+  const std::size_t n = cells.size();
+  double total = 0.0;
+  std::vector<double> voxels(n, 0.0);
+  for (std::size_t c = 0; c < n; ++c)
+  {
+    voxels[cut.regionOfCell[c]] += static_cast<double>(cells[c].voxelCount);
+    total += static_cast<double>(cells[c].voxelCount);
+  }
+  std::vector<std::int32_t> candidates;
+  for (std::size_t c = 0; c < n; ++c)
+  {
+    const auto r = static_cast<std::int32_t>(c);
+    if (cut.regionOfCell[c] == r && !plan.hides(r) && voxels[c] >= MixCandidateShare * total)
+    {
+      candidates.push_back(r);
+    }
+  }
+  for (const std::int32_t region : candidates)
+  {
+    const auto [lo, hi] = mainMaterialRange(counts, cellOfBin, cut.regionOfCell, region, nx);
+    std::vector<double> outside(n, 0.0), within(n, 0.0);
+    double out = 0.0, all = 0.0;
+    for (std::size_t b = 0; b < counts.size(); ++b)
+    {
+      const std::int32_t c = cellOfBin[b];
+      if (c >= 0)
+      {
+        const double x = static_cast<double>(b % nx);
+        const bool far = x < lo || x > hi;
+        (far ? outside : within)[c] += static_cast<double>(counts[b]);
+        if (cut.regionOfCell[c] == region)
+        {
+          out += far ? static_cast<double>(counts[b]) : 0.0;
+          all += static_cast<double>(counts[b]);
+        }
+      }
+    }
+    if (out > MixedShare * all)
+    {
+      openJoinsInside(hierarchy, cutJoins, region, outside, within, MixedShare, MixPartShare, cut,
+        plan.openJoins);
+    }
+  }
+  std::sort(plan.openJoins.begin(), plan.openJoins.end());
+  plan.regionOfCell = cut.regionOfCell;
+}
+
 } // namespace
 
 MaterialStartPlan planMaterialStart(const Hierarchy& hierarchy, const std::vector<Cell>& cells,
@@ -222,62 +385,8 @@ MaterialStartPlan planMaterialStart(const Hierarchy& hierarchy, const std::vecto
       (static_cast<int>(b % nx) >= top ? above : within)[c] += static_cast<double>(counts[b]);
     }
   }
-  for (int round = 0;; ++round)
-  {
-    // The parts each join inside the background would take away: a join's
-    // absorbed cell and everything joined into it before (parents have
-    // lower ids, so one descending pass sums the subtrees).
-    std::vector<double> subAbove(above), subWithin(within);
-    std::vector<std::int32_t> joinOf(n, -1);
-    for (std::size_t s = 0; s < hierarchy.joins.size(); ++s)
-    {
-      if (cut.applied[s])
-      {
-        joinOf[hierarchy.joins[s].absorbed] = static_cast<std::int32_t>(s);
-      }
-    }
-    for (std::size_t c = n; c-- > 0;)
-    {
-      if (joinOf[c] >= 0)
-      {
-        const std::int32_t parent = hierarchy.joins[joinOf[c]].kept;
-        subAbove[parent] += subAbove[c];
-        subWithin[parent] += subWithin[c];
-      }
-    }
-    const double regionAbove = subAbove[background],
-                 regionAll = regionAbove + subWithin[background];
-    if (regionAbove <= AboveAirTolerance * regionAll || round == MaximumOpenJoins)
-    {
-      break;
-    }
-    std::int32_t best = -1;
-    double bestGain = 0.0;
-    for (std::int32_t s = 0; s < cutJoins; ++s)
-    {
-      const auto& j = hierarchy.joins[s];
-      if (!cut.applied[s] || cut.regionOfCell[j.kept] != background)
-      {
-        continue;
-      }
-      const double gain = subAbove[j.absorbed] - subWithin[j.absorbed];
-      if (gain > bestGain)
-      {
-        bestGain = gain;
-        best = s;
-      }
-    }
-    // A part is worth a region of its own when it takes a visible share of
-    // the material: small parts would only add regions to click through.
-    if (best < 0 ||
-        bestGain < std::max(MinimumGainShare * regionAll, MinimumGainOfAbove * regionAbove))
-    {
-      break;
-    }
-    cut.applied[best] = 0;
-    plan.openJoins.push_back(best);
-    assignRegions(hierarchy, cut);
-  }
+  openJoinsInside(hierarchy, cutJoins, background, above, within, AboveAirTolerance,
+    MinimumGainShare, cut, plan.openJoins);
   // What no part could take away: a region still this mixed is not
   // background, and nothing is hidden.
   {
@@ -290,6 +399,7 @@ MaterialStartPlan planMaterialStart(const Hierarchy& hierarchy, const std::vecto
     if (a[background] > MixedShare * all[background])
     {
       plan.regionOfCell = cut.regionOfCell;
+      splitMixes(hierarchy, cells, counts, cellOfBin, nx, cutJoins, cut, plan);
       return plan;
     }
   }
@@ -316,6 +426,7 @@ MaterialStartPlan planMaterialStart(const Hierarchy& hierarchy, const std::vecto
       plan.alsoHidden.push_back(r);
     }
   }
+  splitMixes(hierarchy, cells, counts, cellOfBin, nx, cutJoins, cut, plan);
   return plan;
 }
 

@@ -37,6 +37,15 @@ namespace gve
 ///    The air's range: the region's value marginal from its peak to where
 ///    it falls below 1 % of the peak (the noise of one material), capped at
 ///    Otsu's threshold (a material close above the air keeps it higher).
+///    Then every visible region holding >= 5 % of the voxels is checked for
+///    a second material: its main material's range is its value marginal's
+///    peak widened by 3 half widths at half maximum on each side, and when
+///    more than 5 % of its voxels lie outside it, the joins inside it whose
+///    parts take those voxels apart are undone the same way (while more
+///    than 5 % lie outside; parts of at least 3 % of the region). A CT's
+///    bone has no histogram peak of its own (headsq: a plateau of values
+///    above the soft tissue's peak) and the k-cut joined it into the soft
+///    tissue's region, which a first picture shows as a faint veil.
 /// 2. materialStart, with each region's mean chord (voxels crossed by an
 ///    axis-aligned ray, countRunStarts): every visible region's opacity per
 ///    unit distance makes a ray crossing its chord absorb a share chosen so

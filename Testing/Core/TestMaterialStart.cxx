@@ -212,3 +212,52 @@ TEST(MaterialStart, TheAirIsTheBackgroundAndWhatLiesBelowItIsHiddenWithIt)
     EXPECT_EQ(start.deleted[s.cellOfBin[8 * NX + 0]], 1) << "k " << k;
   }
 }
+
+TEST(MaterialStart, ASecondMaterialWithoutAPeakIsSplitFromTheOneItLeansOn)
+{
+  // A CT's bone (headsq): no peak of its own, a plateau of values above the
+  // soft tissue's peak that the k-cut joins into the soft tissue's region.
+  Histogram2D h;
+  h.x.bins = NX;
+  h.y.bins = NY;
+  std::vector<Bump> bumps = { { 5, 1, 200000, 2 }, { 20, 1, 60000, 2 } };
+  for (int x = 26; x <= 38; x += 4)
+  {
+    bumps.push_back({ static_cast<double>(x), 1.0, 6000.0, 2.0 });
+  }
+  const auto heights = sumOfGaussians(NX, NY, bumps);
+  h.counts.resize(heights.size());
+  for (std::size_t b = 0; b < heights.size(); ++b)
+  {
+    h.counts[b] = static_cast<std::uint64_t>(heights[b] + 0.5);
+  }
+  const Analysis a = analyzeHistogram(h, HeightOptions{ HeightScale::Log, 0.0 }, WeightOptions{});
+  const auto& s = a.segmentation;
+  const auto soft = [&](const std::vector<std::int32_t>& regionOfCell)
+  { return regionOfCell[s.cellOfBin[1 * NX + 20]]; };
+  const double plateau = voxelsAbove(h, s, std::vector<std::int32_t>(s.cells.size(), 0), 0, 28);
+  ASSERT_GT(plateau, 0.0);
+  const Exploration cut(a.hierarchy, 2);
+  ASSERT_GT(voxelsAbove(h, s, cut.regionOfCell(), soft(cut.regionOfCell()), 28), 0.9 * plateau)
+    << "the 2-cut should hold the plateau in the soft tissue's region";
+  const auto mixed = planMaterialStart(a.hierarchy, s.cells, h.counts, s.cellOfBin, NX, 2);
+  EXPECT_LT(voxelsAbove(h, s, mixed.regionOfCell, soft(mixed.regionOfCell), 28), 0.5 * plateau)
+    << "the plateau is a material of its own";
+  for (int x = 26; x <= 38; x += 4)
+  {
+    EXPECT_FALSE(mixed.hides(mixed.regionOfCell[s.cellOfBin[1 * NX + x]]));
+  }
+  EXPECT_EQ(mixed.regionOfCell[s.cellOfBin[1 * NX + 5]], mixed.background);
+  // The soft tissue alone is one material: not split.
+  Histogram2D alone = h;
+  const auto pure = sumOfGaussians(NX, NY, { bumps[0], bumps[1] });
+  for (std::size_t b = 0; b < pure.size(); ++b)
+  {
+    alone.counts[b] = static_cast<std::uint64_t>(pure[b] + 0.5);
+  }
+  const Analysis b =
+    analyzeHistogram(alone, HeightOptions{ HeightScale::Log, 0.0 }, WeightOptions{});
+  const auto plan = planMaterialStart(
+    b.hierarchy, b.segmentation.cells, alone.counts, b.segmentation.cellOfBin, NX, 2);
+  EXPECT_TRUE(plan.openJoins.empty());
+}

@@ -13,18 +13,18 @@
   <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menuFilters" />
   <pqevent object="pqClientMainWindow/menubar/menuFilters/Alphabetical" command="activate" arguments="HistogramHierarchy" />
   <pqevent object="pqClientMainWindow/propertiesDock/propertiesPanel/Accept" command="activate" arguments="" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="8 regions, 1 deleted; 0 operations; selected: none" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="9 regions, 1 deleted; 0 operations; selected: none" />
   <!-- 1. Ctrl+click the top of the skull, in the middle of the view (the
        default camera looks down on the head). -->
   <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.0/CentralWidgetFrame/Viewport" command="mousePress" arguments="(0.5,0.5,1,1,67108864)" />
   <pqevent object="pqClientMainWindow/centralwidget/MultiViewWidget/CoreWidget/qt_tabwidget_stackedwidget/MultiViewWidget1/Container/Frame.0/CentralWidgetFrame/Viewport" command="mouseRelease" arguments="(0.5,0.5,1,0,67108864)" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="8 regions, 1 deleted; 0 operations; selected: 6; picked 6 (88 % of the pixel)" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="9 regions, 1 deleted; 0 operations; selected: 6; picked 6 (84 % of the pixel)" />
   <!-- 2. Pieces (N = 1): the skull apart from the headrest and the rest. -->
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/ComponentsButton" command="activate" arguments="" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="9 regions, 1 deleted; 1 operation; selected: 1919" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="10 regions, 1 deleted; 1 operation; selected: 1919" />
   <!-- 3. Show only it. -->
   <pqevent object="pqClientMainWindow/pqHistogramExplorerDock/Body/SelectionButton/SelectionMenu" command="activate" arguments="OnlySelectedAction" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="9 regions, 8 deleted; 8 operations; selected: 1919" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="10 regions, 9 deleted; 9 operations; selected: 1919" />
   <pqevent object="pqClientMainWindow/menubar/menu_View" command="activate" arguments="Python Shell" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/runScriptButton" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/PythonShellRunScriptDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/CheckSkullAlone.py" />
@@ -41,5 +41,5 @@
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/runScriptButton" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/PythonShellRunScriptDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/ReloadSkullState.py" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/TitleLabel" property="text" arguments="&lt;b&gt;HistogramHierarchy1&lt;/b&gt;" />
-  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="9 regions, 8 deleted; 8 operations; selected: none" />
+  <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="10 regions, 9 deleted; 9 operations; selected: none" />
 </pqevents>
