@@ -177,12 +177,12 @@ void setShade(vtkSMProxy* representation, int shade)
   representation->UpdateVTKObjects();
   END_UNDO_EXCLUDE();
 }
-} // namespace
 
 /// A quick frame is drawn only when the view's last frame took longer than
 /// this: on a GPU (or a small view) the full frame is itself the quick one,
 /// and a second frame would only delay it.
 constexpr double QuickFrameAboveSeconds = 0.5;
+} // namespace
 
 void pqRegionRendering::renderAfterChange(pqPipelineSource* hierarchy, qint64 startedMs)
 {

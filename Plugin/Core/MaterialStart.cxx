@@ -179,9 +179,10 @@ int airTop(const std::vector<std::uint64_t>& counts, const std::vector<std::int3
 
 /// Undoes, one at a time, the join inside `region` whose absorbed part
 /// holds the most of the region's voxels `outside` its main material's
-/// value range net of those `within` it, while more than 0.5 % of the
-/// region lies outside and such a part takes a visible share (at most 8
-/// joins); each undone join is appended to `openJoins`.
+/// value range net of those `within` it, while more than `tolerance` of the
+/// region lies outside and such a part takes at least `leastPart` of the
+/// region and 5 % of what lies outside (at most 8 joins); each undone join
+/// is appended to `openJoins`.
 void openJoinsInside(const Hierarchy& hierarchy, std::int32_t cutJoins, std::int32_t region,
   const std::vector<double>& outside, const std::vector<double>& within, double tolerance,
   double leastPart, CutRegions& cut, std::vector<std::int32_t>& openJoins)
@@ -247,8 +248,8 @@ void openJoinsInside(const Hierarchy& hierarchy, std::int32_t cutJoins, std::int
 /// for a second material; its main material's value range reaches this many
 /// half widths at half maximum of its value marginal from its peak (3.5
 /// standard deviations of a normal peak), and a part split off takes at
-/// least this share of the region (smaller parts of a mix are its
-/// partial-volume rims: regions to click through that a picture hardly shows).
+/// least this share of the region (with the background's 0.5 % headsq's
+/// bone came apart in five regions, 15 in all: regions to click through).
 constexpr double MixCandidateShare = 0.05;
 constexpr double MixSpread = 3.0;
 constexpr double MixPartShare = 0.03;
