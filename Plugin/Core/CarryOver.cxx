@@ -654,6 +654,22 @@ struct Carry
   double voxels; ///< binned voxels of the new volume
   /// The new regions each saved region (by index) went to.
   std::vector<std::vector<std::int32_t>> placed;
+  /// Per cell here, its dense part's voxels in each saved region's part of
+  /// value x gradient (cellVotes), less the saved regions not here.
+  std::vector<std::vector<double>> votes;
+
+  /// The saved region (index) whose look region r took, or `otherwise`.
+  std::size_t lookOf(std::int32_t r, std::size_t otherwise) const
+  {
+    for (std::size_t i = 0; i < placed.size(); ++i)
+    {
+      if (std::find(placed[i].begin(), placed[i].end(), r) != placed[i].end())
+      {
+        return i;
+      }
+    }
+    return otherwise;
+  }
 
   void apply(const std::string& line)
   {
@@ -868,12 +884,13 @@ void choosePieces(const Carry& carry, const std::vector<std::size_t>& pieces,
 
 /// Runs components on each region holding a chosen piece, up to the
 /// largest chosen rank there; the chosen pieces take their saved looks,
-/// the larger ones before them the parent's. A run refused here (the
-/// regions made before it can reach the most that can be shown) names its
-/// pieces with the reason.
+/// the larger ones before them the parent's (with ownLooks, the look the
+/// region they come from took). A run refused here (the regions made
+/// before it can reach the most that can be shown) names its pieces with
+/// the reason.
 void makeChosenPieces(Carry& carry, const std::vector<std::size_t>& pieces, std::size_t parent,
   const std::vector<std::int32_t>& regions, const std::vector<PieceCandidate>& found,
-  const std::vector<int>& chosen, std::vector<std::uint8_t>& named)
+  const std::vector<int>& chosen, bool ownLooks, std::vector<std::uint8_t>& named)
 {
   Exploration& e = carry.e;
   for (const std::int32_t t : regions)
@@ -909,9 +926,10 @@ void makeChosenPieces(Carry& carry, const std::vector<std::size_t>& pieces, std:
       continue;
     }
     carry.result.lines.push_back(op.toString());
+    const std::size_t larger = ownLooks ? carry.lookOf(t, parent) : parent;
     for (std::int32_t j = 0; j < count; ++j)
     {
-      std::size_t look = parent;
+      std::size_t look = larger;
       for (std::size_t p = 0; p < pieces.size(); ++p)
       {
         const int c = chosen[p];
@@ -934,11 +952,12 @@ void makeChosenPieces(Carry& carry, const std::vector<std::size_t>& pieces, std:
 /// place holds. The pieces before a chosen one are made too (components
 /// moves the largest first) and keep the parent's look. Returns, per saved
 /// piece, whether it was named with a reason of its own.
-std::vector<std::uint8_t> carryPiecesByPlace(
-  Carry& carry, const Segmentation& s, const std::vector<std::size_t>& pieces, std::size_t parent)
+std::vector<std::uint8_t> carryPiecesByPlace(Carry& carry, const Segmentation& s,
+  const std::vector<std::size_t>& pieces, std::size_t parent,
+  const std::vector<std::int32_t>& where, bool ownLooks)
 {
   const RegionMap& saved = carry.saved;
-  const std::vector<std::int32_t> regions = largestFirst(carry.e, s, carry.placed[parent]);
+  const std::vector<std::int32_t> regions = largestFirst(carry.e, s, where);
   std::vector<PieceCandidate> found;
   for (const std::int32_t t : regions)
   {
@@ -965,7 +984,7 @@ std::vector<std::uint8_t> carryPiecesByPlace(
       named[p] = 1;
     }
   }
-  makeChosenPieces(carry, pieces, parent, regions, found, chosen, named);
+  makeChosenPieces(carry, pieces, parent, regions, found, chosen, ownLooks, named);
   return named;
 }
 
@@ -1039,6 +1058,100 @@ std::vector<std::uint8_t> carryPiecesByRank(Carry& carry, const Segmentation& s,
   return named;
 }
 
+/// The histogram regions here whose cells' dense parts lie where saved
+/// region `index` lay in value x gradient, by those voxels, the most first
+/// (those holding at least a tenth of them).
+std::vector<std::int32_t> regionsVotedFor(const Carry& carry, std::size_t index)
+{
+  std::map<std::int32_t, double> held;
+  double all = 0.0;
+  for (std::size_t c = 0; c < carry.votes.size(); ++c)
+  {
+    const double v = carry.votes[c][index];
+    if (v > 0.0)
+    {
+      held[carry.e.regionOfCell()[c]] += v;
+      all += v;
+    }
+  }
+  std::vector<std::pair<double, std::int32_t>> order;
+  for (const auto& [r, v] : held)
+  {
+    if (v >= 0.1 * all)
+    {
+      order.emplace_back(-v, r);
+    }
+  }
+  std::sort(order.begin(), order.end());
+  std::vector<std::int32_t> out;
+  for (const auto& [v, r] : order)
+  {
+    out.push_back(r);
+  }
+  return out;
+}
+
+/// The pieces one saved operation made (its first at index i): re-made on
+/// the regions its parent went to. A components operation whose parent's
+/// look went nowhere here is put on `later` (first pass) or sought where
+/// its parent lay in value x gradient (the second).
+void carryOperationPieces(Carry& carry, const Segmentation& s,
+  const std::map<std::int32_t, std::size_t>& indexOf, bool readable,
+  std::map<std::int32_t, std::int32_t>& parentHere, std::size_t i, bool secondPass,
+  std::vector<std::size_t>& later)
+{
+  const RegionMap& saved = carry.saved;
+  const RegionSignature& first = saved.regions[i];
+  // The pieces one operation made: consecutive, ranks 0, 1, ...
+  std::vector<std::size_t> pieces{ i };
+  while (pieces.back() + 1 < saved.regions.size() &&
+         saved.regions[pieces.back() + 1].rank == static_cast<std::int32_t>(pieces.size()) &&
+         saved.regions[pieces.back() + 1].parent == first.parent &&
+         saved.regions[pieces.back() + 1].origin == first.origin)
+  {
+    pieces.push_back(pieces.back() + 1);
+  }
+  const std::size_t parent = indexOf.at(first.parent);
+  std::string why = "its parent region " + std::to_string(first.parent) + " was not found";
+  const bool byPlace = readable && first.origin == Operation::Kind::Components &&
+                       std::all_of(pieces.begin(), pieces.end(),
+                         [&](std::size_t p) { return saved.regions[p].hasCentre; });
+  std::vector<std::uint8_t> named;
+  if (byPlace && !carry.placed[parent].empty())
+  {
+    named = carryPiecesByPlace(carry, s, pieces, parent, carry.placed[parent], false);
+  }
+  else if (byPlace && !secondPass)
+  {
+    later.push_back(i);
+    return;
+  }
+  else if (byPlace)
+  {
+    // The parent's look went nowhere here (its part of value x gradient
+    // went to a region that took another look alike: a noisier scan's air
+    // holding the object the parent held apart): the pieces are sought
+    // where they lay in the regions holding that part.
+    const auto where = regionsVotedFor(carry, parent);
+    if (!where.empty())
+    {
+      named = carryPiecesByPlace(carry, s, pieces, parent, where, true);
+    }
+  }
+  else
+  {
+    named = carryPiecesByRank(carry, s, pieces, parent, parentHere, why);
+  }
+  named.resize(pieces.size(), 0);
+  for (std::size_t p = 0; p < pieces.size(); ++p)
+  {
+    if (carry.placed[pieces[p]].empty() && !named[p])
+    {
+      carry.result.unmatched.push_back(saved.regions[pieces[p]].describe() + ": " + why);
+    }
+  }
+}
+
 /// Re-runs the saved components and refine operations on the regions
 /// their saved parents went to; their pieces take the saved pieces' looks
 /// (components pieces by where they lie when the map says, else by rank).
@@ -1055,43 +1168,23 @@ void carryVoxelRegions(Carry& carry, const Segmentation& s)
   const VoxelAccess* access = carry.e.voxelAccess();
   const bool readable = access && access->unavailable.empty();
   std::map<std::int32_t, std::int32_t> parentHere; ///< saved parent -> the region here
-  for (std::size_t i = 0; i < saved.regions.size(); ++i)
+  // Pieces whose parent's look went nowhere are sought after all others
+  // (their components runs split other regions, whose own pieces would no
+  // longer be found there).
+  std::vector<std::size_t> later;
+  for (int pass = 0; pass < 2; ++pass)
   {
-    const RegionSignature& first = saved.regions[i];
-    if (first.origin == Operation::Kind::None || first.rank != 0)
+    std::vector<std::size_t> firsts;
+    for (std::size_t i = 0; i < saved.regions.size() && pass == 0; ++i)
     {
-      continue;
-    }
-    // The pieces one operation made: consecutive, ranks 0, 1, ...
-    std::vector<std::size_t> pieces{ i };
-    while (pieces.back() + 1 < saved.regions.size() &&
-           saved.regions[pieces.back() + 1].rank == static_cast<std::int32_t>(pieces.size()) &&
-           saved.regions[pieces.back() + 1].parent == first.parent &&
-           saved.regions[pieces.back() + 1].origin == first.origin)
-    {
-      pieces.push_back(pieces.back() + 1);
-    }
-    const std::size_t parent = indexOf.at(first.parent);
-    std::string why = "its parent region " + std::to_string(first.parent) + " was not found";
-    const bool byPlace = readable && first.origin == Operation::Kind::Components &&
-                         std::all_of(pieces.begin(), pieces.end(),
-                           [&](std::size_t p) { return saved.regions[p].hasCentre; });
-    std::vector<std::uint8_t> named;
-    if (byPlace && !carry.placed[parent].empty())
-    {
-      named = carryPiecesByPlace(carry, s, pieces, parent);
-    }
-    else if (!byPlace)
-    {
-      named = carryPiecesByRank(carry, s, pieces, parent, parentHere, why);
-    }
-    named.resize(pieces.size(), 0);
-    for (std::size_t p = 0; p < pieces.size(); ++p)
-    {
-      if (carry.placed[pieces[p]].empty() && !named[p])
+      if (saved.regions[i].origin != Operation::Kind::None && saved.regions[i].rank == 0)
       {
-        carry.result.unmatched.push_back(saved.regions[pieces[p]].describe() + ": " + why);
+        firsts.push_back(i);
       }
+    }
+    for (const std::size_t i : pass == 0 ? firsts : later)
+    {
+      carryOperationPieces(carry, s, indexOf, readable, parentHere, i, pass == 1, later);
     }
   }
 }
@@ -1158,6 +1251,7 @@ CarryOverResult carryOver(
   }
   std::vector<double> mass;
   const auto owner = splitToSaved(carry, votes, mass);
+  carry.votes = votes;
   for (const auto& [r, l] : owner)
   {
     if (l < 0)

@@ -380,6 +380,32 @@ TEST(CarryOver, PiecesAreFoundWhereTheyLayNotByTheirRank)
     << "the saved components are re-run";
 }
 
+TEST(CarryOver, APieceIsSoughtWhereItsParentLayWhenTheParentsLookWentNowhere)
+{
+  // gve-evaluate --carry-over's source 64^3 noise 4: the interior is mostly
+  // a `components` piece of a region the exploration then deleted. In the
+  // noisier 112^3 noise 8 that region's part of value x gradient lies in
+  // the air's region (also deleted: one look), so the parent "was not
+  // found" and the interior was lost (F1 0.00). Sought where the parent
+  // lay, by its place and size: >= 0.9.
+  const Phantom source = makePhantom(64, 4.0, 7);
+  Made m = explore(source, { 1, 2, 3, 4, 5, 6, 7 });
+  const RegionMap map = mapOf(m);
+  const Phantom target = makePhantom(112, 8.0, 13);
+  Carried c = carry(map, target);
+  const auto regionOfVoxel = regionsOfVoxels(*c.exploration, c.analysed->access);
+  EXPECT_GE(regionsF1(regionOfVoxel, regionsOf(c.result, m.isolating[1]), target, 2), 0.9)
+    << "the interior";
+  // The structures carried before stay carried.
+  for (const std::size_t i : { 0u, 2u })
+  {
+    EXPECT_GE(regionsF1(regionOfVoxel, regionsOf(c.result, m.isolating[i]), target,
+                static_cast<int>(i + 1)),
+      0.9)
+      << Phantom::structureName(static_cast<int>(i + 1));
+  }
+}
+
 TEST(CarryOver, AnExplorationCarriesToOtherScansOfTheFamily)
 {
   // Made on one member of the phantom family (64^3, noise 4), applied to
