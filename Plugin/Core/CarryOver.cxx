@@ -952,11 +952,22 @@ void makeChosenPieces(Carry& carry, const std::vector<std::size_t>& pieces, std:
 /// place holds. The pieces before a chosen one are made too (components
 /// moves the largest first) and keep the parent's look. Returns, per saved
 /// piece, whether it was named with a reason of its own.
+/// Names a saved piece no region here holds a piece like.
+void nameMissingPiece(Carry& carry, std::size_t piece)
+{
+  const RegionSignature& sig = carry.saved.regions[piece];
+  char text[160];
+  std::snprintf(text, sizeof text,
+    "no piece here within %.2g of the grid of where it lay (%.2f, %.2f, %.2f) and within %gx "
+    "of its size",
+    CarryOverPieceShift, sig.centre[0], sig.centre[1], sig.centre[2], CarryOverSizeRatio);
+  carry.result.unmatched.push_back(sig.describe() + ": " + text);
+}
+
 std::vector<std::uint8_t> carryPiecesByPlace(Carry& carry, const Segmentation& s,
   const std::vector<std::size_t>& pieces, std::size_t parent,
-  const std::vector<std::int32_t>& where, bool ownLooks)
+  const std::vector<std::int32_t>& where, bool ownLooks, bool nameMissing)
 {
-  const RegionMap& saved = carry.saved;
   const std::vector<std::int32_t> regions = largestFirst(carry.e, s, where);
   std::vector<PieceCandidate> found;
   for (const std::int32_t t : regions)
@@ -972,15 +983,9 @@ std::vector<std::uint8_t> carryPiecesByPlace(Carry& carry, const Segmentation& s
   std::vector<std::uint8_t> named(pieces.size(), 0);
   for (std::size_t p = 0; p < pieces.size(); ++p)
   {
-    if (chosen[p] < 0)
+    if (chosen[p] < 0 && nameMissing)
     {
-      const RegionSignature& sig = saved.regions[pieces[p]];
-      char text[160];
-      std::snprintf(text, sizeof text,
-        "no piece here within %.2g of the grid of where it lay (%.2f, %.2f, %.2f) and within %gx "
-        "of its size",
-        CarryOverPieceShift, sig.centre[0], sig.centre[1], sig.centre[2], CarryOverSizeRatio);
-      carry.result.unmatched.push_back(sig.describe() + ": " + text);
+      nameMissingPiece(carry, pieces[p]);
       named[p] = 1;
     }
   }
@@ -1091,14 +1096,38 @@ std::vector<std::int32_t> regionsVotedFor(const Carry& carry, std::size_t index)
   return out;
 }
 
-/// The pieces one saved operation made (its first at index i): re-made on
-/// the regions its parent went to. A components operation whose parent's
-/// look went nowhere here is put on `later` (first pass) or sought where
-/// its parent lay in value x gradient (the second).
+/// Saved pieces left for the second pass (carryVoxelRegions): sought in
+/// the regions holding their parent's part of value x gradient, leaving out
+/// those already searched.
+struct LaterPieces
+{
+  std::vector<std::size_t> pieces;
+  std::size_t parent;
+};
+
+/// The regions here holding saved region `parent`'s part of value x
+/// gradient (regionsVotedFor) but those its look went to.
+std::vector<std::int32_t> whereTheParentLay(const Carry& carry, std::size_t parent)
+{
+  std::vector<std::int32_t> where;
+  const auto& placed = carry.placed[parent];
+  for (const std::int32_t r : regionsVotedFor(carry, parent))
+  {
+    if (std::find(placed.begin(), placed.end(), r) == placed.end())
+    {
+      where.push_back(r);
+    }
+  }
+  return where;
+}
+
+/// The pieces one saved operation made (its first at index i), re-made on
+/// the regions its parent went to. Components pieces are found by place:
+/// those found nowhere there, and all of an operation whose parent's look
+/// went nowhere here, are put on `later`.
 void carryOperationPieces(Carry& carry, const Segmentation& s,
   const std::map<std::int32_t, std::size_t>& indexOf, bool readable,
-  std::map<std::int32_t, std::int32_t>& parentHere, std::size_t i, bool secondPass,
-  std::vector<std::size_t>& later)
+  std::map<std::int32_t, std::int32_t>& parentHere, std::size_t i, std::vector<LaterPieces>& later)
 {
   const RegionMap& saved = carry.saved;
   const RegionSignature& first = saved.regions[i];
@@ -1116,38 +1145,63 @@ void carryOperationPieces(Carry& carry, const Segmentation& s,
   const bool byPlace = readable && first.origin == Operation::Kind::Components &&
                        std::all_of(pieces.begin(), pieces.end(),
                          [&](std::size_t p) { return saved.regions[p].hasCentre; });
-  std::vector<std::uint8_t> named;
-  if (byPlace && !carry.placed[parent].empty())
+  if (byPlace)
   {
-    named = carryPiecesByPlace(carry, s, pieces, parent, carry.placed[parent], false);
-  }
-  else if (byPlace && !secondPass)
-  {
-    later.push_back(i);
+    if (!carry.placed[parent].empty())
+    {
+      carryPiecesByPlace(carry, s, pieces, parent, carry.placed[parent], false, false);
+    }
+    LaterPieces left{ {}, parent };
+    std::copy_if(pieces.begin(), pieces.end(), std::back_inserter(left.pieces),
+      [&](std::size_t p) { return carry.placed[p].empty(); });
+    if (!left.pieces.empty())
+    {
+      later.push_back(left);
+    }
     return;
   }
-  else if (byPlace)
-  {
-    // The parent's look went nowhere here (its part of value x gradient
-    // went to a region that took another look alike: a noisier scan's air
-    // holding the object the parent held apart): the pieces are sought
-    // where they lay in the regions holding that part.
-    const auto where = regionsVotedFor(carry, parent);
-    if (!where.empty())
-    {
-      named = carryPiecesByPlace(carry, s, pieces, parent, where, true);
-    }
-  }
-  else
-  {
-    named = carryPiecesByRank(carry, s, pieces, parent, parentHere, why);
-  }
+  std::vector<std::uint8_t> named = carryPiecesByRank(carry, s, pieces, parent, parentHere, why);
   named.resize(pieces.size(), 0);
   for (std::size_t p = 0; p < pieces.size(); ++p)
   {
     if (carry.placed[pieces[p]].empty() && !named[p])
     {
       carry.result.unmatched.push_back(saved.regions[pieces[p]].describe() + ": " + why);
+    }
+  }
+}
+
+/// The second pass over the pieces not found where their parent went: the
+/// parent's look went nowhere here or its regions hold no piece like them
+/// (its part of value x gradient went to a region that took another look:
+/// a noisier scan's air holding the object the parent held apart). They
+/// are sought where they lay among the pieces of the regions holding that
+/// part, the larger pieces there keeping those regions' own looks. After
+/// every other piece: their components runs split regions where other
+/// pieces would no longer be found.
+void carryLaterPieces(Carry& carry, const Segmentation& s, const std::vector<LaterPieces>& later)
+{
+  for (const LaterPieces& left : later)
+  {
+    const bool parentFound = !carry.placed[left.parent].empty();
+    const auto where = whereTheParentLay(carry, left.parent);
+    if (!where.empty())
+    {
+      carryPiecesByPlace(carry, s, left.pieces, left.parent, where, true, true);
+      continue;
+    }
+    for (const std::size_t p : left.pieces)
+    {
+      if (parentFound)
+      {
+        nameMissingPiece(carry, p);
+      }
+      else
+      {
+        carry.result.unmatched.push_back(
+          carry.saved.regions[p].describe() + ": its parent region " +
+          std::to_string(carry.saved.regions[left.parent].id) + " was not found");
+      }
     }
   }
 }
@@ -1168,25 +1222,15 @@ void carryVoxelRegions(Carry& carry, const Segmentation& s)
   const VoxelAccess* access = carry.e.voxelAccess();
   const bool readable = access && access->unavailable.empty();
   std::map<std::int32_t, std::int32_t> parentHere; ///< saved parent -> the region here
-  // Pieces whose parent's look went nowhere are sought after all others
-  // (their components runs split other regions, whose own pieces would no
-  // longer be found there).
-  std::vector<std::size_t> later;
-  for (int pass = 0; pass < 2; ++pass)
+  std::vector<LaterPieces> later;
+  for (std::size_t i = 0; i < saved.regions.size(); ++i)
   {
-    std::vector<std::size_t> firsts;
-    for (std::size_t i = 0; i < saved.regions.size() && pass == 0; ++i)
+    if (saved.regions[i].origin != Operation::Kind::None && saved.regions[i].rank == 0)
     {
-      if (saved.regions[i].origin != Operation::Kind::None && saved.regions[i].rank == 0)
-      {
-        firsts.push_back(i);
-      }
-    }
-    for (const std::size_t i : pass == 0 ? firsts : later)
-    {
-      carryOperationPieces(carry, s, indexOf, readable, parentHere, i, pass == 1, later);
+      carryOperationPieces(carry, s, indexOf, readable, parentHere, i, later);
     }
   }
+  carryLaterPieces(carry, s, later);
 }
 
 } // namespace

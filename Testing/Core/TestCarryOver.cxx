@@ -406,6 +406,29 @@ TEST(CarryOver, APieceIsSoughtWhereItsParentLayWhenTheParentsLookWentNowhere)
   }
 }
 
+TEST(CarryOver, APieceIsSoughtWhereItsParentLayWhenTheParentsRegionsHoldNoneLikeIt)
+{
+  // gve-evaluate --carry-over's source 96^3 noise 4: the side object and its
+  // twin are `components` pieces of one region. In 112^3 noise 8 that
+  // region's look went to regions holding no piece near them (the
+  // material's voxels there lie mostly in a region that took another
+  // look): both were lost (F1 0.10 and 0.00). Sought also in the regions
+  // holding the parent's part of value x gradient: >= 0.9.
+  const Phantom source = makePhantom(96, 4.0, 7);
+  Made m = explore(source, { 1, 2, 3, 4, 5, 6, 7 });
+  const RegionMap map = mapOf(m);
+  const Phantom target = makePhantom(112, 8.0, 13);
+  Carried c = carry(map, target);
+  const auto regionOfVoxel = regionsOfVoxels(*c.exploration, c.analysed->access);
+  for (const std::size_t i : { 4u, 5u })
+  {
+    EXPECT_GE(regionsF1(regionOfVoxel, regionsOf(c.result, m.isolating[i]), target,
+                static_cast<int>(i + 1)),
+      0.9)
+      << Phantom::structureName(static_cast<int>(i + 1));
+  }
+}
+
 TEST(CarryOver, AnExplorationCarriesToOtherScansOfTheFamily)
 {
   // Made on one member of the phantom family (64^3, noise 4), applied to
