@@ -655,7 +655,7 @@ struct Carry
   /// The new regions each saved region (by index) went to.
   std::vector<std::vector<std::int32_t>> placed;
   /// Per cell here, its dense part's voxels in each saved region's part of
-  /// value x gradient (cellVotes), less the saved regions not here.
+  /// value x gradient (cellVotes), the saved regions not here included.
   std::vector<std::vector<double>> votes;
 
   /// The saved region (index) whose look region r took, or `otherwise`.
@@ -1264,6 +1264,10 @@ CarryOverResult carryOver(
   // footprint was measured.
   std::vector<double> present, total(saved.regions.size(), 0.0);
   auto votes = cellVotes(saved, h, s, drift, scale, CarryOverVotingShare, present);
+  // Where each saved region lay here, kept before the regions not here
+  // lose their votes: a piece is sought where its parent lay even when
+  // the parent, a noisy scan's wide mixed region, is not here as a whole.
+  carry.votes = votes;
   for (const auto& cell : votes)
   {
     for (std::size_t l = 0; l < cell.size(); ++l)
@@ -1295,7 +1299,6 @@ CarryOverResult carryOver(
   }
   std::vector<double> mass;
   const auto owner = splitToSaved(carry, votes, mass);
-  carry.votes = votes;
   for (const auto& [r, l] : owner)
   {
     if (l < 0)

@@ -429,6 +429,29 @@ TEST(CarryOver, APieceIsSoughtWhereItsParentLayWhenTheParentsRegionsHoldNoneLike
   }
 }
 
+TEST(CarryOver, APieceIsSoughtWhereItsParentLayEvenWhenTheParentIsNotHereAsAWhole)
+{
+  // gve-evaluate --carry-over's source 64^3 noise 10: the side object and
+  // its twin are `components` pieces of a wide mixed region (values 72 to
+  // 173, 9 % of the voxels). In the cleaner 64^3 noise 4 far fewer voxels
+  // lie where that region lay, so it is "not here" and took no region; its
+  // pieces were lost with it (F1 0.00) until the voxels that do lie there
+  // told where to seek them.
+  Phantom source;
+  Made m = exploreTheNoisySource(source);
+  const RegionMap map = mapOf(m);
+  const Phantom target = makePhantom(64, 4.0, 7);
+  Carried c = carry(map, target);
+  const auto regionOfVoxel = regionsOfVoxels(*c.exploration, c.analysed->access);
+  for (const std::size_t i : { 4u, 5u })
+  {
+    EXPECT_GE(regionsF1(regionOfVoxel, regionsOf(c.result, m.isolating[i]), target,
+                static_cast<int>(i + 1)),
+      0.9)
+      << Phantom::structureName(static_cast<int>(i + 1));
+  }
+}
+
 TEST(CarryOver, AnExplorationCarriesToOtherScansOfTheFamily)
 {
   // Made on one member of the phantom family (64^3, noise 4), applied to
