@@ -94,6 +94,20 @@ Carried carry(const RegionMap& map, const Phantom& p)
   return c;
 }
 
+/// Carries what m made to `target` and expects each structure (an index
+/// into m.isolating: structure i + 1) there at F1 >= 0.9.
+void expectCarried(const Made& m, const Phantom& target, const std::vector<std::size_t>& which)
+{
+  Carried c = carry(mapOf(m), target);
+  const auto regionOfVoxel = regionsOfVoxels(*c.exploration, c.analysed->access);
+  for (const std::size_t i : which)
+  {
+    const int structure = static_cast<int>(i + 1);
+    EXPECT_GE(regionsF1(regionOfVoxel, regionsOf(c.result, m.isolating[i]), target, structure), 0.9)
+      << Phantom::structureName(structure);
+  }
+}
+
 } // namespace
 
 TEST(CarryOver, TheMapReadsBackAsItWasWritten)
@@ -388,22 +402,10 @@ TEST(CarryOver, APieceIsSoughtWhereItsParentLayWhenTheParentsLookWentNowhere)
   // the air's region (also deleted: one look), so the parent "was not
   // found" and the interior was lost (F1 0.00). Sought where the parent
   // lay, by its place and size: >= 0.9.
-  const Phantom source = makePhantom(64, 4.0, 7);
-  Made m = explore(source, { 1, 2, 3, 4, 5, 6, 7 });
-  const RegionMap map = mapOf(m);
-  const Phantom target = makePhantom(112, 8.0, 13);
-  Carried c = carry(map, target);
-  const auto regionOfVoxel = regionsOfVoxels(*c.exploration, c.analysed->access);
-  EXPECT_GE(regionsF1(regionOfVoxel, regionsOf(c.result, m.isolating[1]), target, 2), 0.9)
-    << "the interior";
-  // The structures carried before stay carried.
-  for (const std::size_t i : { 0u, 2u })
-  {
-    EXPECT_GE(regionsF1(regionOfVoxel, regionsOf(c.result, m.isolating[i]), target,
-                static_cast<int>(i + 1)),
-      0.9)
-      << Phantom::structureName(static_cast<int>(i + 1));
-  }
+  // (The shell and the dense core, carried before, stay carried.)
+  const Phantom source = makePhantom(64, 4.0, 7); // (the analysis keeps a pointer to it)
+  const Made m = explore(source, { 1, 2, 3, 4, 5, 6, 7 });
+  expectCarried(m, makePhantom(112, 8.0, 13), { 1, 0, 2 });
 }
 
 TEST(CarryOver, APieceIsSoughtWhereItsParentLayWhenTheParentsRegionsHoldNoneLikeIt)
@@ -415,18 +417,8 @@ TEST(CarryOver, APieceIsSoughtWhereItsParentLayWhenTheParentsRegionsHoldNoneLike
   // look): both were lost (F1 0.10 and 0.00). Sought also in the regions
   // holding the parent's part of value x gradient: >= 0.9.
   const Phantom source = makePhantom(96, 4.0, 7);
-  Made m = explore(source, { 1, 2, 3, 4, 5, 6, 7 });
-  const RegionMap map = mapOf(m);
-  const Phantom target = makePhantom(112, 8.0, 13);
-  Carried c = carry(map, target);
-  const auto regionOfVoxel = regionsOfVoxels(*c.exploration, c.analysed->access);
-  for (const std::size_t i : { 4u, 5u })
-  {
-    EXPECT_GE(regionsF1(regionOfVoxel, regionsOf(c.result, m.isolating[i]), target,
-                static_cast<int>(i + 1)),
-      0.9)
-      << Phantom::structureName(static_cast<int>(i + 1));
-  }
+  const Made m = explore(source, { 1, 2, 3, 4, 5, 6, 7 });
+  expectCarried(m, makePhantom(112, 8.0, 13), { 4, 5 });
 }
 
 TEST(CarryOver, APieceIsSoughtWhereItsParentLayEvenWhenTheParentIsNotHereAsAWhole)
@@ -438,18 +430,8 @@ TEST(CarryOver, APieceIsSoughtWhereItsParentLayEvenWhenTheParentIsNotHereAsAWhol
   // pieces were lost with it (F1 0.00) until the voxels that do lie there
   // told where to seek them.
   Phantom source;
-  Made m = exploreTheNoisySource(source);
-  const RegionMap map = mapOf(m);
-  const Phantom target = makePhantom(64, 4.0, 7);
-  Carried c = carry(map, target);
-  const auto regionOfVoxel = regionsOfVoxels(*c.exploration, c.analysed->access);
-  for (const std::size_t i : { 4u, 5u })
-  {
-    EXPECT_GE(regionsF1(regionOfVoxel, regionsOf(c.result, m.isolating[i]), target,
-                static_cast<int>(i + 1)),
-      0.9)
-      << Phantom::structureName(static_cast<int>(i + 1));
-  }
+  const Made m = exploreTheNoisySource(source);
+  expectCarried(m, makePhantom(64, 4.0, 7), { 4, 5 });
 }
 
 TEST(CarryOver, AnExplorationCarriesToOtherScansOfTheFamily)
