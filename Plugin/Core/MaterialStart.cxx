@@ -150,6 +150,23 @@ std::int32_t backgroundCandidate(const std::vector<std::int32_t>& regionOfCell,
   return byValue.front();
 }
 
+/// A region's value marginal: its voxels per value bin.
+std::vector<double> regionValueMarginal(const std::vector<std::uint64_t>& counts,
+  const std::vector<std::int32_t>& cellOfBin, const std::vector<std::int32_t>& regionOfCell,
+  std::int32_t region, int nx)
+{
+  std::vector<double> marginal(static_cast<std::size_t>(nx), 0.0);
+  for (std::size_t b = 0; b < counts.size(); ++b)
+  {
+    const std::int32_t c = cellOfBin[b];
+    if (c >= 0 && regionOfCell[c] == region)
+    {
+      marginal[b % nx] += static_cast<double>(counts[b]);
+    }
+  }
+  return marginal;
+}
+
 /// The first value bin above the air's range: where the background's value
 /// marginal, past its peak, falls below 1 % of the peak (the noise of one
 /// material), but no higher than Otsu's threshold of the whole volume's
@@ -158,15 +175,8 @@ std::int32_t backgroundCandidate(const std::vector<std::int32_t>& regionOfCell,
 int airTop(const std::vector<std::uint64_t>& counts, const std::vector<std::int32_t>& cellOfBin,
   const std::vector<std::int32_t>& regionOfCell, std::int32_t background, int nx, int otsu)
 {
-  std::vector<double> marginal(static_cast<std::size_t>(nx), 0.0);
-  for (std::size_t b = 0; b < counts.size(); ++b)
-  {
-    const std::int32_t c = cellOfBin[b];
-    if (c >= 0 && regionOfCell[c] == background)
-    {
-      marginal[b % nx] += static_cast<double>(counts[b]);
-    }
-  }
+  const std::vector<double> marginal =
+    regionValueMarginal(counts, cellOfBin, regionOfCell, background, nx);
   const int peak =
     static_cast<int>(std::max_element(marginal.begin(), marginal.end()) - marginal.begin());
   int top = peak + 1;
@@ -261,15 +271,8 @@ std::pair<double, double> mainMaterialRange(const std::vector<std::uint64_t>& co
   const std::vector<std::int32_t>& cellOfBin, const std::vector<std::int32_t>& regionOfCell,
   std::int32_t region, int nx)
 {
-  std::vector<double> marginal(static_cast<std::size_t>(nx), 0.0);
-  for (std::size_t b = 0; b < counts.size(); ++b)
-  {
-    const std::int32_t c = cellOfBin[b];
-    if (c >= 0 && regionOfCell[c] == region)
-    {
-      marginal[b % nx] += static_cast<double>(counts[b]);
-    }
-  }
+  const std::vector<double> marginal =
+    regionValueMarginal(counts, cellOfBin, regionOfCell, region, nx);
   const int peak =
     static_cast<int>(std::max_element(marginal.begin(), marginal.end()) - marginal.begin());
   int left = peak, right = peak;
