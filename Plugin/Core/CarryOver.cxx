@@ -944,14 +944,6 @@ void makeChosenPieces(Carry& carry, const std::vector<std::size_t>& pieces, std:
   }
 }
 
-/// The pieces one saved components operation made, found by where they
-/// lie and how large they are: among the largest pieces of the regions
-/// their saved parent went to, the nearest one of a similar size within
-/// CarryOverPieceShift of the grid. Ranks follow the sizes, and another
-/// scan's noise or a neighbour of the same material changes them; the
-/// place holds. The pieces before a chosen one are made too (components
-/// moves the largest first) and keep the parent's look. Returns, per saved
-/// piece, whether it was named with a reason of its own.
 /// Names a saved piece no region here holds a piece like.
 void nameMissingPiece(Carry& carry, std::size_t piece)
 {
@@ -964,6 +956,16 @@ void nameMissingPiece(Carry& carry, std::size_t piece)
   carry.result.unmatched.push_back(sig.describe() + ": " + text);
 }
 
+/// The pieces one saved components operation made, found by where they
+/// lie and how large they are: among the largest pieces of the regions
+/// `where` (those their saved parent went to, or in the second pass those
+/// holding the parent's part of value x gradient), the nearest one of a
+/// similar size within CarryOverPieceShift of the grid. Ranks follow the
+/// sizes, and another scan's noise or a neighbour of the same material
+/// changes them; the place holds. The pieces before a chosen one are made
+/// too (components moves the largest first) and keep the parent's look
+/// (with ownLooks, their region's). With nameMissing, a piece found nowhere
+/// is named; returns, per saved piece, whether it was named.
 std::vector<std::uint8_t> carryPiecesByPlace(Carry& carry, const Segmentation& s,
   const std::vector<std::size_t>& pieces, std::size_t parent,
   const std::vector<std::int32_t>& where, bool ownLooks, bool nameMissing)
