@@ -1065,39 +1065,6 @@ std::vector<std::uint8_t> carryPiecesByRank(Carry& carry, const Segmentation& s,
   return named;
 }
 
-/// The histogram regions here whose cells' dense parts lie where saved
-/// region `index` lay in value x gradient, by those voxels, the most first
-/// (those holding at least a tenth of them).
-std::vector<std::int32_t> regionsVotedFor(const Carry& carry, std::size_t index)
-{
-  std::map<std::int32_t, double> held;
-  double all = 0.0;
-  for (std::size_t c = 0; c < carry.votes.size(); ++c)
-  {
-    const double v = carry.votes[c][index];
-    if (v > 0.0)
-    {
-      held[carry.e.regionOfCell()[c]] += v;
-      all += v;
-    }
-  }
-  std::vector<std::pair<double, std::int32_t>> order;
-  for (const auto& [r, v] : held)
-  {
-    if (v >= 0.1 * all)
-    {
-      order.emplace_back(-v, r);
-    }
-  }
-  std::sort(order.begin(), order.end());
-  std::vector<std::int32_t> out;
-  for (const auto& [v, r] : order)
-  {
-    out.push_back(r);
-  }
-  return out;
-}
-
 /// Saved pieces left for the second pass (carryVoxelRegions): sought in
 /// the regions holding their parent's part of value x gradient, leaving out
 /// those already searched.
@@ -1107,18 +1074,36 @@ struct LaterPieces
   std::size_t parent;
 };
 
-/// The regions here holding saved region `parent`'s part of value x
-/// gradient (regionsVotedFor) but those its look went to.
+/// The histogram regions here whose cells' dense parts lie where saved
+/// region `parent` lay in value x gradient, by those voxels, the most first
+/// (those holding at least a tenth of them), but those its look went to.
 std::vector<std::int32_t> whereTheParentLay(const Carry& carry, std::size_t parent)
 {
-  std::vector<std::int32_t> where;
-  const auto& placed = carry.placed[parent];
-  for (const std::int32_t r : regionsVotedFor(carry, parent))
+  std::map<std::int32_t, double> held;
+  double all = 0.0;
+  for (std::size_t c = 0; c < carry.votes.size(); ++c)
   {
-    if (std::find(placed.begin(), placed.end(), r) == placed.end())
+    const double v = carry.votes[c][parent];
+    if (v > 0.0)
     {
-      where.push_back(r);
+      held[carry.e.regionOfCell()[c]] += v;
+      all += v;
     }
+  }
+  const auto& placed = carry.placed[parent];
+  std::vector<std::pair<double, std::int32_t>> order;
+  for (const auto& [r, v] : held)
+  {
+    if (v >= 0.1 * all && std::find(placed.begin(), placed.end(), r) == placed.end())
+    {
+      order.emplace_back(-v, r);
+    }
+  }
+  std::sort(order.begin(), order.end());
+  std::vector<std::int32_t> where;
+  for (const auto& [v, r] : order)
+  {
+    where.push_back(r);
   }
   return where;
 }

@@ -203,7 +203,7 @@ void openJoinsInside(const Hierarchy& hierarchy, std::int32_t cutJoins, std::int
     // The parts each join inside the region would take away: a join's
     // absorbed cell and everything joined into it before (parents have
     // lower ids, so one descending pass sums the subtrees).
-    std::vector<double> subAbove(outside), subWithin(within);
+    std::vector<double> subOutside(outside), subWithin(within);
     std::vector<std::int32_t> joinOf(n, -1);
     for (std::size_t s = 0; s < hierarchy.joins.size(); ++s)
     {
@@ -217,12 +217,12 @@ void openJoinsInside(const Hierarchy& hierarchy, std::int32_t cutJoins, std::int
       if (joinOf[c] >= 0)
       {
         const std::int32_t parent = hierarchy.joins[joinOf[c]].kept;
-        subAbove[parent] += subAbove[c];
+        subOutside[parent] += subOutside[c];
         subWithin[parent] += subWithin[c];
       }
     }
-    const double regionAbove = subAbove[region], regionAll = regionAbove + subWithin[region];
-    if (regionAbove <= tolerance * regionAll || round == MaximumOpenJoins)
+    const double regionOutside = subOutside[region], regionAll = regionOutside + subWithin[region];
+    if (regionOutside <= tolerance * regionAll || round == MaximumOpenJoins)
     {
       return;
     }
@@ -235,7 +235,7 @@ void openJoinsInside(const Hierarchy& hierarchy, std::int32_t cutJoins, std::int
       {
         continue;
       }
-      const double gain = subAbove[j.absorbed] - subWithin[j.absorbed];
+      const double gain = subOutside[j.absorbed] - subWithin[j.absorbed];
       if (gain > bestGain)
       {
         bestGain = gain;
@@ -244,7 +244,7 @@ void openJoinsInside(const Hierarchy& hierarchy, std::int32_t cutJoins, std::int
     }
     // A part is worth a region of its own when it takes a visible share of
     // the material: small parts would only add regions to click through.
-    if (best < 0 || bestGain < std::max(leastPart * regionAll, MinimumGainOfAbove * regionAbove))
+    if (best < 0 || bestGain < std::max(leastPart * regionAll, MinimumGainOfAbove * regionOutside))
     {
       return;
     }
