@@ -657,6 +657,10 @@ struct Carry
   /// Per cell here, its dense part's voxels in each saved region's part of
   /// value x gradient (cellVotes), the saved regions not here included.
   std::vector<std::vector<double>> votes;
+  /// Pieces made here only because components moves the largest first
+  /// (before a chosen one), with where they lie: a later saved piece may
+  /// take one.
+  std::vector<std::pair<std::int32_t, PieceCentre>> byProducts;
 
   /// The saved region (index) whose look region r took, or `otherwise`.
   std::size_t lookOf(std::int32_t r, std::size_t otherwise) const
@@ -681,9 +685,18 @@ struct Carry
     }
   }
 
-  /// Gives region r the saved region's appearance.
+  /// Gives region r the saved region's appearance (taking back any it
+  /// was given before).
   void dress(std::int32_t r, std::size_t savedIndex)
   {
+    for (auto& regions : placed)
+    {
+      regions.erase(std::remove(regions.begin(), regions.end(), r), regions.end());
+    }
+    auto& m = result.matches;
+    m.erase(
+      std::remove_if(m.begin(), m.end(), [r](const auto& fromTo) { return fromTo.second == r; }),
+      m.end());
     const RegionSignature& sig = saved.regions[savedIndex];
     const Color& c = sig.color;
     apply(
@@ -926,6 +939,11 @@ void makeChosenPieces(Carry& carry, const std::vector<std::size_t>& pieces, std:
       continue;
     }
     carry.result.lines.push_back(op.toString());
+    // (A by-product split again is no longer where it was.)
+    auto& byProducts = carry.byProducts;
+    byProducts.erase(std::remove_if(byProducts.begin(), byProducts.end(),
+                       [t](const auto& m) { return m.first == t; }),
+      byProducts.end());
     const std::size_t larger = ownLooks ? carry.lookOf(t, parent) : parent;
     for (std::int32_t j = 0; j < count; ++j)
     {
@@ -939,7 +957,18 @@ void makeChosenPieces(Carry& carry, const std::vector<std::size_t>& pieces, std:
           look = pieces[p];
         }
       }
-      carry.dress(e.cellCount() + static_cast<std::int32_t>(made) + j, look);
+      const std::int32_t r = e.cellCount() + static_cast<std::int32_t>(made) + j;
+      if (look == larger)
+      {
+        for (const PieceCandidate& f : found)
+        {
+          if (f.region == t && f.rank == j)
+          {
+            carry.byProducts.emplace_back(r, f.centre);
+          }
+        }
+      }
+      carry.dress(r, look);
     }
   }
 }
@@ -964,7 +993,8 @@ void nameMissingPiece(Carry& carry, std::size_t piece)
 /// sizes, and another scan's noise or a neighbour of the same material
 /// changes them; the place holds. The pieces before a chosen one are made
 /// too (components moves the largest first) and keep the parent's look
-/// (with ownLooks, their region's). With nameMissing, a piece found nowhere
+/// (with ownLooks, their region's) until a later saved piece takes one of
+/// them (Carry::byProducts). With nameMissing, a piece found nowhere
 /// is named; returns, per saved piece, whether it was named.
 std::vector<std::uint8_t> carryPiecesByPlace(Carry& carry, const Segmentation& s,
   const std::vector<std::size_t>& pieces, std::size_t parent,
@@ -980,9 +1010,29 @@ std::vector<std::uint8_t> carryPiecesByPlace(Carry& carry, const Segmentation& s
       found.push_back(PieceCandidate{ t, static_cast<std::int32_t>(j), here[j] });
     }
   }
+  // Pieces an earlier run made only because they were larger than the one
+  // it sought are candidates as they are (rank -1: nothing to run): the
+  // material's piece a saved one seeks may be among them, under another
+  // look (the side object carved from the region searched for its twin).
+  for (const auto& [r, centre] : carry.byProducts)
+  {
+    found.push_back(PieceCandidate{ r, -1, centre });
+  }
   std::vector<int> chosen(pieces.size(), -1);
   choosePieces(carry, pieces, found, chosen);
   std::vector<std::uint8_t> named(pieces.size(), 0);
+  for (std::size_t p = 0; p < pieces.size(); ++p)
+  {
+    if (chosen[p] >= 0 && found[static_cast<std::size_t>(chosen[p])].rank < 0)
+    {
+      const std::int32_t r = found[static_cast<std::size_t>(chosen[p])].region;
+      auto& made = carry.byProducts;
+      made.erase(
+        std::remove_if(made.begin(), made.end(), [r](const auto& m) { return m.first == r; }),
+        made.end());
+      carry.dress(r, pieces[p]);
+    }
+  }
   for (std::size_t p = 0; p < pieces.size(); ++p)
   {
     if (chosen[p] < 0 && nameMissing)
@@ -1265,18 +1315,32 @@ CarryOverResult carryOver(
   // A saved region whose part of value x gradient holds far fewer voxels
   // here than it held (CarryOverSizeRatio) is not here: its votes go, so
   // that no region of this volume takes its look.
+  // Nor is a visible one whose part holds far more here than it held
+  // (CarryOverCrowdRatio): another material lies there.
   for (std::size_t l = 0; l < saved.regions.size(); ++l)
   {
     const RegionSignature& sig = saved.regions[l];
     const double here = voxels > 0.0 ? present[l] / voxels : 0.0;
-    if (sig.origin != Operation::Kind::None || here * CarryOverSizeRatio >= sig.footprint)
+    const bool scarce = here * CarryOverSizeRatio < sig.footprint;
+    const bool crowded = sig.visible && here > CarryOverCrowdRatio * sig.share;
+    if (sig.origin != Operation::Kind::None || !(scarce || crowded))
     {
       continue;
     }
-    char text[120];
-    std::snprintf(text, sizeof text,
-      "this volume has %.3g %% of its voxels where it lay in value x gradient, against %.3g %%",
-      100.0 * here, 100.0 * sig.footprint);
+    char text[160];
+    if (scarce)
+    {
+      std::snprintf(text, sizeof text,
+        "this volume has %.3g %% of its voxels where it lay in value x gradient, against %.3g %%",
+        100.0 * here, 100.0 * sig.footprint);
+    }
+    else
+    {
+      std::snprintf(text, sizeof text,
+        "this volume has %.3g %% of its voxels where it lay in value x gradient, against the "
+        "%.3g %% it held: another material lies there",
+        100.0 * here, 100.0 * sig.share);
+    }
     result.unmatched.push_back(sig.describe() + ": " + text);
     for (auto& cell : votes)
     {

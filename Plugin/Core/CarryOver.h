@@ -122,6 +122,17 @@ constexpr double CarryOverVotingShare = 0.5;
 /// look.
 constexpr double CarryOverSizeRatio = 4.0;
 
+/// A visible saved region whose part of value x gradient holds here more
+/// than this many times the share of the voxels it held is not here
+/// either: its part is another material's here (a small region on a noisy
+/// scan's boundary arc reaching down to the air's values, which a cleaner
+/// scan's air fills; a `components` parent's remainder, whose pieces are
+/// then sought where it lay). Chosen on the phantom family with the
+/// by-product pieces as candidates (10, 15, 20, 30, 40: 472, 487, 489,
+/// 491, 490 of 688 structures carried; none: 433), checked on Cranium <->
+/// headsq (unchanged); docs/carry-over.md.
+constexpr double CarryOverCrowdRatio = 20.0;
+
 /// How far (a share of the grid along each axis, PieceCentre) a piece that
 /// components makes again may lie from where the saved piece lay and still
 /// take its look; the nearest of a similar size (CarryOverSizeRatio) does.
@@ -147,7 +158,10 @@ constexpr double CarryOverMaxDrift = 0.15;
 /// split; each region then takes the colour, opacity and visibility of the
 /// saved region that holds most of it. A saved components piece whose map
 /// says where it lay takes the nearest piece of a similar size among the
-/// largest pieces of the regions its parent went to (carryPiecesByPlace);
+/// largest pieces of the regions its parent went to, or among the pieces
+/// earlier runs made on the way (carryPiecesByPlace); a saved region whose
+/// part here holds far fewer (CarryOverSizeRatio) or, visible, far more
+/// (CarryOverCrowdRatio) voxels than it held is not here;
 /// other voxel regions' operations are re-run, with their N or K, on the
 /// region matched to their saved parent (the largest if several), their
 /// pieces taken by rank. Collective under MPI (every rank carries, and

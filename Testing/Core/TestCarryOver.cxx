@@ -434,6 +434,26 @@ TEST(CarryOver, APieceIsSoughtWhereItsParentLayEvenWhenTheParentIsNotHereAsAWhol
   expectCarried(m, makePhantom(64, 4.0, 7), { 4, 5 });
 }
 
+TEST(CarryOver, ASmallRegionIsNotHereWhereAnotherMaterialFillsItsPart)
+{
+  // gve-evaluate --carry-over's source 96^3 noise 10: the shell is a
+  // `components` piece and a small region (0.3 % of the voxels, values 2.5
+  // to 116.5: its part of value x gradient reaches down to the air's
+  // values at high gradients). In the cleaner 64^3 noise 4, 44.7 % of the
+  // voxels lie in that part, the air's: the small region's look went to
+  // the air (shell F1 0.001) and the interior was lost (F1 0.00). A
+  // visible region whose part here holds more than CarryOverCrowdRatio
+  // times its share is not here, and is named with the reason.
+  const Phantom source = makePhantom(96, 10.0, 7);
+  const Made m = explore(source, { 1, 2, 3, 4, 5, 6, 7 });
+  const Phantom target = makePhantom(64, 4.0, 7);
+  expectCarried(m, target, { 0, 1 });
+  const Carried c = carry(mapOf(m), target);
+  EXPECT_TRUE(std::any_of(c.result.unmatched.begin(), c.result.unmatched.end(),
+    [](const std::string& s)
+    { return s.find("another material lies there") != std::string::npos; }));
+}
+
 TEST(CarryOver, AnExplorationCarriesToOtherScansOfTheFamily)
 {
   // Made on one member of the phantom family (64^3, noise 4), applied to
