@@ -755,7 +755,7 @@ std::map<std::int32_t, std::int32_t> splitToSaved(
     const std::int32_t r = queue.front();
     queue.pop_front();
     std::vector<double> sum(savedCount, 0.0), byClass(savedCount, 0.0);
-    double all = 0.0;
+    double all = 0.0, withGone = 0.0; ///< (withGone: the saved regions not here too)
     for (std::size_t c = 0; c < votes.size(); ++c)
     {
       if (e.regionOfCell()[c] == r)
@@ -765,6 +765,7 @@ std::map<std::int32_t, std::int32_t> splitToSaved(
           sum[l] += votes[c][l];
           byClass[cls[l]] += votes[c][l];
           all += votes[c][l];
+          withGone += carry.votes[c][l];
         }
       }
     }
@@ -783,7 +784,9 @@ std::map<std::int32_t, std::int32_t> splitToSaved(
       queue.push_back(r);
       continue;
     }
-    if (all <= 0.0)
+    // Mostly where saved regions lay that are not here (another material
+    // lies there): no look is this region's.
+    if (all <= 0.0 || *bestClass < CarryOverLeastClaim * withGone)
     {
       owner[r] = -1;
       continue;

@@ -128,10 +128,21 @@ constexpr double CarryOverSizeRatio = 4.0;
 /// scan's boundary arc reaching down to the air's values, which a cleaner
 /// scan's air fills; a `components` parent's remainder, whose pieces are
 /// then sought where it lay). Chosen on the phantom family with the
-/// by-product pieces as candidates (10, 15, 20, 30, 40: 472, 487, 489,
-/// 491, 490 of 688 structures carried; none: 433), checked on Cranium <->
+/// by-product pieces as candidates, before CarryOverLeastClaim (10, 15,
+/// 20, 30, 40: 472, 487, 489, 491, 490 of 688 structures carried; none:
+/// 433), checked on Cranium <->
 /// headsq (unchanged); docs/carry-over.md.
 constexpr double CarryOverCrowdRatio = 20.0;
+
+/// A region here takes the look of the saved class holding most of its
+/// voxels only when that class holds at least this share of them counted
+/// with those lying where saved regions not here lay; otherwise it keeps
+/// its start look (unclaimed): when a crowded saved region's votes go, the
+/// region they filled would otherwise take whatever small look is left (a
+/// 40,826-voxel region dressed as a 0.09 % region of the dense core).
+/// Chosen on the phantom family (0.1, 0.15-0.4, 0.5: 505, 506, 503 of 688;
+/// none: 489), checked on Cranium <-> headsq (unchanged); docs/carry-over.md.
+constexpr double CarryOverLeastClaim = 0.25;
 
 /// How far (a share of the grid along each axis, PieceCentre) a piece that
 /// components makes again may lie from where the saved piece lay and still
@@ -156,7 +167,8 @@ constexpr double CarryOverMaxDrift = 0.15;
 /// that moved a little is still found); each region of e is split while it
 /// holds a mix of saved regions (below CarryOverPurity) and can still be
 /// split; each region then takes the colour, opacity and visibility of the
-/// saved region that holds most of it. A saved components piece whose map
+/// saved region that holds most of it (unless it lies mostly where saved
+/// regions not here lay, CarryOverLeastClaim). A saved components piece whose map
 /// says where it lay takes the nearest piece of a similar size among the
 /// largest pieces of the regions its parent went to, or among the pieces
 /// earlier runs made on the way (carryPiecesByPlace); a saved region whose

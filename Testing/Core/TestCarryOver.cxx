@@ -454,6 +454,19 @@ TEST(CarryOver, ASmallRegionIsNotHereWhereAnotherMaterialFillsItsPart)
     { return s.find("another material lies there") != std::string::npos; }));
 }
 
+TEST(CarryOver, ARegionMostlyWhereRegionsNotHereLayTakesNoLook)
+{
+  // gve-evaluate --carry-over's source 96^3 noise 4 carried to the noisier
+  // 64^3 noise 10: three small visible regions are not here (their parts
+  // hold 23.4, 4.9 and 0.4 % of the voxels against 0.17, 0.02 and 0.0005 %:
+  // another material lies there). A 150-voxel region lying mostly where
+  // they lay then took the look left, the dense core's, with none of the
+  // core's voxels (F1 0.54). It stays unclaimed (CarryOverLeastClaim).
+  const Phantom source = makePhantom(96, 4.0, 7);
+  const Made m = explore(source, { 1, 2, 3, 4, 5, 6, 7 });
+  expectCarried(m, makePhantom(64, 10.0, 7), { 2 });
+}
+
 TEST(CarryOver, AnExplorationCarriesToOtherScansOfTheFamily)
 {
   // Made on one member of the phantom family (64^3, noise 4), applied to
