@@ -101,11 +101,15 @@ struct CarryOverResult
 
 /// Purity below which a region of the new hierarchy is split further: a
 /// region whose histogram voxels lie at least this much in one saved
-/// look's part of value x gradient takes that look. Chosen on the phantom
-/// family (0.80, 0.90, 0.95, 0.98: 114, 114, 119, 102 of 296 structures
-/// carried, by an evaluation whose configuration dangled, see
-/// docs/carry-over.md), checked on Cranium <-> headsq.
-constexpr double CarryOverPurity = 0.95;
+/// look's part of value x gradient takes that look. Re-chosen in session
+/// 19 with the rules below (CarryOverCrowdRatio, CarryOverLeastClaim) on
+/// the phantom family (0.6, 0.7, 0.8, 0.85, 0.9, 0.95, 0.98: 560, 552,
+/// 543, 539, 527, 506, 472 of 688 structures carried; below 0.8 a family
+/// test loses the thin plate), checked on Cranium <-> headsq (0.85 against
+/// 0.95: bone 0.859 -> 0.789 and 0.766 -> 0.800, soft tissue 0.925 ->
+/// 0.912 and 0.939 -> 0.945: a trade between the directions, the worse
+/// bone better); docs/carry-over.md.
+constexpr double CarryOverPurity = 0.85;
 
 /// The bins of a cell that vote for the saved region they map to: those
 /// holding at least this share of the cell's peak bin. Noise spreads a
