@@ -662,6 +662,14 @@ struct Carry
   /// take one.
   std::vector<std::pair<std::int32_t, PieceCentre>> byProducts;
 
+  /// Region r is no longer a by-product as it was made (taken, or split).
+  void forgetByProduct(std::int32_t r)
+  {
+    byProducts.erase(std::remove_if(byProducts.begin(), byProducts.end(),
+                       [r](const auto& m) { return m.first == r; }),
+      byProducts.end());
+  }
+
   /// The saved region (index) whose look region r took, or `otherwise`.
   std::size_t lookOf(std::int32_t r, std::size_t otherwise) const
   {
@@ -755,7 +763,7 @@ std::map<std::int32_t, std::int32_t> splitToSaved(
     const std::int32_t r = queue.front();
     queue.pop_front();
     std::vector<double> sum(savedCount, 0.0), byClass(savedCount, 0.0);
-    double all = 0.0, withGone = 0.0; ///< (withGone: the saved regions not here too)
+    double all = 0.0, withGone = 0.0; // (withGone: with the saved regions not here)
     for (std::size_t c = 0; c < votes.size(); ++c)
     {
       if (e.regionOfCell()[c] == r)
@@ -942,15 +950,12 @@ void makeChosenPieces(Carry& carry, const std::vector<std::size_t>& pieces, std:
       continue;
     }
     carry.result.lines.push_back(op.toString());
-    // (A by-product split again is no longer where it was.)
-    auto& byProducts = carry.byProducts;
-    byProducts.erase(std::remove_if(byProducts.begin(), byProducts.end(),
-                       [t](const auto& m) { return m.first == t; }),
-      byProducts.end());
+    carry.forgetByProduct(t); // (split again: no longer where it was)
     const std::size_t larger = ownLooks ? carry.lookOf(t, parent) : parent;
     for (std::int32_t j = 0; j < count; ++j)
     {
       std::size_t look = larger;
+      bool sought = false;
       for (std::size_t p = 0; p < pieces.size(); ++p)
       {
         const int c = chosen[p];
@@ -958,10 +963,11 @@ void makeChosenPieces(Carry& carry, const std::vector<std::size_t>& pieces, std:
             found[static_cast<std::size_t>(c)].rank == j)
         {
           look = pieces[p];
+          sought = true;
         }
       }
       const std::int32_t r = e.cellCount() + static_cast<std::int32_t>(made) + j;
-      if (look == larger)
+      if (!sought)
       {
         for (const PieceCandidate& f : found)
         {
@@ -1029,10 +1035,7 @@ std::vector<std::uint8_t> carryPiecesByPlace(Carry& carry, const Segmentation& s
     if (chosen[p] >= 0 && found[static_cast<std::size_t>(chosen[p])].rank < 0)
     {
       const std::int32_t r = found[static_cast<std::size_t>(chosen[p])].region;
-      auto& made = carry.byProducts;
-      made.erase(
-        std::remove_if(made.begin(), made.end(), [r](const auto& m) { return m.first == r; }),
-        made.end());
+      carry.forgetByProduct(r);
       carry.dress(r, pieces[p]);
     }
   }

@@ -134,8 +134,7 @@ constexpr double CarryOverSizeRatio = 4.0;
 /// then sought where it lay). Chosen on the phantom family with the
 /// by-product pieces as candidates, before CarryOverLeastClaim (10, 15,
 /// 20, 30, 40: 472, 487, 489, 491, 490 of 688 structures carried; none:
-/// 433), checked on Cranium <->
-/// headsq (unchanged); docs/carry-over.md.
+/// 433), checked on Cranium <-> headsq (unchanged); docs/carry-over.md.
 constexpr double CarryOverCrowdRatio = 20.0;
 
 /// A region here takes the look of the saved class holding most of its
@@ -172,8 +171,8 @@ constexpr double CarryOverMaxDrift = 0.15;
 /// holds a mix of saved regions (below CarryOverPurity) and can still be
 /// split; each region then takes the colour, opacity and visibility of the
 /// saved region that holds most of it (unless it lies mostly where saved
-/// regions not here lay, CarryOverLeastClaim). A saved components piece whose map
-/// says where it lay takes the nearest piece of a similar size among the
+/// regions not here lay, CarryOverLeastClaim). A saved components piece
+/// whose map says where it lay takes the nearest piece of a similar size among the
 /// largest pieces of the regions its parent went to, or among the pieces
 /// earlier runs made on the way (carryPiecesByPlace); a saved region whose
 /// part here holds far fewer (CarryOverSizeRatio) or, visible, far more
