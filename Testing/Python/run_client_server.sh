@@ -4,9 +4,26 @@
 #   run_client_server.sh RANKS client.py [args...]
 # Under Xvfb a server rank now and then fails to open its X connection
 # ("bad X server connection", or the view then reports remote rendering as
-# unavailable); such a run, and only such a run, is tried again (3 tries).
+# unavailable); such a run is tried again (3 tries). So is a client that
+# has not returned after GVE_CLIENT_TIMEOUT seconds (240; seen once under
+# ctest -j2: the script printed that its checks passed, then did not return):
+# a real hang fails every try. The server is stopped with a bounded wait.
 set -euo pipefail
 ranks="$1"; shift
+client_timeout="${GVE_CLIENT_TIMEOUT:-240}"
+
+stop_server() {
+  kill "$1" 2>/dev/null || true
+  for _ in $(seq 1 30); do
+    kill -0 "$1" 2>/dev/null || break
+    sleep 0.5
+  done
+  if kill -0 "$1" 2>/dev/null; then
+    echo "pvserver did not stop within 15 s of SIGTERM: killed"
+    kill -9 "$1" 2>/dev/null || true
+  fi
+  wait "$1" 2>/dev/null || true
+}
 
 run_once() {
   local port log server status=0
@@ -23,15 +40,17 @@ run_once() {
     sleep 0.5
   done
   if ! grep -q "Accepting connection" "$log"; then
-    kill "$server" 2>/dev/null || true
-    wait "$server" 2>/dev/null || true
+    stop_server "$server"
     cat "$log"
     echo "pvserver did not start"
     return 1
   fi
-  GVE_SERVER_URL="cs://localhost:$port" GVE_SERVER_RANKS="$ranks" pvpython "${args[@]}" || status=$?
-  kill "$server" 2>/dev/null || true
-  wait "$server" 2>/dev/null || true
+  GVE_SERVER_URL="cs://localhost:$port" GVE_SERVER_RANKS="$ranks" \
+    timeout --kill-after=10 "$client_timeout" pvpython "${args[@]}" || status=$?
+  if [ "$status" -eq 124 ] || [ "$status" -eq 137 ]; then
+    echo "the client did not return within $client_timeout s"
+  fi
+  stop_server "$server"
   if [ "$status" -ne 0 ] || [ -n "${GVE_SHOW_SERVER_LOG:-}" ]; then
     echo "--- pvserver output ---"
     cat "$log"
@@ -47,6 +66,10 @@ for try in 1 2 3; do
   run_once "$log" || status=$?
   if [ "$status" -eq 0 ]; then
     exit 0
+  fi
+  if [ "$status" -eq 124 ] || [ "$status" -eq 137 ]; then
+    echo "--- try $try: the client hung (no answer within $client_timeout s) ---"
+    continue
   fi
   if ! grep -q "bad X server connection\|remote rendering which, however, is not available" "$log"; then
     exit "$status"
