@@ -657,6 +657,8 @@ struct Carry
   /// Per cell here, its dense part's voxels in each saved region's part of
   /// value x gradient (cellVotes), the saved regions not here included.
   std::vector<std::vector<double>> votes;
+  /// Saved regions (by index) found not here: their votes give no look.
+  std::vector<std::uint8_t> absent;
   /// Pieces made here only because components moves the largest first
   /// (before a chosen one), with where they lie: a later saved piece may
   /// take one.
@@ -745,8 +747,7 @@ std::vector<std::size_t> appearanceClasses(const RegionMap& saved)
 /// Splits the regions of e until each is (nearly) one saved class's, and
 /// returns the saved region (index) each went to, -1 for none; `mass`
 /// gets, per saved region, its votes in the new regions of its class.
-std::map<std::int32_t, std::int32_t> splitToSaved(
-  Carry& carry, const std::vector<std::vector<double>>& votes, std::vector<double>& mass)
+std::map<std::int32_t, std::int32_t> splitToSaved(Carry& carry, std::vector<double>& mass)
 {
   Exploration& e = carry.e;
   std::map<std::int32_t, std::int32_t> owner;
@@ -764,16 +765,20 @@ std::map<std::int32_t, std::int32_t> splitToSaved(
     queue.pop_front();
     std::vector<double> sum(savedCount, 0.0), byClass(savedCount, 0.0);
     double all = 0.0, withGone = 0.0; // (withGone: with the saved regions not here)
-    for (std::size_t c = 0; c < votes.size(); ++c)
+    for (std::size_t c = 0; c < carry.votes.size(); ++c)
     {
       if (e.regionOfCell()[c] == r)
       {
         for (std::size_t l = 0; l < savedCount; ++l)
         {
-          sum[l] += votes[c][l];
-          byClass[cls[l]] += votes[c][l];
-          all += votes[c][l];
-          withGone += carry.votes[c][l];
+          const double v = carry.votes[c][l];
+          withGone += v;
+          if (!carry.absent[l])
+          {
+            sum[l] += v;
+            byClass[cls[l]] += v;
+            all += v;
+          }
         }
       }
     }
@@ -914,7 +919,7 @@ void choosePieces(const Carry& carry, const std::vector<std::size_t>& pieces,
 /// the reason.
 void makeChosenPieces(Carry& carry, const std::vector<std::size_t>& pieces, std::size_t parent,
   const std::vector<std::int32_t>& regions, const std::vector<PieceCandidate>& found,
-  const std::vector<int>& chosen, bool ownLooks, std::vector<std::uint8_t>& named)
+  const std::vector<int>& chosen, bool ownLooks)
 {
   Exploration& e = carry.e;
   for (const std::int32_t t : regions)
@@ -944,7 +949,6 @@ void makeChosenPieces(Carry& carry, const std::vector<std::size_t>& pieces, std:
         {
           carry.result.unmatched.push_back(carry.saved.regions[pieces[p]].describe() + ": '" +
                                            op.toString() + "' does not apply here: " + *error);
-          named[p] = 1;
         }
       }
       continue;
@@ -1004,10 +1008,9 @@ void nameMissingPiece(Carry& carry, std::size_t piece)
 /// too (components moves the largest first) and keep the parent's look
 /// (with ownLooks, their region's) until a later saved piece takes one of
 /// them (Carry::byProducts). With nameMissing, a piece found nowhere
-/// is named; returns, per saved piece, whether it was named.
-std::vector<std::uint8_t> carryPiecesByPlace(Carry& carry, const Segmentation& s,
-  const std::vector<std::size_t>& pieces, std::size_t parent,
-  const std::vector<std::int32_t>& where, bool ownLooks, bool nameMissing)
+/// is named.
+void carryPiecesByPlace(Carry& carry, const Segmentation& s, const std::vector<std::size_t>& pieces,
+  std::size_t parent, const std::vector<std::int32_t>& where, bool ownLooks, bool nameMissing)
 {
   const std::vector<std::int32_t> regions = largestFirst(carry.e, s, where);
   std::vector<PieceCandidate> found;
@@ -1029,7 +1032,6 @@ std::vector<std::uint8_t> carryPiecesByPlace(Carry& carry, const Segmentation& s
   }
   std::vector<int> chosen(pieces.size(), -1);
   choosePieces(carry, pieces, found, chosen);
-  std::vector<std::uint8_t> named(pieces.size(), 0);
   for (std::size_t p = 0; p < pieces.size(); ++p)
   {
     if (chosen[p] >= 0 && found[static_cast<std::size_t>(chosen[p])].rank < 0)
@@ -1044,11 +1046,9 @@ std::vector<std::uint8_t> carryPiecesByPlace(Carry& carry, const Segmentation& s
     if (chosen[p] < 0 && nameMissing)
     {
       nameMissingPiece(carry, pieces[p]);
-      named[p] = 1;
     }
   }
-  makeChosenPieces(carry, pieces, parent, regions, found, chosen, ownLooks, named);
-  return named;
+  makeChosenPieces(carry, pieces, parent, regions, found, chosen, ownLooks);
 }
 
 /// The pieces one saved operation made, taken by rank from the same
@@ -1306,12 +1306,12 @@ CarryOverResult carryOver(
   // region is here at all is judged by every voxel where it lay, as its
   // footprint was measured.
   std::vector<double> present, total(saved.regions.size(), 0.0);
-  auto votes = cellVotes(saved, h, s, drift, scale, CarryOverVotingShare, present);
-  // Where each saved region lay here, kept before the regions not here
-  // lose their votes: a piece is sought where its parent lay even when
-  // the parent, a noisy scan's wide mixed region, is not here as a whole.
-  carry.votes = votes;
-  for (const auto& cell : votes)
+  // The votes of the regions not here stay (Carry::absent): a piece is
+  // sought where its parent lay even when the parent, a noisy scan's wide
+  // mixed region, is not here as a whole.
+  carry.votes = cellVotes(saved, h, s, drift, scale, CarryOverVotingShare, present);
+  carry.absent.assign(saved.regions.size(), 0);
+  for (const auto& cell : carry.votes)
   {
     for (std::size_t l = 0; l < cell.size(); ++l)
     {
@@ -1319,8 +1319,8 @@ CarryOverResult carryOver(
     }
   }
   // A saved region whose part of value x gradient holds far fewer voxels
-  // here than it held (CarryOverSizeRatio) is not here: its votes go, so
-  // that no region of this volume takes its look.
+  // here than it held (CarryOverSizeRatio) is not here: its votes give no
+  // region of this volume its look.
   // Nor is a visible one whose part holds far more here than it held
   // (CarryOverCrowdRatio): another material lies there.
   for (std::size_t l = 0; l < saved.regions.size(); ++l)
@@ -1348,14 +1348,10 @@ CarryOverResult carryOver(
         100.0 * here, 100.0 * sig.share);
     }
     result.unmatched.push_back(sig.describe() + ": " + text);
-    for (auto& cell : votes)
-    {
-      cell[l] = 0.0;
-    }
-    total[l] = -1.0; // reported
+    carry.absent[l] = 1;
   }
   std::vector<double> mass;
-  const auto owner = splitToSaved(carry, votes, mass);
+  const auto owner = splitToSaved(carry, mass);
   for (const auto& [r, l] : owner)
   {
     if (l < 0)
@@ -1371,7 +1367,7 @@ CarryOverResult carryOver(
   // went to regions that look as it looked.
   for (std::size_t i = 0; i < saved.regions.size(); ++i)
   {
-    if (saved.regions[i].origin != Operation::Kind::None || total[i] < 0.0)
+    if (saved.regions[i].origin != Operation::Kind::None || carry.absent[i])
     {
       continue;
     }
