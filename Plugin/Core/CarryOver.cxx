@@ -998,6 +998,14 @@ void nameMissingPiece(Carry& carry, std::size_t piece)
   carry.result.unmatched.push_back(sig.describe() + ": " + text);
 }
 
+/// Where the pieces of a saved parent are sought: among the largest of the
+/// regions `largest` (CarryOverPieceParents) and in every region `within`.
+struct ParentPlaces
+{
+  std::vector<std::int32_t> largest;
+  std::vector<std::int32_t> within;
+};
+
 /// The pieces one saved components operation made, found by where they
 /// lie and how large they are: among the largest pieces of the regions
 /// `where` (those their saved parent went to, or in the second pass those
@@ -1010,9 +1018,16 @@ void nameMissingPiece(Carry& carry, std::size_t piece)
 /// them (Carry::byProducts). With nameMissing, a piece found nowhere
 /// is named.
 void carryPiecesByPlace(Carry& carry, const Segmentation& s, const std::vector<std::size_t>& pieces,
-  std::size_t parent, const std::vector<std::int32_t>& where, bool ownLooks, bool nameMissing)
+  std::size_t parent, const ParentPlaces& where, bool ownLooks, bool nameMissing)
 {
-  const std::vector<std::int32_t> regions = largestFirst(carry.e, s, where);
+  std::vector<std::int32_t> regions = largestFirst(carry.e, s, where.largest);
+  for (const std::int32_t r : where.within)
+  {
+    if (std::find(regions.begin(), regions.end(), r) == regions.end())
+    {
+      regions.push_back(r);
+    }
+  }
   std::vector<PieceCandidate> found;
   for (const std::int32_t t : regions)
   {
@@ -1131,35 +1146,53 @@ struct LaterPieces
 };
 
 /// The histogram regions here whose cells' dense parts lie where saved
-/// region `parent` lay in value x gradient, by those voxels, the most first
-/// (those holding at least a tenth of them), but those its look went to.
-std::vector<std::int32_t> whereTheParentLay(const Carry& carry, std::size_t parent)
+/// region `parent` lay in value x gradient, but those its look went to:
+/// in `largest`, those holding at least a tenth of those voxels, the most
+/// first; in `within`, those lying mostly there (CarryOverMostlyWithin of
+/// their own voxels, counted with those where saved regions not here lay),
+/// however small a part of the parent's they hold (a clean scan's region
+/// of the side object and its twin alone, where a noisy scan's parent
+/// spread wide over the boundary arcs).
+ParentPlaces whereTheParentLay(const Carry& carry, std::size_t parent)
 {
-  std::map<std::int32_t, double> held;
+  std::map<std::int32_t, double> held, own;
   double all = 0.0;
   for (std::size_t c = 0; c < carry.votes.size(); ++c)
   {
+    const std::int32_t r = carry.e.regionOfCell()[c];
+    for (const double v : carry.votes[c])
+    {
+      own[r] += v;
+    }
     const double v = carry.votes[c][parent];
     if (v > 0.0)
     {
-      held[carry.e.regionOfCell()[c]] += v;
+      held[r] += v;
       all += v;
     }
   }
   const auto& placed = carry.placed[parent];
   std::vector<std::pair<double, std::int32_t>> order;
+  ParentPlaces where;
   for (const auto& [r, v] : held)
   {
-    if (v >= 0.1 * all && std::find(placed.begin(), placed.end(), r) == placed.end())
+    if (std::find(placed.begin(), placed.end(), r) != placed.end())
+    {
+      continue;
+    }
+    if (v >= 0.1 * all)
     {
       order.emplace_back(-v, r);
     }
+    else if (v >= CarryOverMostlyWithin * own[r])
+    {
+      where.within.push_back(r);
+    }
   }
   std::sort(order.begin(), order.end());
-  std::vector<std::int32_t> where;
   for (const auto& [v, r] : order)
   {
-    where.push_back(r);
+    where.largest.push_back(r);
   }
   return where;
 }
@@ -1192,7 +1225,7 @@ void carryOperationPieces(Carry& carry, const Segmentation& s,
   {
     if (!carry.placed[parent].empty())
     {
-      carryPiecesByPlace(carry, s, pieces, parent, carry.placed[parent], false, false);
+      carryPiecesByPlace(carry, s, pieces, parent, { carry.placed[parent], {} }, false, false);
     }
     LaterPieces left{ {}, parent };
     std::copy_if(pieces.begin(), pieces.end(), std::back_inserter(left.pieces),
@@ -1228,7 +1261,7 @@ void carryLaterPieces(Carry& carry, const Segmentation& s, const std::vector<Lat
   {
     const bool parentFound = !carry.placed[left.parent].empty();
     const auto where = whereTheParentLay(carry, left.parent);
-    if (!where.empty())
+    if (!where.largest.empty() || !where.within.empty())
     {
       carryPiecesByPlace(carry, s, left.pieces, left.parent, where, true, true);
       continue;

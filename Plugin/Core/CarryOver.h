@@ -147,6 +147,18 @@ constexpr double CarryOverCrowdRatio = 20.0;
 /// none: 489), checked on Cranium <-> headsq (unchanged); docs/carry-over.md.
 constexpr double CarryOverLeastClaim = 0.25;
 
+/// In the second pass, a saved parent's pieces are sought, beyond the
+/// largest regions holding its part of value x gradient, in every region
+/// lying mostly there: this share of its voxels (counted with those where
+/// saved regions not here lay) in the parent's part. A noisy scan's
+/// `components` parent spreads over the boundary arcs, and is not here as
+/// a whole; a clean scan may hold the side object and its twin in a small
+/// region of their own that holds little of that part. Chosen on the
+/// phantom family (0.2, 0.3-0.5, 0.6, 0.7: 547, 548, 547, 545 of 688
+/// structures carried; none: 539), checked on Cranium <-> headsq
+/// (docs/carry-over.md).
+constexpr double CarryOverMostlyWithin = 0.5;
+
 /// How far (a share of the grid along each axis, PieceCentre) a piece that
 /// components makes again may lie from where the saved piece lay and still
 /// take its look; the nearest of a similar size (CarryOverSizeRatio) does.

@@ -467,6 +467,20 @@ TEST(CarryOver, ARegionMostlyWhereRegionsNotHereLayTakesNoLook)
   expectCarried(m, makePhantom(64, 10.0, 7), { 2 });
 }
 
+TEST(CarryOver, APieceIsSoughtInASmallRegionLyingMostlyWhereItsParentLay)
+{
+  // gve-evaluate --carry-over's source 80^3 noise 6: the side object is a
+  // `components` piece of a region spread over the boundary arcs (values
+  // 37.5 to 157.5), which in the cleaner 64^3 noise 4 is not here (another
+  // material lies there). Its pieces were sought only in the regions
+  // holding a tenth of that part, not in the small region holding the side
+  // object and its twin alone (F1 0.02). A region lying mostly in the
+  // parent's part is searched too (CarryOverMostlyWithin).
+  const Phantom source = makePhantom(80, 6.0, 12);
+  const Made m = explore(source, { 1, 2, 3, 4, 5, 6, 7 });
+  expectCarried(m, makePhantom(64, 4.0, 7), { 4 });
+}
+
 TEST(CarryOver, AnExplorationCarriesToOtherScansOfTheFamily)
 {
   // Made on one member of the phantom family (64^3, noise 4), applied to
