@@ -113,7 +113,7 @@ std::vector<MarginalPeak> marginalPeaks(const std::vector<double>& counts, const
                                                       : std::min(lowLeft, lowRight);
     if (v - valley >= Prominence)
     {
-      peaks.push_back({ x.center(i), v });
+      peaks.push_back({ x.center(i), v, i == 0 || i == n - 1 });
     }
   }
   return peaks;
@@ -144,11 +144,15 @@ namespace
 {
 
 /// The edit-distance pairing of alignPeaks with from's values moved by
-/// offset; its cost in *cost.
+/// offset; its cost in *total, the number of pairs in *pairs.
 ValueWarp pairPeaks(const std::vector<MarginalPeak>& from, const std::vector<MarginalPeak>& to,
-  double maxShift, double offset, double* total)
+  double maxShift, double offset, double* total, std::size_t* pairs = nullptr)
 {
   ValueWarp warp;
+  if (pairs)
+  {
+    *pairs = 0;
+  }
   const std::size_t n = from.size(), m = to.size();
   if (n == 0 || m == 0 || !(maxShift > 0.0))
   {
@@ -199,7 +203,18 @@ ValueWarp pairPeaks(const std::vector<MarginalPeak>& from, const std::vector<Mar
     const char s = step[i][j];
     if (s == 'p')
     {
-      warp.knots.emplace_back(from[i - 1].value, to[j - 1].value);
+      if (pairs)
+      {
+        ++*pairs;
+      }
+      // A peak in an axis' end bin holds the values clipped there: paired
+      // with one that is not (a noisy scan's air piled up at 0 against a
+      // cleaner scan's air at 20), it says the two are the same material,
+      // not where that material's values moved to.
+      if (from[i - 1].atEnd == to[j - 1].atEnd)
+      {
+        warp.knots.emplace_back(from[i - 1].value, to[j - 1].value);
+      }
       --i, --j;
     }
     else if (s == 'f')
@@ -231,7 +246,8 @@ ValueWarp alignPeaksWithOffset(
   const std::vector<MarginalPeak>& from, const std::vector<MarginalPeak>& to, double maxShift)
 {
   double cost = 0.0;
-  ValueWarp same = pairPeaks(from, to, maxShift, 0.0, &cost);
+  std::size_t samePairs = 0, bestPairs = 0, pairs = 0;
+  ValueWarp same = pairPeaks(from, to, maxShift, 0.0, &cost, &samePairs);
   ValueWarp best;
   double bestCost = 0.0, bestOffset = 0.0;
   for (const MarginalPeak& f : from)
@@ -239,22 +255,23 @@ ValueWarp alignPeaksWithOffset(
     for (const MarginalPeak& t : to)
     {
       const double o = t.value - f.value;
-      ValueWarp w = pairPeaks(from, to, maxShift, o, &cost);
-      if (w.knots.size() > best.knots.size() ||
-          (w.knots.size() == best.knots.size() &&
+      ValueWarp w = pairPeaks(from, to, maxShift, o, &cost, &pairs);
+      if (pairs > bestPairs ||
+          (pairs == bestPairs &&
             (cost < bestCost || (cost == bestCost && std::abs(o) < std::abs(bestOffset)))))
       {
-        best = std::move(w), bestCost = cost, bestOffset = o;
+        best = std::move(w), bestCost = cost, bestOffset = o, bestPairs = pairs;
       }
     }
+  }
+  if (best.knots.empty() && bestPairs > 0)
+  {
+    best.knots.emplace_back(0.0, bestOffset); // (every pair without a knot: the offset alone)
   }
   // Another calibration only when it explains clearly more: two peaks
   // more, or the volumes' own scale pairs fewer than two (noise alone
   // moves a peak or two, and an offset would then pair them wrongly).
-  return best.knots.size() >= same.knots.size() + 2 ||
-             (same.knots.size() < 2 && best.knots.size() >= 2)
-           ? best
-           : same;
+  return bestPairs >= samePairs + 2 || (samePairs < 2 && bestPairs >= 2) ? best : same;
 }
 
 } // namespace gve

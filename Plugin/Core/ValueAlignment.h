@@ -15,6 +15,10 @@ struct MarginalPeak
 {
   double value = 0.0;     ///< data units
   double logHeight = 0.0; ///< log(1 + count) of the smoothed marginal there
+  /// In the axis' first or last bin: the values clipped there (a type's
+  /// or a detector's limit) pile up into a peak that is not where the
+  /// material's values lie.
+  bool atEnd = false;
 };
 
 /// The histogram's voxels per value bin (summed over the y axis).
@@ -48,6 +52,12 @@ struct ValueWarp
 /// shifts by more than maxShift) and returns the map from `from`'s values
 /// to `to`'s through the pairs: the drift of each material between two
 /// time steps or two scans, however the materials' proportions changed.
+/// A pair with one peak at its axis' end and the other not pairs the
+/// material but gives no knot: a noisy scan's air clipped at 0 against a
+/// cleaner scan's air at 20 would otherwise shift every value below the
+/// next pair by 20 (the phantom family: 548 -> 560 of 688 structures
+/// carried when such pairs stopped giving knots; docs/carry-over.md). Two
+/// peaks both at the end (the air at the bottom of two CTs' ranges) do.
 ValueWarp alignPeaks(
   const std::vector<MarginalPeak>& from, const std::vector<MarginalPeak>& to, double maxShift);
 
@@ -57,7 +67,8 @@ ValueWarp alignPeaks(
 /// tried, the pairing that pairs the most peaks (then the cheapest, then
 /// the smallest offset) wins. Two scans whose values differ by a constant
 /// (CT in Hounsfield units against raw units = HU + 1024) are then paired
-/// material by material.
+/// material by material. An offset whose pairs give no knot is kept as a
+/// shift of every value.
 ValueWarp alignPeaksWithOffset(
   const std::vector<MarginalPeak>& from, const std::vector<MarginalPeak>& to, double maxShift);
 

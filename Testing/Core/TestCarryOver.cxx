@@ -481,6 +481,18 @@ TEST(CarryOver, APieceIsSoughtInASmallRegionLyingMostlyWhereItsParentLay)
   expectCarried(m, makePhantom(64, 4.0, 7), { 4 });
 }
 
+TEST(CarryOver, AnExplorationCarriesBetweenScansWhoseAirIsClippedDifferently)
+{
+  // gve-evaluate --carry-over's source 72^3 noise 3 (its air at 20) carried
+  // to 64^3 noise 10, whose noisier air is clipped at 0 and peaks there:
+  // the two air peaks were paired and every value below the next pair
+  // shifted by 20, and the shell's look went to the wrong regions (F1
+  // 0.64). A clipped peak now pairs its material but moves no value.
+  const Phantom source = makePhantom(72, 3.0, 11);
+  const Made m = explore(source, { 1, 2, 3, 4, 5, 6, 7 });
+  expectCarried(m, makePhantom(64, 10.0, 7), { 0 });
+}
+
 TEST(CarryOver, AnExplorationCarriesToOtherScansOfTheFamily)
 {
   // Made on one member of the phantom family (64^3, noise 4), applied to
@@ -710,8 +722,10 @@ TEST(ValueAlignment, MaterialsThatDriftArePairedInOrder)
   const auto raw = marginalPeaks(
     [&]
     {
-      std::vector<double> m(256, 0.0);
-      for (int i = 0; i < 256; ++i)
+      // (one count per bin of the axis: a marginal cut short at 256 bins
+      // would end on the slope of the 1165 peak, a peak at the axis' end)
+      std::vector<double> m(512, 0.0);
+      for (int i = 0; i < 512; ++i)
       {
         for (const auto& [at, height] :
           std::vector<std::pair<double, double>>{ { 1020, 3e5 }, { 1112, 2e5 }, { 1165, 3e4 } })
@@ -733,4 +747,45 @@ TEST(ValueAlignment, MaterialsThatDriftArePairedInOrder)
   EXPECT_NEAR(calibrated(1165.5), 180.5, 10.0);
   // Drift alone is not taken for another calibration.
   EXPECT_EQ(alignPeaksWithOffset(after, before, 0.15 * 256).knots, w.knots);
+}
+
+TEST(ValueAlignment, AClippedPeakPairsItsMaterialButMovesNoValue)
+{
+  // The air at 20 in a clean scan; in a noisy one the same air, clipped at
+  // 0, piles up in the first bin (its only peak there); the other
+  // materials stay at 100 and 180.
+  AxisBinning x;
+  x.bins = 256;
+  const auto marginal = [&](std::vector<std::pair<double, double>> peaks, double clipped)
+  {
+    std::vector<double> m(256, 0.0);
+    for (int i = 0; i < 256; ++i)
+    {
+      for (const auto& [at, height] : peaks)
+      {
+        m[static_cast<std::size_t>(i)] +=
+          height * std::exp(-0.5 * std::pow((i + 0.5 - at) / 4.0, 2));
+      }
+    }
+    m[0] += clipped;
+    return m;
+  };
+  const auto clean = marginalPeaks(marginal({ { 20, 1e6 }, { 100, 1e5 }, { 180, 1e4 } }, 0.0), x);
+  const auto noisy = marginalPeaks(marginal({ { 100, 1e5 }, { 180, 1e4 } }, 1e7), x);
+  ASSERT_EQ(noisy.size(), 3u);
+  EXPECT_TRUE(noisy.front().atEnd);
+  EXPECT_FALSE(clean.front().atEnd);
+  // The clipped peak pairs with the air (no offset is read from two
+  // peaks alone), but every value keeps its place: not shifted by 20.
+  for (const auto& w : { alignPeaksWithOffset(noisy, clean, 0.15 * 256),
+         alignPeaksWithOffset(clean, noisy, 0.15 * 256) })
+  {
+    EXPECT_EQ(w.knots.size(), 2u);
+    for (const double v : { 0.5, 20.5, 60.5, 100.5, 180.5 })
+    {
+      EXPECT_NEAR(w(v), v, 1.0) << v;
+    }
+  }
+  // Two clipped peaks are the same material at the same end: a knot.
+  EXPECT_EQ(alignPeaksWithOffset(noisy, noisy, 0.15 * 256).knots.size(), 3u);
 }
