@@ -162,7 +162,14 @@ constexpr double CarryOverMostlyWithin = 0.5;
 /// How far (a share of the grid along each axis, PieceCentre) a piece that
 /// components makes again may lie from where the saved piece lay and still
 /// take its look; the nearest of a similar size (CarryOverSizeRatio) does.
-constexpr double CarryOverPieceShift = 0.25;
+/// Re-chosen in session 20 (0.25 before): a clean scan's plate piece whose
+/// counterpart here lies in a region of another look took the dense core
+/// 0.15-0.25 of the grid away. On the phantom family 0.03 to 0.15: 565 of
+/// 688 structures carried, 0.2 and 0.25: 560, 0.3: 558; the largest of the
+/// flat range, since the family's structures lie at one place in every
+/// member and cannot say how far a structure may move between two scans
+/// (the time series' pieces stay within it: docs/carry-over.md).
+constexpr double CarryOverPieceShift = 0.15;
 /// Among how many of the regions a saved piece's parent went to (the
 /// largest), and among how many of each one's largest pieces, it is sought.
 constexpr std::size_t CarryOverPieceParents = 4;

@@ -493,6 +493,19 @@ TEST(CarryOver, AnExplorationCarriesBetweenScansWhoseAirIsClippedDifferently)
   expectCarried(m, makePhantom(64, 10.0, 7), { 0 });
 }
 
+TEST(CarryOver, APieceTakesNoOtherStructureAFifthOfTheGridAway)
+{
+  // gve-evaluate --carry-over's source 72^3 noise 3 takes the plate as a
+  // `components` piece; in 96^3 noise 10 its counterpart lies in a region
+  // of another look, and within 0.25 of the grid the nearest piece of a
+  // similar size among those searched was the dense core's, which then
+  // took the plate's look (the core F1 0.00). Within CarryOverPieceShift
+  // (0.15) it is not.
+  const Phantom source = makePhantom(72, 3.0, 11);
+  const Made m = explore(source, { 1, 2, 3, 4, 5, 6, 7 });
+  expectCarried(m, makePhantom(96, 10.0, 7), { 2 });
+}
+
 TEST(CarryOver, AnExplorationCarriesToOtherScansOfTheFamily)
 {
   // Made on one member of the phantom family (64^3, noise 4), applied to
