@@ -1282,6 +1282,73 @@ void carryLaterPieces(Carry& carry, const Segmentation& s, const std::vector<Lat
   }
 }
 
+/// The saved region (index) of the piece holding at least
+/// CarryOverDominantPiece of saved region l's footprint, or none (the
+/// count of saved regions).
+std::size_t dominantPiece(const RegionMap& saved, std::size_t l)
+{
+  const std::size_t none = saved.regions.size();
+  std::size_t piece = none;
+  for (std::size_t i = 0; i < saved.regions.size(); ++i)
+  {
+    const RegionSignature& sig = saved.regions[i];
+    if (sig.origin != Operation::Kind::None && sig.parent == saved.regions[l].id &&
+        (piece == none || sig.share > saved.regions[piece].share))
+    {
+      piece = i;
+    }
+  }
+  return piece != none &&
+             saved.regions[piece].share >= CarryOverDominantPiece * saved.regions[l].footprint
+           ? piece
+           : none;
+}
+
+/// Regions left unclaimed that lie mostly (half their votes) where a saved
+/// parent not here lay take the look of the piece that held most of that
+/// parent's voxels, when that piece was found here: the rest of the
+/// material a piece was taken from (a clean scan's shell in several
+/// regions, one of which gave the piece) lies where the parent lay.
+void dressWhereParentsLay(Carry& carry)
+{
+  const std::size_t n = carry.saved.regions.size();
+  for (const std::int32_t r : carry.result.unclaimed)
+  {
+    if (!carry.e.isRegion(r) || carry.lookOf(r, n) != n)
+    {
+      continue;
+    }
+    std::vector<double> sum(n, 0.0);
+    double own = 0.0;
+    for (std::size_t c = 0; c < carry.votes.size(); ++c)
+    {
+      if (carry.e.regionOfCell()[c] == r)
+      {
+        for (std::size_t l = 0; l < n; ++l)
+        {
+          sum[l] += carry.votes[c][l];
+          own += carry.votes[c][l];
+        }
+      }
+    }
+    const std::size_t l =
+      static_cast<std::size_t>(std::max_element(sum.begin(), sum.end()) - sum.begin());
+    if (!(own > 0.0) || !carry.absent[l] || sum[l] < 0.5 * own)
+    {
+      continue;
+    }
+    const std::size_t piece = dominantPiece(carry.saved, l);
+    if (piece != n && !carry.placed[piece].empty())
+    {
+      carry.dress(r, piece);
+    }
+  }
+  auto& unclaimed = carry.result.unclaimed;
+  unclaimed.erase(std::remove_if(unclaimed.begin(), unclaimed.end(),
+                    [&](std::int32_t r) { return carry.lookOf(r, n) != n; }),
+    unclaimed.end());
+}
+
 /// Re-runs the saved components and refine operations on the regions
 /// their saved parents went to; their pieces take the saved pieces' looks
 /// (components pieces by where they lie when the map says, else by rank).
@@ -1307,6 +1374,7 @@ void carryVoxelRegions(Carry& carry, const Segmentation& s)
     }
   }
   carryLaterPieces(carry, s, later);
+  dressWhereParentsLay(carry);
 }
 
 } // namespace

@@ -159,6 +159,16 @@ constexpr double CarryOverLeastClaim = 0.25;
 /// (docs/carry-over.md).
 constexpr double CarryOverMostlyWithin = 0.5;
 
+/// A region left unclaimed that lies mostly where a saved `components`
+/// parent not here lay takes the look of that parent's largest piece when
+/// the piece held at least this share of the parent's voxels (its
+/// footprint) and was found here: the rest of that material lies there (a
+/// clean scan's shell in several regions, one of which gave the piece).
+/// Chosen on the phantom family (0.5, 0.6, 0.75, 0.9: 567, 568, 568, 568 of
+/// 688 structures carried; none: 565); the CT pair has no pieces
+/// (docs/carry-over.md).
+constexpr double CarryOverDominantPiece = 0.75;
+
 /// How far (a share of the grid along each axis, PieceCentre) a piece that
 /// components makes again may lie from where the saved piece lay and still
 /// take its look; the nearest of a similar size (CarryOverSizeRatio) does.

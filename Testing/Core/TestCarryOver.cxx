@@ -506,6 +506,21 @@ TEST(CarryOver, APieceTakesNoOtherStructureAFifthOfTheGridAway)
   expectCarried(m, makePhantom(96, 10.0, 7), { 2 });
 }
 
+TEST(CarryOver, WhereAParentNotHereLayItsDominantPieceLies)
+{
+  // gve-evaluate --carry-over's source 112^3 noise 8 takes the shell as the
+  // largest `components` piece of a region (the piece 0.092 of the voxels,
+  // the rest of the region 0.003), which in 64^3 noise 10 is not here
+  // (another material lies there). The piece is found in one region; the
+  // rest of the shell lay in a region left unclaimed, at its start look
+  // (F1 0.83). Where the parent lay, its dominant piece's material lies
+  // (CarryOverDominantPiece).
+  const Phantom source = makePhantom(112, 8.0, 13);
+  const Made m = explore(source, { 1, 2, 3, 4, 5, 6, 7 });
+  const Phantom target = makePhantom(64, 10.0, 7);
+  expectCarried(m, target, { 0 });
+}
+
 TEST(CarryOver, AnExplorationCarriesToOtherScansOfTheFamily)
 {
   // Made on one member of the phantom family (64^3, noise 4), applied to
