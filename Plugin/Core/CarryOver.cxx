@@ -11,6 +11,7 @@
 #include <iterator>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <set>
 #include <sstream>
 
@@ -1145,6 +1146,23 @@ struct LaterPieces
   std::size_t parent;
 };
 
+/// Per histogram region here, its cells' votes summed (Carry::votes: the
+/// saved regions not here included).
+std::map<std::int32_t, std::vector<double>> votesByRegion(const Carry& carry)
+{
+  std::map<std::int32_t, std::vector<double>> sums;
+  for (std::size_t c = 0; c < carry.votes.size(); ++c)
+  {
+    auto& sum = sums[carry.e.regionOfCell()[c]];
+    sum.resize(carry.votes[c].size(), 0.0);
+    for (std::size_t l = 0; l < sum.size(); ++l)
+    {
+      sum[l] += carry.votes[c][l];
+    }
+  }
+  return sums;
+}
+
 /// The histogram regions here whose cells' dense parts lie where saved
 /// region `parent` lay in value x gradient, but those its look went to:
 /// in `largest`, those holding at least a tenth of those voxels, the most
@@ -1155,28 +1173,19 @@ struct LaterPieces
 /// spread wide over the boundary arcs).
 ParentPlaces whereTheParentLay(const Carry& carry, std::size_t parent)
 {
-  std::map<std::int32_t, double> held, own;
+  const auto sums = votesByRegion(carry);
   double all = 0.0;
-  for (std::size_t c = 0; c < carry.votes.size(); ++c)
+  for (const auto& [r, sum] : sums)
   {
-    const std::int32_t r = carry.e.regionOfCell()[c];
-    for (const double v : carry.votes[c])
-    {
-      own[r] += v;
-    }
-    const double v = carry.votes[c][parent];
-    if (v > 0.0)
-    {
-      held[r] += v;
-      all += v;
-    }
+    all += sum[parent];
   }
   const auto& placed = carry.placed[parent];
   std::vector<std::pair<double, std::int32_t>> order;
   ParentPlaces where;
-  for (const auto& [r, v] : held)
+  for (const auto& [r, sum] : sums)
   {
-    if (std::find(placed.begin(), placed.end(), r) != placed.end())
+    const double v = sum[parent];
+    if (!(v > 0.0) || std::find(placed.begin(), placed.end(), r) != placed.end())
     {
       continue;
     }
@@ -1184,7 +1193,7 @@ ParentPlaces whereTheParentLay(const Carry& carry, std::size_t parent)
     {
       order.emplace_back(-v, r);
     }
-    else if (v >= CarryOverMostlyWithin * own[r])
+    else if (v >= CarryOverMostlyWithin * std::accumulate(sum.begin(), sum.end(), 0.0))
     {
       where.within.push_back(r);
     }
@@ -1304,36 +1313,27 @@ std::size_t dominantPiece(const RegionMap& saved, std::size_t l)
            : none;
 }
 
-/// Regions left unclaimed that lie mostly (half their votes) where a saved
-/// parent not here lay take the look of the piece that held most of that
-/// parent's voxels, when that piece was found here: the rest of the
-/// material a piece was taken from (a clean scan's shell in several
-/// regions, one of which gave the piece) lies where the parent lay.
+/// Regions left unclaimed that lie mostly (CarryOverMostlyWithin of their
+/// votes) where a saved parent not here lay take the look of the piece that
+/// held most of that parent's voxels, when that piece was found here: the
+/// rest of the material a piece was taken from (a clean scan's shell in
+/// several regions, one of which gave the piece) lies where the parent lay.
 void dressWhereParentsLay(Carry& carry)
 {
   const std::size_t n = carry.saved.regions.size();
+  const auto sums = votesByRegion(carry);
   for (const std::int32_t r : carry.result.unclaimed)
   {
-    if (!carry.e.isRegion(r) || carry.lookOf(r, n) != n)
+    const auto it = sums.find(r);
+    if (it == sums.end() || !carry.e.isRegion(r) || carry.lookOf(r, n) != n)
     {
       continue;
     }
-    std::vector<double> sum(n, 0.0);
-    double own = 0.0;
-    for (std::size_t c = 0; c < carry.votes.size(); ++c)
-    {
-      if (carry.e.regionOfCell()[c] == r)
-      {
-        for (std::size_t l = 0; l < n; ++l)
-        {
-          sum[l] += carry.votes[c][l];
-          own += carry.votes[c][l];
-        }
-      }
-    }
+    const std::vector<double>& sum = it->second;
+    const double own = std::accumulate(sum.begin(), sum.end(), 0.0);
     const std::size_t l =
       static_cast<std::size_t>(std::max_element(sum.begin(), sum.end()) - sum.begin());
-    if (!(own > 0.0) || !carry.absent[l] || sum[l] < 0.5 * own)
+    if (!(own > 0.0) || !carry.absent[l] || sum[l] < CarryOverMostlyWithin * own)
     {
       continue;
     }

@@ -159,8 +159,8 @@ constexpr double CarryOverLeastClaim = 0.25;
 /// (docs/carry-over.md).
 constexpr double CarryOverMostlyWithin = 0.5;
 
-/// A region left unclaimed that lies mostly where a saved `components`
-/// parent not here lay takes the look of that parent's largest piece when
+/// A region left unclaimed that lies mostly (CarryOverMostlyWithin) where a
+/// saved `components` parent not here lay takes the look of that parent's largest piece when
 /// the piece held at least this share of the parent's voxels (its
 /// footprint) and was found here: the rest of that material lies there (a
 /// clean scan's shell in several regions, one of which gave the piece).
@@ -203,7 +203,11 @@ constexpr double CarryOverMaxDrift = 0.15;
 /// regions not here lay, CarryOverLeastClaim). A saved components piece
 /// whose map says where it lay takes the nearest piece of a similar size among the
 /// largest pieces of the regions its parent went to, or among the pieces
-/// earlier runs made on the way (carryPiecesByPlace); a saved region whose
+/// earlier runs made on the way (carryPiecesByPlace), and, when not found
+/// so, among the pieces of the regions holding or lying mostly in its
+/// parent's part of value x gradient (CarryOverMostlyWithin; the regions
+/// left unclaimed there then take the parent's dominant piece's look,
+/// CarryOverDominantPiece); a saved region whose
 /// part here holds far fewer (CarryOverSizeRatio) or, visible, far more
 /// (CarryOverCrowdRatio) voxels than it held is not here;
 /// other voxel regions' operations are re-run, with their N or K, on the
