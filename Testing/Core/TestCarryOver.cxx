@@ -108,6 +108,16 @@ void expectCarried(const Made& m, const Phantom& target, const std::vector<std::
   }
 }
 
+/// The test's greedy user's exploration of all seven structures of
+/// source (which must outlive the call: the analysis points into it),
+/// carried to target: expectCarried.
+void expectCarriedFromAll(
+  const Phantom& source, const Phantom& target, const std::vector<std::size_t>& which)
+{
+  const Made m = explore(source, { 1, 2, 3, 4, 5, 6, 7 });
+  expectCarried(m, target, which);
+}
+
 } // namespace
 
 TEST(CarryOver, TheMapReadsBackAsItWasWritten)
@@ -404,8 +414,7 @@ TEST(CarryOver, APieceIsSoughtWhereItsParentLayWhenTheParentsLookWentNowhere)
   // lay, by its place and size: >= 0.9.
   // (The shell and the dense core, carried before, stay carried.)
   const Phantom source = makePhantom(64, 4.0, 7); // (the analysis keeps a pointer to it)
-  const Made m = explore(source, { 1, 2, 3, 4, 5, 6, 7 });
-  expectCarried(m, makePhantom(112, 8.0, 13), { 1, 0, 2 });
+  expectCarriedFromAll(source, makePhantom(112, 8.0, 13), { 1, 0, 2 });
 }
 
 TEST(CarryOver, APieceIsSoughtWhereItsParentLayWhenTheParentsRegionsHoldNoneLikeIt)
@@ -417,8 +426,7 @@ TEST(CarryOver, APieceIsSoughtWhereItsParentLayWhenTheParentsRegionsHoldNoneLike
   // look): both were lost (F1 0.10 and 0.00). Sought also in the regions
   // holding the parent's part of value x gradient: >= 0.9.
   const Phantom source = makePhantom(96, 4.0, 7);
-  const Made m = explore(source, { 1, 2, 3, 4, 5, 6, 7 });
-  expectCarried(m, makePhantom(112, 8.0, 13), { 4, 5 });
+  expectCarriedFromAll(source, makePhantom(112, 8.0, 13), { 4, 5 });
 }
 
 TEST(CarryOver, APieceIsSoughtWhereItsParentLayEvenWhenTheParentIsNotHereAsAWhole)
@@ -463,8 +471,7 @@ TEST(CarryOver, ARegionMostlyWhereRegionsNotHereLayTakesNoLook)
   // they lay then took the look left, the dense core's, with none of the
   // core's voxels (F1 0.54). It stays unclaimed (CarryOverLeastClaim).
   const Phantom source = makePhantom(96, 4.0, 7);
-  const Made m = explore(source, { 1, 2, 3, 4, 5, 6, 7 });
-  expectCarried(m, makePhantom(64, 10.0, 7), { 2 });
+  expectCarriedFromAll(source, makePhantom(64, 10.0, 7), { 2 });
 }
 
 TEST(CarryOver, APieceIsSoughtInASmallRegionLyingMostlyWhereItsParentLay)
@@ -477,8 +484,7 @@ TEST(CarryOver, APieceIsSoughtInASmallRegionLyingMostlyWhereItsParentLay)
   // object and its twin alone (F1 0.02). A region lying mostly in the
   // parent's part is searched too (CarryOverMostlyWithin).
   const Phantom source = makePhantom(80, 6.0, 12);
-  const Made m = explore(source, { 1, 2, 3, 4, 5, 6, 7 });
-  expectCarried(m, makePhantom(64, 4.0, 7), { 4 });
+  expectCarriedFromAll(source, makePhantom(64, 4.0, 7), { 4 });
 }
 
 TEST(CarryOver, AnExplorationCarriesBetweenScansWhoseAirIsClippedDifferently)
@@ -489,8 +495,7 @@ TEST(CarryOver, AnExplorationCarriesBetweenScansWhoseAirIsClippedDifferently)
   // shifted by 20, and the shell's look went to the wrong regions (F1
   // 0.64). A clipped peak now pairs its material but moves no value.
   const Phantom source = makePhantom(72, 3.0, 11);
-  const Made m = explore(source, { 1, 2, 3, 4, 5, 6, 7 });
-  expectCarried(m, makePhantom(64, 10.0, 7), { 0 });
+  expectCarriedFromAll(source, makePhantom(64, 10.0, 7), { 0 });
 }
 
 TEST(CarryOver, APieceTakesNoOtherStructureAFifthOfTheGridAway)
@@ -502,8 +507,7 @@ TEST(CarryOver, APieceTakesNoOtherStructureAFifthOfTheGridAway)
   // took the plate's look (the core F1 0.00). Within CarryOverPieceShift
   // (0.15) it is not.
   const Phantom source = makePhantom(72, 3.0, 11);
-  const Made m = explore(source, { 1, 2, 3, 4, 5, 6, 7 });
-  expectCarried(m, makePhantom(96, 10.0, 7), { 2 });
+  expectCarriedFromAll(source, makePhantom(96, 10.0, 7), { 2 });
 }
 
 TEST(CarryOver, WhereAParentNotHereLayItsDominantPieceLies)
@@ -516,9 +520,7 @@ TEST(CarryOver, WhereAParentNotHereLayItsDominantPieceLies)
   // (F1 0.83). Where the parent lay, its dominant piece's material lies
   // (CarryOverDominantPiece).
   const Phantom source = makePhantom(112, 8.0, 13);
-  const Made m = explore(source, { 1, 2, 3, 4, 5, 6, 7 });
-  const Phantom target = makePhantom(64, 10.0, 7);
-  expectCarried(m, target, { 0 });
+  expectCarriedFromAll(source, makePhantom(64, 10.0, 7), { 0 });
 }
 
 TEST(CarryOver, AnExplorationCarriesToOtherScansOfTheFamily)
