@@ -160,10 +160,11 @@ constexpr double CarryOverLeastClaim = 0.25;
 constexpr double CarryOverMostlyWithin = 0.5;
 
 /// A region left unclaimed that lies mostly (CarryOverMostlyWithin) where a
-/// saved `components` parent not here lay takes the look of that parent's largest piece when
-/// the piece held at least this share of the parent's voxels (its
-/// footprint) and was found here: the rest of that material lies there (a
-/// clean scan's shell in several regions, one of which gave the piece).
+/// saved `components` parent not here lay takes the look of that parent's
+/// largest piece when the piece held at least this share of the parent's
+/// voxels (its footprint) and was found here: the rest of that material
+/// lies there (a clean scan's shell in several regions, one of which gave
+/// the piece).
 /// Chosen on the phantom family (0.5, 0.6, 0.75, 0.9: 567, 568, 568, 568 of
 /// 688 structures carried; none: 565); the CT pair has no pieces
 /// (docs/carry-over.md).
