@@ -745,6 +745,24 @@ std::vector<std::size_t> appearanceClasses(const RegionMap& saved)
   return cls;
 }
 
+/// Region r's cells' votes summed (Carry::votes: the saved regions not here
+/// included).
+std::vector<double> votesOfRegion(const Carry& carry, std::int32_t r)
+{
+  std::vector<double> sum(carry.saved.regions.size(), 0.0);
+  for (std::size_t c = 0; c < carry.votes.size(); ++c)
+  {
+    if (carry.e.regionOfCell()[c] == r)
+    {
+      for (std::size_t l = 0; l < sum.size(); ++l)
+      {
+        sum[l] += carry.votes[c][l];
+      }
+    }
+  }
+  return sum;
+}
+
 /// Splits the regions of e until each is (nearly) one saved class's, and
 /// returns the saved region (index) each went to, -1 for none; `mass`
 /// gets, per saved region, its votes in the new regions of its class.
@@ -764,24 +782,17 @@ std::map<std::int32_t, std::int32_t> splitToSaved(Carry& carry, std::vector<doub
   {
     const std::int32_t r = queue.front();
     queue.pop_front();
-    std::vector<double> sum(savedCount, 0.0), byClass(savedCount, 0.0);
+    std::vector<double> sum = votesOfRegion(carry, r), byClass(savedCount, 0.0);
     double all = 0.0, withGone = 0.0; // (withGone: with the saved regions not here)
-    for (std::size_t c = 0; c < carry.votes.size(); ++c)
+    for (std::size_t l = 0; l < savedCount; ++l)
     {
-      if (e.regionOfCell()[c] == r)
+      withGone += sum[l];
+      if (carry.absent[l])
       {
-        for (std::size_t l = 0; l < savedCount; ++l)
-        {
-          const double v = carry.votes[c][l];
-          withGone += v;
-          if (!carry.absent[l])
-          {
-            sum[l] += v;
-            byClass[cls[l]] += v;
-            all += v;
-          }
-        }
+        sum[l] = 0.0;
       }
+      byClass[cls[l]] += sum[l];
+      all += sum[l];
     }
     const auto bestClass = std::max_element(byClass.begin(), byClass.end());
     if (all > 0.0 && *bestClass < CarryOverPurity * all && e.canSplit(r))
@@ -1321,15 +1332,13 @@ std::size_t dominantPiece(const RegionMap& saved, std::size_t l)
 void dressWhereParentsLay(Carry& carry)
 {
   const std::size_t n = carry.saved.regions.size();
-  const auto sums = votesByRegion(carry);
   for (const std::int32_t r : carry.result.unclaimed)
   {
-    const auto it = sums.find(r);
-    if (it == sums.end() || !carry.e.isRegion(r) || carry.lookOf(r, n) != n)
+    if (!carry.e.isRegion(r) || carry.lookOf(r, n) != n)
     {
       continue;
     }
-    const std::vector<double>& sum = it->second;
+    const std::vector<double> sum = votesOfRegion(carry, r);
     const double own = std::accumulate(sum.begin(), sum.end(), 0.0);
     const std::size_t l =
       static_cast<std::size_t>(std::max_element(sum.begin(), sum.end()) - sum.begin());
