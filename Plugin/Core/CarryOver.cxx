@@ -923,15 +923,67 @@ void choosePieces(const Carry& carry, const std::vector<std::size_t>& pieces,
   }
 }
 
+/// Whether some saved piece other than `piece` could take candidate f
+/// (within CarryOverPieceShift and CarryOverSizeRatio of it): the interior
+/// lies at the place of the shell around it, and is not the shell's part.
+bool anotherPieceFits(const Carry& carry, std::size_t piece, const PieceCandidate& f)
+{
+  const double share =
+    carry.voxels > 0.0 ? static_cast<double>(f.centre.voxels) / carry.voxels : 0.0;
+  for (std::size_t q = 0; q < carry.saved.regions.size(); ++q)
+  {
+    const RegionSignature& o = carry.saved.regions[q];
+    if (q != piece && o.origin == Operation::Kind::Components && o.hasCentre &&
+        share * CarryOverSizeRatio >= o.share && share <= o.share * CarryOverSizeRatio &&
+        centreDistance(f.centre.at, o.centre) <= CarryOverPieceShift)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+/// The other parts of each chosen piece (CarryOverSamePlace): untaken
+/// candidates of other regions at its place, in regions that took the
+/// parent's look or none, that no other saved piece could take. Appended
+/// to pieces and chosen (the saved piece repeated).
+void chooseOtherParts(const Carry& carry, std::size_t parent, std::vector<std::size_t>& pieces,
+  std::vector<PieceCandidate>& found, std::vector<int>& chosen)
+{
+  const std::size_t none = carry.saved.regions.size();
+  const std::size_t sought = pieces.size();
+  for (std::size_t p = 0; p < sought; ++p)
+  {
+    if (chosen[p] < 0)
+    {
+      continue;
+    }
+    const PieceCandidate& c = found[static_cast<std::size_t>(chosen[p])];
+    for (std::size_t f = 0; f < found.size(); ++f)
+    {
+      const std::size_t look = carry.lookOf(found[f].region, none);
+      if (!found[f].taken && found[f].region != c.region && (look == parent || look == none) &&
+          centreDistance(found[f].centre.at, c.centre.at) <= CarryOverSamePlace &&
+          !anotherPieceFits(carry, pieces[p], found[f]))
+      {
+        found[f].taken = true;
+        pieces.push_back(pieces[p]);
+        chosen.push_back(static_cast<int>(f));
+      }
+    }
+  }
+}
+
 /// Runs components on each region holding a chosen piece, up to the
 /// largest chosen rank there; the chosen pieces take their saved looks,
 /// the larger ones before them the parent's (with ownLooks, the look the
 /// region they come from took). A run refused here (the regions made
 /// before it can reach the most that can be shown) names its pieces with
-/// the reason.
-void makeChosenPieces(Carry& carry, const std::vector<std::size_t>& pieces, std::size_t parent,
-  const std::vector<std::int32_t>& regions, const std::vector<PieceCandidate>& found,
-  const std::vector<int>& chosen, bool ownLooks)
+/// the reason: the first `sought` of pieces (the rest are their other
+/// parts, chooseOtherParts).
+void makeChosenPieces(Carry& carry, const std::vector<std::size_t>& pieces, std::size_t sought,
+  std::size_t parent, const std::vector<std::int32_t>& regions,
+  const std::vector<PieceCandidate>& found, const std::vector<int>& chosen, bool ownLooks)
 {
   Exploration& e = carry.e;
   for (const std::int32_t t : regions)
@@ -955,7 +1007,7 @@ void makeChosenPieces(Carry& carry, const std::vector<std::size_t>& pieces, std:
     op.count = count;
     if (const auto error = e.apply(op))
     {
-      for (std::size_t p = 0; p < pieces.size(); ++p)
+      for (std::size_t p = 0; p < sought; ++p)
       {
         if (chosen[p] >= 0 && found[static_cast<std::size_t>(chosen[p])].region == t)
         {
@@ -1061,21 +1113,23 @@ void carryPiecesByPlace(Carry& carry, const Segmentation& s, const std::vector<s
   choosePieces(carry, pieces, found, chosen);
   for (std::size_t p = 0; p < pieces.size(); ++p)
   {
-    if (chosen[p] >= 0 && found[static_cast<std::size_t>(chosen[p])].rank < 0)
-    {
-      const std::int32_t r = found[static_cast<std::size_t>(chosen[p])].region;
-      carry.forgetByProduct(r);
-      carry.dress(r, pieces[p]);
-    }
-  }
-  for (std::size_t p = 0; p < pieces.size(); ++p)
-  {
     if (chosen[p] < 0 && nameMissing)
     {
       nameMissingPiece(carry, pieces[p]);
     }
   }
-  makeChosenPieces(carry, pieces, parent, regions, found, chosen, ownLooks);
+  std::vector<std::size_t> looks = pieces;
+  chooseOtherParts(carry, parent, looks, found, chosen);
+  for (std::size_t p = 0; p < looks.size(); ++p)
+  {
+    if (chosen[p] >= 0 && found[static_cast<std::size_t>(chosen[p])].rank < 0)
+    {
+      const std::int32_t r = found[static_cast<std::size_t>(chosen[p])].region;
+      carry.forgetByProduct(r);
+      carry.dress(r, looks[p]);
+    }
+  }
+  makeChosenPieces(carry, looks, pieces.size(), parent, regions, found, chosen, ownLooks);
 }
 
 /// The pieces one saved operation made, taken by rank from the same

@@ -487,6 +487,18 @@ TEST(CarryOver, APieceIsSoughtInASmallRegionLyingMostlyWhereItsParentLay)
   expectCarriedFromAll(source, makePhantom(64, 4.0, 7), { 4 });
 }
 
+TEST(CarryOver, AnObjectsPiecesInOtherRegionsAtItsPlaceTakeItsLook)
+{
+  // gve-evaluate --carry-over's source 96^3 noise 10 carried to the cleaner
+  // 96^3 noise 4: the twin is a `components` piece there; here its voxels
+  // lie in several regions, and the piece found at its place was not the
+  // one holding most of it (F1 0.00). The pieces of the other regions
+  // searched at the same place take its look too (CarryOverSamePlace),
+  // while the shell and interior, at one place, keep theirs.
+  const Phantom source = makePhantom(96, 10.0, 7);
+  expectCarriedFromAll(source, makePhantom(96, 4.0, 7), { 0, 1, 5 });
+}
+
 TEST(CarryOver, AnExplorationCarriesBetweenScansWhoseAirIsClippedDifferently)
 {
   // gve-evaluate --carry-over's source 72^3 noise 3 (its air at 20) carried
