@@ -945,8 +945,9 @@ bool anotherPieceFits(const Carry& carry, std::size_t piece, const PieceCandidat
 
 /// The other parts of each chosen piece (CarryOverSamePlace): untaken
 /// candidates of other regions at its place, in regions that took the
-/// parent's look or none, that no other saved piece could take. Appended
-/// to pieces and chosen (the saved piece repeated).
+/// parent's look or none or not their region's largest piece, that no
+/// other saved piece could take. Appended to pieces and chosen (the saved
+/// piece repeated).
 void chooseOtherParts(const Carry& carry, std::size_t parent, std::vector<std::size_t>& pieces,
   std::vector<PieceCandidate>& found, std::vector<int>& chosen)
 {
@@ -961,8 +962,12 @@ void chooseOtherParts(const Carry& carry, std::size_t parent, std::vector<std::s
     const PieceCandidate& c = found[static_cast<std::size_t>(chosen[p])];
     for (std::size_t f = 0; f < found.size(); ++f)
     {
+      // A region's largest piece is what took its look; a smaller one at
+      // this place is a part of this object (its outer layer in the
+      // shell's region).
       const std::size_t look = carry.lookOf(found[f].region, none);
-      if (!found[f].taken && found[f].region != c.region && (look == parent || look == none) &&
+      const bool free = look == parent || look == none || found[f].rank > 0;
+      if (!found[f].taken && found[f].region != c.region && free &&
           centreDistance(found[f].centre.at, c.centre.at) <= CarryOverSamePlace &&
           !anotherPieceFits(carry, pieces[p], found[f]))
       {

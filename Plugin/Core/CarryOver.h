@@ -183,14 +183,17 @@ constexpr double CarryOverDominantPiece = 0.75;
 constexpr double CarryOverPieceShift = 0.15;
 /// A found piece's other parts: the untaken pieces of the other regions
 /// searched that lie within this share of the grid of it, in regions that
-/// took its parent's look or none and that no other saved piece could take
-/// (within CarryOverPieceShift and CarryOverSizeRatio), take its look too.
+/// took its parent's look or none (or smaller than their region's largest
+/// piece, which took the region's look) and that no other saved piece
+/// could take (within CarryOverPieceShift and CarryOverSizeRatio), take its
+/// look too.
 /// A clean scan's histogram cuts an object's outer voxels (blurred towards
 /// the air) or the tail of its noise into a region of its own, at the same
 /// place as the object's body (the side object's outer layer, a quarter of
 /// its voxels, in 72^3 noise 3). Chosen on the phantom family (0.003,
 /// 0.006-0.02, 0.05-0.1, 0.15: 575, 576, 575, 568 of 688 structures
-/// carried; none: 568; at 0.02, also pieces another saved piece could
+/// carried, before the smaller pieces of regions of another look were
+/// taken, which gave 578; none: 568; at 0.02, also pieces another saved piece could
 /// take: 535, the interior then goes to the shell around it; also in
 /// regions of another look: 553; both: 509); checked on the time series
 /// and the CT pair (docs/carry-over.md).

@@ -499,6 +499,17 @@ TEST(CarryOver, AnObjectsPiecesInOtherRegionsAtItsPlaceTakeItsLook)
   expectCarriedFromAll(source, makePhantom(96, 4.0, 7), { 0, 1, 5 });
 }
 
+TEST(CarryOver, AnObjectsOuterLayerInTheShellsRegionTakesItsLook)
+{
+  // gve-evaluate --carry-over's source 64^3 noise 4 carried to the cleaner
+  // 72^3 noise 3: the side object's outer layer (a quarter of its scored
+  // voxels, blurred towards the air) lies here in a region that took the
+  // shell's look, as a smaller piece of it at the side object's place
+  // (F1 0.84). Not its region's largest piece, it is the object's part.
+  const Phantom source = makePhantom(64, 4.0, 7);
+  expectCarriedFromAll(source, makePhantom(72, 3.0, 11), { 0, 4 });
+}
+
 TEST(CarryOver, AnExplorationCarriesBetweenScansWhoseAirIsClippedDifferently)
 {
   // gve-evaluate --carry-over's source 72^3 noise 3 (its air at 20) carried
