@@ -1464,12 +1464,14 @@ CarryOverResult carryOver(
           marginalPeaks(saved.marginal, saved.x), CarryOverMaxDrift * saved.x.bins * saved.x.width);
   Carry carry{ saved, e, result, voxels,
     std::vector<std::vector<std::int32_t>>(saved.regions.size()) };
-  // Gradients scale with noise and blur: the ratio of the two gradient
-  // medians maps this volume's gradients onto the saved ones.
-  const double newMedian = marginalMedian(gradientMarginal(h), h.y);
-  const double gradientScale = saved.gradientMarginal.empty() || !(newMedian > 0.0)
-                                 ? 1.0
-                                 : marginalMedian(saved.gradientMarginal, saved.y) / newMedian;
+  // Gradients scale with noise, blur and voxel size: the ratio of the two
+  // gradient marginals' upper tails (CarryOverGradientQuantile) maps this
+  // volume's gradients onto the saved ones.
+  const double newTail = marginalQuantile(gradientMarginal(h), h.y, CarryOverGradientQuantile);
+  const double gradientScale =
+    saved.gradientMarginal.empty() || !(newTail > 0.0)
+      ? 1.0
+      : marginalQuantile(saved.gradientMarginal, saved.y, CarryOverGradientQuantile) / newTail;
   const double scale = gradientScale > 0.0 ? gradientScale : 1.0;
   // Regions take their looks by the cells' dense parts; whether a saved
   // region is here at all is judged by every voxel where it lay, as its

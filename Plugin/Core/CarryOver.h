@@ -186,22 +186,37 @@ constexpr double CarryOverPieceShift = 0.15;
 /// took its parent's look or none (or smaller than their region's largest
 /// piece, which took the region's look) and that no other saved piece
 /// could take (within CarryOverPieceShift and CarryOverSizeRatio), take its
-/// look too.
-/// A clean scan's histogram cuts an object's outer voxels (blurred towards
-/// the air) or the tail of its noise into a region of its own, at the same
-/// place as the object's body (the side object's outer layer, a quarter of
-/// its voxels, in 72^3 noise 3). Chosen on the phantom family (0.003,
-/// 0.006-0.02, 0.05-0.1, 0.15: 575, 576, 575, 568 of 688 structures
-/// carried, before the smaller pieces of regions of another look were
-/// taken, which gave 578; none: 568; at 0.02, also pieces another saved piece could
-/// take: 535, the interior then goes to the shell around it; also in
-/// regions of another look: 553; both: 509); checked on the time series
-/// and the CT pair (docs/carry-over.md).
+/// look too. A clean scan's histogram cuts an object's outer voxels
+/// (blurred towards the air) or the tail of its noise into a region of its
+/// own, at the same place as the object's body (the side object's outer
+/// layer, a quarter of its voxels, in 72^3 noise 3). Chosen on the phantom
+/// family with the gradients scaled by their medians (0.003, 0.006-0.02,
+/// 0.05-0.1, 0.15: 575, 576, 575, 568 of 688 structures carried, without
+/// the smaller pieces of regions of another look, which then gave 578;
+/// none: 568; at 0.02, also pieces another saved piece could take: 535,
+/// the interior then goes to the shell around it; also in regions of
+/// another look: 553; both: 509); with CarryOverGradientQuantile: none
+/// 576, without the smaller pieces 584, both 586. Checked on the time
+/// series and the CT pair (docs/carry-over.md).
 constexpr double CarryOverSamePlace = 0.02;
 /// Among how many of the regions a saved piece's parent went to (the
 /// largest), and among how many of each one's largest pieces, it is sought.
 constexpr std::size_t CarryOverPieceParents = 4;
 constexpr std::int32_t CarryOverTrialPieces = 8;
+
+/// Gradients are mapped onto the saved ones by the ratio of this quantile
+/// of the two gradient marginals: their upper tail, the boundaries between
+/// materials that the saved map's arcs are made of. The median (0.5, until
+/// session 21) is the background's noise (the air is 79 % of a phantom's
+/// voxels, with twice the materials' noise), and scaled a noisier scan's
+/// gradients as if its boundaries were as much steeper as its air is
+/// noisier (from 64^3 noise 4 the side object, its twin and the thin plate
+/// of 128^3 noise 5 fell in one region of the plate's look). Chosen on the
+/// phantom family (0.5, 0.7, 0.8, 0.9, 0.95, 0.98: 578, 580,
+/// 578, 583, 586, 587 of 688 structures carried; no scale: 579); checked on
+/// the CT pair (Cranium <-> headsq bone 0.789 / 0.800 -> 0.838 / 0.853,
+/// soft tissue 0.912 / 0.945 -> 0.922 / 0.939; docs/carry-over.md).
+constexpr double CarryOverGradientQuantile = 0.95;
 
 /// How far (a share of the saved value range) a material's peak may have
 /// drifted and still be paired with its saved peak (alignPeaks).

@@ -28,7 +28,7 @@ std::vector<double> gradientMarginal(const Histogram2D& h)
   return m;
 }
 
-double marginalMedian(const std::vector<double>& counts, const AxisBinning& axis)
+double marginalQuantile(const std::vector<double>& counts, const AxisBinning& axis, double q)
 {
   double total = 0.0;
   for (const double c : counts)
@@ -38,10 +38,10 @@ double marginalMedian(const std::vector<double>& counts, const AxisBinning& axis
   double below = 0.0;
   for (std::size_t i = 0; i < counts.size(); ++i)
   {
-    if (below + counts[i] >= 0.5 * total && counts[i] > 0.0)
+    if (below + counts[i] >= q * total && counts[i] > 0.0)
     {
       // Within the bin, as if its voxels were spread evenly.
-      return axis.lowerEdge(static_cast<int>(i)) + (0.5 * total - below) / counts[i] * axis.width;
+      return axis.lowerEdge(static_cast<int>(i)) + (q * total - below) / counts[i] * axis.width;
     }
     below += counts[i];
   }

@@ -27,8 +27,9 @@ std::vector<double> valueMarginal(const Histogram2D& h);
 /// The histogram's voxels per y bin (summed over the values).
 std::vector<double> gradientMarginal(const Histogram2D& h);
 
-/// The median of a marginal, in data units (0 for an empty one).
-double marginalMedian(const std::vector<double>& counts, const AxisBinning& axis);
+/// The value below which the share q (0 to 1) of a marginal's voxels lie,
+/// in data units (0 for an empty one): 0.5 its median.
+double marginalQuantile(const std::vector<double>& counts, const AxisBinning& axis, double q);
 
 /// The peaks of a value marginal: maxima of log(1 + counts) smoothed over
 /// 1.5 % of the bins that stand at least 0.5 above the deeper of the two

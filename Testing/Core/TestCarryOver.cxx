@@ -499,15 +499,26 @@ TEST(CarryOver, AnObjectsPiecesInOtherRegionsAtItsPlaceTakeItsLook)
   expectCarriedFromAll(source, makePhantom(96, 4.0, 7), { 0, 1, 5 });
 }
 
-TEST(CarryOver, AnObjectsOuterLayerInTheShellsRegionTakesItsLook)
+TEST(CarryOver, AnObjectsOuterLayerInAnotherLooksRegionTakesItsLook)
 {
-  // gve-evaluate --carry-over's source 64^3 noise 4 carried to the cleaner
+  // gve-evaluate --carry-over's source 80^3 noise 6 carried to the cleaner
   // 72^3 noise 3: the side object's outer layer (a quarter of its scored
-  // voxels, blurred towards the air) lies here in a region that took the
-  // shell's look, as a smaller piece of it at the side object's place
+  // voxels, blurred towards the air) lies here in a region that took
+  // another look, as a smaller piece of it at the side object's place
   // (F1 0.84). Not its region's largest piece, it is the object's part.
-  const Phantom source = makePhantom(64, 4.0, 7);
+  const Phantom source = makePhantom(80, 6.0, 12);
   expectCarriedFromAll(source, makePhantom(72, 3.0, 11), { 0, 4 });
+}
+
+TEST(CarryOver, GradientsAreMappedByTheirBoundariesNotByTheAirsNoise)
+{
+  // gve-evaluate --carry-over's source 64^3 noise 4 carried to 128^3 noise
+  // 5: with the gradients scaled by the ratio of the two medians (the air's
+  // noise) the side object, its twin and the thin plate lay in one region
+  // of the plate's look (F1 0.06 and 0.45). Scaled by the upper tails
+  // (CarryOverGradientQuantile), each is carried.
+  const Phantom source = makePhantom(64, 4.0, 7);
+  expectCarriedFromAll(source, makePhantom(128, 5.0, 14), { 3, 4, 5 });
 }
 
 TEST(CarryOver, AnExplorationCarriesBetweenScansWhoseAirIsClippedDifferently)
