@@ -664,6 +664,9 @@ struct Carry
   /// (before a chosen one), with where they lie: a later saved piece may
   /// take one.
   std::vector<std::pair<std::int32_t, PieceCentre>> byProducts;
+  /// Regions components ran on to make a sought piece: their voxels that
+  /// lay where the piece's parent lay went to the piece.
+  std::vector<std::int32_t> carved;
 
   /// Region r is no longer a by-product as it was made (taken, or split).
   void forgetByProduct(std::int32_t r)
@@ -1024,6 +1027,7 @@ void makeChosenPieces(Carry& carry, const std::vector<std::size_t>& pieces, std:
     }
     carry.result.lines.push_back(op.toString());
     carry.forgetByProduct(t); // (split again: no longer where it was)
+    carry.carved.push_back(t);
     const std::size_t larger = ownLooks ? carry.lookOf(t, parent) : parent;
     for (std::int32_t j = 0; j < count; ++j)
     {
@@ -1388,12 +1392,17 @@ std::size_t dominantPiece(const RegionMap& saved, std::size_t l)
 /// held most of that parent's voxels, when that piece was found here: the
 /// rest of the material a piece was taken from (a clean scan's shell in
 /// several regions, one of which gave the piece) lies where the parent lay.
+/// Not a region a sought piece was carved from: its voxels that lay there
+/// went to the piece, and its votes, its cells', still count them (what
+/// is left of a noisy scan's region that gave the plate's piece is the
+/// scattered noise of the side object beside it).
 void dressWhereParentsLay(Carry& carry)
 {
   const std::size_t n = carry.saved.regions.size();
   for (const std::int32_t r : carry.result.unclaimed)
   {
-    if (!carry.e.isRegion(r) || carry.lookOf(r, n) != n)
+    if (!carry.e.isRegion(r) || carry.lookOf(r, n) != n ||
+        std::find(carry.carved.begin(), carry.carved.end(), r) != carry.carved.end())
     {
       continue;
     }

@@ -521,6 +521,19 @@ TEST(CarryOver, GradientsAreMappedByTheirBoundariesNotByTheAirsNoise)
   expectCarriedFromAll(source, makePhantom(128, 5.0, 14), { 3, 4, 5 });
 }
 
+TEST(CarryOver, WhatIsLeftOfARegionAPieceWasCarvedFromIsNotTheDominantPiecesRest)
+{
+  // gve-evaluate --carry-over's source 96^3 noise 4 carried to 128^3 noise
+  // 12: what was left of a region here that `components` carved the thin
+  // plate's piece from (the side object's scattered noisy voxels), left
+  // unclaimed, took the look of the plate's parent's dominant piece by its
+  // cells' votes, which still count the voxels that went to the piece
+  // (plate F1 0.70). It keeps its start look. (So does one in 80^3 noise 6
+  // that took the interior's: 0.898 -> >= 0.9.)
+  const Phantom source = makePhantom(96, 4.0, 7);
+  expectCarriedFromAll(source, makePhantom(128, 12.0, 15), { 3 });
+}
+
 TEST(CarryOver, AnExplorationCarriesBetweenScansWhoseAirIsClippedDifferently)
 {
   // gve-evaluate --carry-over's source 72^3 noise 3 (its air at 20) carried
