@@ -664,8 +664,9 @@ struct Carry
   /// (before a chosen one), with where they lie: a later saved piece may
   /// take one.
   std::vector<std::pair<std::int32_t, PieceCentre>> byProducts;
-  /// Regions components ran on to make a sought piece: their voxels that
-  /// lay where the piece's parent lay went to the piece.
+  /// Regions components ran on to make a piece sought by place
+  /// (makeChosenPieces): their voxels that lay where the piece's parent lay
+  /// went to the piece (dressWhereParentsLay passes them by).
   std::vector<std::int32_t> carved;
 
   /// Region r is no longer a by-product as it was made (taken, or split).

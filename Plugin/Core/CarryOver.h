@@ -196,8 +196,9 @@ constexpr double CarryOverPieceShift = 0.15;
 /// none: 568; at 0.02, also pieces another saved piece could take: 535,
 /// the interior then goes to the shell around it; also in regions of
 /// another look: 553; both: 509); with CarryOverGradientQuantile: none
-/// 576, without the smaller pieces 584, both 586. Checked on the time
-/// series and the CT pair (docs/carry-over.md).
+/// 576, without the smaller pieces 584, both 586; at 591: 0.006 / 0.05:
+/// 591 / 589. Checked on the time series and the CT pair
+/// (docs/carry-over.md).
 constexpr double CarryOverSamePlace = 0.02;
 /// Among how many of the regions a saved piece's parent went to (the
 /// largest), and among how many of each one's largest pieces, it is sought.
@@ -212,10 +213,11 @@ constexpr std::int32_t CarryOverTrialPieces = 8;
 /// gradients as if its boundaries were as much steeper as its air is
 /// noisier (from 64^3 noise 4 the side object, its twin and the thin plate
 /// of 128^3 noise 5 fell in one region of the plate's look). Chosen on the
-/// phantom family (0.5, 0.7, 0.8, 0.9, 0.95, 0.98: 578, 580,
-/// 578, 583, 586, 587 of 688 structures carried; no scale: 579); checked on
-/// the CT pair (Cranium <-> headsq bone 0.789 / 0.800 -> 0.838 / 0.853,
-/// soft tissue 0.912 / 0.945 -> 0.922 / 0.939; docs/carry-over.md).
+/// phantom family (0.5, 0.7, 0.8, 0.9, 0.95, 0.98: 578, 580, 578, 583,
+/// 586, 587 of 688 structures carried; no scale: 579; at 591, with the
+/// carved-region rule: 0.9 / 0.98: 587 / 590); checked on the CT pair
+/// (Cranium <-> headsq bone 0.789 / 0.800 -> 0.838 / 0.853, soft tissue
+/// 0.912 / 0.945 -> 0.922 / 0.939; docs/carry-over.md).
 constexpr double CarryOverGradientQuantile = 0.95;
 
 /// How far (a share of the saved value range) a material's peak may have
@@ -226,8 +228,8 @@ constexpr double CarryOverMaxDrift = 0.15;
 /// h is looked up, by its centre in data units moved by the drift of the
 /// materials' peaks (the saved and the new value marginal's peaks paired
 /// in order after a common calibration offset, alignPeaksWithOffset; the
-/// gradients scaled by the ratio of the two gradient medians), in the
-/// saved map (empty
+/// gradients scaled by the ratio of the two gradient marginals' upper
+/// tails, CarryOverGradientQuantile), in the saved map (empty
 /// saved bins take the nearest saved region within a few bins, so a peak
 /// that moved a little is still found); each region of e is split while it
 /// holds a mix of saved regions (below CarryOverPurity) and can still be

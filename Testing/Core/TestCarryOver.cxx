@@ -750,6 +750,22 @@ TEST(RegionFollower, ABadCarriedMapIsReportedAndTheOperationsStillApply)
   EXPECT_FALSE(e.isVisible(0));
 }
 
+TEST(ValueAlignment, AQuantileOfAMarginalIsReadWithinItsBin)
+{
+  // 100 voxels in four unit bins from 0: 10, 40, 30, 20. Half lie below 2
+  // (the second bin's end), 60 % below 2 and a third of the third bin, 95 %
+  // below 3 and three quarters of the last (the voxels spread evenly
+  // within a bin).
+  AxisBinning y;
+  y.bins = 4;
+  y.width = 1.0;
+  const std::vector<double> m = { 10.0, 40.0, 30.0, 20.0 };
+  EXPECT_NEAR(marginalQuantile(m, y, 0.5), 2.0, 1e-12);
+  EXPECT_NEAR(marginalQuantile(m, y, 0.6), 2.0 + 10.0 / 30.0, 1e-12);
+  EXPECT_NEAR(marginalQuantile(m, y, 0.95), 3.0 + 15.0 / 20.0, 1e-12);
+  EXPECT_EQ(marginalQuantile(std::vector<double>(4, 0.0), y, 0.95), 0.0);
+}
+
 TEST(ValueAlignment, MaterialsThatDriftArePairedInOrder)
 {
   // Three materials at 20, 100, 180 (in 256 one-value bins), then at 24,
