@@ -360,39 +360,55 @@ int vtkHistogramHierarchy::RequestData(
 {
   // An allocation that does not fit is an error message and a failed
   // update, never an exception through ParaView that ends the session.
+  bool here = true;
   try
   {
     return this->RunRequestData(request, inputVector, outputVector);
   }
   catch (const std::bad_alloc&)
   {
-    const int ranks = this->Internal->Ranks.size();
-    if (ranks > 1)
-    {
-      // Outside an operation (whose collectives every rank leaves together,
-      // gve::collectively) the other ranks would wait for this one in their
-      // next collective for ever: the job ends, saying why, rather than hang.
-      vtkErrorMacro(
-        "Not enough memory on MPI rank "
-        << this->Internal->Ranks.rank() << " of " << ranks
-        << " for this update of Histogram Hierarchy (" << this->Internal->Stage
-        << "): the other ranks cannot go on without it; ending the MPI job. Use more ranks or "
-           "nodes, or a smaller volume.");
-      std::abort();
-    }
-    vtkErrorMacro("Not enough memory for this update of Histogram Hierarchy ("
-                  << this->Internal->Stage
-                  << "; operations: " << this->Internal->Session.operations.size()
-                  << " lines); the output is left empty.");
-    // A half-built analysis is dropped; after it (the operations are
-    // transactional, the outputs are rebuilt each update) it is kept, so the
-    // next update does not need the memory of a whole analysis again.
-    if (this->Internal->Stage == AnalysisStage)
-    {
-      this->Internal->Session.forget();
-    }
-    return 0;
   }
+  catch (const gve::CollectiveAbandoned& abandoned)
+  {
+    // A collective outside an operation's section that a rank could not
+    // hold the buffers of (every rank throws: here on that one).
+    here = abandoned.here;
+  }
+  const int ranks = this->Internal->Ranks.size();
+  if (ranks > 1)
+  {
+    // Outside an operation (whose collectives every rank leaves together,
+    // gve::collectively) the other ranks would wait for this one in their
+    // next collective for ever: the job ends, saying why, rather than hang.
+    // The rank out of memory ends it; the others only fail this update, so
+    // that its message is out before the job is torn down.
+    if (!here)
+    {
+      vtkErrorMacro("Another MPI rank had not enough memory for this update of Histogram "
+                    "Hierarchy ("
+                    << this->Internal->Stage << "); it ends the MPI job.");
+      return 0;
+    }
+    vtkErrorMacro(
+      "Not enough memory on MPI rank "
+      << this->Internal->Ranks.rank() << " of " << ranks
+      << " for this update of Histogram Hierarchy (" << this->Internal->Stage
+      << "): the other ranks cannot go on without it; ending the MPI job. Use more ranks or "
+         "nodes, or a smaller volume.");
+    std::abort();
+  }
+  vtkErrorMacro("Not enough memory for this update of Histogram Hierarchy ("
+                << this->Internal->Stage
+                << "; operations: " << this->Internal->Session.operations.size()
+                << " lines); the output is left empty.");
+  // A half-built analysis is dropped; after it (the operations are
+  // transactional, the outputs are rebuilt each update) it is kept, so the
+  // next update does not need the memory of a whole analysis again.
+  if (this->Internal->Stage == AnalysisStage)
+  {
+    this->Internal->Session.forget();
+  }
+  return 0;
 }
 
 //------------------------------------------------------------------------------

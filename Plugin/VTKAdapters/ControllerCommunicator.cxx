@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <memory>
 #include <new>
 
 namespace gve
@@ -30,20 +31,51 @@ int vtkOperation(ReduceOp op)
   }
 }
 
+/// Whether this rank can hold the scratch an MPI reduction of n values
+/// allocates (Open MPI's reduce-scatter/allgather takes buffers of the
+/// message's size): allocated and freed here, so that the address space is
+/// there when MPI asks.
+template<typename T>
+bool holdsReductionScratch(std::size_t n)
+{
+  try
+  {
+    std::unique_ptr<T[]> scratch(new T[2 * n]);
+    return scratch != nullptr;
+  }
+  catch (const std::bad_alloc&)
+  {
+    return false;
+  }
+}
+
+/// Reductions of at least this many values first agree that every rank can
+/// hold MPI's scratch (a one-value reduction's comes from MPI's own pools).
+constexpr std::size_t ProbedReduction = 64;
+
+} // namespace
+
 template<typename T, typename VtkT>
-void reduceThrough(vtkMultiProcessController* c, const T* in, T* out, std::size_t n, ReduceOp op)
+void ControllerCommunicator::reduceThrough(const T* in, T* out, std::size_t n, ReduceOp op)
 {
   static_assert(sizeof(T) == sizeof(VtkT), "same width");
+  vtkMultiProcessController* c = this->controller();
   if (!c || c->GetNumberOfProcesses() < 2)
   {
     std::copy(in, in + n, out);
     return;
   }
+  // A rank whose MPI cannot allocate that scratch ends the job inside MPI
+  // (MPI_ERR_INTERN, exit code 17) with no word of memory, while the others
+  // wait (seen in pv.MemoryLimitsMPI at 1 GB); agreed first, every rank
+  // leaves the collective section instead (CollectiveAbandoned).
+  if (n >= ProbedReduction)
+  {
+    this->goOnTogether(holdsReductionScratch<T>(n));
+  }
   c->AllReduce(reinterpret_cast<const VtkT*>(in), reinterpret_cast<VtkT*>(out),
     static_cast<vtkIdType>(n), vtkOperation(op));
 }
-
-} // namespace
 
 vtkMultiProcessController* ControllerCommunicator::controller() const
 {
@@ -65,18 +97,18 @@ int ControllerCommunicator::size() const
 void ControllerCommunicator::allReduce(
   const std::int64_t* in, std::int64_t* out, std::size_t n, ReduceOp op)
 {
-  reduceThrough<std::int64_t, vtkTypeInt64>(this->controller(), in, out, n, op);
+  this->reduceThrough<std::int64_t, vtkTypeInt64>(in, out, n, op);
 }
 
 void ControllerCommunicator::allReduce(
   const std::uint64_t* in, std::uint64_t* out, std::size_t n, ReduceOp op)
 {
-  reduceThrough<std::uint64_t, vtkTypeUInt64>(this->controller(), in, out, n, op);
+  this->reduceThrough<std::uint64_t, vtkTypeUInt64>(in, out, n, op);
 }
 
 void ControllerCommunicator::allReduce(const double* in, double* out, std::size_t n, ReduceOp op)
 {
-  reduceThrough<double, double>(this->controller(), in, out, n, op);
+  this->reduceThrough<double, double>(in, out, n, op);
 }
 
 void ControllerCommunicator::broadcast(void* data, std::size_t bytes, int root)

@@ -32,6 +32,10 @@ public:
 
   /// The controller itself, or nullptr without one.
   vtkMultiProcessController* controller() const;
+
+private:
+  template<typename T, typename VtkT>
+  void reduceThrough(const T* in, T* out, std::size_t n, ReduceOp op);
 };
 
 /// A writer's update request for its input: this rank's piece of as many
