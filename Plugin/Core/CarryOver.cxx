@@ -1400,14 +1400,17 @@ std::size_t dominantPiece(const RegionMap& saved, std::size_t l)
 void dressWhereParentsLay(Carry& carry)
 {
   const std::size_t n = carry.saved.regions.size();
+  // Read once: dressing changes looks, not which cells a region holds.
+  const auto sums = votesByRegion(carry);
   for (const std::int32_t r : carry.result.unclaimed)
   {
-    if (!carry.e.isRegion(r) || carry.lookOf(r, n) != n ||
+    const auto votes = sums.find(r);
+    if (votes == sums.end() || !carry.e.isRegion(r) || carry.lookOf(r, n) != n ||
         std::find(carry.carved.begin(), carry.carved.end(), r) != carry.carved.end())
     {
       continue;
     }
-    const std::vector<double> sum = votesOfRegion(carry, r);
+    const std::vector<double>& sum = votes->second;
     const double own = std::accumulate(sum.begin(), sum.end(), 0.0);
     const std::size_t l =
       static_cast<std::size_t>(std::max_element(sum.begin(), sum.end()) - sum.begin());
