@@ -104,6 +104,13 @@ void fillGapsInRows(RegionMap& map)
   }
 }
 
+/// Whether components or refine took voxels from region r.
+bool takenFrom(const Exploration& e, std::int32_t r)
+{
+  const auto& v = e.voxelRegions();
+  return std::any_of(v.begin(), v.end(), [r](const VoxelRegion& x) { return x.parent == r; });
+}
+
 } // namespace
 
 std::string RegionSignature::describe() const
@@ -119,11 +126,12 @@ std::string RegionSignature::describe() const
 
 RegionMap describeRegions(const Histogram2D& h, const Segmentation& s, const Exploration& e)
 {
-  return describeRegions(h, s, e, voxelRegionCentres(e, voxelRegionIds(e)));
+  const auto centres = voxelRegionCentres(e, voxelRegionIds(e));
+  return describeRegions(h, s, e, centres, cellPlaces(e));
 }
 
 RegionMap describeRegions(const Histogram2D& h, const Segmentation& s, const Exploration& e,
-  const std::optional<std::vector<PieceCentre>>& centres)
+  const std::optional<std::vector<PieceCentre>>& centres, const std::optional<CellPlaces>& places)
 {
   RegionMap map;
   map.x = h.x;
@@ -159,6 +167,7 @@ RegionMap describeRegions(const Histogram2D& h, const Segmentation& s, const Exp
         const PieceCentre& c = (*centres)[at];
         sig.hasCentre = c.voxels > 0;
         sig.centre = c.at;
+        sig.spread = c.spread;
         // Its size as every MPI rank knows it (a rank that follows the one
         // holding the volume lists none of its voxels): the carry decides
         // from it which components to run, and every rank must run the same.
@@ -175,6 +184,13 @@ RegionMap describeRegions(const Histogram2D& h, const Segmentation& s, const Exp
         sig.valueHigh = first ? hi : std::max(sig.valueHigh, hi);
         first = false;
       }
+    }
+    else if (places && !takenFrom(e, r))
+    {
+      const PieceCentre c = histogramRegionCentre(e, *places, r);
+      sig.hasCentre = c.voxels > 0;
+      sig.centre = c.at;
+      sig.spread = c.spread;
     }
     indexOf[r] = static_cast<std::int32_t>(map.regions.size());
     map.regions.push_back(sig);
@@ -245,9 +261,13 @@ std::string formatRegionMap(const RegionMap& map)
     {
       out += " " + std::to_string(r.parent) + " " + std::to_string(r.count) + " " +
              std::to_string(r.rank);
-      if (r.hasCentre)
+    }
+    if (r.hasCentre)
+    {
+      out += " at " + number(r.centre[0]) + " " + number(r.centre[1]) + " " + number(r.centre[2]);
+      if (r.origin == Operation::Kind::None)
       {
-        out += " at " + number(r.centre[0]) + " " + number(r.centre[1]) + " " + number(r.centre[2]);
+        out += " spread " + number(r.spread);
       }
     }
     out += "\n";
@@ -332,33 +352,39 @@ std::optional<RegionSignature> readRegion(std::istringstream& line, std::string&
     error = "region " + std::to_string(r.id) + ": no origin (histogram, components or refine)";
     return std::nullopt;
   }
-  if (origin == "histogram")
+  if (origin != "histogram")
   {
-    return r;
-  }
-  r.origin = origin == "components"
-               ? Operation::Kind::Components
-               : (origin == "refine" ? Operation::Kind::Refine : Operation::Kind::None);
-  if (r.origin == Operation::Kind::None || !(line >> r.parent >> r.count >> r.rank) ||
-      r.parent < 0 || r.count < 1 || r.count > MaxOperationCount || r.rank < 0 ||
-      r.rank >= MaxOperationCount)
-  {
-    error = "region " + std::to_string(r.id) + ": origin '" + origin +
-            "' needs a parent, an N or K in 1.." + std::to_string(MaxOperationCount) +
-            " and a rank";
-    return std::nullopt;
+    r.origin = origin == "components"
+                 ? Operation::Kind::Components
+                 : (origin == "refine" ? Operation::Kind::Refine : Operation::Kind::None);
+    if (r.origin == Operation::Kind::None || !(line >> r.parent >> r.count >> r.rank) ||
+        r.parent < 0 || r.count < 1 || r.count > MaxOperationCount || r.rank < 0 ||
+        r.rank >= MaxOperationCount)
+    {
+      error = "region " + std::to_string(r.id) + ": origin '" + origin +
+              "' needs a parent, an N or K in 1.." + std::to_string(MaxOperationCount) +
+              " and a rank";
+      return std::nullopt;
+    }
   }
   // Where it lies: optional (maps written before it, or by an exploration
-  // that could not read the voxels, have none).
-  std::string at;
+  // that could not read the voxels, have none; before session 22 a
+  // histogram region had none, and what followed its origin was passed by).
+  // A histogram region's place ends with how spread it is.
+  const bool histogram = r.origin == Operation::Kind::None;
+  std::string at, spread;
   if (line >> at)
   {
     auto& c = r.centre;
-    if (at != "at" || !(line >> c[0] >> c[1] >> c[2]) ||
-        !std::all_of(c.begin(), c.end(), [](double v) { return v >= 0.0 && v <= 1.0; }))
+    const auto share = [](double v) { return v >= 0.0 && v <= 1.0; };
+    if (at != "at" || !(line >> c[0] >> c[1] >> c[2]) || !std::all_of(c.begin(), c.end(), share) ||
+        (histogram && (!(line >> spread >> r.spread) || spread != "spread" || !share(r.spread))) ||
+        (line >> at))
     {
-      error = "region " + std::to_string(r.id) +
-              ": after its rank, only 'at' and three shares of the grid in [0, 1]";
+      error = "region " + std::to_string(r.id) + ": after its " +
+              (histogram ? "origin, only 'at', three shares of the grid and 'spread' and a share,"
+                         : "rank, only 'at' and three shares of the grid,") +
+              " each in [0, 1]";
       return std::nullopt;
     }
     r.hasCentre = true;
@@ -668,6 +694,11 @@ struct Carry
   /// (makeChosenPieces): their voxels that lay where the piece's parent lay
   /// went to the piece (dressWhereParentsLay passes them by).
   std::vector<std::int32_t> carved;
+  /// Saved histogram regions (by index) not found by value x gradient (not
+  /// here, or too little of their part given their look), each with where
+  /// its report lies in result.unmatched: sought by place at last
+  /// (carryRegionsByPlace).
+  std::vector<std::pair<std::size_t, std::size_t>> lost;
 
   /// Region r is no longer a by-product as it was made (taken, or split).
   void forgetByProduct(std::int32_t r)
@@ -907,14 +938,24 @@ void choosePieces(const Carry& carry, const std::vector<std::size_t>& pieces,
   for (std::size_t p = 0; p < pieces.size(); ++p)
   {
     const RegionSignature& sig = carry.saved.regions[pieces[p]];
+    // (A histogram region's place is its cells' voxels', its footprint:
+    // what every MPI rank knows alike.)
+    const double size = sig.origin == Operation::Kind::None ? sig.footprint : sig.share;
     double nearest = CarryOverPieceShift;
     for (std::size_t c = 0; c < found.size(); ++c)
     {
       const double share =
         carry.voxels > 0.0 ? static_cast<double>(found[c].centre.voxels) / carry.voxels : 0.0;
       const double d = centreDistance(found[c].centre.at, sig.centre);
-      if (!found[c].taken && share * CarryOverSizeRatio >= sig.share &&
-          share <= sig.share * CarryOverSizeRatio && d <= nearest)
+      // A histogram region sought by place: as compact as it was (one
+      // scattered over several objects' boundaries has its centre between
+      // them, where some other piece may lie).
+      const double spread = found[c].centre.spread;
+      const bool alike =
+        sig.origin != Operation::Kind::None || (spread * CarryOverSpreadRatio >= sig.spread &&
+                                                 spread <= sig.spread * CarryOverSpreadRatio);
+      if (!found[c].taken && share * CarryOverSizeRatio >= size &&
+          share <= size * CarryOverSizeRatio && d <= nearest && alike)
       {
         nearest = d;
         chosen[p] = static_cast<int>(c);
@@ -1080,19 +1121,30 @@ struct ParentPlaces
   std::vector<std::int32_t> within;
 };
 
+/// How saved pieces are sought by place (carryPiecesByPlace).
+struct PlaceSearch
+{
+  /// The larger pieces made before a chosen one keep the look of the
+  /// region they come from (else the parent's).
+  bool ownLooks = false;
+  /// A piece found nowhere is named.
+  bool nameMissing = false;
+  /// Pieces earlier runs made (Carry::byProducts) are candidates too.
+  bool byProducts = true;
+};
+
 /// The pieces one saved components operation made, found by where they
 /// lie and how large they are: among the largest pieces of the regions
 /// `where` (those their saved parent went to, or in the second pass those
 /// holding the parent's part of value x gradient), the nearest one of a
-/// similar size within CarryOverPieceShift of the grid. Ranks follow the
-/// sizes, and another scan's noise or a neighbour of the same material
-/// changes them; the place holds. The pieces before a chosen one are made
-/// too (components moves the largest first) and keep the parent's look
-/// (with ownLooks, their region's) until a later saved piece takes one of
-/// them (Carry::byProducts). With nameMissing, a piece found nowhere
-/// is named.
+/// similar size within CarryOverPieceShift of the grid. Ranks follow the sizes, and
+/// another scan's noise or a neighbour of the same material changes them;
+/// the place holds. The pieces before a chosen one are made too
+/// (components moves the largest first) and keep the parent's look (with
+/// how.ownLooks, their region's) until a later saved piece takes one of
+/// them (Carry::byProducts).
 void carryPiecesByPlace(Carry& carry, const Segmentation& s, const std::vector<std::size_t>& pieces,
-  std::size_t parent, const ParentPlaces& where, bool ownLooks, bool nameMissing)
+  std::size_t parent, const ParentPlaces& where, const PlaceSearch& how)
 {
   std::vector<std::int32_t> regions = largestFirst(carry.e, s, where.largest);
   for (const std::int32_t r : where.within)
@@ -1117,13 +1169,16 @@ void carryPiecesByPlace(Carry& carry, const Segmentation& s, const std::vector<s
   // look (the side object carved from the region searched for its twin).
   for (const auto& [r, centre] : carry.byProducts)
   {
-    found.push_back(PieceCandidate{ r, -1, centre });
+    if (how.byProducts)
+    {
+      found.push_back(PieceCandidate{ r, -1, centre });
+    }
   }
   std::vector<int> chosen(pieces.size(), -1);
   choosePieces(carry, pieces, found, chosen);
   for (std::size_t p = 0; p < pieces.size(); ++p)
   {
-    if (chosen[p] < 0 && nameMissing)
+    if (chosen[p] < 0 && how.nameMissing)
     {
       nameMissingPiece(carry, pieces[p]);
     }
@@ -1139,7 +1194,7 @@ void carryPiecesByPlace(Carry& carry, const Segmentation& s, const std::vector<s
       carry.dress(r, looks[p]);
     }
   }
-  makeChosenPieces(carry, looks, pieces.size(), parent, regions, found, chosen, ownLooks);
+  makeChosenPieces(carry, looks, pieces.size(), parent, regions, found, chosen, how.ownLooks);
 }
 
 /// The pieces one saved operation made, taken by rank from the same
@@ -1309,7 +1364,7 @@ void carryOperationPieces(Carry& carry, const Segmentation& s,
   {
     if (!carry.placed[parent].empty())
     {
-      carryPiecesByPlace(carry, s, pieces, parent, { carry.placed[parent], {} }, false, false);
+      carryPiecesByPlace(carry, s, pieces, parent, { carry.placed[parent], {} }, PlaceSearch{});
     }
     LaterPieces left{ {}, parent };
     std::copy_if(pieces.begin(), pieces.end(), std::back_inserter(left.pieces),
@@ -1347,7 +1402,9 @@ void carryLaterPieces(Carry& carry, const Segmentation& s, const std::vector<Lat
     const auto where = whereTheParentLay(carry, left.parent);
     if (!where.largest.empty() || !where.within.empty())
     {
-      carryPiecesByPlace(carry, s, left.pieces, left.parent, where, true, true);
+      PlaceSearch how;
+      how.ownLooks = how.nameMissing = true;
+      carryPiecesByPlace(carry, s, left.pieces, left.parent, where, how);
       continue;
     }
     for (const std::size_t p : left.pieces)
@@ -1430,6 +1487,49 @@ void dressWhereParentsLay(Carry& carry)
     unclaimed.end());
 }
 
+/// Saved histogram regions not found by value x gradient (Carry::lost)
+/// whose place the map holds, sought as a piece would be: of a similar
+/// size, within CarryOverPieceShift of where they lay, among the pieces of
+/// the regions holding their part of value x gradient, the larger pieces
+/// keeping their regions' looks. A clean scan's thin plate is a region of
+/// its own, which a noisier scan's histogram holds in one region with the
+/// interior and the objects: only connectivity tells it apart there. Not
+/// among the pieces earlier runs made for other saved pieces (the shell's
+/// by-product took a region of the interior, at the same place: 589 of 688
+/// structures carried, against 600 without them and 591 with no region
+/// sought by place; within 0.03 to 0.15 of the grid alike). The report of
+/// one found is taken back.
+void carryRegionsByPlace(Carry& carry, const Segmentation& s)
+{
+  std::vector<std::size_t> found; // (reports to take back)
+  for (const auto& [l, report] : carry.lost)
+  {
+    if (!carry.saved.regions[l].hasCentre || !carry.placed[l].empty())
+    {
+      continue;
+    }
+    const auto where = whereTheParentLay(carry, l);
+    if (where.largest.empty() && where.within.empty())
+    {
+      continue;
+    }
+    PlaceSearch how;
+    how.ownLooks = true;
+    how.byProducts = false;
+    carryPiecesByPlace(carry, s, { l }, l, where, how);
+    if (!carry.placed[l].empty())
+    {
+      found.push_back(report);
+    }
+  }
+  std::sort(found.rbegin(), found.rend());
+  for (const std::size_t report : found)
+  {
+    carry.result.unmatched.erase(
+      carry.result.unmatched.begin() + static_cast<std::ptrdiff_t>(report));
+  }
+}
+
 /// Re-runs the saved components and refine operations on the regions
 /// their saved parents went to; their pieces take the saved pieces' looks
 /// (components pieces by where they lie when the map says, else by rank).
@@ -1455,6 +1555,10 @@ void carryVoxelRegions(Carry& carry, const Segmentation& s)
     }
   }
   carryLaterPieces(carry, s, later);
+  if (readable)
+  {
+    carryRegionsByPlace(carry, s);
+  }
   dressWhereParentsLay(carry);
 }
 
@@ -1531,6 +1635,7 @@ CarryOverResult carryOver(
         "%.3g %% it held: another material lies there",
         100.0 * here, 100.0 * sig.share);
     }
+    carry.lost.emplace_back(l, result.unmatched.size());
     result.unmatched.push_back(sig.describe() + ": " + text);
     carry.absent[l] = 1;
   }
@@ -1559,6 +1664,7 @@ CarryOverResult carryOver(
     {
       char share[16];
       std::snprintf(share, sizeof share, "%.0f", 100.0 * mass[i] / total[i]);
+      carry.lost.emplace_back(i, result.unmatched.size());
       result.unmatched.push_back(saved.regions[i].describe() + ": only " + share +
                                  " % of this volume's voxels where it lay could be given its look");
     }

@@ -40,10 +40,16 @@ struct RegionSignature
   std::int32_t parent = -1;
   std::int32_t count = 0;
   std::int32_t rank = 0;
-  /// A voxel region: where it lies (PieceCentre::at, shares of the grid),
-  /// when the exploration it was described in could read its voxels.
+  /// Where it lies (PieceCentre::at, shares of the grid), when the
+  /// exploration it was described in could read its voxels: a voxel
+  /// region, or a histogram region nothing was taken from (its cells'
+  /// voxels are its own), which the carry-over then may find by place too
+  /// when value x gradient does not find it.
   bool hasCentre = false;
   std::array<double, 3> centre{ { 0.0, 0.0, 0.0 } };
+  /// With a centre, how far its voxels lie from it (PieceCentre::spread);
+  /// a histogram region's line carries it (a voxel region's does not).
+  double spread = 0.0;
 
   /// "region 4 (values 120-180, 12.5 % of the voxels)"
   std::string describe() const;
@@ -68,13 +74,16 @@ struct RegionMap
 };
 
 /// The regions of exploration e over the histogram h it was made on.
-/// Collective under MPI (where the voxel regions lie, voxelRegionCentres).
+/// Collective under MPI (where the regions lie, voxelRegionCentres and
+/// cellPlaces).
 RegionMap describeRegions(const Histogram2D& h, const Segmentation& s, const Exploration& e);
-/// The same with the places of e's voxel regions (in id order) already
-/// known: voxelRegionCentres(e, voxelRegionIds(e)), which reads every voxel
-/// of them, kept by the caller while the regions' voxels stay the same.
+/// The same with the places of e's voxel regions (in id order) and of its
+/// cells already known: voxelRegionCentres(e, voxelRegionIds(e)), which
+/// reads every voxel of them, kept by the caller while the regions' voxels
+/// stay the same, and cellPlaces(e), kept while the analysis does.
 RegionMap describeRegions(const Histogram2D& h, const Segmentation& s, const Exploration& e,
-  const std::optional<std::vector<PieceCentre>>& centres);
+  const std::optional<std::vector<PieceCentre>>& centres,
+  const std::optional<CellPlaces>& places = std::nullopt);
 
 /// The map as text (one line per region, one per histogram row, run-length
 /// coded): what the exploration file and the filter's properties carry.
@@ -200,6 +209,17 @@ constexpr double CarryOverPieceShift = 0.15;
 /// 591 / 589. Checked on the time series and the CT pair
 /// (docs/carry-over.md).
 constexpr double CarryOverSamePlace = 0.02;
+/// How much more or less spread (PieceCentre::spread) than a saved
+/// histogram region a piece may be and still take its look when the
+/// region is sought by place (its part of value x gradient found nothing
+/// here): a region scattered over several objects' boundaries has its
+/// centre between them, where another object's piece may lie (the time
+/// series' step 1: a boundary region of step 0 took a piece of the side
+/// object's; AnExplorationFollowsATimeSeries). On the phantom family 1.2,
+/// 1.5, 2, 3: 598, 599, 600, 600 of 688 structures carried; from 3 on (and
+/// with no such test) the time series fails. 1.5: the middle of the range
+/// that holds both.
+constexpr double CarryOverSpreadRatio = 1.5;
 /// Among how many of the regions a saved piece's parent went to (the
 /// largest), and among how many of each one's largest pieces, it is sought.
 constexpr std::size_t CarryOverPieceParents = 4;

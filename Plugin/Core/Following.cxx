@@ -95,7 +95,12 @@ FollowResult RegionFollower::explore(Exploration& e, const Histogram2D& h, const
     Centres = voxelRegionCentres(e, voxelRegionIds(e));
     CentresKey = key;
   }
-  const RegionMap now = describeRegions(h, s, e, Centres);
+  if (analysis != PlacesAnalysis || !Places)
+  {
+    Places = cellPlaces(e);
+    PlacesAnalysis = analysis;
+  }
+  const RegionMap now = describeRegions(h, s, e, Centres, Places);
   result.map = formatRegionMap(now);
   // A step is taken where operations were added (or first given): the
   // regions the other steps follow. Merely visiting a step takes none, so

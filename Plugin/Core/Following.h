@@ -62,6 +62,10 @@ private:
   /// update itself (18 ms on a 256^3 cube's piece of 3.3 M voxels).
   std::string CentresKey;
   std::optional<std::vector<PieceCentre>> Centres;
+  /// Where the cells' voxels lie (for the histogram regions' places), read
+  /// once per analysis: it changes only with the cells.
+  std::int64_t PlacesAnalysis = -1;
+  std::optional<CellPlaces> Places;
 };
 
 } // namespace gve

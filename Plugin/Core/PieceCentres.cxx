@@ -7,6 +7,78 @@
 namespace gve
 {
 
+namespace
+{
+
+/// Integer sums per region or cell: count, x, y, z, x^2, y^2, z^2 of its
+/// voxels' positions in the whole grid (exact, and summed over the ranks
+/// in the same order everywhere; squares of positions below 2^16 times
+/// counts below 2^32 stay below 2^64).
+constexpr std::size_t SumsPer = 7;
+
+/// Adds one voxel at whole-grid position (x, y, z), or n along x from x.
+void addRun(std::uint64_t* sum, std::uint64_t x, std::uint64_t y, std::uint64_t z, std::uint64_t n)
+{
+  const std::uint64_t sx = n * x + n * (n - 1) / 2; // x + (x + 1) + ... + (x + n - 1)
+  const std::uint64_t sxx = n * x * x + x * n * (n - 1) + (n - 1) * n * (2 * n - 1) / 6;
+  sum[0] += n;
+  sum[1] += sx;
+  sum[2] += n * y;
+  sum[3] += n * z;
+  sum[4] += sxx;
+  sum[5] += n * y * y;
+  sum[6] += n * z * z;
+}
+
+/// Sums every rank's, or the holder's to every rank (with the whole grid's
+/// size: a rank that follows the holder has no grid of its own).
+void reduceSums(
+  const VoxelAccess& access, std::vector<std::uint64_t>& sums, std::array<int, 3>& whole)
+{
+  const VoxelPieces* pieces = access.pieces ? &*access.pieces : nullptr;
+  if (pieces && pieces->sum)
+  {
+    pieces->sum(sums);
+  }
+  else if (!pieces && access.agree && access.fromHolder)
+  {
+    const std::size_t n = sums.size();
+    for (const int d : whole)
+    {
+      sums.push_back(static_cast<std::uint64_t>(std::max(d, 0)));
+    }
+    access.fromHolder(sums);
+    for (std::size_t a = 0; a < 3; ++a)
+    {
+      whole[a] = static_cast<int>(sums[n + a]);
+    }
+    sums.resize(n);
+  }
+}
+
+PieceCentre centreOfSums(const std::uint64_t* sum, const std::array<int, 3>& whole)
+{
+  PieceCentre out;
+  out.voxels = sum[0];
+  if (sum[0] == 0)
+  {
+    return out;
+  }
+  const double n = static_cast<double>(sum[0]);
+  double spread = 0.0;
+  for (std::size_t a = 0; a < 3; ++a)
+  {
+    const double mean = static_cast<double>(sum[1 + a]) / n;
+    const double w = whole[a] > 0 ? static_cast<double>(whole[a]) : 1.0;
+    out.at[a] = whole[a] > 0 ? (mean + 0.5) / w : 0.0;
+    spread += std::max(0.0, static_cast<double>(sum[4 + a]) / n - mean * mean) / (w * w);
+  }
+  out.spread = std::sqrt(spread);
+  return out;
+}
+
+} // namespace
+
 std::optional<std::vector<PieceCentre>> voxelRegionCentres(
   const Exploration& e, const std::vector<std::int32_t>& regions)
 {
@@ -20,9 +92,7 @@ std::optional<std::vector<PieceCentre>> voxelRegionCentres(
   const std::array<int, 3> offset = pieces ? pieces->offset : std::array<int, 3>{ { 0, 0, 0 } };
   const std::uint64_t nx = static_cast<std::uint64_t>(std::max(access->dims[0], 1));
   const std::uint64_t ny = static_cast<std::uint64_t>(std::max(access->dims[1], 1));
-  // Integer sums (count, x, y, z) per region: exact, and summed over the
-  // ranks in the same order everywhere.
-  std::vector<std::uint64_t> sums(4 * regions.size(), 0);
+  std::vector<std::uint64_t> sums(SumsPer * regions.size(), 0);
   for (std::size_t i = 0; i < regions.size(); ++i)
   {
     if (!e.isVoxelRegion(regions[i]) || !e.voxelRegion(regions[i]).voxels)
@@ -30,7 +100,7 @@ std::optional<std::vector<PieceCentre>> voxelRegionCentres(
       continue;
     }
     const VoxelIndices& voxels = *e.voxelRegion(regions[i]).voxels;
-    std::uint64_t* sum = &sums[4 * i];
+    std::uint64_t* sum = &sums[SumsPer * i];
     if (pieces && !voxels.empty())
     {
       CountedVoxels counted(*pieces, access->dims);
@@ -38,62 +108,90 @@ std::optional<std::vector<PieceCentre>> voxelRegionCentres(
       {
         if (counted(v)) // (not a copy of a voxel another rank counts)
         {
-          sum[0] += 1;
-          sum[1] += v % nx + static_cast<std::uint64_t>(offset[0]);
-          sum[2] += (v / nx) % ny + static_cast<std::uint64_t>(offset[1]);
-          sum[3] += v / (nx * ny) + static_cast<std::uint64_t>(offset[2]);
+          addRun(sum, v % nx + static_cast<std::uint64_t>(offset[0]),
+            (v / nx) % ny + static_cast<std::uint64_t>(offset[1]),
+            v / (nx * ny) + static_cast<std::uint64_t>(offset[2]), 1);
         }
       }
       continue;
     }
     // One process: by runs along x (a list is mostly runs), so that the
     // divisions are per run, not per voxel.
-    for (std::size_t a = 0; a < voxels.size();)
+    std::size_t a = 0;
+    while (a < voxels.size())
     {
-      const std::uint64_t row = voxels[a] / nx, x0 = voxels[a] - row * nx;
+      const std::uint64_t row = voxels[a] / nx, x0 = voxels[a] % nx;
       std::size_t b = a + 1;
       while (b < voxels.size() && voxels[b] == voxels[b - 1] + 1 && x0 + (b - a) < nx)
       {
         ++b;
       }
-      const std::uint64_t n = b - a;
-      sum[0] += n;
-      sum[1] += n * x0 + n * (n - 1) / 2;
-      sum[2] += n * (row % ny);
-      sum[3] += n * (row / ny);
+      addRun(sum, x0, row % ny, row / ny, b - a);
       a = b;
     }
   }
-  if (pieces && pieces->sum)
-  {
-    pieces->sum(sums);
-  }
-  else if (access->agree && access->fromHolder)
-  {
-    // A rank that follows the holder has no grid of its own: the holder's
-    // dimensions come with its sums.
-    for (const int d : whole)
-    {
-      sums.push_back(static_cast<std::uint64_t>(std::max(d, 0)));
-    }
-    access->fromHolder(sums);
-    for (int a = 0; a < 3; ++a)
-    {
-      whole[static_cast<std::size_t>(a)] = static_cast<int>(sums[4 * regions.size() + a]);
-    }
-  }
+  reduceSums(*access, sums, whole);
   std::vector<PieceCentre> out(regions.size());
   for (std::size_t i = 0; i < regions.size(); ++i)
   {
-    out[i].voxels = sums[4 * i];
-    for (int a = 0; a < 3 && sums[4 * i] > 0; ++a)
-    {
-      const double mean =
-        static_cast<double>(sums[4 * i + 1 + a]) / static_cast<double>(sums[4 * i]);
-      out[i].at[static_cast<std::size_t>(a)] = whole[a] > 0 ? (mean + 0.5) / whole[a] : 0.0;
-    }
+    out[i] = centreOfSums(&sums[SumsPer * i], whole);
   }
   return out;
+}
+
+std::optional<CellPlaces> cellPlaces(const Exploration& e)
+{
+  const VoxelAccess* access = e.voxelAccess();
+  if (!access || !access->unavailable.empty())
+  {
+    return std::nullopt;
+  }
+  const VoxelPieces* pieces = access->pieces ? &*access->pieces : nullptr;
+  CellPlaces out;
+  out.whole = pieces ? pieces->wholeDims : access->dims;
+  const std::array<int, 3> offset = pieces ? pieces->offset : std::array<int, 3>{ { 0, 0, 0 } };
+  const std::size_t cells = static_cast<std::size_t>(std::max(0, e.cellCount()));
+  out.sums.assign(SumsPer * cells, 0);
+  // (A rank that follows the holder has no grid of its own.)
+  const bool own = access->holdsVoxels && (access->cells16 || access->cells32);
+  const std::array<int, 3> dims = own ? access->dims : std::array<int, 3>{ { 0, 0, 0 } };
+  std::size_t v = 0;
+  for (int z = 0; z < dims[2]; ++z)
+  {
+    for (int y = 0; y < dims[1]; ++y)
+    {
+      for (int x = 0; x < dims[0]; ++x, ++v)
+      {
+        const std::int32_t c = access->cellOf(static_cast<std::uint32_t>(v));
+        if (c < 0 || static_cast<std::size_t>(c) >= cells || (pieces && !pieces->counts(x, y, z)))
+        {
+          continue; // (no cell, or a copy of a voxel another rank counts)
+        }
+        addRun(&out.sums[SumsPer * static_cast<std::size_t>(c)],
+          static_cast<std::uint64_t>(x + offset[0]), static_cast<std::uint64_t>(y + offset[1]),
+          static_cast<std::uint64_t>(z + offset[2]), 1);
+      }
+    }
+  }
+  reduceSums(*access, out.sums, out.whole);
+  return out;
+}
+
+PieceCentre histogramRegionCentre(const Exploration& e, const CellPlaces& places, std::int32_t r)
+{
+  std::array<std::uint64_t, SumsPer> sum{};
+  const auto& regionOfCell = e.regionOfCell();
+  for (std::size_t c = 0; c < regionOfCell.size() && SumsPer * (c + 1) <= places.sums.size(); ++c)
+  {
+    if (regionOfCell[c] == r)
+    {
+      for (std::size_t a = 0; a < SumsPer; ++a)
+      {
+        sum[a] += places.sums[SumsPer * c + a];
+      }
+    }
+  }
+  return centreOfSums(sum.data(), places.whole);
 }
 
 std::vector<std::int32_t> voxelRegionIds(const Exploration& e)

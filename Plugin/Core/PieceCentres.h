@@ -19,6 +19,10 @@ struct PieceCentre
 {
   std::uint64_t voxels = 0;
   std::array<double, 3> at{ { 0.0, 0.0, 0.0 } };
+  /// How far its voxels lie from `at`: the root of their mean squared
+  /// distance, in the same shares of the grid (a compact piece's is small;
+  /// a region scattered over several objects' boundaries has a large one).
+  double spread = 0.0;
 };
 
 /// The centres of the given voxel regions of e, or nothing when e has no
@@ -28,6 +32,24 @@ struct PieceCentre
 /// shared), and every rank gets the same answer.
 std::optional<std::vector<PieceCentre>> voxelRegionCentres(
   const Exploration& e, const std::vector<std::int32_t>& regions);
+
+/// Where each histogram cell's voxels lie in the whole grid: per cell,
+/// integer sums of its voxels' positions and their squares (in cell
+/// order), and the whole grid's voxels along each axis. They
+/// change only with the analysis (which cell each voxel lies in).
+struct CellPlaces
+{
+  std::vector<std::uint64_t> sums;
+  std::array<int, 3> whole{ { 0, 0, 0 } };
+};
+
+/// The places of e's cells, or nothing when e has no voxels to read.
+/// Collective under MPI, as voxelRegionCentres: one pass over the voxels.
+std::optional<CellPlaces> cellPlaces(const Exploration& e);
+
+/// Where the voxels of the cells of histogram region r lie (those that
+/// components and refine took from it included), from places.
+PieceCentre histogramRegionCentre(const Exploration& e, const CellPlaces& places, std::int32_t r);
 
 /// The ids of e's voxel regions (components, refine), ascending.
 std::vector<std::int32_t> voxelRegionIds(const Exploration& e);

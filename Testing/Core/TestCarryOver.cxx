@@ -194,7 +194,8 @@ TEST(CarryOver, ABadMapIsRefusedWithItsReason)
     cases.push_back({ formatRegionMap(map), "only histogram regions hold bins" });
     // A piece's place outside the grid, or words after it.
     for (const auto& [from, to] : std::vector<std::pair<std::string, std::string>>{
-           { " at ", " at 1.5 " }, { " at ", " at -0.1 " }, { " at ", " near " } })
+           { " at ", " at 1.5 " }, { " at ", " at -0.1 " }, { " at ", " near " },
+           { " spread ", " spread 2 " }, { " spread ", " " }, { " spread ", " spread 0.1 0.2 " } })
     {
       std::string t = formatRegionMap(map);
       const auto at = t.find(from);
@@ -532,6 +533,51 @@ TEST(CarryOver, WhatIsLeftOfARegionAPieceWasCarvedFromIsNotTheDominantPiecesRest
   // that took the interior's: 0.898 -> >= 0.9.)
   const Phantom source = makePhantom(96, 4.0, 7);
   expectCarriedFromAll(source, makePhantom(128, 12.0, 15), { 3 });
+}
+
+TEST(CarryOver, AnObjectsOwnHistogramRegionIsFoundByPlaceInANoisierScan)
+{
+  // gve-evaluate --carry-over's source 64^3 noise 4 carried to 144^3 noise
+  // 7: the clean source holds the thin plate in histogram regions of its
+  // own; here the plate's values lie in one region with the interior's
+  // boundary and the objects, which took no look of the plate's (F1 0.00).
+  // Sought where the plate's regions lay, as compact as they were, its
+  // piece there is found (CarryOverSpreadRatio).
+  const Phantom source = makePhantom(64, 4.0, 7);
+  const Made m = explore(source, { 1, 2, 3, 4, 5, 6, 7 });
+  const RegionMap map = mapOf(m);
+  // The plate's regions carry their place and spread in the map.
+  for (const std::int32_t id : m.isolating[3])
+  {
+    const auto r = std::find_if(
+      map.regions.begin(), map.regions.end(), [&](const RegionSignature& x) { return x.id == id; });
+    ASSERT_NE(r, map.regions.end());
+    if (r->origin == Operation::Kind::None && r->share > 0.001)
+    {
+      ASSERT_TRUE(r->hasCentre) << "region " << id;
+      EXPECT_NEAR(r->centre[2], 0.62, 0.03) << "region " << id; // (z - 0.12 from the middle)
+      EXPECT_GT(r->spread, 0.05) << "region " << id;            // a disc, not a point
+      EXPECT_LT(r->spread, 0.2) << "region " << id;
+    }
+  }
+  const Phantom target = makePhantom(144, 7.0, 16);
+  const Carried c = carry(map, target);
+  const auto regionOfVoxel = regionsOfVoxels(*c.exploration, c.analysed->access);
+  EXPECT_GE(regionsF1(regionOfVoxel, regionsOf(c.result, m.isolating[3]), target, 4), 0.9);
+  // Found, the plate's region is not reported as not found (its tiny rim
+  // region is: another material lies where it lay).
+  for (const std::string& u : c.result.unmatched)
+  {
+    for (const RegionSignature& r : map.regions)
+    {
+      const bool plate =
+        std::find(m.isolating[3].begin(), m.isolating[3].end(), r.id) != m.isolating[3].end();
+      if (plate && r.share > 0.001)
+      {
+        EXPECT_NE(u.rfind("region " + std::to_string(r.id) + " ", 0), 0u) << u;
+      }
+    }
+  }
 }
 
 TEST(CarryOver, AnExplorationCarriesBetweenScansWhoseAirIsClippedDifferently)

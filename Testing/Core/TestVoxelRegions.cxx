@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <deque>
 #include <memory>
 #include <mutex>
 #include <numeric>
@@ -593,9 +594,17 @@ TEST(VoxelRegions, RanksWithoutVoxelsFollowTheRankThatHoldsThem)
 
   // Where a piece lies is the holder's on every rank (fromHolder shares
   // its sums); without the hook a follower could not know it.
-  std::vector<std::uint64_t> holderSums;
-  t.access.fromHolder = [&](std::vector<std::uint64_t>& sums) { holderSums = sums; };
-  none.fromHolder = [&](std::vector<std::uint64_t>& sums) { sums = holderSums; };
+  // (In call order, as a broadcast pairs them: describing the regions
+  // shares the pieces' sums, then the cells'.)
+  std::deque<std::vector<std::uint64_t>> holderSums;
+  t.access.fromHolder = [&](std::vector<std::uint64_t>& sums) { holderSums.push_back(sums); };
+  none.fromHolder = [&](std::vector<std::uint64_t>& sums)
+  {
+    ASSERT_FALSE(holderSums.empty()) << "the follower shares more than the holder";
+    ASSERT_EQ(holderSums.front().size(), sums.size()) << "the ranks share different lengths";
+    sums = holderSums.front();
+    holderSums.pop_front();
+  };
   none.dims = { { 0, 0, 0 } }; // as in the filter: a rank holding nothing has no grid
   const std::vector<std::int32_t> piece{ holder.cellCount() };
   const auto held = voxelRegionCentres(holder, piece);
@@ -620,6 +629,26 @@ TEST(VoxelRegions, RanksWithoutVoxelsFollowTheRankThatHoldsThem)
   const auto mine = sizeAndPlace(holder);
   EXPECT_GT(mine.first, 0.0);
   EXPECT_EQ(sizeAndPlace(follower), mine);
+  EXPECT_TRUE(holderSums.empty());
+  // So are where each histogram region lies and how far it spreads (a
+  // carry may seek one by place) and its footprint, the size it is then
+  // sought by.
+  const RegionMap heldMap = describeRegions(t.histogram, t.analysis.segmentation, holder);
+  const RegionMap theirMap = describeRegions(t.histogram, t.analysis.segmentation, follower);
+  ASSERT_EQ(theirMap.regions.size(), heldMap.regions.size());
+  int placed = 0;
+  for (std::size_t i = 0; i < heldMap.regions.size(); ++i)
+  {
+    const RegionSignature& a = heldMap.regions[i];
+    const RegionSignature& b = theirMap.regions[i];
+    EXPECT_EQ(b.hasCentre, a.hasCentre) << "region " << a.id;
+    EXPECT_EQ(b.centre, a.centre) << "region " << a.id;
+    EXPECT_EQ(b.spread, a.spread) << "region " << a.id;
+    EXPECT_EQ(b.footprint, a.footprint) << "region " << a.id;
+    placed += a.origin == Operation::Kind::None && a.hasCentre;
+  }
+  EXPECT_GT(placed, 0);
+  EXPECT_TRUE(holderSums.empty());
 }
 
 namespace
@@ -794,6 +823,9 @@ TEST(VoxelRegions, PiecesOverRanksGiveTheOneProcessRegions)
   const std::vector<std::int32_t> voxelIds = voxelRegionIds(one);
   const auto serialCentres = voxelRegionCentres(one, voxelIds);
   ASSERT_TRUE(serialCentres);
+  // And where each cell's voxels lie (the histogram regions' places).
+  const auto serialPlaces = cellPlaces(one);
+  ASSERT_TRUE(serialPlaces);
   using Box = std::pair<std::array<int, 3>, std::array<int, 3>>;
   const std::vector<std::vector<Box>> splits{
     { { { 0, 0, 0 }, { 8, 12, 10 } }, { { 8, 0, 0 }, { 16, 12, 10 } } },
@@ -820,6 +852,7 @@ TEST(VoxelRegions, PiecesOverRanksGiveTheOneProcessRegions)
     }
     std::vector<std::vector<OperationError>> errors(n);
     std::vector<std::optional<std::vector<PieceCentre>>> centres(n);
+    std::vector<std::optional<CellPlaces>> places(n);
     std::vector<std::thread> threads;
     for (int r = 0; r < n; ++r)
     {
@@ -828,6 +861,7 @@ TEST(VoxelRegions, PiecesOverRanksGiveTheOneProcessRegions)
         {
           errors[r] = explorations[r]->applyLines(lines);
           centres[r] = voxelRegionCentres(*explorations[r], voxelIds);
+          places[r] = cellPlaces(*explorations[r]);
         });
     }
     for (auto& th : threads)
@@ -847,10 +881,14 @@ TEST(VoxelRegions, PiecesOverRanksGiveTheOneProcessRegions)
       ASSERT_EQ(e.regions(), one.regions());
       ASSERT_EQ(e.voxelRegions().size(), one.voxelRegions().size());
       ASSERT_TRUE(centres[r]);
+      ASSERT_TRUE(places[r]);
+      EXPECT_EQ(places[r]->sums, serialPlaces->sums);
+      EXPECT_EQ(places[r]->whole, serialPlaces->whole);
       for (std::size_t i = 0; i < e.voxelRegions().size(); ++i)
       {
         EXPECT_EQ((*centres[r])[i].voxels, (*serialCentres)[i].voxels) << "region " << i;
         EXPECT_EQ((*centres[r])[i].at, (*serialCentres)[i].at) << "region " << i;
+        EXPECT_EQ((*centres[r])[i].spread, (*serialCentres)[i].spread) << "region " << i;
         EXPECT_EQ(e.voxelRegions()[i].cellVoxels, one.voxelRegions()[i].cellVoxels)
           << "region " << i;
         EXPECT_EQ(e.color(e.cellCount() + static_cast<int>(i)),
