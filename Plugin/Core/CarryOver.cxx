@@ -1493,18 +1493,20 @@ void dressWhereParentsLay(Carry& carry)
 /// the regions holding their part of value x gradient, the larger pieces
 /// keeping their regions' looks. A clean scan's thin plate is a region of
 /// its own, which a noisier scan's histogram holds in one region with the
-/// interior and the objects: only connectivity tells it apart there. Not
-/// among the pieces earlier runs made for other saved pieces (the shell's
-/// by-product took a region of the interior, at the same place: 589 of 688
-/// structures carried, against 600 without them and 591 with no region
-/// sought by place; within 0.03 to 0.15 of the grid alike). The report of
-/// one found is taken back.
+/// interior and the objects: only connectivity tells it apart there. Also
+/// one given its look here in part (under half its part: a dense core's
+/// region, +1). Not among the pieces earlier runs made for other saved
+/// pieces (the shell's by-product took a region of the interior, at the
+/// same place: 589 of 688 structures carried, against 600 without them,
+/// both before the spread rule, and 591 with no region sought by place;
+/// within 0.03 to 0.15 of the grid alike). The report of one found (given
+/// its look here only so) is taken back.
 void carryRegionsByPlace(Carry& carry, const Segmentation& s)
 {
   std::vector<std::size_t> found; // (reports to take back)
   for (const auto& [l, report] : carry.lost)
   {
-    if (!carry.saved.regions[l].hasCentre || !carry.placed[l].empty())
+    if (!carry.saved.regions[l].hasCentre)
     {
       continue;
     }
@@ -1516,8 +1518,9 @@ void carryRegionsByPlace(Carry& carry, const Segmentation& s)
     PlaceSearch how;
     how.ownLooks = true;
     how.byProducts = false;
+    const std::size_t before = carry.placed[l].size();
     carryPiecesByPlace(carry, s, { l }, l, where, how);
-    if (!carry.placed[l].empty())
+    if (before == 0 && !carry.placed[l].empty())
     {
       found.push_back(report);
     }

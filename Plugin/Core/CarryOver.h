@@ -214,11 +214,11 @@ constexpr double CarryOverSamePlace = 0.02;
 /// region is sought by place (its part of value x gradient found nothing
 /// here): a region scattered over several objects' boundaries has its
 /// centre between them, where another object's piece may lie (the time
-/// series' step 1: a boundary region of step 0 took a piece of the side
-/// object's; AnExplorationFollowsATimeSeries). On the phantom family 1.2,
-/// 1.5, 2, 3: 598, 599, 600, 600 of 688 structures carried; from 3 on (and
-/// with no such test) the time series fails. 1.5: the middle of the range
-/// that holds both.
+/// series' step 1: a boundary region of step 0, spread 0.31, took a piece
+/// of the side object's, spread 0.15; AnExplorationFollowsATimeSeries). On
+/// the phantom family 1.2, 1.5, 2, 3, none: 598, 600, 602, 602, 602 of 688
+/// structures carried; from 2 on the time series fails (at step 10: a
+/// ratio of 1.98 taken).
 constexpr double CarryOverSpreadRatio = 1.5;
 /// Among how many of the regions a saved piece's parent went to (the
 /// largest), and among how many of each one's largest pieces, it is sought.
