@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PieceCentres.h"
+#include "Parallel.h"
 
 #include <algorithm>
 #include <cmath>
@@ -155,22 +156,62 @@ std::optional<CellPlaces> cellPlaces(const Exploration& e)
   // (A rank that follows the holder has no grid of its own.)
   const bool own = access->holdsVoxels && (access->cells16 || access->cells32);
   const std::array<int, 3> dims = own ? access->dims : std::array<int, 3>{ { 0, 0, 0 } };
-  std::size_t v = 0;
-  for (int z = 0; z < dims[2]; ++z)
-  {
-    for (int y = 0; y < dims[1]; ++y)
+  // Slabs of z on every worker, each with sums of its own (merged in worker
+  // order: integers, so the order changes nothing), and runs of one cell
+  // along x added at once: a 256^3 cube took 46 ms a voxel at a time on one
+  // thread, against an analysis of 103 ms.
+  const unsigned workers = std::max(1u, workerCount());
+  std::vector<std::vector<std::uint64_t>> partial(workers);
+  const std::size_t nx = static_cast<std::size_t>(std::max(dims[0], 0));
+  const std::size_t ny = static_cast<std::size_t>(std::max(dims[1], 0));
+  parallelFor(
+    0, static_cast<std::size_t>(std::max(dims[2], 0)),
+    [&](std::size_t z0, std::size_t z1, unsigned w)
     {
-      for (int x = 0; x < dims[0]; ++x, ++v)
+      std::vector<std::uint64_t>& sums = partial[w];
+      sums.assign(SumsPer * cells, 0);
+      for (std::size_t z = z0; z < z1; ++z)
       {
-        const std::int32_t c = access->cellOf(static_cast<std::uint32_t>(v));
-        if (c < 0 || static_cast<std::size_t>(c) >= cells || (pieces && !pieces->counts(x, y, z)))
+        for (std::size_t y = 0; y < ny; ++y)
         {
-          continue; // (no cell, or a copy of a voxel another rank counts)
+          const std::size_t row = (z * ny + y) * nx;
+          // Along x, the counted voxels of this row (all without pieces).
+          std::size_t lo = 0, hi = nx;
+          if (pieces)
+          {
+            const bool counted =
+              pieces->counts(pieces->counted[0], static_cast<int>(y), static_cast<int>(z));
+            lo = counted ? static_cast<std::size_t>(std::max(pieces->counted[0], 0)) : 0;
+            hi =
+              counted ? std::min(nx, static_cast<std::size_t>(std::max(pieces->counted[1], 0))) : 0;
+          }
+          std::size_t x = lo;
+          while (x < hi)
+          {
+            const std::int32_t c = access->cellOf(static_cast<std::uint32_t>(row + x));
+            std::size_t end = x + 1;
+            while (end < hi && access->cellOf(static_cast<std::uint32_t>(row + end)) == c)
+            {
+              ++end;
+            }
+            if (c >= 0 && static_cast<std::size_t>(c) < cells)
+            {
+              addRun(&sums[SumsPer * static_cast<std::size_t>(c)],
+                static_cast<std::uint64_t>(x) + static_cast<std::uint64_t>(offset[0]),
+                static_cast<std::uint64_t>(y) + static_cast<std::uint64_t>(offset[1]),
+                static_cast<std::uint64_t>(z) + static_cast<std::uint64_t>(offset[2]), end - x);
+            }
+            x = end;
+          }
         }
-        addRun(&out.sums[SumsPer * static_cast<std::size_t>(c)],
-          static_cast<std::uint64_t>(x + offset[0]), static_cast<std::uint64_t>(y + offset[1]),
-          static_cast<std::uint64_t>(z + offset[2]), 1);
       }
+    },
+    workers);
+  for (const auto& sums : partial)
+  {
+    for (std::size_t i = 0; i < sums.size(); ++i)
+    {
+      out.sums[i] += sums[i];
     }
   }
   reduceSums(*access, out.sums, out.whole);

@@ -4,6 +4,7 @@
 #include "Analysis.h"
 #include "Exploration.h"
 #include "Labeling.h"
+#include "PieceCentres.h"
 #include "RegionStatistics.h"
 #include "TestSupport.h"
 #include "TransferImage.h"
@@ -40,7 +41,7 @@ double median(std::vector<double> v)
 
 const char* const Stages[] = { "ranges", "histogram", "segmentation", "graph", "hierarchy",
   "voxel cells", "cell statistics", "voxel regions", "TOTAL", "relabel after split",
-  "components (largest)", "refine (largest)" };
+  "components (largest)", "refine (largest)", "cell places" };
 
 template<typename T>
 void benchmark(const std::string& name, const Grid& g, const T* values, int runs)
@@ -171,6 +172,15 @@ void benchmark(const std::string& name, const Grid& g, const T* values, int runs
     access.refine.integerX = std::is_integral_v<T>;
     access.refine.heights = HeightOptions{ HeightScale::Log, 1.0 };
     access.refine.weights = rules;
+    // Where each cell's voxels lie (the region map's histogram regions'
+    // places): one pass over the voxels, once per analysis.
+    {
+      Exploration placed(a.hierarchy, 6);
+      placed.setVoxelAccess(&access);
+      t = Clock::now();
+      const auto places = cellPlaces(placed);
+      times["cell places"].push_back(places ? millisecondsSince(t) : -1.0);
+    }
     Exploration cut(a.hierarchy, 6);
     const auto counts = regionVoxelCounts(a.segmentation.cells, cut);
     const auto largest =
