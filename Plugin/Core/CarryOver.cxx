@@ -988,11 +988,28 @@ bool anotherPieceFits(const Carry& carry, std::size_t piece, const PieceCandidat
   return false;
 }
 
+/// Whether candidate f lies farther than CarryOverPieceShift from where
+/// the saved histogram region whose look its region took lay (the map
+/// gives its place): then it is not what gave its region that look, even
+/// as the region's largest piece (a twin's outer layer in a region of the
+/// shell's look, far from the shell's centre).
+bool farFromWhereItsLookLay(const Carry& carry, const PieceCandidate& f, std::size_t look)
+{
+  if (look >= carry.saved.regions.size())
+  {
+    return false;
+  }
+  const RegionSignature& l = carry.saved.regions[look];
+  return l.origin == Operation::Kind::None && l.hasCentre &&
+         centreDistance(f.centre.at, l.centre) > CarryOverPieceShift;
+}
+
 /// The other parts of each chosen piece (CarryOverSamePlace): untaken
 /// candidates of other regions at its place, in regions that took the
-/// parent's look or none or not their region's largest piece, that no
-/// other saved piece could take. Appended to pieces and chosen (the saved
-/// piece repeated).
+/// parent's look or none (or not their region's largest piece, or far
+/// from where the region of their region's look lay), that no other saved
+/// piece could take. Appended to pieces and chosen (the saved piece
+/// repeated).
 void chooseOtherParts(const Carry& carry, std::size_t parent, std::vector<std::size_t>& pieces,
   std::vector<PieceCandidate>& found, std::vector<int>& chosen)
 {
@@ -1011,7 +1028,8 @@ void chooseOtherParts(const Carry& carry, std::size_t parent, std::vector<std::s
       // this place is a part of this object (its outer layer in the
       // shell's region).
       const std::size_t look = carry.lookOf(found[f].region, none);
-      const bool free = look == parent || look == none || found[f].rank > 0;
+      const bool free = look == parent || look == none || found[f].rank > 0 ||
+                        farFromWhereItsLookLay(carry, found[f], look);
       if (!found[f].taken && found[f].region != c.region && free &&
           centreDistance(found[f].centre.at, c.centre.at) <= CarryOverSamePlace &&
           !anotherPieceFits(carry, pieces[p], found[f]))

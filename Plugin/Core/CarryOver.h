@@ -207,7 +207,11 @@ constexpr double CarryOverPieceShift = 0.15;
 /// another look: 553; both: 509); with CarryOverGradientQuantile: none
 /// 576, without the smaller pieces 584, both 586; at 591: 0.006 / 0.05:
 /// 591 / 589. Checked on the time series and the CT pair
-/// (docs/carry-over.md).
+/// (docs/carry-over.md). Since session 22 also a region's largest piece
+/// when it lies farther than CarryOverPieceShift from where the histogram
+/// region whose look its region took lay (the map gives that place): 600 ->
+/// 602 (the twin from 80^3 noise 6 to 64^3 and 96^3 noise 4; 0.05 to 0.3
+/// alike).
 constexpr double CarryOverSamePlace = 0.02;
 /// How much more or less spread (PieceCentre::spread) than a saved
 /// histogram region a piece may be and still take its look when the

@@ -580,6 +580,17 @@ TEST(CarryOver, AnObjectsOwnHistogramRegionIsFoundByPlaceInANoisierScan)
   }
 }
 
+TEST(CarryOver, AnObjectsPartFarFromWhereItsRegionsLookLayTakesTheObjectsLook)
+{
+  // gve-evaluate --carry-over's source 80^3 noise 6 carried to 64^3 noise
+  // 4: the twin's outer layer is the largest piece of a region that took
+  // the look of a histogram region lying elsewhere (far from the twin), so
+  // it was not taken as the twin's other part (F1 0.02). Where that region
+  // lay, the map says: the layer is not what gave its region the look.
+  const Phantom source = makePhantom(80, 6.0, 12);
+  expectCarriedFromAll(source, makePhantom(64, 4.0, 7), { 5 });
+}
+
 TEST(CarryOver, AnExplorationCarriesBetweenScansWhoseAirIsClippedDifferently)
 {
   // gve-evaluate --carry-over's source 72^3 noise 3 (its air at 20) carried
