@@ -145,6 +145,8 @@ RegionMap describeRegions(const Histogram2D& h, const Segmentation& s, const Exp
     total += c;
   }
   std::map<std::int32_t, std::int32_t> indexOf;
+  const std::vector<PieceCentre> regionPlaces =
+    places ? histogramRegionCentres(e, *places) : std::vector<PieceCentre>();
   for (const std::int32_t r : ids)
   {
     RegionSignature sig;
@@ -185,9 +187,9 @@ RegionMap describeRegions(const Histogram2D& h, const Segmentation& s, const Exp
         first = false;
       }
     }
-    else if (places && !takenFrom(e, r))
+    else if (static_cast<std::size_t>(r) < regionPlaces.size() && !takenFrom(e, r))
     {
-      const PieceCentre c = histogramRegionCentre(e, *places, r);
+      const PieceCentre& c = regionPlaces[static_cast<std::size_t>(r)];
       sig.hasCentre = c.voxels > 0;
       sig.centre = c.at;
       sig.spread = c.spread;

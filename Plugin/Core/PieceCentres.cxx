@@ -218,21 +218,30 @@ std::optional<CellPlaces> cellPlaces(const Exploration& e)
   return out;
 }
 
-PieceCentre histogramRegionCentre(const Exploration& e, const CellPlaces& places, std::int32_t r)
+std::vector<PieceCentre> histogramRegionCentres(const Exploration& e, const CellPlaces& places)
 {
-  std::array<std::uint64_t, SumsPer> sum{};
+  // One pass over the cells, summing each into its region.
   const auto& regionOfCell = e.regionOfCell();
+  const std::size_t regions = static_cast<std::size_t>(std::max(0, e.cellCount()));
+  std::vector<std::uint64_t> sums(SumsPer * regions, 0);
   for (std::size_t c = 0; c < regionOfCell.size() && SumsPer * (c + 1) <= places.sums.size(); ++c)
   {
-    if (regionOfCell[c] == r)
+    const std::int32_t r = regionOfCell[c];
+    if (r < 0 || static_cast<std::size_t>(r) >= regions)
     {
-      for (std::size_t a = 0; a < SumsPer; ++a)
-      {
-        sum[a] += places.sums[SumsPer * c + a];
-      }
+      continue;
+    }
+    for (std::size_t a = 0; a < SumsPer; ++a)
+    {
+      sums[SumsPer * static_cast<std::size_t>(r) + a] += places.sums[SumsPer * c + a];
     }
   }
-  return centreOfSums(sum.data(), places.whole);
+  std::vector<PieceCentre> out(regions);
+  for (std::size_t r = 0; r < regions; ++r)
+  {
+    out[r] = centreOfSums(&sums[SumsPer * r], places.whole);
+  }
+  return out;
 }
 
 std::vector<std::int32_t> voxelRegionIds(const Exploration& e)

@@ -47,9 +47,10 @@ struct CellPlaces
 /// Collective under MPI, as voxelRegionCentres: one pass over the voxels.
 std::optional<CellPlaces> cellPlaces(const Exploration& e);
 
-/// Where the voxels of the cells of histogram region r lie (those that
-/// components and refine took from it included), from places.
-PieceCentre histogramRegionCentre(const Exploration& e, const CellPlaces& places, std::int32_t r);
+/// Where the voxels of the cells of each histogram region lie (those that
+/// components and refine took from it included), from places: indexed by
+/// region id (0 .. cellCount - 1).
+std::vector<PieceCentre> histogramRegionCentres(const Exploration& e, const CellPlaces& places);
 
 /// The ids of e's voxel regions (components, refine), ascending.
 std::vector<std::int32_t> voxelRegionIds(const Exploration& e);

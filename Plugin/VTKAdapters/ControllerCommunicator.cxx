@@ -41,7 +41,12 @@ bool holdsReductionScratch(std::size_t n)
   try
   {
     std::unique_ptr<T[]> scratch(new T[2 * n]);
-    return scratch != nullptr;
+    // Written through volatile: a new/delete pair nothing reads may be
+    // removed by the compiler (GCC's -fallocation-dce), probing nothing.
+    volatile T* touched = scratch.get();
+    touched[0] = T{};
+    touched[2 * n - 1] = T{};
+    return true;
   }
   catch (const std::bad_alloc&)
   {
