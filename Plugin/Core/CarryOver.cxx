@@ -1530,7 +1530,20 @@ void carryRegionsByPlace(Carry& carry, const Segmentation& s)
     {
       continue;
     }
-    const auto where = whereTheParentLay(carry, l);
+    auto where = whereTheParentLay(carry, l);
+    if (!carry.saved.regions[l].visible)
+    {
+      // Hidden, it is sought only where it would hide something: a piece
+      // cut from a region hidden here changes nothing shown, but its
+      // rendering band's edge lies on every voxel beside it (headsq's air
+      // found inside the Cranium's hidden air: bone's ivory on the skin).
+      for (auto* regions : { &where.largest, &where.within })
+      {
+        regions->erase(std::remove_if(regions->begin(), regions->end(),
+                         [&](std::int32_t r) { return !carry.e.isVisible(r); }),
+          regions->end());
+      }
+    }
     if (where.largest.empty() && where.within.empty())
     {
       continue;

@@ -70,28 +70,48 @@ def scores(h, offset):
     return out
 
 
-cranium = simple.OpenDataFile(sys.argv[1])
-headsq = simple.OpenDataFile(sys.argv[2])
-folder = tempfile.mkdtemp(prefix="gve-ct-")
-volumes = {"Cranium": (cranium, 0), "headsq": (headsq, 1024)}
-# Named: a second filter created after the first one ran took the first
-# one's array as its default (seen with ParaView 5.11's pvpython).
-ARRAYS = {"Cranium": "HU", "headsq": "ImageFile"}
-for reader in (cranium, headsq):
-    reader.UpdatePipeline()
-for source, target in (("Cranium", "headsq"), ("headsq", "Cranium")):
-    hs = HistogramHierarchy(Input=volumes[source][0], Scalars=["POINTS", ARRAYS[source]])
-    explore(hs, volumes[source][1])
-    path = os.path.join(folder, source + ".gve.json")
-    gve.save_exploration(hs, path)
-    ht = HistogramHierarchy(Input=volumes[target][0], Scalars=["POINTS", ARRAYS[target]])
-    explore(ht, volumes[target][1])
-    own = scores(ht, volumes[target][1])
-    report = gve.apply_exploration(ht, path)
-    carried = scores(ht, volumes[target][1])
-    print("%s -> %s: %s" % (source, target, ", ".join(
-        "%s F1 %.3f (its own %.3f)" % (name, carried[name], own[name]) for name in carried)))
-    for line in report:
-        print("    not found:", line)
-    simple.Delete(ht)
-    simple.Delete(hs)
+def pieces(h):
+    """The regions made of voxels (components, refine)."""
+    return sum(1 for r in gve.region_table(h) if r["Origin"] != "histogram")
+
+
+def carry_both_ways(cranium_path, headsq_path):
+    """Per direction (source, target): the carried scores, the target's own,
+    the regions not found, and the pieces the source and the carried target
+    hold."""
+    cranium = simple.OpenDataFile(cranium_path)
+    headsq = simple.OpenDataFile(headsq_path)
+    folder = tempfile.mkdtemp(prefix="gve-ct-")
+    volumes = {"Cranium": (cranium, 0), "headsq": (headsq, 1024)}
+    # Named: a second filter created after the first one ran took the first
+    # one's array as its default (seen with ParaView 5.11's pvpython).
+    arrays = {"Cranium": "HU", "headsq": "ImageFile"}
+    for reader in (cranium, headsq):
+        reader.UpdatePipeline()
+    results = {}
+    for source, target in (("Cranium", "headsq"), ("headsq", "Cranium")):
+        hs = HistogramHierarchy(Input=volumes[source][0], Scalars=["POINTS", arrays[source]])
+        explore(hs, volumes[source][1])
+        path = os.path.join(folder, source + ".gve.json")
+        gve.save_exploration(hs, path)
+        ht = HistogramHierarchy(Input=volumes[target][0], Scalars=["POINTS", arrays[target]])
+        explore(ht, volumes[target][1])
+        own = scores(ht, volumes[target][1])
+        report = gve.apply_exploration(ht, path)
+        results[(source, target)] = {"carried": scores(ht, volumes[target][1]), "own": own,
+                                     "not found": report, "source pieces": pieces(hs),
+                                     "carried pieces": pieces(ht)}
+        simple.Delete(ht)
+        simple.Delete(hs)
+        os.remove(path)
+    os.rmdir(folder)
+    return results
+
+
+if __name__ == "__main__":
+    for (source, target), r in carry_both_ways(sys.argv[1], sys.argv[2]).items():
+        print("%s -> %s: %s" % (source, target, ", ".join(
+            "%s F1 %.3f (its own %.3f)" % (name, r["carried"][name], r["own"][name])
+            for name in r["carried"])))
+        for line in r["not found"]:
+            print("    not found:", line)

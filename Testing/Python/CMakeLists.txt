@@ -127,6 +127,12 @@ if (GVE_DATA_DIR AND EXISTS "${GVE_DATA_DIR}/engine_ct.nhdr")
   set_tests_properties(pv.Shared.Parallel PROPERTIES FIXTURES_REQUIRED gve_parallel_shared)
 endif ()
 
+if (GVE_DATA_DIR AND EXISTS "${GVE_DATA_DIR}/headsq_ct.nhdr")
+  # Extra: the Cranium's exploration carried to the shared head CT and back.
+  gve_add_python_test(Shared.CarryOverCT
+    COMMAND ${GVE_PVPYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/TestCarryOverCT.py)
+endif ()
+
 gve_add_python_test(ClientServer
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_client_server.sh 1 ${CMAKE_CURRENT_SOURCE_DIR}/TestClientServer.py)
 gve_add_python_test(ClientServerMPI
