@@ -131,17 +131,45 @@ bool GradientBands::apply(
     restore(q);
     throw;
   }
-  Key = e.membershipKey();
+  Key = bandKey(e);
   return true;
+}
+
+bool needsBand(const Exploration& e, std::size_t i)
+{
+  const std::int32_t r = e.cellCount() + static_cast<std::int32_t>(i);
+  if (e.isVisible(r))
+  {
+    return true;
+  }
+  const auto& cells = e.voxelRegions()[i].cellVoxels;
+  return std::any_of(cells.begin(), cells.end(),
+    [&](const auto& cell)
+    {
+      return cell.first >= 0 && cell.first < e.cellCount() &&
+             e.isVisible(e.regionOfCell()[static_cast<std::size_t>(cell.first)]);
+    });
+}
+
+std::string bandKey(const Exploration& e)
+{
+  std::string key = e.membershipKey() + "\nbanded ";
+  for (std::size_t i = 0; i < e.voxelRegions().size(); ++i)
+  {
+    key += needsBand(e, i) ? '1' : '0';
+  }
+  return key;
 }
 
 std::vector<std::vector<VoxelRun>> GradientBands::writeRegionBands(
   std::uint16_t* q, const Exploration& e, const std::array<int, 3>& dims)
 {
   std::size_t inRegions = 0;
-  for (const VoxelRegion& r : e.voxelRegions())
+  std::vector<char> banded(e.voxelRegions().size());
+  for (std::size_t i = 0; i < banded.size(); ++i)
   {
-    inRegions += r.voxels->size();
+    banded[i] = needsBand(e, i);
+    inRegions += banded[i] ? e.voxelRegions()[i].voxels->size() : 0;
   }
   // Bit masks whose rows start on a word: a row's words line up with its
   // neighbour rows', so writeEdge ORs whole words.
@@ -156,6 +184,10 @@ std::vector<std::vector<VoxelRun>> GradientBands::writeRegionBands(
   std::size_t at = 0;
   for (std::size_t i = 0; i < e.voxelRegions().size(); ++i)
   {
+    if (!banded[i])
+    {
+      continue; // (no runs: no edge either)
+    }
     const VoxelList& list = e.voxelRegions()[i].voxels;
     const std::uint16_t band = bandValue(static_cast<int>(i));
     const std::uint32_t* voxel = list->data();

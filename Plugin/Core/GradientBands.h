@@ -14,6 +14,20 @@
 namespace gve
 {
 
+/// Whether voxel region i (of e.voxelRegions()) needs its band: unless it
+/// is hidden and so is every histogram region its voxels' cells are in,
+/// the real transfer function cannot draw it as it is shown. A hidden
+/// piece of hidden cells is drawn as the real function draws its voxels,
+/// transparent, and its band would do harm: its edge (every voxel beside
+/// it) sits at the top of the gradient axis, and a ray sample from there
+/// to the next voxel sweeps the rows of every gradient at that value (the
+/// Cranium's air cut in two, both pieces hidden: the skin beside it drawn
+/// in the colours of bone's boundary cells, which lie at high gradients).
+bool needsBand(const Exploration& e, std::size_t i);
+/// What the bands written for e depend on: its membership
+/// (Exploration::membershipKey) and which voxel regions need a band.
+std::string bandKey(const Exploration& e);
+
 /// The rendering bands (gve::bandValue, gve::bandShellValue) written into
 /// the quantised gradient (the GradientMagnitude array the shaded rendering
 /// reads as its y axis) for the voxels of voxel regions and the voxels
@@ -26,9 +40,10 @@ public:
   /// (keeping the buffers for the next apply; q null: only forgets what
   /// was written). Returns whether it wrote into q.
   bool restore(std::uint16_t* q);
-  /// Writes the band of every voxel region into its voxels and their
-  /// 26-neighbours that are in no voxel region (the first region to reach
-  /// a neighbour takes it), after putting the previous bands back. q holds
+  /// Writes the band of every voxel region that needs one (needsBand)
+  /// into its voxels and their 26-neighbours that are in no voxel region
+  /// (the first region to reach a neighbour takes it), after putting the
+  /// previous bands back. q holds
   /// `count` voxels of a grid of `dims`; nothing is written when they
   /// differ or there is no voxel region. Returns whether it wrote into q.
   /// Out of memory half way puts q back as it was and rethrows.
@@ -36,9 +51,10 @@ public:
     std::uint16_t* q, std::size_t count, const Exploration& e, const std::array<int, 3>& dims);
   /// Forgets the bands and frees the buffers (the gradient is not touched).
   void forget();
-  /// Whether the bands of this membership (Exploration::membershipKey) are
-  /// in the array: then an update that only changed colours leaves them.
-  bool holds(const std::string& membership) const { return Applied && Key == membership; }
+  /// Whether the bands of this key (bandKey) are in the array: then an
+  /// update that only changed colours, or the opacity of a shown region,
+  /// leaves them.
+  bool holds(const std::string& key) const { return Applied && Key == key; }
   bool applied() const { return Applied; }
   /// Per band (voxel region, in the order of Exploration::voxelRegions),
   /// the sum of its shell's true quantised gradients and their number

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "HistogramHierarchySession.h"
 
+#include "GradientBands.h"
+
 #include "Binning.h"
 #include "MaterialStart.h"
 #include "Suggestion.h"
@@ -274,7 +276,7 @@ TransferSource HistogramHierarchySession::transferSource(bool reservesBands) con
       band.rgba = { { static_cast<float>(color[0]), static_cast<float>(color[1]),
         static_cast<float>(color[2]), static_cast<float>(this->shownOpacity(r)) } };
       const std::size_t slot = static_cast<std::size_t>(band.slot);
-      if (ShellGradientsKey == e.membershipKey() && slot < ShellGradients.size())
+      if (ShellGradientsKey == bandKey(e) && slot < ShellGradients.size())
       {
         band.shellGradient = ShellGradients[slot];
       }

@@ -163,7 +163,8 @@ public:
   TransferSource transferSource(bool reservesBands) const;
   /// Each voxel region's shell's mean true gradient (16-bit axis; < 0:
   /// unknown), over every rank (GradientBands::shellGradientSums), for the
-  /// regions of this membership (Exploration::membershipKey).
+  /// bands of this key (bandKey: the membership and which regions are
+  /// banded).
   void setShellGradients(std::vector<double> gradients, std::string membership);
   bool holdsShellGradients(const std::string& membership) const
   {
@@ -200,7 +201,7 @@ private:
   Analysis Result;
   std::vector<std::int32_t> NearestCell; ///< per bin (nearestCellOfBins)
   std::vector<double> ShellGradients;    ///< per voxel region
-  std::string ShellGradientsKey;         ///< the membership they are of
+  std::string ShellGradientsKey;         ///< the bandKey they are of
   HeightOptions Heights;
   WeightOptions Weights;
   std::unique_ptr<Exploration> Explored;

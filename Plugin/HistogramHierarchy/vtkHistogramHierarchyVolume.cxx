@@ -101,7 +101,7 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* sourc
   // The bands change only with the membership of the voxels (not with a
   // colour or an opacity).
   bool bandsChanged = false;
-  if (in.Gradient && !voxelRegions.empty() && !in.Bands.holds(exploration.membershipKey()))
+  if (in.Gradient && !voxelRegions.empty() && !in.Bands.holds(gve::bandKey(exploration)))
   {
     vtkLogScopeF(TRACE, "rendering bands");
     bandsChanged = true;
@@ -131,7 +131,7 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* sourc
   // its shell's mean gradient, summed over every rank's piece so that all
   // ranks build one transfer function (the condition is the same on every
   // rank: the membership is).
-  if (!voxelRegions.empty() && !in.Session.holdsShellGradients(exploration.membershipKey()))
+  if (!voxelRegions.empty() && !in.Session.holdsShellGradients(gve::bandKey(exploration)))
   {
     const std::vector<double> mine = in.Bands.shellGradientSums(voxelRegions.size());
     std::vector<double> sums = mine;
@@ -144,7 +144,7 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* sourc
     {
       mean[i] = sums[2 * i + 1] > 0.0 ? sums[2 * i] / sums[2 * i + 1] : -1.0;
     }
-    in.Session.setShellGradients(mean, exploration.membershipKey());
+    in.Session.setShellGradients(mean, gve::bandKey(exploration));
   }
   if (voxels > 0)
   {

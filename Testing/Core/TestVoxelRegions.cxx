@@ -252,7 +252,7 @@ TEST(GradientBands, ARegionsBandCoversItsVoxelsAndItsEdgeAndRestoreGivesTheGradi
   EXPECT_FALSE(bands.apply(q.data(), n - 1, e, d)) << "a gradient of another size is not written";
   EXPECT_EQ(q, original);
   ASSERT_TRUE(bands.apply(q.data(), n, e, d));
-  EXPECT_TRUE(bands.holds(e.membershipKey()));
+  EXPECT_TRUE(bands.holds(bandKey(e)));
   std::size_t inBand = 0, inShell = 0;
   for (int z = 0; z < d[2]; ++z)
     for (int y = 0; y < d[1]; ++y)
@@ -290,6 +290,49 @@ TEST(GradientBands, ARegionsBandCoversItsVoxelsAndItsEdgeAndRestoreGivesTheGradi
   EXPECT_EQ(bands.shellGradientSums(1), std::vector<double>(2, 0.0)) << "no band, no shell";
   EXPECT_EQ(q, original) << "the true gradients are back";
   EXPECT_FALSE(bands.restore(q.data())) << "nothing left to put back";
+}
+
+TEST(GradientBands, AHiddenPieceOfHiddenCellsHasNoBandUntilEitherIsShown)
+{
+  // The Cranium's hidden air cut in two by components, both pieces hidden:
+  // their bands' edge, the skin beside the air, was drawn in the colours
+  // of bone's boundary cells (ray samples from the top of the gradient
+  // axis to the next voxel sweep every gradient's row). Hidden pieces of
+  // hidden cells are drawn as the real transfer function draws them.
+  TwoBlobs t;
+  Exploration e(t.analysis.hierarchy, 2);
+  e.setVoxelAccess(&t.access);
+  ASSERT_FALSE(e.apply(Operation{ Operation::Kind::Components, t.blobCell }));
+  ASSERT_EQ(e.voxelRegions().size(), 1u);
+  const std::int32_t piece = e.cellCount(), rest = e.regionOfCell()[t.blobCell];
+  const auto& d = t.dims;
+  const std::size_t n = static_cast<std::size_t>(d[0]) * d[1] * d[2];
+  const std::size_t inPiece = 3 + d[0] * (3 + static_cast<std::size_t>(d[1]) * 3);
+  const std::vector<std::uint16_t> original(n, 7);
+  std::vector<std::uint16_t> q = original;
+  GradientBands bands;
+  ASSERT_FALSE(e.apply(Operation{ Operation::Kind::Delete, piece }));
+  EXPECT_TRUE(needsBand(e, 0)) << "hidden, in cells shown: the band hides it";
+  bands.apply(q.data(), n, e, d);
+  EXPECT_EQ(q[inPiece], bandValue(0));
+  ASSERT_FALSE(e.apply(Operation{ Operation::Kind::Delete, rest }));
+  EXPECT_FALSE(needsBand(e, 0));
+  EXPECT_FALSE(bands.holds(bandKey(e))) << "the bands it needs changed";
+  bands.apply(q.data(), n, e, d);
+  EXPECT_EQ(q, original) << "no band, no edge";
+  EXPECT_TRUE(bands.holds(bandKey(e)));
+  EXPECT_EQ(bands.shellGradientSums(1), std::vector<double>(2, 0.0));
+  // Shown again, either one: banded again.
+  ASSERT_FALSE(e.apply(Operation{ Operation::Kind::Restore, piece }));
+  EXPECT_TRUE(needsBand(e, 0));
+  EXPECT_FALSE(bands.holds(bandKey(e)));
+  bands.apply(q.data(), n, e, d);
+  EXPECT_EQ(q[inPiece], bandValue(0));
+  ASSERT_FALSE(e.apply(Operation{ Operation::Kind::Delete, piece }));
+  ASSERT_FALSE(e.apply(Operation{ Operation::Kind::Restore, rest }));
+  EXPECT_TRUE(needsBand(e, 0));
+  EXPECT_TRUE(bands.restore(q.data()));
+  EXPECT_EQ(q, original);
 }
 
 TEST(VoxelRegionStatistics, APieceAndWhatItLeftAreMeasuredFromTheLabelsOfAnyValueType)
