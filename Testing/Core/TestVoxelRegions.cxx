@@ -203,6 +203,17 @@ struct TwoBlobs
   }
 };
 
+/// TwoBlobs' exploration with the big blob taken by components (its
+/// first voxel region).
+std::unique_ptr<Exploration> withTheBigBlobsPiece(const TwoBlobs& t)
+{
+  auto e = std::make_unique<Exploration>(t.analysis.hierarchy, 2);
+  e->setVoxelAccess(&t.access);
+  EXPECT_FALSE(e->apply(Operation{ Operation::Kind::Components, t.blobCell }));
+  EXPECT_EQ(e->voxelRegions().size(), 1u);
+  return e;
+}
+
 TEST(VoxelRegions, ComponentsMovesTheLargestPiece)
 {
   TwoBlobs t;
@@ -236,10 +247,9 @@ TEST(VoxelRegions, ComponentsMovesTheLargestPiece)
 TEST(GradientBands, ARegionsBandCoversItsVoxelsAndItsEdgeAndRestoreGivesTheGradientBack)
 {
   TwoBlobs t;
-  Exploration e(t.analysis.hierarchy, 2);
-  e.setVoxelAccess(&t.access);
-  ASSERT_FALSE(e.apply(Operation{ Operation::Kind::Components, t.blobCell }));
-  ASSERT_EQ(e.voxelRegions().size(), 1u);
+  const auto made = withTheBigBlobsPiece(t);
+  ASSERT_EQ(made->voxelRegions().size(), 1u);
+  Exploration& e = *made;
   const auto& d = t.dims;
   const std::size_t n = static_cast<std::size_t>(d[0]) * d[1] * d[2];
   std::vector<std::uint16_t> original(n);
@@ -300,10 +310,9 @@ TEST(GradientBands, AHiddenPieceOfHiddenCellsHasNoBandUntilEitherIsShown)
   // axis to the next voxel sweep every gradient's row). Hidden pieces of
   // hidden cells are drawn as the real transfer function draws them.
   TwoBlobs t;
-  Exploration e(t.analysis.hierarchy, 2);
-  e.setVoxelAccess(&t.access);
-  ASSERT_FALSE(e.apply(Operation{ Operation::Kind::Components, t.blobCell }));
-  ASSERT_EQ(e.voxelRegions().size(), 1u);
+  const auto made = withTheBigBlobsPiece(t);
+  ASSERT_EQ(made->voxelRegions().size(), 1u);
+  Exploration& e = *made;
   const std::int32_t piece = e.cellCount(), rest = e.regionOfCell()[t.blobCell];
   const auto& d = t.dims;
   const std::size_t n = static_cast<std::size_t>(d[0]) * d[1] * d[2];
