@@ -388,7 +388,8 @@ VoxelTally addSecondAxis(const Grid& g, const AxisBinning& yBinning, int nx, std
 } // namespace detail
 
 /// Where the gradient pass also stores each voxel's gradient magnitude,
-/// quantised to 16 bits over [min, max] (0 for non-finite ones): the y-axis
+/// quantised to 16 bits from min (0) to max (65535; max may lie below min)
+/// (0 for non-finite ones): the y-axis
 /// array a 2D transfer function renders with, at half a float's memory.
 struct QuantizedGradient
 {
@@ -556,7 +557,8 @@ VoxelTally binWithGradient(const Grid& g, const T* values, const AxisBinning& xB
   const detail::GradientStencil<T> stencil(g, values);
   const BinLookup xBin(xBinning), yBin(yBinning);
   const int nx = xBinning.bins;
-  const double q = quantized.max > quantized.min ? 65535.0 / (quantized.max - quantized.min) : 0.0;
+  // (A reversed range, max below min, quantises the steepest to 0.)
+  const double q = quantized.max != quantized.min ? 65535.0 / (quantized.max - quantized.min) : 0.0;
   // A float f = fl(m) satisfies |f - m| <= 2^-24 m, and the vectorised
   // rows' f = sqrtf(fl(m^2)) |f - m| <= 1.5 * 2^-24 m (GradientRows.h):
   // either way [f(1-e), f(1+e)] holds m.

@@ -238,11 +238,6 @@ std::vector<std::array<unsigned char, 4>> HistogramHierarchySession::cellColors(
   return rgbaOfCell;
 }
 
-double HistogramHierarchySession::stretchedGradientTop() const
-{
-  return secondRange.min + (secondRange.max - secondRange.min) * GradientRangeStretch;
-}
-
 void HistogramHierarchySession::setShellGradients(
   std::vector<double> gradients, std::string membership)
 {
@@ -261,9 +256,10 @@ TransferSource HistogramHierarchySession::transferSource(bool reservesBands) con
   const Exploration& e = *Explored;
   if (reservesBands)
   {
-    // The gradient's 16 bits span the stretched range (real gradients
-    // below RealGradientTop, bands above).
-    s.yData[1] = this->stretchedGradientTop();
+    // The gradient's 16 bits span the reversed, stretched range (real
+    // gradients below RealGradientTop, bands above).
+    const auto span = quantizedGradientSpan(secondRange.min, secondRange.max);
+    s.yData = { { span[0], span[1] } };
     for (const int r : e.regions())
     {
       if (!e.isVoxelRegion(r))

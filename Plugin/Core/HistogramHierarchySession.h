@@ -176,9 +176,6 @@ public:
   /// The RegionSummary rows, statistics in e.regions() order.
   std::vector<RegionSummaryRow> summaryRows(const std::vector<RegionStatistics>& statistics) const;
   HistogramAxesSummary axesSummary() const;
-  /// The top of the gradient's 16 bits in data units (real gradients below
-  /// RealGradientTop, the bands of voxel regions above).
-  double stretchedGradientTop() const;
 
   /// The ranges the label arrays are seeded with, over the cells that hold
   /// voxels anywhere (so every rank seeds the same, with no pass over the

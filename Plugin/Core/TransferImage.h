@@ -62,6 +62,18 @@ int bandOfValue(double q, int bands, double* position = nullptr);
 /// The factor that stretches a gradient range so its maximum quantises to
 /// RealGradientTop.
 constexpr double GradientRangeStretch = 65535.0 / RealGradientTop;
+/// What 0 and 65535 of the 16-bit gradient stand for, given the real
+/// gradient range [min, max]: reversed, the steepest gradient at 0 and the
+/// flattest at RealGradientTop, next to the gap below the bands. A ray
+/// sample between a band's edge and the voxel beyond it sweeps every row
+/// between the two values; the flat air a region's edge mostly meets is
+/// then a few rows away, where the steepest gradients were all the axis
+/// away: with the steepest at the top, the Cranium's skin piece drew in the
+/// colours of bone's boundary cells, which lie at high gradients.
+inline std::array<double, 2> quantizedGradientSpan(double min, double max)
+{
+  return { { max, max - (max - min) * GradientRangeStretch } };
+}
 
 /// One voxel region's band: its colour and shown opacity.
 struct TransferBand
@@ -82,8 +94,9 @@ struct TransferSource
   std::array<double, 2> xData{}; ///< the range the renderer maps x over
   std::array<double, 2> yData{}; ///< likewise for the y-axis array
   std::vector<float> binRgba;    ///< nx * ny * 4, every bin filled
-  /// yData is the stretched gradient range (GradientRangeStretch): rows
-  /// above RealGradientTop are transparent except for the bands.
+  /// yData is the reversed, stretched gradient range
+  /// (quantizedGradientSpan): rows above RealGradientTop are transparent
+  /// except for the bands.
   bool reservesBands = false;
   std::vector<TransferBand> bands;
   bool valid() const { return !binRgba.empty() && x.bins > 0 && y.bins > 0; }

@@ -47,8 +47,9 @@ VoxelAccess voxelAccess(vtkDataArray* cellIds, const int extent[6], vtkDataArray
   a.cells32 = cells.ints;
   vtkSmartPointer<vtkDataArray> x = scalars;
   vtkSmartPointer<vtkUnsignedShortArray> g = gradient;
-  const double g0 = gradientRange.min;
-  const double gScale = (gradientRange.max - gradientRange.min) / RealGradientTop;
+  const auto span = quantizedGradientSpan(gradientRange.min, gradientRange.max);
+  const double g0 = span[0];
+  const double gScale = (span[1] - span[0]) / 65535.0;
   // Samples are single precision, relative to the volume's lowest value:
   // refine bins them by their own range, so a shift changes nothing, while
   // a float of the absolute value loses an int32 at 2^24 + 1 or a float at

@@ -78,9 +78,11 @@ public:
   // is checked by gve::checkAnalysisSettings (values outside are clamped
   // with a warning: state files and scripts bypass the GUI's checks).
   /// The Volume output's gradient magnitude array (16-bit: 0..65535 over the
-  /// range held in the field array GradientMagnitudeRange; real gradients
-  /// stay below gve::RealGradientTop, the values above mark the voxels of
-  /// regions made by components and refine, see TransferImage.h).
+  /// range held in the field array GradientMagnitudeRange, which runs from
+  /// the steepest gradient down: gve::quantizedGradientSpan; real gradients
+  /// stay below gve::RealGradientTop, the flattest next to it, and the
+  /// values above mark the voxels of regions made by components and refine,
+  /// see TransferImage.h).
   static constexpr const char* GradientArrayName = "GradientMagnitude";
   static constexpr const char* GradientRangeArrayName = "GradientMagnitudeRange";
 

@@ -357,10 +357,10 @@ bool vtkHistogramHierarchy::BinVoxels(const gve::Grid& grid, vtkDataArray* xArra
       // would leave the others waiting in their next collective.
       throw std::bad_alloc();
     }
-    // Real gradients fill 0..RealGradientTop; the values above are the
-    // bands of regions made of voxels (TransferImage.h).
-    const gve::QuantizedGradient quantized{ in.Gradient->GetPointer(0), yr.min,
-      yr.min + (yr.max - yr.min) * gve::GradientRangeStretch };
+    // Real gradients fill 0..RealGradientTop, the steepest at 0; the values
+    // above are the bands of regions made of voxels (TransferImage.h).
+    const auto span = gve::quantizedGradientSpan(yr.min, yr.max);
+    const gve::QuantizedGradient quantized{ in.Gradient->GetPointer(0), span[0], span[1] };
     tally = gve::binWithGradient(grid, scalarView(xArray), h.x, h.y, bins, h.counts, quantized);
   }
   else

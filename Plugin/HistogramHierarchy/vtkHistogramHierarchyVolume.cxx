@@ -238,10 +238,12 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* sourc
   {
     vtkNew<vtkDoubleArray> gradientRange;
     gradientRange->SetName(GradientRangeArrayName);
-    // What 0 and 65535 stand for (values above RealGradientTop are the
-    // bands of regions made of voxels).
-    gradientRange->InsertNextValue(in.Session.secondRange.min);
-    gradientRange->InsertNextValue(in.Session.stretchedGradientTop());
+    // What 0 and 65535 stand for (reversed: 0 the steepest; values above
+    // RealGradientTop are the bands of regions made of voxels).
+    const auto span =
+      gve::quantizedGradientSpan(in.Session.secondRange.min, in.Session.secondRange.max);
+    gradientRange->InsertNextValue(span[0]);
+    gradientRange->InsertNextValue(span[1]);
     volume->GetFieldData()->AddArray(gradientRange);
   }
   return true;

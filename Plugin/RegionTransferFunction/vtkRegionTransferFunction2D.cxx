@@ -76,9 +76,10 @@ void vtkRegionTransferFunction2D::Build()
     this->Hierarchy ? &this->Hierarchy->GetTransferSource() : nullptr;
   if (source && source->valid())
   {
-    // The superclass's Range describes the axes for ParaView's editor.
-    const double range[4] = { source->xData[0], source->xData[1], source->yData[0],
-      source->yData[1] };
+    // The superclass's Range describes the axes for ParaView's editor
+    // (ascending: the y axis's data run from the steepest gradient down).
+    const double range[4] = { source->xData[0], source->xData[1],
+      std::min(source->yData[0], source->yData[1]), std::max(source->yData[0], source->yData[1]) };
     if (!std::equal(range, range + 4, this->Range))
     {
       std::copy(range, range + 4, this->Range);

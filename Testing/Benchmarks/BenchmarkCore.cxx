@@ -71,8 +71,8 @@ void benchmark(const std::string& name, const Grid& g, const T* values, int runs
     h.y = AxisBinning::fromRange(yr.min, yr.max, 256, false);
     // The filter stores the 16-bit GradientMagnitude array in this pass.
     binWithGradient(g, values, h.x, h.y, cells.data(), h.counts,
-      QuantizedGradient{
-        gradient.data(), yr.min, yr.min + (yr.max - yr.min) * GradientRangeStretch });
+      QuantizedGradient{ gradient.data(), quantizedGradientSpan(yr.min, yr.max)[0],
+        quantizedGradientSpan(yr.min, yr.max)[1] });
     times["histogram"].push_back(millisecondsSince(t));
 
     t = Clock::now();

@@ -194,7 +194,11 @@ TEST(HistogramHierarchySession, HighlightAndDeletionDecideTheShownOpacityOfEvery
   }
   EXPECT_EQ(cells.back()[3], 0); // voxels without a cell
   EXPECT_EQ(t.yData[1], 12.0);
-  EXPECT_GT(s.transferSource(true).yData[1], 12.0); // the bands' stretched range
+  // With bands, the 16 bits run from the steepest gradient (0) down past
+  // the flattest (RealGradientTop) to the bands: quantizedGradientSpan.
+  const auto banded = s.transferSource(true).yData;
+  EXPECT_EQ(banded[0], 12.0);
+  EXPECT_LT(banded[1], t.yData[0]);
 }
 
 TEST(HistogramHierarchySession, RefusedLinesAreReportedOncePerChangeOfTheList)

@@ -50,6 +50,12 @@ if g is not None:
     # Real gradients fill 0..61439 (gve::RealGradientTop); the values above
     # are kept for the bands of regions components and refine make.
     t.check_equal((int(q.min()), int(q.max())), (0, 61439), "quantised over the real range")
+    # The steepest at 0, the flattest next to the bands (a band's edge meets
+    # flat air a few levels away, not the whole axis away).
+    t.check(grange.GetValue(0) > grange.GetValue(1), "GradientMagnitudeRange runs from the steepest "
+            "gradient down: %r" % [grange.GetValue(0), grange.GetValue(1)])
+    flat = numpy.median(q[t.array(v0, "RegionId") == 0]) if (t.array(v0, "RegionId") == 0).any() else None
+    t.check(flat is not None and flat > 0.8 * 61439, "the air's flat gradients lie near 61439: %r" % flat)
 
 # The rest of this test checks the per-voxel colours, from the paper's start.
 h.InitialOpacities = "Opaque"
