@@ -152,6 +152,52 @@ if gve.SHADED in MODES:
             "differ from deleting the region, against the %d of the core's other regions"
             % (differing, around["bluish"]))
 
+# A piece drawn as its region is drawn looks like it. On the Cranium, the
+# soft tissue's largest piece (its band's edge in the air around the skin)
+# in the soft tissue's look: a ray sample between that edge and the voxel
+# beyond sweeps the gradient rows between their two levels. With the
+# steepest gradient at 0 of the 16 bits and the flattest next to the bands,
+# the flat air is a few rows away; with the steepest at the top the sweep
+# crossed every row and the skin came out in the colours of bone's boundary
+# cells. At the start's translucent looks, pixels that differ by more than
+# 25 levels: 43 % of those drawn before, 12 % now (fine contour rings: the
+# edge is drawn at its mean gradient); with the CT benchmark's opaque bone
+# and soft tissue, 17 % before, 0.5 % now.
+if gve.SHADED in MODES:
+    head = HistogramHierarchy(Input=OpenDataFile(t.cranium()))
+    head.UpdatePipeline()
+    shown = [r for r in gve.region_table(head) if r["Visible"]]
+    soft = max(shown, key=lambda r: r["VoxelCount"])
+    view.CameraPosition, view.CameraFocalPoint, view.CameraViewUp = [0, 0, 1], [0, 0, 0], [0, 1, 0]
+
+    def head_picture(name, operations):
+        gve.set_operations(head, operations)
+        gve.show_regions(head, view)
+        view.ResetCamera()
+        Render(view)
+        path = os.path.join(out, "Cranium%s%s.png" % (name, suffix))
+        SaveScreenshot(path, view)
+        return path
+
+    whole = head_picture("Whole", [])
+    cut_line = ["components %d 1" % soft["RegionId"]]
+    gve.set_operations(head, cut_line)
+    piece = [r["RegionId"] for r in gve.region_table(head) if r["Origin"] == "components"]
+    t.check(len(piece) == 1, "components of the Cranium's region %d made a piece: %r"
+            % (soft["RegionId"], piece))
+    cut = head_picture("PieceInItsLook", cut_line + lines("color", piece, *soft["Color"]) +
+                       lines("opacity", piece, soft["Opacity"]))
+    a, b = rgb(whole), rgb(cut)
+    drawn = numpy.count_nonzero(numpy.abs(a - a[0]).max(axis=1) > 25)
+    differing = numpy.count_nonzero(numpy.abs(a - b).max(axis=1) > 25)
+    print("the Cranium's soft tissue piece in its region's look: %d pixels differ by > 25 levels, "
+          "of the %d drawn" % (differing, drawn))
+    t.check(drawn > 5000 and differing < 0.25 * drawn,
+            "a piece in its region's look is drawn as the region: %d pixels differ, of the %d drawn"
+            % (differing, drawn))
+    Hide(head, view)
+    Delete(head)
+
 # The set-up and the operation grammar are the dock's own C++ (client-only
 # proxies, also through a pvserver): what they refuse is named.
 def refusal(call):
