@@ -20,9 +20,10 @@ namespace gve
 /// piece of hidden cells is drawn as the real function draws its voxels,
 /// transparent, and its band would do harm: its edge (every voxel beside
 /// it) sits at the top of the gradient axis, and a ray sample from there
-/// to the next voxel sweeps the rows of every gradient at that value (the
-/// Cranium's air cut in two, both pieces hidden: the skin beside it drawn
-/// in the colours of bone's boundary cells, which lie at high gradients).
+/// to the next voxel sweeps the rows of every gradient between their two
+/// levels (the Cranium's air cut in two, both pieces hidden, while the
+/// steepest gradients lay at the top: the skin beside it drawn in the
+/// colours of bone's boundary cells).
 bool needsBand(const Exploration& e, std::size_t i);
 /// What the bands written for e depend on: its membership
 /// (Exploration::membershipKey) and which voxel regions need a band.

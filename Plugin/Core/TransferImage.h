@@ -59,8 +59,8 @@ inline std::uint16_t bandShellValue(int slot)
 /// The band a 16-bit axis value lies in (-1 for none: real gradients, the
 /// gap, past the last band) and where in it, 0 at the bottom, 1 at the top.
 int bandOfValue(double q, int bands, double* position = nullptr);
-/// The factor that stretches a gradient range so its maximum quantises to
-/// RealGradientTop.
+/// The factor that stretches a gradient range so that its end quantises to
+/// RealGradientTop (its minimum: quantizedGradientSpan).
 constexpr double GradientRangeStretch = 65535.0 / RealGradientTop;
 /// What 0 and 65535 of the 16-bit gradient stand for, given the real
 /// gradient range [min, max]: reversed, the steepest gradient at 0 and the
