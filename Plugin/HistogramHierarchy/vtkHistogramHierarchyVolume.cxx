@@ -98,8 +98,9 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* sourc
     rgbaOfVoxelRegion[i] = in.Session.regionRgba(static_cast<int>(cellCount + i));
   }
   writeVoxelRegions(regionIds, rgba, exploration, rgbaOfVoxelRegion);
-  // The bands change only with the membership of the voxels (not with a
-  // colour or an opacity).
+  // The bands change with the membership of the voxels and with which
+  // regions need one (gve::bandKey: a hidden piece of hidden cells has
+  // none), not with a colour or an opacity.
   bool bandsChanged = false;
   if (in.Gradient && !voxelRegions.empty() && !in.Bands.holds(gve::bandKey(exploration)))
   {
