@@ -1187,9 +1187,9 @@ void carryPiecesByPlace(Carry& carry, const Segmentation& s, const std::vector<s
   // it sought are candidates as they are (rank -1: nothing to run): the
   // material's piece a saved one seeks may be among them, under another
   // look (the side object carved from the region searched for its twin).
-  for (const auto& [r, centre] : carry.byProducts)
+  if (how.byProducts)
   {
-    if (how.byProducts)
+    for (const auto& [r, centre] : carry.byProducts)
     {
       found.push_back(PieceCandidate{ r, -1, centre });
     }
@@ -1534,9 +1534,10 @@ void carryRegionsByPlace(Carry& carry, const Segmentation& s)
     if (!carry.saved.regions[l].visible)
     {
       // Hidden, it is sought only where it would hide something: a piece
-      // cut from a region hidden here changes nothing shown, but its
-      // rendering band's edge lies on every voxel beside it (headsq's air
-      // found inside the Cranium's hidden air: bone's ivory on the skin).
+      // cut from a region hidden here changes nothing shown and only takes
+      // an operation and one of the MaxVoxelRegions (headsq's air found
+      // inside the Cranium's hidden air; its band then drew bone's ivory on
+      // the skin, which gve::needsBand now spares any hidden piece).
       for (auto* regions : { &where.largest, &where.within })
       {
         regions->erase(std::remove_if(regions->begin(), regions->end(),

@@ -102,7 +102,8 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* sourc
   // regions need one (gve::bandKey: a hidden piece of hidden cells has
   // none), not with a colour or an opacity.
   bool bandsChanged = false;
-  if (in.Gradient && !voxelRegions.empty() && !in.Bands.holds(gve::bandKey(exploration)))
+  const std::string bandKey = gve::bandKey(exploration);
+  if (in.Gradient && !voxelRegions.empty() && !in.Bands.holds(bandKey))
   {
     vtkLogScopeF(TRACE, "rendering bands");
     bandsChanged = true;
@@ -132,7 +133,7 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* sourc
   // its shell's mean gradient, summed over every rank's piece so that all
   // ranks build one transfer function (the condition is the same on every
   // rank: the membership is).
-  if (!voxelRegions.empty() && !in.Session.holdsShellGradients(gve::bandKey(exploration)))
+  if (!voxelRegions.empty() && !in.Session.holdsShellGradients(bandKey))
   {
     const std::vector<double> mine = in.Bands.shellGradientSums(voxelRegions.size());
     std::vector<double> sums = mine;
@@ -145,7 +146,7 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* sourc
     {
       mean[i] = sums[2 * i + 1] > 0.0 ? sums[2 * i] / sums[2 * i + 1] : -1.0;
     }
-    in.Session.setShellGradients(mean, gve::bandKey(exploration));
+    in.Session.setShellGradients(mean, bandKey);
   }
   if (voxels > 0)
   {

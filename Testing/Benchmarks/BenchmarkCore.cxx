@@ -70,9 +70,9 @@ void benchmark(const std::string& name, const Grid& g, const T* values, int runs
     h.x = AxisBinning::fromRange(xr.min, xr.max, 256, std::is_integral_v<T>);
     h.y = AxisBinning::fromRange(yr.min, yr.max, 256, false);
     // The filter stores the 16-bit GradientMagnitude array in this pass.
+    const auto span = quantizedGradientSpan(yr.min, yr.max);
     binWithGradient(g, values, h.x, h.y, cells.data(), h.counts,
-      QuantizedGradient{ gradient.data(), quantizedGradientSpan(yr.min, yr.max)[0],
-        quantizedGradientSpan(yr.min, yr.max)[1] });
+      QuantizedGradient{ gradient.data(), span[0], span[1] });
     times["histogram"].push_back(millisecondsSince(t));
 
     t = Clock::now();
