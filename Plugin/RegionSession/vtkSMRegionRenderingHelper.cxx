@@ -145,6 +145,22 @@ void setUpShaded(vtkSMSourceProxy* producer, vtkSMProxy* repr, vtkSMProxy* tf,
     vtkSMPropertyHelper(repr, "ScalarOpacityUnitDistance").Set(size);
   }
 }
+
+/// vtkTransparentSampleSkipping: rays cross what the regions leave empty
+/// with only the scalar and opacity reads on Mesa's llvmpipe, as on a GPU
+/// (the same picture).
+void skipTransparentSamples(vtkSMProxy* repr)
+{
+  vtkSmartPointer<vtkSMProxy> skipping;
+  skipping.TakeReference(
+    repr->GetSessionProxyManager()->NewProxy("graph_volume_explorer", "TransparentSampleSkipping"));
+  if (skipping)
+  {
+    skipping->SetLocation(repr->GetLocation());
+    vtkSMPropertyHelper(skipping, "Representation").Set(repr);
+    skipping->UpdateVTKObjects();
+  }
+}
 } // namespace
 
 vtkSMProxy* vtkSMRegionRenderingHelper::FindOrCreateTransferFunction(vtkSMSourceProxy* hierarchy)
@@ -239,6 +255,7 @@ vtkSMProxy* vtkSMRegionRenderingHelper::SetUp(vtkSMSourceProxy* producer, vtkSMV
   }
   vtkSMPVRepresentationProxy::SetScalarBarVisibility(repr, view, false);
   repr->UpdateVTKObjects();
+  skipTransparentSamples(repr);
   if (hideInputs)
   {
     for (unsigned int i = 0; i < producer->GetNumberOfProducers(); ++i)

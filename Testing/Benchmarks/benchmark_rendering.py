@@ -22,6 +22,9 @@ if "HistogramHierarchy" not in globals():  # (see scripts/demo_batch.py)
     LoadPlugin(os.environ["GVE_PLUGIN"], remote=False, ns=globals())
 import graph_volume_explorer as gve
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Python"))
+import gve_testing
+
 volume = sys.argv[1] if len(sys.argv) > 1 else "/usr/share/doc/invesalius-examples/examples/Cranium.inv3"
 runs = int(sys.argv[2]) if len(sys.argv) > 2 else 5
 out = sys.argv[3] if len(sys.argv) > 3 else "benchmark-rendering"
@@ -36,12 +39,7 @@ h.UpdatePipeline()
 
 
 def new_view():
-    view = CreateView("RenderView")
-    view.ViewSize = [800, 800]
-    view.OrientationAxesVisibility = 0
-    view.Background = [1, 1, 1]
-    view.UseColorPaletteForBackground = 0
-    return view
+    return gve_testing.render_view((800, 800), (1, 1, 1))
 
 
 def place(view):

@@ -49,11 +49,7 @@ BASE = (["restore 0"] + lines("delete", group["air"]) +
 NO_SHELL = BASE + lines("delete", group["shell"])
 CORE_ONLY = NO_SHELL + lines("delete", group["inner"])
 
-view = CreateView("RenderView")
-view.ViewSize = [300, 300]
-view.OrientationAxesVisibility = 0
-view.Background = [0, 0, 0]
-view.UseColorPaletteForBackground = 0
+view = t.render_view()
 
 # Showing the filter as ParaView's Apply does gives a cheap outline (no
 # CellId-coloured volume drawn before the regions); show_regions makes it
@@ -197,6 +193,64 @@ if gve.SHADED in MODES:
             % (differing, drawn))
     Hide(head, view)
     Delete(head)
+
+# Rays cross transparent samples with only their scalar and opacity reads on
+# Mesa's llvmpipe (vtkTransparentSampleSkipping, which show_regions adds; the
+# container phantom's shaded frame 1.62 -> 0.69 s): the region rendering has
+# it, and adding it to a volume changes no pixel, with the regions' 2D
+# transfer function, with ParaView's own 1D one (a user may switch), and
+# where it must not be compiled (cropping decides per sample) or does not
+# apply (an isosurface blend).
+if gve.SHADED in MODES:
+    from paraview import servermanager
+
+    def rewritten(representation, install):
+        pxm = servermanager.ProxyManager().SMProxyManager
+        proxy = servermanager._getPyProxy(pxm.NewProxy("graph_volume_explorer", "TransparentSampleSkipping"))
+        proxy.Install = install
+        proxy.Representation = representation
+        proxy.UpdatePropertyInformation()
+        return proxy.GetPropertyValue("RewrittenVolumes")
+
+    gve.set_operations(h, BASE)
+    shown = gve.show_regions(h, view)
+    Render(view)
+    t.check_equal(rewritten(shown, 0), 1, "show_regions leaves the rendered volume with the rewrite")
+
+    def plain(name, **settings):
+        """A volume representation of the filter set up by hand: before and
+        after the rewrite is added, the same picture."""
+        v = t.render_view()
+        d = Show(h, v)
+        d.SetRepresentationType("Volume")
+        ColorBy(d, ("POINTS", gve.scalars_name(h)))
+        d.Shade = 1
+        for key, value in settings.items():
+            setattr(d, key, value)
+        v.CameraPosition, v.CameraFocalPoint, v.CameraViewUp = [1, -1, 0.6], [0, 0, 0], [0, 0, 1]
+        v.ResetCamera()
+        pictures = []
+        for install in (False, True):
+            if install:
+                t.check_equal(rewritten(d, 1), 1, "%s: the rewrite is added" % name)
+            Render(v)
+            path = os.path.join(out, "Skipping%s-%s%s.png" % (name, "after" if install else "before", suffix))
+            SaveScreenshot(path, v)
+            pictures.append(rgb(path))
+        differing = numpy.count_nonzero(numpy.abs(pictures[0] - pictures[1]).max(axis=1) > 0)
+        drawn = numpy.count_nonzero(numpy.abs(pictures[0] - pictures[0][0]).max(axis=1) > 25)
+        print("%s: %d pixels drawn, %d differ with the rewrite" % (name, drawn, differing))
+        t.check(drawn > 1000, "%s: the volume is drawn (%d pixels)" % (name, drawn))
+        t.check_equal(differing, 0, "%s: pixels the rewrite changes" % name)
+        Delete(v)
+
+    regions_2d = dict(UseTransfer2D=1, UseGradientForTransfer2D=0,
+                      ColorArray2Name=["POINTS", "GradientMagnitude"],
+                      TransferFunction2D=gve.region_transfer_function(h))
+    plain("Regions2D", **regions_2d)
+    plain("ParaView1D")
+    plain("Cropped2D", UseCropping=1, CroppingOrigin=[0, 0, 0], CroppingScale=[0.7, 0.7, 0.7], **regions_2d)
+    plain("Isosurface", BlendMode="Isosurface", IsosurfaceValues=[75])
 
 # The set-up and the operation grammar are the dock's own C++ (client-only
 # proxies, also through a pvserver): what they refuse is named.

@@ -212,3 +212,14 @@ def compare_image(image_path, baseline_name, threshold=0.03):
     error = diff.GetThresholdedError() / 255.0
     print("image %s vs %s: error %.4f (threshold %.4f)" % (image_path, baseline_name, error, threshold))
     return check(error <= threshold, "image %s differs from %s: %.4f > %.4f" % (image_path, baseline_name, error, threshold))
+
+
+def render_view(size=(300, 300), background=(0.0, 0.0, 0.0)):
+    """A render view of this size on a plain background, without the
+    orientation axes: what the pictures of the tests and benchmarks use."""
+    view = simple.CreateView("RenderView")
+    view.ViewSize = list(size)
+    view.OrientationAxesVisibility = 0
+    view.Background = list(background)
+    view.UseColorPaletteForBackground = 0
+    return view
