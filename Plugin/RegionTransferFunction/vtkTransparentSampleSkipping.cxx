@@ -51,15 +51,16 @@ const char* const Shaded =
   "vec4 shading_gradient = computeGradient(g_dataPos, component, in_volume[0], 0);";
 // What else decides per sample whether it is drawn (blanking, cropping,
 // masks): with any of them, nothing is skipped.
-const char* const PerSampleTests[] = { "uniform sampler3D in_blanking;",
-  "uniform float in_croppingPlanes[6];", "uniform sampler3D in_mask;" };
+const char* const PerSampleTests[][2] = { { "uniform sampler3D in_blanking;", "GVE_BLANKING" },
+  { "uniform float in_croppingPlanes[6];", "GVE_CROPPING" },
+  { "uniform sampler3D in_mask;", "GVE_MASK" } };
 
 // Transparent samples, one after the other, advance the ray with only the
 // scalar and opacity reads: the same steps and ray end as the loop's own
 // (Terminate::Impl; what has been composited cannot change on the way).
 // When the ray ends in empty space, the ray loop ends, as VTK's break does.
 const char* const Skip = R"(g_srcColor.a = computeOpacity(scalar);
-#if defined(GVE_SHADED) && defined(GVE_IMAGE_FETCH) && defined(GVE_ONE_COMPONENT) && !defined(GVE_NO_SKIP)
+#if defined(GVE_SHADED) && defined(GVE_IMAGE_FETCH) && defined(GVE_ONE_COMPONENT) && !defined(GVE_BLANKING) && !defined(GVE_CROPPING) && !defined(GVE_MASK)
       while (g_srcColor.a <= 0.0)
         {
         g_dataPos += g_dirStep;
@@ -109,9 +110,9 @@ void install(vtkShaderProperty* property)
   mark(ImageFetch, "GVE_IMAGE_FETCH");
   mark(OneComponent, "GVE_ONE_COMPONENT");
   mark(Shaded, "GVE_SHADED");
-  for (const char* test : PerSampleTests)
+  for (const auto& test : PerSampleTests)
   {
-    mark(test, "GVE_NO_SKIP");
+    mark(test[0], test[1]);
   }
   property->AddFragmentShaderReplacement(Opacity, false, Skip, false);
 }
