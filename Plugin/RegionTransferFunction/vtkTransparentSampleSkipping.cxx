@@ -49,6 +49,10 @@ const char* const Opacity = "g_srcColor.a = computeOpacity(scalar);";
 // skip's waiting for the group's last pixel costs more (0.44 -> 0.53 s).
 const char* const Shaded =
   "vec4 shading_gradient = computeGradient(g_dataPos, component, in_volume[0], 0);";
+// Where a 2D transfer function reads the gradient VTK computes at the top of
+// the loop (UseGradientForTransfer2D on, a user's choice): the skip then
+// computes it at each sample it reads, as the loop would.
+const char* const GradientAxis = "g_gradients_0[0].w)).a;";
 // What else decides per sample whether it is drawn (blanking, cropping,
 // masks): with any of them, nothing is skipped.
 const char* const PerSampleTests[][2] = { { "uniform sampler3D in_blanking;", "GVE_BLANKING" },
@@ -71,6 +75,9 @@ const char* const Skip = R"(g_srcColor.a = computeOpacity(scalar);
           break;
           }
         ++g_currentT;
+#ifdef GVE_GRADIENT_AXIS
+        g_gradients_0[0] = computeGradient(g_dataPos, 0, in_volume[0], 0);
+#endif
         scalar = texture3D(in_volume[0], g_dataPos);
         scalar.r = scalar.r * in_volume_scale[0].r + in_volume_bias[0].r;
         scalar = vec4(scalar.r);
@@ -110,6 +117,7 @@ void install(vtkShaderProperty* property)
   mark(ImageFetch, "GVE_IMAGE_FETCH");
   mark(OneComponent, "GVE_ONE_COMPONENT");
   mark(Shaded, "GVE_SHADED");
+  mark(GradientAxis, "GVE_GRADIENT_AXIS");
   for (const auto& test : PerSampleTests)
   {
     mark(test[0], test[1]);

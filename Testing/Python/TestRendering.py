@@ -198,7 +198,8 @@ if gve.SHADED in MODES:
 # Mesa's llvmpipe (vtkTransparentSampleSkipping, which show_regions adds; the
 # container phantom's shaded frame 1.62 -> 0.69 s): the region rendering has
 # it, and adding it to a volume changes no pixel, with the regions' 2D
-# transfer function, with ParaView's own 1D one (a user may switch), and
+# transfer function, on the gradient VTK computes (a user's switch), with
+# ParaView's own 1D one (another), and
 # where it must not be compiled (cropping decides per sample) or does not
 # apply (an isosurface blend).
 if gve.SHADED in MODES:
@@ -248,6 +249,8 @@ if gve.SHADED in MODES:
                       ColorArray2Name=["POINTS", "GradientMagnitude"],
                       TransferFunction2D=gve.region_transfer_function(h))
     plain("Regions2D", **regions_2d)
+    plain("GradientAxis2D", UseTransfer2D=1, UseGradientForTransfer2D=1,
+          TransferFunction2D=gve.region_transfer_function(h))
     plain("ParaView1D")
     plain("Cropped2D", UseCropping=1, CroppingOrigin=[0, 0, 0], CroppingScale=[0.7, 0.7, 0.7], **regions_2d)
     plain("Isosurface", BlendMode="Isosurface", IsosurfaceValues=[75])
