@@ -238,11 +238,10 @@ std::vector<std::array<unsigned char, 4>> HistogramHierarchySession::cellColors(
   return rgbaOfCell;
 }
 
-void HistogramHierarchySession::setShellGradients(
-  std::vector<double> gradients, std::string membership)
+void HistogramHierarchySession::setShellGradients(std::vector<double> gradients, std::string key)
 {
   ShellGradients = std::move(gradients);
-  ShellGradientsKey = std::move(membership);
+  ShellGradientsKey = std::move(key);
 }
 
 TransferSource HistogramHierarchySession::transferSource(bool reservesBands) const

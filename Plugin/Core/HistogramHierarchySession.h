@@ -165,11 +165,8 @@ public:
   /// unknown), over every rank (GradientBands::shellGradientSums), for the
   /// bands of this key (bandKey: the membership and which regions are
   /// banded).
-  void setShellGradients(std::vector<double> gradients, std::string membership);
-  bool holdsShellGradients(const std::string& membership) const
-  {
-    return ShellGradientsKey == membership;
-  }
+  void setShellGradients(std::vector<double> gradients, std::string key);
+  bool holdsShellGradients(const std::string& key) const { return ShellGradientsKey == key; }
   /// The statistics of every current region (e.regions() order) merged from
   /// the cells' moments: valid while every region is a union of cells.
   std::vector<RegionStatistics> cellRegionStatistics() const;

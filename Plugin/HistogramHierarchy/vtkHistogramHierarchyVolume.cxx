@@ -132,7 +132,7 @@ bool vtkHistogramHierarchy::WriteVolume(vtkImageData* input, vtkImageData* sourc
   // A band's lower row shows what lies around its region: the real row at
   // its shell's mean gradient, summed over every rank's piece so that all
   // ranks build one transfer function (the condition is the same on every
-  // rank: the membership is).
+  // rank: the bands' key is).
   if (!voxelRegions.empty() && !in.Session.holdsShellGradients(bandKey))
   {
     const std::vector<double> mine = in.Bands.shellGradientSums(voxelRegions.size());
