@@ -869,10 +869,18 @@ std::map<std::int32_t, std::int32_t> splitToSaved(Carry& carry, std::vector<doub
   return owner;
 }
 
+/// A connected piece a trial components run made: where it lies, and its
+/// voxels (this rank's grid's) for what touches it.
+struct TrialPiece
+{
+  PieceCentre centre;
+  VoxelList voxels;
+};
+
 /// The largest connected pieces of region r here (at most
 /// CarryOverTrialPieces) and where they lie, found on a copy of e (which
 /// does not change). Empty: r is one piece, or its pieces cannot be made.
-std::vector<PieceCentre> piecesHere(const Exploration& e, std::int32_t r)
+std::vector<TrialPiece> piecesHere(const Exploration& e, std::int32_t r)
 {
   for (const std::int32_t n : { CarryOverTrialPieces, 3, 1 })
   {
@@ -892,7 +900,12 @@ std::vector<PieceCentre> piecesHere(const Exploration& e, std::int32_t r)
       ids.push_back(trial.cellCount() + static_cast<std::int32_t>(i));
     }
     const auto centres = voxelRegionCentres(trial, ids);
-    return centres ? *centres : std::vector<PieceCentre>();
+    std::vector<TrialPiece> out;
+    for (std::size_t i = 0; centres && i < ids.size(); ++i)
+    {
+      out.push_back(TrialPiece{ (*centres)[i], trial.voxelRegions()[made + i].voxels });
+    }
+    return out;
   }
   return {};
 }
@@ -929,6 +942,7 @@ struct PieceCandidate
   std::int32_t region;
   std::int32_t rank;
   PieceCentre centre;
+  VoxelList voxels;
   bool taken = false;
 };
 
@@ -1006,11 +1020,42 @@ bool farFromWhereItsLookLay(const Carry& carry, const PieceCandidate& f, std::si
          centreDistance(f.centre.at, l.centre) > CarryOverPieceShift;
 }
 
-/// The other parts of each chosen piece (CarryOverSamePlace): untaken
-/// candidates of other regions at its place, in regions that took the
-/// parent's look or none (or not their region's largest piece, or far
-/// from where the region of their region's look lay), that no other saved
-/// piece could take. Appended to pieces and chosen (the saved piece
+/// Per candidate, the share of its voxels that touch chosen piece c (a
+/// face neighbour in it), for a piece small enough to have an outer layer
+/// of its own (CarryOverLayerPiece); else none (zeros). Collective: every
+/// rank decides alike from the shared sizes.
+std::vector<double> touchingShares(
+  const Carry& carry, const PieceCandidate& c, const std::vector<PieceCandidate>& found)
+{
+  std::vector<double> shares(found.size(), 0.0);
+  if (static_cast<double>(c.centre.voxels) > CarryOverLayerPiece * carry.voxels)
+  {
+    return shares;
+  }
+  std::vector<const VoxelIndices*> lists(found.size(), nullptr);
+  for (std::size_t f = 0; f < found.size(); ++f)
+  {
+    lists[f] = found[f].voxels.get();
+  }
+  static const VoxelIndices noVoxels; // (a rank that follows the holder lists none)
+  const auto touching = touchingVoxels(carry.e, c.voxels ? *c.voxels : noVoxels, lists);
+  for (std::size_t f = 0; touching && f < found.size(); ++f)
+  {
+    if (found[f].centre.voxels > 0)
+    {
+      shares[f] = static_cast<double>((*touching)[f]) / static_cast<double>(found[f].centre.voxels);
+    }
+  }
+  return shares;
+}
+
+/// The other parts of each chosen piece: untaken candidates of other
+/// regions at its place (CarryOverSamePlace) or wrapped around it (its
+/// outer layer: CarryOverLayerTouch of their voxels touch it, among the
+/// first CarryOverLayerRanks of their region's pieces), in regions that
+/// took the parent's look or none (or not their region's largest piece, or
+/// far from where the region of their region's look lay), that no other
+/// saved piece could take. Appended to pieces and chosen (the saved piece
 /// repeated).
 void chooseOtherParts(const Carry& carry, std::size_t parent, std::vector<std::size_t>& pieces,
   std::vector<PieceCandidate>& found, std::vector<int>& chosen)
@@ -1024,16 +1069,18 @@ void chooseOtherParts(const Carry& carry, std::size_t parent, std::vector<std::s
       continue;
     }
     const PieceCandidate& c = found[static_cast<std::size_t>(chosen[p])];
+    const std::vector<double> touching = touchingShares(carry, c, found);
     for (std::size_t f = 0; f < found.size(); ++f)
     {
+      const bool samePlace = centreDistance(found[f].centre.at, c.centre.at) <= CarryOverSamePlace;
+      const bool layer = touching[f] >= CarryOverLayerTouch && found[f].rank < CarryOverLayerRanks;
       // A region's largest piece is what took its look; a smaller one at
       // this place is a part of this object (its outer layer in the
       // shell's region).
       const std::size_t look = carry.lookOf(found[f].region, none);
       const bool free = look == parent || look == none || found[f].rank > 0 ||
                         farFromWhereItsLookLay(carry, found[f], look);
-      if (!found[f].taken && found[f].region != c.region && free &&
-          centreDistance(found[f].centre.at, c.centre.at) <= CarryOverSamePlace &&
+      if (!found[f].taken && found[f].region != c.region && free && (samePlace || layer) &&
           !anotherPieceFits(carry, pieces[p], found[f]))
       {
         found[f].taken = true;
@@ -1180,7 +1227,8 @@ void carryPiecesByPlace(Carry& carry, const Segmentation& s, const std::vector<s
     const auto here = piecesHere(carry.e, t);
     for (std::size_t j = 0; j < here.size(); ++j)
     {
-      found.push_back(PieceCandidate{ t, static_cast<std::int32_t>(j), here[j] });
+      found.push_back(
+        PieceCandidate{ t, static_cast<std::int32_t>(j), here[j].centre, here[j].voxels });
     }
   }
   // Pieces an earlier run made only because they were larger than the one
@@ -1191,7 +1239,7 @@ void carryPiecesByPlace(Carry& carry, const Segmentation& s, const std::vector<s
   {
     for (const auto& [r, centre] : carry.byProducts)
     {
-      found.push_back(PieceCandidate{ r, -1, centre });
+      found.push_back(PieceCandidate{ r, -1, centre, carry.e.voxelRegion(r).voxels });
     }
   }
   std::vector<int> chosen(pieces.size(), -1);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace gve
 {
@@ -138,6 +139,64 @@ std::optional<std::vector<PieceCentre>> voxelRegionCentres(
     out[i] = centreOfSums(&sums[SumsPer * i], whole);
   }
   return out;
+}
+
+std::optional<std::vector<std::uint64_t>> touchingVoxels(const Exploration& e,
+  const VoxelIndices& piece, const std::vector<const VoxelIndices*>& candidates)
+{
+  const VoxelAccess* access = e.voxelAccess();
+  if (!access || !access->unavailable.empty())
+  {
+    return std::nullopt;
+  }
+  std::vector<std::uint64_t> counts(candidates.size(), 0);
+  const VoxelPieces* pieces = access->pieces ? &*access->pieces : nullptr;
+  const std::size_t n = access->voxelCount();
+  if (n > 0 && !piece.empty())
+  {
+    std::vector<std::uint8_t> inPiece(n, 0);
+    for (const std::uint32_t v : piece)
+    {
+      inPiece[v] = 1;
+    }
+    const std::size_t nx = static_cast<std::size_t>(access->dims[0]);
+    const std::size_t ny = static_cast<std::size_t>(access->dims[1]);
+    const std::size_t nz = static_cast<std::size_t>(access->dims[2]);
+    const std::size_t slab = nx * ny;
+    for (std::size_t i = 0; i < candidates.size(); ++i)
+    {
+      if (!candidates[i])
+      {
+        continue;
+      }
+      std::optional<CountedVoxels> counted;
+      if (pieces)
+      {
+        counted.emplace(*pieces, access->dims);
+      }
+      for (const std::uint32_t v : *candidates[i])
+      {
+        if (counted && !(*counted)(v))
+        {
+          continue; // (another rank counts it)
+        }
+        const std::size_t x = v % nx, y = (v / nx) % ny, z = v / slab;
+        const bool touches = (x > 0 && inPiece[v - 1]) || (x + 1 < nx && inPiece[v + 1]) ||
+                             (y > 0 && inPiece[v - nx]) || (y + 1 < ny && inPiece[v + nx]) ||
+                             (z > 0 && inPiece[v - slab]) || (z + 1 < nz && inPiece[v + slab]);
+        counts[i] += touches ? 1 : 0;
+      }
+    }
+  }
+  if (pieces && pieces->sum)
+  {
+    pieces->sum(counts);
+  }
+  else if (!pieces && access->agree && access->fromHolder)
+  {
+    access->fromHolder(counts);
+  }
+  return counts;
 }
 
 std::optional<CellPlaces> cellPlaces(const Exploration& e)

@@ -405,6 +405,20 @@ TEST(CarryOver, PiecesAreFoundWhereTheyLayNotByTheirRank)
     << "the saved components are re-run";
 }
 
+TEST(CarryOver, AnObjectsOuterLayerBrokenIntoPiecesTakesItsLook)
+{
+  // gve-evaluate --carry-over's source 64^3 noise 10 carried to 72^3 noise
+  // 3: the side object's body is found by place, but a quarter of its
+  // voxels, the partial-volume layer around it, lie in a boundary region
+  // of the parent's look that also holds its twin's layer; 6-connected,
+  // that layer breaks into pieces of 10 to 30 voxels, each centred off the
+  // body (F1 0.84). The pieces most of whose voxels touch the body take
+  // its look: >= 0.9 (CarryOverLayerTouch).
+  Phantom source;
+  const Made m = exploreTheNoisySource(source);
+  expectCarried(m, makePhantom(72, 3.0, 11), { 4 });
+}
+
 TEST(CarryOver, APieceIsSoughtWhereItsParentLayWhenTheParentsLookWentNowhere)
 {
   // gve-evaluate --carry-over's source 64^3 noise 4: the interior is mostly
