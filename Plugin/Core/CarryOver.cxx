@@ -1200,6 +1200,52 @@ struct PlaceSearch
   bool byProducts = true;
 };
 
+/// The histogram regions, not among those searched, that wrap a small
+/// chosen piece (the first `sought` of chosen): each holding at least
+/// CarryOverLayerWrap of the voxels beside it, with the parent's look or
+/// none. Searched for the piece's outer layer only (chooseOtherParts), in
+/// the order found. Collective under MPI (voxelsAround), every rank
+/// deciding alike from the shared counts.
+std::vector<std::int32_t> regionsWrapping(const Carry& carry, std::size_t parent,
+  const std::vector<std::int32_t>& regions, const std::vector<PieceCandidate>& found,
+  std::size_t sought, const std::vector<int>& chosen)
+{
+  const std::size_t none = carry.saved.regions.size();
+  std::vector<std::int32_t> wrapping;
+  for (std::size_t p = 0; p < sought; ++p)
+  {
+    if (chosen[p] < 0)
+    {
+      continue;
+    }
+    const PieceCandidate& c = found[static_cast<std::size_t>(chosen[p])];
+    if (static_cast<double>(c.centre.voxels) > CarryOverLayerPiece * carry.voxels)
+    {
+      continue;
+    }
+    static const VoxelIndices noVoxels; // (a rank that follows the holder lists none)
+    const auto around = voxelsAround(carry.e, c.voxels ? *c.voxels : noVoxels);
+    if (!around)
+    {
+      continue;
+    }
+    const double all =
+      static_cast<double>(std::accumulate(around->begin(), around->end(), std::uint64_t(0)));
+    for (std::int32_t t = 0; t < carry.e.cellCount() && all > 0.0; ++t)
+    {
+      const std::size_t look = carry.lookOf(t, none);
+      if (static_cast<double>((*around)[static_cast<std::size_t>(t)]) >= CarryOverLayerWrap * all &&
+          (look == none || look == parent) && t != c.region &&
+          std::find(regions.begin(), regions.end(), t) == regions.end() &&
+          std::find(wrapping.begin(), wrapping.end(), t) == wrapping.end())
+      {
+        wrapping.push_back(t);
+      }
+    }
+  }
+  return wrapping;
+}
+
 /// The pieces one saved components operation made, found by where they
 /// lie and how large they are: among the largest pieces of the regions
 /// `where` (those their saved parent went to, or in the second pass those
@@ -1251,6 +1297,17 @@ void carryPiecesByPlace(Carry& carry, const Segmentation& s, const std::vector<s
       nameMissingPiece(carry, pieces[p]);
     }
   }
+  const std::vector<std::int32_t> wrapping =
+    regionsWrapping(carry, parent, regions, found, pieces.size(), chosen);
+  for (const std::int32_t t : wrapping)
+  {
+    const auto here = piecesHere(carry.e, t);
+    for (std::size_t j = 0; j < here.size(); ++j)
+    {
+      found.push_back(
+        PieceCandidate{ t, static_cast<std::int32_t>(j), here[j].centre, here[j].voxels });
+    }
+  }
   std::vector<std::size_t> looks = pieces;
   chooseOtherParts(carry, parent, looks, found, chosen);
   for (std::size_t p = 0; p < looks.size(); ++p)
@@ -1263,6 +1320,7 @@ void carryPiecesByPlace(Carry& carry, const Segmentation& s, const std::vector<s
     }
   }
   makeChosenPieces(carry, looks, pieces.size(), parent, regions, found, chosen, how.ownLooks);
+  makeChosenPieces(carry, looks, pieces.size(), parent, wrapping, found, chosen, true);
 }
 
 /// The pieces one saved operation made, taken by rank from the same

@@ -231,6 +231,17 @@ constexpr double CarryOverSamePlace = 0.02;
 /// the found piece at most 0.3 % / 1 % / 3 % / 10 % of the voxels: 613 / 613 / 613 / 608,
 /// and without that bound 600 (a shell or the air touches half of any small
 /// fragment beside it: the interior's fragments took the shell's look).
+/// The layer is also sought in the histogram regions holding at least
+/// CarryOverLayerWrap of the voxels beside the found piece, with the
+/// parent's look or none, that the parent's look did not lead to (a
+/// noisier scan's boundary region of both objects' layers). On the family
+/// (at 614 without): 0.05 / 0.1 / 0.2 / 0.3 / 0.5: 614 / 616 / 616 / 616 /
+/// 615 (the side object to 128^3 noise 12 from 96^3 noise 4, the thin plate
+/// there from 80^3 noise 6; none lost); in regions of any look 608 / 613 /
+/// 616 / 616 / 613, with three lost (the shell's region cut for a layer
+/// beside the side object, its body, concentric, then taken as the
+/// interior).
+constexpr double CarryOverLayerWrap = 0.2;
 constexpr double CarryOverLayerTouch = 0.5;
 constexpr double CarryOverLayerPiece = 0.01;
 constexpr std::int32_t CarryOverLayerRanks = 5;

@@ -199,6 +199,102 @@ std::optional<std::vector<std::uint64_t>> touchingVoxels(const Exploration& e,
   return counts;
 }
 
+std::optional<std::vector<std::uint64_t>> voxelsAround(
+  const Exploration& e, const VoxelIndices& piece)
+{
+  const VoxelAccess* access = e.voxelAccess();
+  if (!access || !access->unavailable.empty())
+  {
+    return std::nullopt;
+  }
+  std::vector<std::uint64_t> counts(
+    static_cast<std::size_t>(e.cellCount()) + e.voxelRegions().size(), 0);
+  const VoxelPieces* pieces = access->pieces ? &*access->pieces : nullptr;
+  const std::size_t n = access->voxelCount();
+  if (n > 0 && !piece.empty() && (access->cells16 || access->cells32))
+  {
+    // The neighbours first (a piece is small against its grid), then the
+    // region of each: its cell's histogram region unless a voxel region
+    // holds it.
+    std::vector<std::uint8_t> mark(n, 0); // 1: in the piece, 2: beside it
+    for (const std::uint32_t v : piece)
+    {
+      mark[v] = 1;
+    }
+    const std::size_t nx = static_cast<std::size_t>(access->dims[0]);
+    const std::size_t ny = static_cast<std::size_t>(access->dims[1]);
+    const std::size_t nz = static_cast<std::size_t>(access->dims[2]);
+    const std::size_t slab = nx * ny;
+    std::vector<std::uint32_t> around;
+    const auto visit = [&](std::size_t w)
+    {
+      if (mark[w] == 0)
+      {
+        mark[w] = 2;
+        around.push_back(static_cast<std::uint32_t>(w));
+      }
+    };
+    for (const std::uint32_t v : piece)
+    {
+      const std::size_t x = v % nx, y = (v / nx) % ny, z = v / slab;
+      if (x > 0)
+        visit(v - 1);
+      if (x + 1 < nx)
+        visit(v + 1);
+      if (y > 0)
+        visit(v - nx);
+      if (y + 1 < ny)
+        visit(v + nx);
+      if (z > 0)
+        visit(v - slab);
+      if (z + 1 < nz)
+        visit(v + slab);
+    }
+    std::sort(around.begin(), around.end());
+    std::vector<std::int32_t> regionOf(around.size(), -1);
+    const auto& table = e.regionOfCell();
+    for (std::size_t i = 0; i < around.size(); ++i)
+    {
+      const std::int32_t c = access->cellOf(around[i]);
+      regionOf[i] = c >= 0 && static_cast<std::size_t>(c) < table.size()
+                      ? table[static_cast<std::size_t>(c)]
+                      : -1;
+    }
+    for (std::size_t r = 0; r < e.voxelRegions().size(); ++r)
+    {
+      const VoxelList& voxels = e.voxelRegions()[r].voxels;
+      for (std::size_t i = 0; voxels && i < around.size(); ++i)
+      {
+        if (std::binary_search(voxels->begin(), voxels->end(), around[i]))
+        {
+          regionOf[i] = e.cellCount() + static_cast<std::int32_t>(r);
+        }
+      }
+    }
+    std::optional<CountedVoxels> counted;
+    if (pieces)
+    {
+      counted.emplace(*pieces, access->dims);
+    }
+    for (std::size_t i = 0; i < around.size(); ++i)
+    {
+      if (regionOf[i] >= 0 && (!counted || (*counted)(around[i])))
+      {
+        ++counts[static_cast<std::size_t>(regionOf[i])];
+      }
+    }
+  }
+  if (pieces && pieces->sum)
+  {
+    pieces->sum(counts);
+  }
+  else if (!pieces && access->agree && access->fromHolder)
+  {
+    access->fromHolder(counts);
+  }
+  return counts;
+}
+
 std::optional<CellPlaces> cellPlaces(const Exploration& e)
 {
   const VoxelAccess* access = e.voxelAccess();

@@ -64,6 +64,14 @@ std::vector<std::int32_t> voxelRegionIds(const Exploration& e);
 std::optional<std::vector<std::uint64_t>> touchingVoxels(const Exploration& e,
   const VoxelIndices& piece, const std::vector<const VoxelIndices*>& candidates);
 
+/// Per region id of e (histogram regions, then voxel regions), how many
+/// voxels of it have a face neighbour in `piece` (a list as for
+/// touchingVoxels) without being in it: what wraps the piece. Each voxel
+/// counted once over the ranks; nothing when e has no voxels to read.
+/// Collective under MPI, as voxelRegionCentres.
+std::optional<std::vector<std::uint64_t>> voxelsAround(
+  const Exploration& e, const VoxelIndices& piece);
+
 /// How far apart two centres are, in shares of the grid.
 double centreDistance(const std::array<double, 3>& a, const std::array<double, 3>& b);
 

@@ -419,6 +419,17 @@ TEST(CarryOver, AnObjectsOuterLayerBrokenIntoPiecesTakesItsLook)
   expectCarried(m, makePhantom(72, 3.0, 11), { 4 });
 }
 
+TEST(CarryOver, AnObjectsOuterLayerIsSoughtInTheRegionsWrappingIt)
+{
+  // gve-evaluate --carry-over's source 96^3 noise 4 carried to 128^3 noise
+  // 12: the side object's layer lies in a boundary region none of its
+  // parent's looks leads to, holding a fifth of the voxels beside the
+  // body (CarryOverLayerWrap); sought there too, its pieces beside the body
+  // take its look (F1 0.89 without).
+  const Phantom source = makePhantom(96, 4.0, 7);
+  expectCarriedFromAll(source, makePhantom(128, 12.0, 15), { 4 });
+}
+
 TEST(CarryOver, APieceIsSoughtWhereItsParentLayWhenTheParentsLookWentNowhere)
 {
   // gve-evaluate --carry-over's source 64^3 noise 4: the interior is mostly

@@ -666,6 +666,23 @@ TEST(VoxelRegions, RanksWithoutVoxelsFollowTheRankThatHoldsThem)
   EXPECT_GT((*held)[0].voxels, 0u);
   EXPECT_EQ((*theirs)[0].voxels, (*held)[0].voxels);
   EXPECT_EQ((*theirs)[0].at, (*held)[0].at);
+  // So are what touches and wraps it (a carry seeks an object's outer
+  // layer so): the follower lists no voxels.
+  const VoxelIndices& heldVoxels = *holder.voxelRegion(holder.cellCount()).voxels;
+  static const VoxelIndices noVoxels;
+  const VoxelIndices& theirVoxels = follower.voxelRegion(follower.cellCount()).voxels
+                                      ? *follower.voxelRegion(follower.cellCount()).voxels
+                                      : noVoxels;
+  const auto heldAround = voxelsAround(holder, heldVoxels);
+  const auto theirAround = voxelsAround(follower, theirVoxels);
+  ASSERT_TRUE(heldAround && theirAround);
+  EXPECT_GT(std::accumulate(heldAround->begin(), heldAround->end(), std::uint64_t(0)), 0u);
+  EXPECT_EQ(*theirAround, *heldAround);
+  const auto heldTouching = touchingVoxels(holder, heldVoxels, { &heldVoxels });
+  const auto theirTouching = touchingVoxels(follower, theirVoxels, { &theirVoxels });
+  ASSERT_TRUE(heldTouching && theirTouching);
+  EXPECT_GT((*heldTouching)[0], 0u);
+  EXPECT_EQ(*theirTouching, *heldTouching);
   // And so is the piece's size in the region map each rank describes (the
   // follower's own lists are empty): a carry decides from both which
   // components to run, and a rank that ran another would wait forever.
@@ -878,6 +895,30 @@ TEST(VoxelRegions, PiecesOverRanksGiveTheOneProcessRegions)
   // And where each cell's voxels lie (the histogram regions' places).
   const auto serialPlaces = cellPlaces(one);
   ASSERT_TRUE(serialPlaces);
+  // What touches and wraps a region (an object's outer layer, carry-over).
+  static const VoxelIndices noVoxels;
+  const auto listsOf = [](const Exploration& e)
+  {
+    std::vector<const VoxelIndices*> lists;
+    for (const VoxelRegion& v : e.voxelRegions())
+    {
+      lists.push_back(v.voxels ? v.voxels.get() : &noVoxels);
+    }
+    return lists;
+  };
+  const auto firstOf = [](const Exploration& e) -> const VoxelIndices&
+  { return e.voxelRegions()[0].voxels ? *e.voxelRegions()[0].voxels : noVoxels; };
+  const auto serialTouching = touchingVoxels(one, firstOf(one), listsOf(one));
+  const auto serialAround = voxelsAround(one, firstOf(one));
+  ASSERT_TRUE(serialTouching && serialAround);
+  EXPECT_GT(std::accumulate(serialAround->begin(), serialAround->end(), std::uint64_t(0)), 0u)
+    << "something lies beside the first region";
+  // Another voxel region's voxels beside the first: counted alike by both.
+  for (std::size_t i = 1; i < one.voxelRegions().size(); ++i)
+  {
+    EXPECT_EQ((*serialTouching)[i], (*serialAround)[static_cast<std::size_t>(one.cellCount()) + i])
+      << "region " << i;
+  }
   using Box = std::pair<std::array<int, 3>, std::array<int, 3>>;
   const std::vector<std::vector<Box>> splits{
     { { { 0, 0, 0 }, { 8, 12, 10 } }, { { 8, 0, 0 }, { 16, 12, 10 } } },
@@ -905,6 +946,7 @@ TEST(VoxelRegions, PiecesOverRanksGiveTheOneProcessRegions)
     std::vector<std::vector<OperationError>> errors(n);
     std::vector<std::optional<std::vector<PieceCentre>>> centres(n);
     std::vector<std::optional<CellPlaces>> places(n);
+    std::vector<std::optional<std::vector<std::uint64_t>>> touching(n), around(n);
     std::vector<std::thread> threads;
     for (int r = 0; r < n; ++r)
     {
@@ -914,6 +956,9 @@ TEST(VoxelRegions, PiecesOverRanksGiveTheOneProcessRegions)
           errors[r] = explorations[r]->applyLines(lines);
           centres[r] = voxelRegionCentres(*explorations[r], voxelIds);
           places[r] = cellPlaces(*explorations[r]);
+          touching[r] =
+            touchingVoxels(*explorations[r], firstOf(*explorations[r]), listsOf(*explorations[r]));
+          around[r] = voxelsAround(*explorations[r], firstOf(*explorations[r]));
         });
     }
     for (auto& th : threads)
@@ -936,6 +981,8 @@ TEST(VoxelRegions, PiecesOverRanksGiveTheOneProcessRegions)
       ASSERT_TRUE(places[r]);
       EXPECT_EQ(places[r]->sums, serialPlaces->sums);
       EXPECT_EQ(places[r]->whole, serialPlaces->whole);
+      EXPECT_EQ(touching[r], serialTouching);
+      EXPECT_EQ(around[r], serialAround);
       for (std::size_t i = 0; i < e.voxelRegions().size(); ++i)
       {
         EXPECT_EQ((*centres[r])[i].voxels, (*serialCentres)[i].voxels) << "region " << i;
