@@ -880,7 +880,8 @@ struct TrialPiece
 /// The largest connected pieces of region r here (at most
 /// CarryOverTrialPieces) and where they lie, found on a copy of e (which
 /// does not change). Empty: r is one piece, or its pieces cannot be made.
-std::vector<TrialPiece> piecesHere(const Exploration& e, std::int32_t r)
+std::vector<TrialPiece> piecesHere(
+  const Exploration& e, std::int32_t r, std::int32_t connectivity = 6)
 {
   for (const std::int32_t n : { CarryOverTrialPieces, 3, 1 })
   {
@@ -889,6 +890,7 @@ std::vector<TrialPiece> piecesHere(const Exploration& e, std::int32_t r)
     op.kind = Operation::Kind::Components;
     op.region = r;
     op.count = n;
+    op.connectivity = connectivity;
     const std::size_t made = trial.voxelRegions().size();
     if (trial.apply(op))
     {
@@ -1020,42 +1022,11 @@ bool farFromWhereItsLookLay(const Carry& carry, const PieceCandidate& f, std::si
          centreDistance(f.centre.at, l.centre) > CarryOverPieceShift;
 }
 
-/// Per candidate, the share of its voxels that touch chosen piece c (a
-/// face neighbour in it), for a piece small enough to have an outer layer
-/// of its own (CarryOverLayerPiece); else none (zeros). Collective: every
-/// rank decides alike from the shared sizes.
-std::vector<double> touchingShares(
-  const Carry& carry, const PieceCandidate& c, const std::vector<PieceCandidate>& found)
-{
-  std::vector<double> shares(found.size(), 0.0);
-  if (static_cast<double>(c.centre.voxels) > CarryOverLayerPiece * carry.voxels)
-  {
-    return shares;
-  }
-  std::vector<const VoxelIndices*> lists(found.size(), nullptr);
-  for (std::size_t f = 0; f < found.size(); ++f)
-  {
-    lists[f] = found[f].voxels.get();
-  }
-  static const VoxelIndices noVoxels; // (a rank that follows the holder lists none)
-  const auto touching = touchingVoxels(carry.e, c.voxels ? *c.voxels : noVoxels, lists);
-  for (std::size_t f = 0; touching && f < found.size(); ++f)
-  {
-    if (found[f].centre.voxels > 0)
-    {
-      shares[f] = static_cast<double>((*touching)[f]) / static_cast<double>(found[f].centre.voxels);
-    }
-  }
-  return shares;
-}
-
-/// The other parts of each chosen piece: untaken candidates of other
-/// regions at its place (CarryOverSamePlace) or wrapped around it (its
-/// outer layer: CarryOverLayerTouch of their voxels touch it, among the
-/// first CarryOverLayerRanks of their region's pieces), in regions that
-/// took the parent's look or none (or not their region's largest piece, or
-/// far from where the region of their region's look lay), that no other
-/// saved piece could take. Appended to pieces and chosen (the saved piece
+/// The other parts of each chosen piece (CarryOverSamePlace): untaken
+/// candidates of other regions at its place, in regions that took the
+/// parent's look or none (or not their region's largest piece, or far
+/// from where the region of their region's look lay), that no other saved
+/// piece could take. Appended to pieces and chosen (the saved piece
 /// repeated).
 void chooseOtherParts(const Carry& carry, std::size_t parent, std::vector<std::size_t>& pieces,
   std::vector<PieceCandidate>& found, std::vector<int>& chosen)
@@ -1069,18 +1040,16 @@ void chooseOtherParts(const Carry& carry, std::size_t parent, std::vector<std::s
       continue;
     }
     const PieceCandidate& c = found[static_cast<std::size_t>(chosen[p])];
-    const std::vector<double> touching = touchingShares(carry, c, found);
     for (std::size_t f = 0; f < found.size(); ++f)
     {
-      const bool samePlace = centreDistance(found[f].centre.at, c.centre.at) <= CarryOverSamePlace;
-      const bool layer = touching[f] >= CarryOverLayerTouch && found[f].rank < CarryOverLayerRanks;
       // A region's largest piece is what took its look; a smaller one at
       // this place is a part of this object (its outer layer in the
       // shell's region).
       const std::size_t look = carry.lookOf(found[f].region, none);
       const bool free = look == parent || look == none || found[f].rank > 0 ||
                         farFromWhereItsLookLay(carry, found[f], look);
-      if (!found[f].taken && found[f].region != c.region && free && (samePlace || layer) &&
+      if (!found[f].taken && found[f].region != c.region && free &&
+          centreDistance(found[f].centre.at, c.centre.at) <= CarryOverSamePlace &&
           !anotherPieceFits(carry, pieces[p], found[f]))
       {
         found[f].taken = true;
@@ -1200,50 +1169,91 @@ struct PlaceSearch
   bool byProducts = true;
 };
 
-/// The histogram regions, not among those searched, that wrap a small
-/// chosen piece (the first `sought` of chosen): each holding at least
-/// CarryOverLayerWrap of the voxels beside it, with the parent's look or
-/// none. Searched for the piece's outer layer only (chooseOtherParts), in
-/// the order found. Collective under MPI (voxelsAround), every rank
-/// deciding alike from the shared counts.
-std::vector<std::int32_t> regionsWrapping(const Carry& carry, std::size_t parent,
-  const std::vector<std::int32_t>& regions, const std::vector<PieceCandidate>& found,
-  std::size_t sought, const std::vector<int>& chosen)
+/// After the runs, a small found piece's outer layer as 26-connected
+/// pieces: in each histogram region with the parent's look or none holding
+/// CarryOverLayerWrap of the voxels beside the body, the pieces (among its
+/// first CarryOverLayerRanks) with CarryOverLayerTouch of their voxels
+/// beside it are cut out with `components t N 26` and take its look; the
+/// larger ones before them keep their region's. Faces alone break a
+/// one-voxel layer on a slant into dozens of pieces, more than the
+/// rendering's bands could hold.
+void carryLayer(Carry& carry, std::size_t look, std::size_t parent, const PieceCandidate& body)
 {
   const std::size_t none = carry.saved.regions.size();
-  std::vector<std::int32_t> wrapping;
-  for (std::size_t p = 0; p < sought; ++p)
+  if (static_cast<double>(body.centre.voxels) > CarryOverLayerPiece * carry.voxels)
   {
-    if (chosen[p] < 0)
+    return;
+  }
+  static const VoxelIndices noVoxels; // (a rank that follows the holder lists none)
+  const VoxelIndices& voxels = body.voxels ? *body.voxels : noVoxels;
+  const auto around = voxelsAround(carry.e, voxels);
+  if (!around)
+  {
+    return;
+  }
+  const double all =
+    static_cast<double>(std::accumulate(around->begin(), around->end(), std::uint64_t(0)));
+  for (std::int32_t t = 0; t < carry.e.cellCount() && all > 0.0; ++t)
+  {
+    if (static_cast<double>((*around)[static_cast<std::size_t>(t)]) < CarryOverLayerWrap * all)
     {
       continue;
     }
-    const PieceCandidate& c = found[static_cast<std::size_t>(chosen[p])];
-    if (static_cast<double>(c.centre.voxels) > CarryOverLayerPiece * carry.voxels)
+    const std::size_t own = carry.lookOf(t, none);
+    if (own != none && own != parent)
     {
-      continue;
+      continue; // (another material's region: its voxels beside the body are its own)
     }
-    static const VoxelIndices noVoxels; // (a rank that follows the holder lists none)
-    const auto around = voxelsAround(carry.e, c.voxels ? *c.voxels : noVoxels);
-    if (!around)
+    const auto here = piecesHere(carry.e, t, 26);
+    std::vector<const VoxelIndices*> lists;
+    for (const TrialPiece& h : here)
     {
-      continue;
+      lists.push_back(h.voxels.get());
     }
-    const double all =
-      static_cast<double>(std::accumulate(around->begin(), around->end(), std::uint64_t(0)));
-    for (std::int32_t t = 0; t < carry.e.cellCount() && all > 0.0; ++t)
+    const auto touching = touchingVoxels(carry.e, voxels, lists);
+    std::vector<std::uint8_t> layer(here.size(), 0);
+    std::int32_t count = 0;
+    for (std::size_t j = 0;
+         touching && j < here.size() && j < static_cast<std::size_t>(CarryOverLayerRanks); ++j)
     {
-      const std::size_t look = carry.lookOf(t, none);
-      if (static_cast<double>((*around)[static_cast<std::size_t>(t)]) >= CarryOverLayerWrap * all &&
-          (look == none || look == parent) && t != c.region &&
-          std::find(regions.begin(), regions.end(), t) == regions.end() &&
-          std::find(wrapping.begin(), wrapping.end(), t) == wrapping.end())
+      if (here[j].centre.voxels > 0 &&
+          static_cast<double>((*touching)[j]) >=
+            CarryOverLayerTouch * static_cast<double>(here[j].centre.voxels))
       {
-        wrapping.push_back(t);
+        layer[j] = 1;
+        count = static_cast<std::int32_t>(j) + 1;
+      }
+    }
+    if (count == 0)
+    {
+      continue;
+    }
+    const std::size_t made = carry.e.voxelRegions().size();
+    Operation op;
+    op.kind = Operation::Kind::Components;
+    op.region = t;
+    op.count = count;
+    op.connectivity = 26;
+    if (carry.e.apply(op))
+    {
+      continue; // (refused: the bands are spent; the layer stays where it is)
+    }
+    carry.result.lines.push_back(op.toString());
+    carry.forgetByProduct(t);
+    carry.carved.push_back(t);
+    for (std::int32_t j = 0; j < count; ++j)
+    {
+      const std::int32_t r = carry.e.cellCount() + static_cast<std::int32_t>(made) + j;
+      if (layer[static_cast<std::size_t>(j)])
+      {
+        carry.dress(r, look);
+      }
+      else if (own != none)
+      {
+        carry.dress(r, own);
       }
     }
   }
-  return wrapping;
 }
 
 /// The pieces one saved components operation made, found by where they
@@ -1297,17 +1307,6 @@ void carryPiecesByPlace(Carry& carry, const Segmentation& s, const std::vector<s
       nameMissingPiece(carry, pieces[p]);
     }
   }
-  const std::vector<std::int32_t> wrapping =
-    regionsWrapping(carry, parent, regions, found, pieces.size(), chosen);
-  for (const std::int32_t t : wrapping)
-  {
-    const auto here = piecesHere(carry.e, t);
-    for (std::size_t j = 0; j < here.size(); ++j)
-    {
-      found.push_back(
-        PieceCandidate{ t, static_cast<std::int32_t>(j), here[j].centre, here[j].voxels });
-    }
-  }
   std::vector<std::size_t> looks = pieces;
   chooseOtherParts(carry, parent, looks, found, chosen);
   for (std::size_t p = 0; p < looks.size(); ++p)
@@ -1320,7 +1319,13 @@ void carryPiecesByPlace(Carry& carry, const Segmentation& s, const std::vector<s
     }
   }
   makeChosenPieces(carry, looks, pieces.size(), parent, regions, found, chosen, how.ownLooks);
-  makeChosenPieces(carry, looks, pieces.size(), parent, wrapping, found, chosen, true);
+  for (std::size_t p = 0; p < pieces.size(); ++p)
+  {
+    if (chosen[p] >= 0)
+    {
+      carryLayer(carry, pieces[p], parent, found[static_cast<std::size_t>(chosen[p])]);
+    }
+  }
 }
 
 /// The pieces one saved operation made, taken by rank from the same

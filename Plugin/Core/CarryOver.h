@@ -231,20 +231,31 @@ constexpr double CarryOverSamePlace = 0.02;
 /// the found piece at most 0.3 % / 1 % / 3 % / 10 % of the voxels: 613 / 613 / 613 / 608,
 /// and without that bound 600 (a shell or the air touches half of any small
 /// fragment beside it: the interior's fragments took the shell's look).
-/// The layer is also sought in the histogram regions holding at least
-/// CarryOverLayerWrap of the voxels beside the found piece, with the
-/// parent's look or none, that the parent's look did not lead to (a
-/// noisier scan's boundary region of both objects' layers). On the family
-/// (at 614 without): 0.05 / 0.1 / 0.2 / 0.3 / 0.5: 614 / 616 / 616 / 616 /
-/// 615 (the side object to 128^3 noise 12 from 96^3 noise 4, the thin plate
-/// there from 80^3 noise 6; none lost); in regions of any look 608 / 613 /
-/// 616 / 616 / 613, with three lost (the shell's region cut for a layer
-/// beside the side object, its body, concentric, then taken as the
-/// interior).
-constexpr double CarryOverLayerWrap = 0.2;
+/// An object's outer layer (since session 25): after a saved piece is
+/// found (its body, at most CarryOverLayerPiece of the voxels), each
+/// histogram region holding CarryOverLayerWrap of the voxels beside the
+/// body (a face neighbour in it), with the parent's look or none, is cut
+/// into 26-connected pieces (`components t N 26`, N at most
+/// CarryOverLayerRanks: each is a region made, with a band of the 30 the
+/// rendering has), and those with CarryOverLayerTouch of their voxels
+/// beside the body take its look. A noisier scan's cut puts an object's
+/// partial-volume voxels in a boundary region of their own, with its
+/// twin's; face-connected, a one-voxel layer on a slant breaks into dozens
+/// of pieces of 10 to 30 voxels around the body (the side object from
+/// 64^3 noise 10 to 72^3 noise 3: a quarter of its voxels, F1 0.84). On the
+/// phantom family (602 of 688 structures carried without the rule): ranks
+/// 1 / 2 / 3 / 5 / 8: 622 / 622 / 620 / 621 / 620; the share of the voxels
+/// beside the body 0.05 / 0.1 / 0.2 / 0.3: 622 / 622 / 622 / 619; touch
+/// 0.3 / 0.5 / 0.7: 622 each; the body at most 0.3 % / 1 % / 3 % / 10 % /
+/// any share of the voxels: 621 / 622 / 622 / 608 / 576 (a shell or the air
+/// touches most of every small piece beside it). Also tried (session 25):
+/// the same with the face-connected pieces the search already had (614;
+/// 616 with the wrapping regions), and 26-connected pieces for every
+/// `components` the carry runs (576: the saved pieces were cut by faces).
+constexpr double CarryOverLayerWrap = 0.1;
 constexpr double CarryOverLayerTouch = 0.5;
 constexpr double CarryOverLayerPiece = 0.01;
-constexpr std::int32_t CarryOverLayerRanks = 5;
+constexpr std::int32_t CarryOverLayerRanks = 2;
 /// How much more or less spread (PieceCentre::spread) than a saved
 /// histogram region a piece may be and still take its look when the
 /// region is sought by place (its part of value x gradient found nothing

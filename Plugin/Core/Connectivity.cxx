@@ -56,15 +56,16 @@ void unite(std::vector<std::uint32_t>& parent, std::uint32_t a, std::uint32_t b)
   }
 }
 
-/// Unites the overlapping runs of two rows (each sorted by x): 6-neighbours
-/// across rows share an x.
+/// Unites the touching runs of two rows (each sorted by x): face neighbours
+/// across rows share an x; with reach 1, also the runs one x apart (edge
+/// and corner neighbours).
 void uniteRows(const std::vector<VoxelRun>& runs, std::size_t a0, std::size_t a1, std::size_t b0,
-  std::size_t b1, std::vector<std::uint32_t>& parent)
+  std::size_t b1, std::vector<std::uint32_t>& parent, std::uint32_t reach)
 {
   std::size_t i = a0, j = b0;
   while (i < a1 && j < b1)
   {
-    if (runs[i].x0 < runs[j].x1 && runs[j].x0 < runs[i].x1)
+    if (runs[i].x0 < runs[j].x1 + reach && runs[j].x0 < runs[i].x1 + reach)
     {
       unite(parent, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j));
     }
@@ -82,7 +83,8 @@ void uniteRows(const std::vector<VoxelRun>& runs, std::size_t a0, std::size_t a1
 
 } // namespace
 
-Components connectedComponents(const std::vector<VoxelRun>& runs, const std::array<int, 3>& dims)
+Components connectedComponents(
+  const std::vector<VoxelRun>& runs, const std::array<int, 3>& dims, int connectivity)
 {
   Components out;
   const std::size_t n = runs.size();
@@ -108,13 +110,19 @@ Components connectedComponents(const std::vector<VoxelRun>& runs, const std::arr
     rowEnd.push_back(j);
     i = j;
   }
-  // Neighbour rows: y - 1 (same z) and z - 1 (same y), both earlier in scan
-  // order; found by binary search in the (ascending) list of rows.
+  // Neighbour rows earlier in scan order: y - 1 (same z) and z - 1 (same
+  // y); with 26-connectivity also (y - 1, z - 1) and (y + 1, z - 1), and
+  // runs one x apart touch. Found by binary search in the (ascending) list
+  // of rows.
+  const bool all = connectivity == 26;
+  const std::uint32_t reach = all ? 1 : 0;
   for (std::size_t r = 0; r < rowOf.size(); ++r)
   {
     const std::uint32_t row = rowOf[r], y = row % ny;
-    const std::uint32_t previous[2] = { y > 0 ? row - 1 : UINT32_MAX,
-      row >= ny ? row - ny : UINT32_MAX };
+    const bool below = row >= ny;
+    const std::uint32_t previous[4] = { y > 0 ? row - 1 : UINT32_MAX, below ? row - ny : UINT32_MAX,
+      all && below && y > 0 ? row - ny - 1 : UINT32_MAX,
+      all && below && y + 1 < ny ? row - ny + 1 : UINT32_MAX };
     for (const std::uint32_t p : previous)
     {
       if (p == UINT32_MAX)
@@ -126,7 +134,7 @@ Components connectedComponents(const std::vector<VoxelRun>& runs, const std::arr
       if (it != rowOf.begin() + static_cast<std::ptrdiff_t>(r) && *it == p)
       {
         const std::size_t q = static_cast<std::size_t>(it - rowOf.begin());
-        uniteRows(runs, rowBegin[r], rowEnd[r], rowBegin[q], rowEnd[q], parent);
+        uniteRows(runs, rowBegin[r], rowEnd[r], rowBegin[q], rowEnd[q], parent, reach);
       }
     }
   }

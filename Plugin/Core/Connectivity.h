@@ -44,7 +44,7 @@ void appendVoxelsOfRun(const VoxelRun& run, int nx, Container& out)
   }
 }
 
-/// The 6-connected components of a set of runs given in scan order: per
+/// The connected components of a set of runs given in scan order: per
 /// run its component, components numbered by voxel count, largest first
 /// (ties: the one that starts first in scan order).
 struct Components
@@ -53,6 +53,8 @@ struct Components
   std::vector<std::uint64_t> voxels; ///< per component
 };
 
-Components connectedComponents(const std::vector<VoxelRun>& runs, const std::array<int, 3>& dims);
+/// connectivity: 6 (faces) or 26 (faces, edges and corners).
+Components connectedComponents(
+  const std::vector<VoxelRun>& runs, const std::array<int, 3>& dims, int connectivity = 6);
 
 } // namespace gve

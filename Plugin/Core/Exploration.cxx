@@ -349,11 +349,12 @@ std::optional<std::string> largestPieces(const std::vector<VoxelRun>& localRuns,
     return region + " holds no voxels";
   }
   const std::array<int, 3>& dims = distributed ? distributed->wholeDims : access.dims;
-  const Components parts = connectedComponents(runs, dims);
+  const Components parts = connectedComponents(runs, dims, op.connectivity);
   const std::size_t pieces = parts.voxels.size();
   if (pieces < 2)
   {
-    return region + " is one connected piece (6-neighbours): nothing to separate";
+    return region + " is one connected piece (" + std::to_string(op.connectivity) +
+           "-neighbours): nothing to separate";
   }
   if (static_cast<std::size_t>(op.count) >= pieces)
   {

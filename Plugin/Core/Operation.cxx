@@ -138,7 +138,7 @@ std::string Operation::toString() const
     case Kind::SetOpacity:
       return "opacity " + r + " " + formatNumber(opacity);
     case Kind::Components:
-      return "components " + r + " " + std::to_string(count);
+      return "components " + r + " " + std::to_string(count) + (connectivity == 26 ? " 26" : "");
     case Kind::Refine:
       return "refine " + r + " " + std::to_string(count);
     case Kind::None:
@@ -209,7 +209,7 @@ std::optional<Operation> parseOperation(const std::string& line, std::string& er
     // The count is optional: "components 12" takes the largest piece.
     op.kind = verb == "components" ? Operation::Kind::Components : Operation::Kind::Refine;
     op.count = op.kind == Operation::Kind::Components ? 1 : 2;
-    expected = words.size() == 3 ? 3 : 2;
+    expected = words.size() >= 3 ? words.size() : 2;
   }
   else
   {
@@ -217,9 +217,11 @@ std::optional<Operation> parseOperation(const std::string& line, std::string& er
             "' (expected split, join, delete, restore, color, opacity, components or refine)";
     return std::nullopt;
   }
-  if (op.readsVoxels() && (words.size() < 2 || words.size() > 3))
+  const std::size_t most = op.kind == Operation::Kind::Components ? 4 : 3;
+  if (op.readsVoxels() && (words.size() < 2 || words.size() > most))
   {
-    error = "'" + verb + "' takes a region and an optional count, got " +
+    error = "'" + verb + "' takes a region and an optional count" +
+            (most == 4 ? std::string(" and connectivity") : std::string()) + ", got " +
             std::to_string(words.size() - 1) + " argument" + (words.size() == 2 ? "" : "s");
     return std::nullopt;
   }
@@ -245,7 +247,19 @@ std::optional<Operation> parseOperation(const std::string& line, std::string& er
       }
     }
   }
-  if (op.readsVoxels() && words.size() == 3)
+  if (op.readsVoxels() && words.size() == 4)
+  {
+    // Which neighbours join a piece: 6 (faces) or 26 (also edges and
+    // corners: an object's partial-volume layer, one voxel thick on a
+    // slant, is one piece, not dozens).
+    if (words[3] != "6" && words[3] != "26")
+    {
+      error = "the connectivity '" + words[3] + "' is not 6 or 26";
+      return std::nullopt;
+    }
+    op.connectivity = words[3] == "26" ? 26 : 6;
+  }
+  if (op.readsVoxels() && words.size() >= 3)
   {
     const std::int32_t least = op.kind == Operation::Kind::Components ? 1 : 2;
     std::int32_t n = 0;

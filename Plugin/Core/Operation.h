@@ -39,6 +39,9 @@ struct Operation
   Color color{ { 0.0, 0.0, 0.0 } };
   double opacity = 1.0;
   std::int32_t count = 1; ///< N of components, K of refine
+  /// Which neighbours join a voxel to a piece for components: 6 (faces,
+  /// the default a user's line has) or 26 (faces, edges and corners).
+  std::int32_t connectivity = 6;
 
   /// Whether the operation reads the voxels (components, refine) rather
   /// than only the histogram.

@@ -410,10 +410,10 @@ TEST(CarryOver, AnObjectsOuterLayerBrokenIntoPiecesTakesItsLook)
   // gve-evaluate --carry-over's source 64^3 noise 10 carried to 72^3 noise
   // 3: the side object's body is found by place, but a quarter of its
   // voxels, the partial-volume layer around it, lie in a boundary region
-  // of the parent's look that also holds its twin's layer; 6-connected,
+  // of the parent's look that also holds its twin's layer; face-connected,
   // that layer breaks into pieces of 10 to 30 voxels, each centred off the
-  // body (F1 0.84). The pieces most of whose voxels touch the body take
-  // its look: >= 0.9 (CarryOverLayerTouch).
+  // body (F1 0.84). Cut 26-connected, the layer is a piece most of whose
+  // voxels lie beside the body, and takes its look: >= 0.9.
   Phantom source;
   const Made m = exploreTheNoisySource(source);
   expectCarried(m, makePhantom(72, 3.0, 11), { 4 });
@@ -423,9 +423,9 @@ TEST(CarryOver, AnObjectsOuterLayerIsSoughtInTheRegionsWrappingIt)
 {
   // gve-evaluate --carry-over's source 96^3 noise 4 carried to 128^3 noise
   // 12: the side object's layer lies in a boundary region none of its
-  // parent's looks leads to, holding a fifth of the voxels beside the
-  // body (CarryOverLayerWrap); sought there too, its pieces beside the body
-  // take its look (F1 0.89 without).
+  // parent's looks leads to (no look), beside the body
+  // (CarryOverLayerWrap); sought there too, it takes the body's look (F1
+  // 0.89 without).
   const Phantom source = makePhantom(96, 4.0, 7);
   expectCarriedFromAll(source, makePhantom(128, 12.0, 15), { 4 });
 }

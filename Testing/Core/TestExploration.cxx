@@ -101,13 +101,21 @@ Operation randomOperation(const Exploration& e, std::mt19937& rng)
 TEST(Operation, ParsesTheGrammarAndRoundTrips)
 {
   std::string error;
-  for (const std::string line :
-    { "split 3", "join 3", "delete 5", "restore 5", "color 5 1 0.2 0", "opacity 5 0.3" })
+  for (const std::string line : { "split 3", "join 3", "delete 5", "restore 5", "color 5 1 0.2 0",
+         "opacity 5 0.3", "components 5 3", "components 5 3 26", "refine 5 2" })
   {
     const auto o = parseOperation(line, error);
     ASSERT_TRUE(o) << line << ": " << error;
     EXPECT_EQ(o->toString(), line);
   }
+  // A components line's connectivity: 6 unless it says 26 (and "6" is
+  // written as the default it is).
+  const auto faces = parseOperation("components 5 3 6", error);
+  ASSERT_TRUE(faces) << error;
+  EXPECT_EQ(faces->connectivity, 6);
+  EXPECT_EQ(faces->toString(), "components 5 3");
+  EXPECT_EQ(parseOperation("components 5", error)->connectivity, 6);
+  EXPECT_EQ(parseOperation("components 5 1 26", error)->connectivity, 26);
   const auto blank = parseOperation("   # just a comment", error);
   ASSERT_TRUE(blank);
   EXPECT_EQ(blank->kind, Operation::Kind::None);
@@ -116,7 +124,8 @@ TEST(Operation, ParsesTheGrammarAndRoundTrips)
 TEST(Operation, RejectsMalformedLinesWithAReason)
 {
   for (const std::string line : { "explode 3", "split", "split x", "split -1", "split 3 4",
-         "color 5 1 0.2", "color 5 1 2 0", "opacity 5 nan", "opacity 5 -0.1", "opacity 5 0.5x" })
+         "color 5 1 0.2", "color 5 1 2 0", "opacity 5 nan", "opacity 5 -0.1", "opacity 5 0.5x",
+         "components 5 2 18", "components 5 2 26 1", "components 5 2 x", "refine 5 2 26" })
   {
     std::string error;
     EXPECT_FALSE(parseOperation(line, error)) << line;

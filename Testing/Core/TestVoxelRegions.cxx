@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
+#include <cstdlib>
 #include <deque>
 #include <memory>
 #include <mutex>
@@ -30,8 +31,10 @@ using namespace gve;
 namespace
 {
 
-/// Flood fill with 6-neighbours: the definition the run labelling must match.
-std::vector<int> floodComponents(const std::vector<std::uint8_t>& mask, const std::array<int, 3>& d)
+/// Flood fill with 6 (faces) or 26 (also edges and corners) neighbours: the
+/// definition the run labelling must match.
+std::vector<int> floodComponents(
+  const std::vector<std::uint8_t>& mask, const std::array<int, 3>& d, int connectivity = 6)
 {
   std::vector<int> label(mask.size(), -1);
   int next = 0;
@@ -49,8 +52,17 @@ std::vector<int> floodComponents(const std::vector<std::uint8_t>& mask, const st
       stack.pop_back();
       const int x = static_cast<int>(v % d[0]), y = static_cast<int>(v / d[0] % d[1]),
                 z = static_cast<int>(v / (static_cast<std::size_t>(d[0]) * d[1]));
-      const int n[6][3] = { { x - 1, y, z }, { x + 1, y, z }, { x, y - 1, z }, { x, y + 1, z },
-        { x, y, z - 1 }, { x, y, z + 1 } };
+      std::vector<std::array<int, 3>> n;
+      for (int dz = -1; dz <= 1; ++dz)
+        for (int dy = -1; dy <= 1; ++dy)
+          for (int dx = -1; dx <= 1; ++dx)
+          {
+            const int steps = std::abs(dx) + std::abs(dy) + std::abs(dz);
+            if (steps == 1 || (steps > 1 && connectivity == 26))
+            {
+              n.push_back({ { x + dx, y + dy, z + dz } });
+            }
+          }
       for (const auto& p : n)
       {
         if (p[0] < 0 || p[1] < 0 || p[2] < 0 || p[0] >= d[0] || p[1] >= d[1] || p[2] >= d[2])
@@ -74,12 +86,16 @@ std::vector<int> floodComponents(const std::vector<std::uint8_t>& mask, const st
 TEST(Connectivity, MatchesFloodFillOnRandomMasks)
 {
   std::mt19937 rng(3);
-  for (int trial = 0; trial < 20; ++trial)
+  for (int trial = 0; trial < 40; ++trial)
   {
+    const int connectivity = trial < 20 ? 6 : 26;
+    SCOPED_TRACE(std::to_string(connectivity) + "-neighbours");
     const std::array<int, 3> d{ { 5 + trial % 7, 4 + trial % 5, 3 + trial % 4 } };
     const std::size_t n = static_cast<std::size_t>(d[0]) * d[1] * d[2];
     std::vector<std::uint8_t> mask(n);
-    std::bernoulli_distribution fill(0.3 + 0.02 * trial);
+    // (26-neighbours join nearly everything above a fill of 0.3.)
+    std::bernoulli_distribution fill(
+      connectivity == 6 ? 0.3 + 0.02 * trial : 0.05 + 0.01 * (trial - 20));
     std::vector<std::uint32_t> voxels;
     for (std::size_t v = 0; v < n; ++v)
     {
@@ -90,8 +106,8 @@ TEST(Connectivity, MatchesFloodFillOnRandomMasks)
       }
     }
     const auto runs = runsOfVoxels(voxels, d[0]);
-    const Components c = connectedComponents(runs, d);
-    const auto flood = floodComponents(mask, d);
+    const Components c = connectedComponents(runs, d, connectivity);
+    const auto flood = floodComponents(mask, d, connectivity);
     const int pieces = flood.empty() ? 0 : *std::max_element(flood.begin(), flood.end()) + 1;
     ASSERT_EQ(c.voxels.size(), static_cast<std::size_t>(pieces)) << "trial " << trial;
     // Same partition: a run's voxels share a flood label, and flood labels
@@ -125,6 +141,20 @@ TEST(Connectivity, DiagonalNeighboursAreApart)
   const std::array<int, 3> d{ { 2, 2, 1 } };
   const auto c = connectedComponents(runsOfVoxels(std::vector<std::uint32_t>{ 0, 3 }, 2), d);
   EXPECT_EQ(c.voxels.size(), 2u);
+  // With 26-neighbours, one piece; so are two voxels touching at a corner.
+  EXPECT_EQ(
+    connectedComponents(runsOfVoxels(std::vector<std::uint32_t>{ 0, 3 }, 2), d, 26).voxels.size(),
+    1u);
+  const std::array<int, 3> cube{ { 2, 2, 2 } };
+  EXPECT_EQ(connectedComponents(runsOfVoxels(std::vector<std::uint32_t>{ 0, 7 }, 2), cube, 26)
+              .voxels.size(),
+    1u);
+  for (const std::vector<std::uint32_t>& corner :
+    { std::vector<std::uint32_t>{ 1, 6 }, std::vector<std::uint32_t>{ 3, 4 } })
+  {
+    EXPECT_EQ(connectedComponents(runsOfVoxels(corner, 2), cube, 26).voxels.size(), 1u);
+    EXPECT_EQ(connectedComponents(runsOfVoxels(corner, 2), cube, 6).voxels.size(), 2u);
+  }
   // Rows that wrap (x = nx-1, then x = 0 of the next row) are not one run.
   EXPECT_EQ(runsOfVoxels(std::vector<std::uint32_t>{ 1, 2 }, 2).size(), 2u);
 }
