@@ -314,14 +314,18 @@ def operation_line(verb, *arguments):
     return _helper_text(helper, "Line")
 
 
-def components(hierarchy, region, n=1):
-    """Splits `region` into its 3D connected pieces (6-neighbours): the `n`
-    largest become regions of their own (ids after every histogram cell, in
-    order of size), the rest stays `region`. Appends ``components R N`` to
-    the operations and updates; returns the errors of that line (empty when
-    it applied). A region of voxels can only be deleted, restored,
-    recoloured, made translucent, or split again by components or refine."""
-    return apply_operations(hierarchy, operation_line("components", region, n))
+def components(hierarchy, region, n=1, connectivity=6):
+    """Splits `region` into its 3D connected pieces: the `n` largest become
+    regions of their own (ids after every histogram cell, in order of size),
+    the rest stays `region`. `connectivity` is which neighbours join voxels:
+    6 (faces) or 26 (also edges and corners, so that a one-voxel layer on a
+    slant, an object's partial-volume boundary, is one piece). Appends
+    ``components R N`` (``components R N 26``) to the operations and
+    updates; returns the errors of that line (empty when it applied). A
+    region of voxels can only be deleted, restored, recoloured, made
+    translucent, or split again by components or refine."""
+    return apply_operations(
+        hierarchy, operation_line("components", region, n, connectivity))
 
 
 def refine(hierarchy, region, k=2):

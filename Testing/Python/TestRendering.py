@@ -270,6 +270,9 @@ t.check("Histogram Hierarchy" in (refusal(lambda: gve.show_regions(h.Input, view
 t.check("render view" in (refusal(lambda: gve.show_regions(h, CreateView("XYChartView"))) or ""),
         "show_regions refuses a chart view")
 t.check(gve.operation_line("components", 4, 2) == "components 4 2", "components line")
+t.check(gve.operation_line("components", 4, 2, 26) == "components 4 2 26", "components line, 26-neighbours")
+t.check(gve.operation_line("components", 4, 2, 6) == "components 4 2", "components line, 6-neighbours the default")
+t.check("6 or 26" in (refusal(lambda: gve.operation_line("components", 4, 2, 18)) or ""), "18-neighbours refused")
 t.check(gve.operation_line("color", 3, 0.25, 0.5, 1) == "color 3 0.25 0.5 1", "color line")
 t.check("region id" in (refusal(lambda: gve.operation_line("refine", 2.5, 2)) or ""), "refine 2.5 refused")
 t.check("to 30" in (refusal(lambda: gve.components(h, 1, 31)) or ""), "components 1 31 refused by the grammar")

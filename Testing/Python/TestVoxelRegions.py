@@ -135,7 +135,8 @@ for line, words in (("components %d 1" % piece, "one connected piece"),
                     ("components 99999", "not a current region"),
                     ("components %d 0" % B, "from 1 to 30"),
                     ("refine %d 1" % B, "from 2 to 30"),
-                    ("components %d 1 2" % B, "an optional count")):
+                    ("components %d 1 2" % B, "is not 6 or 26"),
+                    ("components %d 1 26 2" % B, "an optional count")):
     errors = gve.apply_operations(h, line)
     t.check(len(errors) == 1 and words in errors[0], "'%s' refused naming the cause: %r" % (line, errors))
     h.Operations = ops
