@@ -26,6 +26,7 @@ add_library(GraphVolumeExplorerCore STATIC
   Palette.cxx
   Parallel.cxx
   PieceCentres.cxx
+  PieceNeighbours.cxx
   ParallelReductions.cxx
   RayPick.cxx
   RegionStatistics.cxx

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "CarryOver.h"
 #include "PieceCentres.h"
+#include "PieceNeighbours.h"
 
 #include "ValueAlignment.h"
 

@@ -55,23 +55,6 @@ std::vector<PieceCentre> histogramRegionCentres(const Exploration& e, const Cell
 /// The ids of e's voxel regions (components, refine), ascending.
 std::vector<std::int32_t> voxelRegionIds(const Exploration& e);
 
-/// Per candidate voxel list (ascending linear indices of e's grid: what a
-/// voxel region or a trial's lists), how many of its voxels have a face
-/// neighbour in `piece` (another such list), each voxel counted once over
-/// the ranks. Nothing when e has no voxels to read. Collective under MPI,
-/// as voxelRegionCentres (with the volume in pieces, a neighbour across a
-/// piece border is read from the ghost layer).
-std::optional<std::vector<std::uint64_t>> touchingVoxels(const Exploration& e,
-  const VoxelIndices& piece, const std::vector<const VoxelIndices*>& candidates);
-
-/// Per region id of e (histogram regions, then voxel regions), how many
-/// voxels of it have a face neighbour in `piece` (a list as for
-/// touchingVoxels) without being in it: what wraps the piece. Each voxel
-/// counted once over the ranks; nothing when e has no voxels to read.
-/// Collective under MPI, as voxelRegionCentres.
-std::optional<std::vector<std::uint64_t>> voxelsAround(
-  const Exploration& e, const VoxelIndices& piece);
-
 /// How far apart two centres are, in shares of the grid.
 double centreDistance(const std::array<double, 3>& a, const std::array<double, 3>& b);
 

@@ -7,6 +7,7 @@
 #include "Exploration.h"
 #include "GradientBands.h"
 #include "PieceCentres.h"
+#include "PieceNeighbours.h"
 #include "TransferImage.h"
 #include "VoxelRegionStatistics.h"
 #include "VoxelRegions.h"
@@ -708,8 +709,17 @@ TEST(VoxelRegions, RanksWithoutVoxelsFollowTheRankThatHoldsThem)
   ASSERT_TRUE(heldAround && theirAround);
   EXPECT_GT(std::accumulate(heldAround->begin(), heldAround->end(), std::uint64_t(0)), 0u);
   EXPECT_EQ(*theirAround, *heldAround);
-  const auto heldTouching = touchingVoxels(holder, heldVoxels, { &heldVoxels });
-  const auto theirTouching = touchingVoxels(follower, theirVoxels, { &theirVoxels });
+  // (The candidate: every voxel of the holder's grid outside the piece.)
+  VoxelIndices rest;
+  for (std::uint32_t v = 0; v < static_cast<std::uint32_t>(t.access.voxelCount()); ++v)
+  {
+    if (!std::binary_search(heldVoxels.begin(), heldVoxels.end(), v))
+    {
+      rest.push_back(v);
+    }
+  }
+  const auto heldTouching = touchingVoxels(holder, heldVoxels, { &rest });
+  const auto theirTouching = touchingVoxels(follower, theirVoxels, { &noVoxels });
   ASSERT_TRUE(heldTouching && theirTouching);
   EXPECT_GT((*heldTouching)[0], 0u);
   EXPECT_EQ(*theirTouching, *heldTouching);
