@@ -1206,16 +1206,16 @@ void carryLayer(Carry& carry, std::size_t look, std::size_t parent, const PieceC
       continue; // (another material's region: its voxels beside the body are its own)
     }
     const auto here = piecesHere(carry.e, t, 26);
-    std::vector<const VoxelIndices*> lists;
-    for (const TrialPiece& h : here)
+    std::vector<const VoxelIndices*> lists; // (the first CarryOverLayerRanks: the others stay)
+    for (std::size_t j = 0; j < here.size() && j < static_cast<std::size_t>(CarryOverLayerRanks);
+         ++j)
     {
-      lists.push_back(h.voxels.get());
+      lists.push_back(here[j].voxels.get());
     }
     const auto touching = touchingVoxels(carry.e, voxels, lists);
     std::vector<std::uint8_t> layer(here.size(), 0);
     std::int32_t count = 0;
-    for (std::size_t j = 0;
-         touching && j < here.size() && j < static_cast<std::size_t>(CarryOverLayerRanks); ++j)
+    for (std::size_t j = 0; touching && j < lists.size(); ++j)
     {
       if (here[j].centre.voxels > 0 &&
           static_cast<double>((*touching)[j]) >=
@@ -1237,7 +1237,7 @@ void carryLayer(Carry& carry, std::size_t look, std::size_t parent, const PieceC
     op.connectivity = 26;
     if (carry.e.apply(op))
     {
-      continue; // (refused: the bands are spent; the layer stays where it is)
+      continue; // (refused, as when the bands are spent: the layer stays where it is)
     }
     carry.result.lines.push_back(op.toString());
     carry.forgetByProduct(t);
