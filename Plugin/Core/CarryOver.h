@@ -213,24 +213,6 @@ constexpr double CarryOverPieceShift = 0.15;
 /// 602 (the twin from 80^3 noise 6 to 64^3 and 96^3 noise 4; 0.05 to 0.3
 /// alike).
 constexpr double CarryOverSamePlace = 0.02;
-/// An object's outer layer: a connected piece of a free region (as for
-/// CarryOverSamePlace) with at least CarryOverLayerTouch of its voxels
-/// beside a found piece (a face neighbour in it) takes that piece's look,
-/// wherever its centre lies, when the found piece holds at most
-/// CarryOverLayerPiece of the voxels and the layer is among the first
-/// CarryOverLayerRanks pieces of its region (each rank is a region made,
-/// and a band of the 30 the rendering has; since session 25). A noisier
-/// scan's cut puts an object's partial-volume voxels in a boundary region
-/// of their own; 6-connected, they break into pieces of 10 to 30 voxels
-/// around the body, each centred off it (the side object from 64^3 noise
-/// 10 to 72^3 noise 3: a quarter of its voxels, F1 0.84 -> >= 0.9). On the
-/// phantom family, 602 of 688 structures carried without the rule; with
-/// it, ranks 1 / 2 / 3 / 4 / 5 / 6 / 8: 603 / 605 / 606 / 613 / 614 / 614
-/// / 610 (at 8 the runs spend the bands later pieces need: the interior
-/// not found in two carries); at 4 ranks, touch 0.3 / 0.5 / 0.7 alike, and
-/// the found piece at most 0.3 % / 1 % / 3 % / 10 % of the voxels: 613 / 613 / 613 / 608,
-/// and without that bound 600 (a shell or the air touches half of any small
-/// fragment beside it: the interior's fragments took the shell's look).
 /// An object's outer layer (since session 25): after a saved piece is
 /// found (its body, at most CarryOverLayerPiece of the voxels), each
 /// histogram region holding CarryOverLayerWrap of the voxels beside the
