@@ -31,24 +31,23 @@ void addRun(std::uint64_t* sum, std::uint64_t x, std::uint64_t y, std::uint64_t 
   sum[6] += n * z * z;
 }
 
-/// Sums every rank's, or the holder's to every rank (with the whole grid's
-/// size: a rank that follows the holder has no grid of its own).
+/// sumOverRanks with the whole grid's size (a rank that follows the holder
+/// has no grid of its own: it gets the holder's).
 void reduceSums(
   const VoxelAccess& access, std::vector<std::uint64_t>& sums, std::array<int, 3>& whole)
 {
-  const VoxelPieces* pieces = access.pieces ? &*access.pieces : nullptr;
-  if (pieces && pieces->sum)
+  const bool fromHolder = !access.pieces && access.agree && access.fromHolder;
+  const std::size_t n = sums.size();
+  if (fromHolder)
   {
-    pieces->sum(sums);
-  }
-  else if (!pieces && access.agree && access.fromHolder)
-  {
-    const std::size_t n = sums.size();
     for (const int d : whole)
     {
       sums.push_back(static_cast<std::uint64_t>(std::max(d, 0)));
     }
-    access.fromHolder(sums);
+  }
+  sumOverRanks(access, sums);
+  if (fromHolder)
+  {
     for (std::size_t a = 0; a < 3; ++a)
     {
       whole[a] = static_cast<int>(sums[n + a]);
@@ -79,6 +78,18 @@ PieceCentre centreOfSums(const std::uint64_t* sum, const std::array<int, 3>& who
 }
 
 } // namespace
+
+void sumOverRanks(const VoxelAccess& access, std::vector<std::uint64_t>& counts)
+{
+  if (access.pieces && access.pieces->sum)
+  {
+    access.pieces->sum(counts);
+  }
+  else if (!access.pieces && access.agree && access.fromHolder)
+  {
+    access.fromHolder(counts);
+  }
+}
 
 std::optional<std::vector<PieceCentre>> voxelRegionCentres(
   const Exploration& e, const std::vector<std::int32_t>& regions)

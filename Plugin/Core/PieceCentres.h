@@ -25,6 +25,12 @@ struct PieceCentre
   double spread = 0.0;
 };
 
+/// Counts of this rank's counted voxels made every rank's, in place (equal
+/// lengths on every rank): summed over the ranks with the volume in
+/// pieces, the holder's on every rank with one rank holding it, unchanged
+/// in one process. Collective.
+void sumOverRanks(const VoxelAccess& access, std::vector<std::uint64_t>& counts);
+
 /// The centres of the given voxel regions of e, or nothing when e has no
 /// voxels to read. Collective under MPI: every rank calls it with the same
 /// regions at the same point (with the volume in pieces the ranks' counted

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PieceNeighbours.h"
+#include "PieceCentres.h"
 #include "VoxelPieces.h"
 
 #include <algorithm>
@@ -48,20 +49,6 @@ void appendNeighbours(
 bool contains(const VoxelIndices& sorted, std::uint32_t v)
 {
   return std::binary_search(sorted.begin(), sorted.end(), v);
-}
-
-/// Every rank's counts summed, or the holder's to every rank.
-void reduceCounts(const VoxelAccess& access, std::vector<std::uint64_t>& counts)
-{
-  const VoxelPieces* pieces = access.pieces ? &*access.pieces : nullptr;
-  if (pieces && pieces->sum)
-  {
-    pieces->sum(counts);
-  }
-  else if (!pieces && access.agree && access.fromHolder)
-  {
-    access.fromHolder(counts);
-  }
 }
 
 /// Whether this rank counts voxel v (with the volume in pieces, a ghost
@@ -122,7 +109,7 @@ std::optional<std::vector<std::uint64_t>> touchingVoxels(const Exploration& e,
       }
     }
   }
-  reduceCounts(*access, counts);
+  sumOverRanks(*access, counts);
   return counts;
 }
 
@@ -170,7 +157,7 @@ std::optional<std::vector<std::uint64_t>> voxelsAround(
       }
     }
   }
-  reduceCounts(*access, counts);
+  sumOverRanks(*access, counts);
   return counts;
 }
 
