@@ -148,18 +148,32 @@ void setUpShaded(vtkSMSourceProxy* producer, vtkSMProxy* repr, vtkSMProxy* tf,
 
 /// vtkTransparentSampleSkipping: rays cross what the regions leave empty
 /// with only the scalar and opacity reads on Mesa's llvmpipe, as on a GPU
-/// (the same picture).
+/// (the same picture). Registered as the representation's helper proxy, as
+/// ParaView registers a representation's own helpers: a state file saves it
+/// and its loading makes it again for the restored representation (else a
+/// restored exploration renders at VTK's speed, the same picture), and it
+/// is unregistered with the representation.
 void skipTransparentSamples(vtkSMProxy* repr)
 {
-  vtkSmartPointer<vtkSMProxy> skipping;
-  skipping.TakeReference(
-    repr->GetSessionProxyManager()->NewProxy("graph_volume_explorer", "TransparentSampleSkipping"));
-  if (skipping)
+  vtkSMSessionProxyManager* pxm = repr->GetSessionProxyManager();
+  const std::string group = vtkSMParaViewPipelineController::GetHelperProxyGroupName(repr);
+  const char* name = "TransparentSampleSkipping";
+  vtkSmartPointer<vtkSMProxy> skipping = pxm->GetProxy(group.c_str(), name);
+  if (!skipping)
   {
+    skipping.TakeReference(pxm->NewProxy("graph_volume_explorer", name));
+    if (!skipping)
+    {
+      return;
+    }
     skipping->SetLocation(repr->GetLocation());
     vtkSMPropertyHelper(skipping, "Representation").Set(repr);
+    pxm->RegisterProxy(group.c_str(), name, skipping);
     skipping->UpdateVTKObjects();
+    return;
   }
+  // Again on a set-up of the same representation: its volume may be new.
+  skipping->UpdateProperty("Representation", 1);
 }
 } // namespace
 
