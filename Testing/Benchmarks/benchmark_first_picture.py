@@ -14,10 +14,15 @@ layered body) and every shared volume present in GVE_DATA_DIR (or
 - contrast: the standard deviation of the picture's luminance, ours / ParaView's;
 - visible: the share of pixels whose luminance differs by more than 0.1 from
   the background's, ours / ParaView's;
+- silhouette: the share of pixels whose rays cross a shown region at all,
+  ours / ParaView's visible: the most clearly visible pixels any picture
+  that hides the deleted regions can have;
 - min share: the smallest share of the picture's accumulated opacity any
   visible region takes (front-to-back compositing of the region labels along
   the camera's rays with the opacities the rendering uses: Correa and Ma's
-  visibility, counted per region);
+  visibility, counted per region), with its footprint (the share of the
+  rays through anything shown that cross it) and, below 3 %, its share
+  made opaque with the others as they are;
 - frame: median time of a shaded frame, ours / ParaView's, interleaved.
 Writes both pictures of every volume into OUT_DIR and a table (first-picture.md)."""
 import os
@@ -129,23 +134,71 @@ def visibility_shares(h, camera_direction):
     lab = numpy.moveaxis(lab, np_axis, 0)
     if not forward:
         lab = lab[::-1]
-    transmit = numpy.ones(lab.shape[1:])
-    share = numpy.zeros(top)
-    for plane in lab:
-        a = alpha[plane]
-        contribution = transmit * a
-        share += numpy.bincount(plane.ravel(), weights=contribution.ravel(), minlength=top)
-        transmit *= 1.0 - a
-    total = share.sum()
-    shares = {r["RegionId"]: (share[r["RegionId"] + 1] / total if total > 0 else 0.0)
-              for r in rows if r["Visible"]}
+
+    def composite(alpha):
+        transmit = numpy.ones(lab.shape[1:])
+        share = numpy.zeros(top)
+        for plane in lab:
+            a = alpha[plane]
+            contribution = transmit * a
+            share += numpy.bincount(plane.ravel(), weights=contribution.ravel(), minlength=top)
+            transmit *= 1.0 - a
+        total = share.sum()
+        return share / total if total > 0 else share
+
+    share = composite(alpha)
+    shares = {r["RegionId"]: share[r["RegionId"] + 1] for r in rows if r["Visible"]}
+    # What a region below 3 % would take made opaque, the others as they are:
+    # below 3 % even then, no opacity of its own can give it a visible share.
+    opaque = {}
+    for r in shares:
+        if shares[r] < 0.03:
+            raised = alpha.copy()
+            raised[r + 1] = 1.0
+            opaque[r] = composite(raised)[r + 1]
     # A region's footprint: the share of the rays through anything visible
     # that cross it at all. Its share of the accumulated opacity cannot
     # much exceed this, whatever the opacities: a small region's bound.
     seen = alpha[lab] > 0
     rays = max(1, int(seen.any(axis=0).sum()))
     footprint = {r: float((lab == r + 1).any(axis=0).sum()) / rays for r in shares}
-    return shares, footprint, labels, rows
+    return shares, footprint, opaque, labels, rows
+
+
+def silhouette(labels, rows, volume, like, background):
+    """The share of pixels whose rays cross a visible region at all, in the
+    view `like`'s camera: the most any picture that hides the deleted
+    regions can show clearly (a voxel-exact surface of the shown regions,
+    white and unlit, on the view's background)."""
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    shown = [r["RegionId"] for r in rows if r["Visible"]]
+    mask = numpy.isin(labels, shown).astype(numpy.float32)
+    image = vtkImageData()
+    image.SetDimensions(volume.GetDimensions())
+    image.SetOrigin(volume.GetOrigin())
+    image.SetSpacing(volume.GetSpacing())
+    array = numpy_to_vtk(mask.ravel(), deep=1)
+    array.SetName("Shown")
+    image.GetPointData().SetScalars(array)
+    source = PVTrivialProducer()
+    source.GetClientSideObject().SetOutput(image)
+    surface = Contour(Input=source, ContourBy=["POINTS", "Shown"], Isosurfaces=[0.5])
+    view = new_view()
+    d = Show(surface, view)
+    ColorBy(d, None)
+    d.AmbientColor = d.DiffuseColor = [1.0, 1.0, 1.0]
+    d.Ambient, d.Diffuse = 1.0, 0.0
+    for key in ("CameraPosition", "CameraFocalPoint", "CameraViewUp", "CameraParallelScale"):
+        setattr(view, key, getattr(like, key))
+    Render(view)
+    rgb = picture(view, os.path.join(out, "silhouette.png"))
+    os.remove(os.path.join(out, "silhouette.png"))
+    share = picture_measures(rgb, background)[1]
+    Delete(view)
+    Delete(surface)
+    Delete(source)
+    return share
 
 
 def hidden_foreground(values, labels, rows):
@@ -195,21 +248,26 @@ def measure(label, path, table):
     pv_contrast, pv_visible = picture_measures(pv_rgb, background)
     contrast, visible = picture_measures(ours_rgb, background)
     direction = numpy.array(pv_view.CameraFocalPoint) - numpy.array(pv_view.CameraPosition)
-    shares, footprint, labels, rows = visibility_shares(h, direction)
+    shares, footprint, opaque, labels, rows = visibility_shares(h, direction)
     hidden, threshold = hidden_foreground(values, labels, rows)
+    ceiling = silhouette(labels, rows, gve.fetch_image(h), pv_view, background)
     t_pv, t_ours = frame_times([pv_view, ours_view])
     smallest = min(shares.values()) if shares else 0.0
     weakest = min(shares, key=shares.get) if shares else None
-    row = (label, hidden, contrast, pv_contrast, visible, pv_visible, smallest,
-           footprint[weakest] if weakest is not None else 0.0, len(shares), len(rows), t_ours, t_pv)
+    row = (label, hidden, contrast, pv_contrast, visible, pv_visible, ceiling, smallest,
+           footprint[weakest] if weakest is not None else 0.0, opaque.get(weakest), len(shares), len(rows),
+           t_ours, t_pv)
     table.append(row)
     print("%-18s hidden %5.1f %% (Otsu %.0f) | contrast %.3f / %.3f = %.2fx | visible %.3f / %.3f = %.2fx"
-          " | min share %.1f %% of %d shown (%d regions) | frame %.2f / %.2f s = %.2fx"
+          " (silhouette %.3f = %.2fx) | min share %.1f %% of %d shown (%d regions) | frame %.2f / %.2f s = %.2fx"
           % (label, 100 * hidden, threshold, contrast, pv_contrast, contrast / max(pv_contrast, 1e-9),
-             visible, pv_visible, visible / max(pv_visible, 1e-9), 100 * smallest, len(shares),
+             visible, pv_visible, visible / max(pv_visible, 1e-9), ceiling, ceiling / max(pv_visible, 1e-9),
+             100 * smallest, len(shares),
              len(rows), t_ours, t_pv, t_ours / t_pv), flush=True)
-    print("    shares (footprint): " + ", ".join("%d: %.1f %% (%.1f %%)" % (r, 100 * s, 100 * footprint[r])
-                                            for r, s in sorted(shares.items())), flush=True)
+    print("    shares (footprint; opaque, below 3 %): " + ", ".join(
+        "%d: %.1f %% (%.1f %%%s)" % (r, 100 * s, 100 * footprint[r],
+                                     "; %.1f %%" % (100 * opaque[r]) if r in opaque else "")
+        for r, s in sorted(shares.items())), flush=True)
     for v in (pv_view, ours_view):
         Delete(v)
     Delete(h)
@@ -221,11 +279,14 @@ for label, path in volumes():
     measure(label, path, table)
 with open(os.path.join(out, "first-picture.md"), "w") as f:
     f.write("| volume | hidden above Otsu | contrast (ours / ParaView) | clearly visible pixels (ours / ParaView)"
-            " | smallest visible region's share (its footprint; regions shown) | frame (ours / ParaView) |\n"
-            "|---|---|---|---|---|---|\n")
-    for (label, hidden, c, pc, v, pv, smallest, foot, shown, regions, t, tp) in table:
-        f.write("| %s | %.1f %% | %.3f / %.3f = %.2fx | %.3f / %.3f = %.2fx | %.1f %% (%.1f %%; %d of %d) |"
+            " | silhouette of the shown regions (its ceiling) | smallest visible region's share (its footprint;"
+            " made opaque; regions shown) | frame (ours / ParaView) |\n"
+            "|---|---|---|---|---|---|---|\n")
+    for (label, hidden, c, pc, v, pv, ceiling, smallest, foot, opaque, shown, regions, t, tp) in table:
+        made_opaque = "%.1f %%" % (100 * opaque) if opaque is not None else "-"
+        f.write("| %s | %.1f %% | %.3f / %.3f = %.2fx | %.3f / %.3f = %.2fx | %.3f = %.2fx | %.1f %% (%.1f %%; %s; %d of %d) |"
                 " %.2f / %.2f s = %.2fx |\n"
-                % (label, 100 * hidden, c, pc, c / max(pc, 1e-9), v, pv, v / max(pv, 1e-9), 100 * smallest,
-                   100 * foot, shown, regions, t, tp, t / tp))
+                % (label, 100 * hidden, c, pc, c / max(pc, 1e-9), v, pv, v / max(pv, 1e-9), ceiling,
+                   ceiling / max(pv, 1e-9), 100 * smallest,
+                   100 * foot, made_opaque, shown, regions, t, tp, t / tp))
 print("table: " + os.path.join(out, "first-picture.md"))
