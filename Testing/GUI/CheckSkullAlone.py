@@ -36,6 +36,13 @@ display = GetDisplayProperties(h, views[0])
 if display.Representation != "Volume" or display.Shade != 1:
     problems.append("the regions are drawn as %s with Shade %d after the clicks (expected a shaded "
                     "Volume)" % (display.Representation, display.Shade))
+# A camera of the user's own (not the one Apply's reset gives), for the
+# state file to keep: CheckRestoredSkull.py compares the restored picture.
+camera = GetActiveCamera()
+camera.Azimuth(35)
+camera.Elevation(20)
+camera.Dolly(1.3)
+views[0].StillRender()
 SaveState(os.path.join(os.environ.get("GVE_GUI_DIR", "."), "skull.pvsm"))
 SaveScreenshot(os.path.join(os.environ.get("GVE_GUI_DIR", "."), "skull-alone.png"), views[0])
 with open(os.environ["GVE_GUI_CHECKS"], "w") as f:

@@ -5,7 +5,9 @@
      region), Pieces (its largest 3D connected piece becomes a region of its
      own, and is selected), Select > Show Only Selected. CheckSkullAlone.py
      (ParaView's Python shell) then checks that the one region shown is the
-     skull. -->
+     skull and saves a state with a camera of its own; after Edit > Reset
+     Session and File > Load State, CheckRestoredSkull.py checks the
+     restored picture. -->
 <pqevents>
   <pqevent object="pqClientMainWindow/MainControlsToolbar/actionOpenData" command="activate" arguments="" />
   <pqevent object="pqClientMainWindow/FileOpenDialog" command="filesSelected" arguments="$PARAVIEW_DATA_ROOT/Cranium.inv3" />
@@ -38,8 +40,16 @@
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="Open a volume and Apply it, then Filters &gt; Graph Volume Explorer &gt; Histogram Hierarchy" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/ComponentsButton" property="enabled" arguments="false" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/UndoButton" property="enabled" arguments="false" />
-  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/runScriptButton" command="activate" arguments="" />
-  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/PythonShellRunScriptDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/ReloadSkullState.py" />
+  <!-- File > Load State, as a user does (its options dialog: the data files
+       as the state names them). -->
+  <pqevent object="pqClientMainWindow/menubar" command="activate" arguments="menu_File" />
+  <pqevent object="pqClientMainWindow/menubar/menu_File" command="activate" arguments="actionFileLoadServerState" />
+  <pqevent object="pqClientMainWindow/FileLoadServerStateDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/skull.pvsm" />
+  <pqevent object="LoadStateOptionsDialog/widget/OKButton" command="activate" arguments="" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/TitleLabel" property="text" arguments="&lt;b&gt;HistogramHierarchy1&lt;/b&gt;" />
   <pqcheck object="pqClientMainWindow/pqHistogramExplorerDock/Body/StatusLabel" property="text" arguments="10 regions, 9 deleted; 9 operations; selected: none" />
+  <!-- Once the GUI has gone on: the state's picture as it was saved (its
+       camera), with the transparent-sample skipping. -->
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/runScriptButton" command="activate" arguments="" />
+  <pqevent object="pqClientMainWindow/pythonShellDock/pythonShell/PythonShellRunScriptDialog" command="filesSelected" arguments="$PARAVIEW_TEST_ROOT/CheckRestoredSkull.py" />
 </pqevents>

@@ -13,7 +13,7 @@ cranium="${GVE_CRANIUM:-/usr/share/doc/invesalius-examples/examples/Cranium.inv3
 [ -f "$cranium" ] || { echo "missing $cranium: install the Debian package invesalius-examples"; exit 1; }
 mkdir -p "$dir"
 cp "$here/CheckNativeBehaviour.py" "$here/CheckSkullAlone.py" "$here/CheckEngineInner.py" \
-  "$here/ReloadSkullState.py" "$here/UseSuggestedStart.py" "$dir/"
+  "$here/CheckRestoredSkull.py" "$here/UseSuggestedStart.py" "$dir/"
 # A colleague's exploration, as the Python module's save_exploration writes
 # it (enumerations by name), for the dock's Load Exploration.
 cat > "$dir/colleague.json" <<'JSON'
