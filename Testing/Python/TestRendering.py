@@ -255,35 +255,6 @@ if gve.SHADED in MODES:
     plain("Cropped2D", UseCropping=1, CroppingOrigin=[0, 0, 0], CroppingScale=[0.7, 0.7, 0.7], **regions_2d)
     plain("Isosurface", BlendMode="Isosurface", IsosurfaceValues=[75])
 
-    # A state file keeps the rewrite: it is the representation's helper
-    # proxy, so loading the state makes it again for the restored
-    # representation (before, a restored exploration rendered at VTK's
-    # speed: the container phantom's frame 0.68 -> 1.63 s), and the restored
-    # picture is the saved one.
-    import tempfile
-    Render(view)
-    saved_png = os.path.join(out, "StateSaved%s.png" % suffix)
-    SaveScreenshot(saved_png, view)
-    state = os.path.join(tempfile.mkdtemp(prefix="gve-state-"), "regions.pvsm")
-    SaveState(state)
-    views_before = set(GetRenderViews())
-    LoadState(state)
-    restored_views = [v for v in GetRenderViews() if v not in views_before]
-    t.check_equal(len(restored_views), 1, "the state restores one render view")
-    restored = [d for v in restored_views for d in v.Representations
-                if d.GetXMLName() == "UniformGridRepresentation" and d.Visibility and d.UseTransfer2D]
-    t.check_equal(len(restored), 1, "the state restores the region volume")
-    if restored_views and restored:
-        restored_views[0].ViewSize = view.ViewSize
-        Render(restored_views[0])
-        t.check_equal(rewritten(restored[0], 0), 1, "the restored region volume has the rewrite")
-        restored_png = os.path.join(out, "StateRestored%s.png" % suffix)
-        SaveScreenshot(restored_png, restored_views[0])
-        differing = numpy.count_nonzero(numpy.abs(rgb(saved_png) - rgb(restored_png)).max(axis=1) > 0)
-        t.check_equal(differing, 0, "pixels the state's restored picture changes")
-        for v in restored_views:
-            Delete(v)
-
 # The set-up and the operation grammar are the dock's own C++ (client-only
 # proxies, also through a pvserver): what they refuse is named.
 def refusal(call):
@@ -313,6 +284,36 @@ if not url:
     gve.set_operations(h, BASE)
     gve.save_histogram_png(h, histogram_png)
     t.compare_image(histogram_png, "PhantomHistogram.png", threshold=0.01)
+
+if gve.SHADED in MODES:
+    # A state file keeps the rewrite: it is the representation's helper
+    # proxy, so loading the state makes it again for the restored
+    # representation (before, a restored exploration rendered at VTK's
+    # speed: the container phantom's frame 0.68 -> 1.63 s), and the restored
+    # picture is the saved one. Last: loading a state removes the views.
+    import tempfile
+    Render(view)
+    saved_png = os.path.join(out, "StateSaved%s.png" % suffix)
+    SaveScreenshot(saved_png, view)
+    state = os.path.join(tempfile.mkdtemp(prefix="gve-state-"), "regions.pvsm")
+    SaveState(state)
+    views_before, size = set(GetRenderViews()), list(view.ViewSize)
+    LoadState(state)
+    restored_views = [v for v in GetRenderViews() if v not in views_before]
+    t.check_equal(len(restored_views), 1, "the state restores one render view")
+    restored = [d for v in restored_views for d in v.Representations
+                if d.GetXMLName() == "UniformGridRepresentation" and d.Visibility and d.UseTransfer2D]
+    t.check_equal(len(restored), 1, "the state restores the region volume")
+    if restored_views and restored:
+        restored_views[0].ViewSize = size
+        Render(restored_views[0])
+        t.check_equal(rewritten(restored[0], 0), 1, "the restored region volume has the rewrite")
+        restored_png = os.path.join(out, "StateRestored%s.png" % suffix)
+        SaveScreenshot(restored_png, restored_views[0])
+        differing = numpy.count_nonzero(numpy.abs(rgb(saved_png) - rgb(restored_png)).max(axis=1) > 0)
+        t.check_equal(differing, 0, "pixels the state's restored picture changes")
+        for v in restored_views:
+            Delete(v)
 
 if url:
     Disconnect()
