@@ -13,6 +13,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -870,6 +871,32 @@ std::map<std::int32_t, std::int32_t> splitToSaved(Carry& carry, std::vector<doub
   return owner;
 }
 
+/// `components region count [connectivity]`, as the carry runs it.
+Operation componentsRun(std::int32_t region, std::int32_t count, std::int32_t connectivity = 6)
+{
+  Operation op;
+  op.kind = Operation::Kind::Components;
+  op.region = region;
+  op.count = count;
+  op.connectivity = connectivity;
+  return op;
+}
+
+/// Cuts a region into pieces for the carry and records it (the line, the
+/// region no longer a by-product where it was, carved); the exploration's
+/// refusal otherwise, with nothing recorded.
+std::optional<std::string> cut(Carry& carry, const Operation& op)
+{
+  if (auto error = carry.e.apply(op))
+  {
+    return error;
+  }
+  carry.result.lines.push_back(op.toString());
+  carry.forgetByProduct(op.region);
+  carry.carved.push_back(op.region);
+  return std::nullopt;
+}
+
 /// A connected piece a trial components run made: where it lies, and its
 /// voxels (this rank's grid's) for what touches it.
 struct TrialPiece
@@ -887,13 +914,8 @@ std::vector<TrialPiece> piecesHere(
   for (const std::int32_t n : { CarryOverTrialPieces, 3, 1 })
   {
     Exploration trial = e;
-    Operation op;
-    op.kind = Operation::Kind::Components;
-    op.region = r;
-    op.count = n;
-    op.connectivity = connectivity;
     const std::size_t made = trial.voxelRegions().size();
-    if (trial.apply(op))
+    if (trial.apply(componentsRun(r, n, connectivity)))
     {
       continue; // fewer pieces than n (or none): ask for fewer
     }
@@ -1088,11 +1110,8 @@ void makeChosenPieces(Carry& carry, const std::vector<std::size_t>& pieces, std:
       continue;
     }
     const std::size_t made = e.voxelRegions().size();
-    Operation op;
-    op.kind = Operation::Kind::Components;
-    op.region = t;
-    op.count = count;
-    if (const auto error = e.apply(op))
+    const Operation op = componentsRun(t, count);
+    if (const auto error = cut(carry, op))
     {
       for (std::size_t p = 0; p < sought; ++p)
       {
@@ -1104,9 +1123,6 @@ void makeChosenPieces(Carry& carry, const std::vector<std::size_t>& pieces, std:
       }
       continue;
     }
-    carry.result.lines.push_back(op.toString());
-    carry.forgetByProduct(t); // (split again: no longer where it was)
-    carry.carved.push_back(t);
     const std::size_t larger = ownLooks ? carry.lookOf(t, parent) : parent;
     for (std::int32_t j = 0; j < count; ++j)
     {
@@ -1230,18 +1246,10 @@ void carryLayer(Carry& carry, std::size_t look, std::size_t parent, const PieceC
       continue;
     }
     const std::size_t made = carry.e.voxelRegions().size();
-    Operation op;
-    op.kind = Operation::Kind::Components;
-    op.region = t;
-    op.count = count;
-    op.connectivity = 26;
-    if (carry.e.apply(op))
+    if (cut(carry, componentsRun(t, count, 26)))
     {
       continue; // (refused, as when the bands are spent: the layer stays where it is)
     }
-    carry.result.lines.push_back(op.toString());
-    carry.forgetByProduct(t);
-    carry.carved.push_back(t);
     for (std::int32_t j = 0; j < count; ++j)
     {
       const std::int32_t r = carry.e.cellCount() + static_cast<std::int32_t>(made) + j;
